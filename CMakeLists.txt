@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(graincal VERSION 0.1.0 LANGUAGES CXX)
+
+# The suite itself runs optimised (a DEM test in a debug build is ~20x slower);
+# timed work uses Release (-O3).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GRAINCAL_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(GRAINCAL_NATIVE "Tune for the building machine (-march=native)" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(GRAINCAL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GRAINCAL_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+add_subdirectory(engine)
+add_subdirectory(optimizer)
+add_subdirectory(db)
+add_subdirectory(service)
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# The graincal command, HTTP API and job queue (filled in by the service work).
