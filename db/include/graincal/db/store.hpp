@@ -1,0 +1,285 @@
+#pragma once
+// The graincal store: every packing, run, sweep, fitted correlation and calibration lives in one
+// SQLite file, so a virtual laboratory test that costs minutes is computed once and afterwards
+// answered from the cache.
+//
+// Concurrency. A Store is shared by HTTP handler threads and worker threads. It owns one writer
+// connection, guarded by a mutex, through which every write goes inside `BEGIN IMMEDIATE`, and a
+// small pool of reader connections that serve reads concurrently (WAL lets readers run beside
+// the writer and see the last committed state). Serialising writes in-process keeps claims and
+// deduplication exact without retry loops; `BEGIN IMMEDIATE` plus the busy timeout keeps them
+// exact even if a second process opens the same file. Writes are short (runs take minutes,
+// their bookkeeping microseconds), so one writer is not a bottleneck.
+//
+// Conventions. Timestamps are unix milliseconds (UTC). JSON fields are std::string holding the
+// caller's text, stored and returned verbatim; the database only checks they are valid JSON.
+// Nullable columns are std::optional. Every failure throws StoreError naming what was being done
+// and quoting SQLite's message. Nothing is ever deleted.
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace graincal::db {
+
+class StoreError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// The life cycle shared by runs, sweeps and calibrations.
+enum class JobStatus { queued, running, ok, failed, cancelled };
+std::string_view statusName(JobStatus status);
+std::optional<JobStatus> parseJobStatus(std::string_view name);
+bool isFinished(JobStatus status);
+
+// 64-bit FNV-1a of the canonical spec text as 16 lowercase hex digits. It only narrows the cache
+// lookup; equality is always decided on the full text, so a collision never returns a wrong run.
+std::string hashSpec(std::string_view canonicalSpec);
+using SpecHasher = std::function<std::string(std::string_view canonicalSpec)>;
+
+inline constexpr std::string_view kDefaultDatabasePath = "data/graincal.sqlite";
+
+struct StoreOptions {
+    std::chrono::milliseconds busyTimeout{5000};
+    int readerConnections = 4;
+    SpecHasher specHasher = hashSpec;  // replaceable so tests can force hash collisions
+};
+
+struct Paging {
+    std::int64_t limit = 50;
+    std::int64_t offset = 0;
+};
+
+template <class Record>
+struct Page {
+    std::vector<Record> items;
+    std::int64_t total = 0;  // rows matching the filter, ignoring paging
+};
+
+// A sampled curve, e.g. columns {"axial_strain", "deviator_stress_kPa"}; values are row-major,
+// so values.size() is a multiple of columns.size().
+struct Curve {
+    std::string name;
+    std::vector<std::string> columns;
+    std::vector<double> values;
+};
+
+// What makes a run; specJson must already be canonical (sorted keys, defaults filled in, units
+// normalised) because the cache matches it character for character.
+struct RunRequest {
+    std::string specJson;
+    std::string engineVersion;
+    std::string kind;  // the virtual test: "packing", "oedometer", "biaxial", "triaxial", ...
+};
+
+struct RunRecord {
+    std::int64_t id = 0;
+    std::string specJson;
+    std::string specHash;
+    std::string engineVersion;
+    std::string kind;
+    JobStatus status = JobStatus::queued;
+    double progress = 0;  // percent, 0-100
+    std::string phase;    // short text such as "compressing"
+    bool cancelRequested = false;
+    std::int64_t attempts = 0;  // times claimed; above 1 means it was re-queued after a crash
+    std::int64_t createdAtMs = 0;
+    std::optional<std::int64_t> startedAtMs;
+    std::optional<std::int64_t> finishedAtMs;
+    std::optional<double> wallSeconds;
+    std::optional<std::string> resultJson;
+    std::optional<std::string> failureReason;
+};
+
+// How submitRun satisfied a request: a new queued run, a finished ok run from the cache, or an
+// identical run already queued or running.
+enum class RunOrigin { created, cached, deduplicated };
+struct RunSubmission {
+    RunRecord run;
+    RunOrigin origin = RunOrigin::created;
+};
+
+// ok needs resultJson; failed needs failureReason and may carry a partial result and curves.
+struct RunOutcome {
+    JobStatus status = JobStatus::ok;
+    std::optional<std::string> resultJson;
+    std::vector<Curve> curves;
+    std::optional<std::string> failureReason;
+    std::optional<double> wallSeconds;
+};
+
+enum class CancelOutcome { cancelled, requested, alreadyFinished, notFound };
+
+struct RunFilter {
+    std::optional<JobStatus> status;
+    std::optional<std::string> kind;
+    Paging paging;
+};
+
+struct SweepPoint {
+    RunRequest run;
+    std::string designParametersJson;
+};
+
+struct SweepRequest {
+    std::string specJson;
+    std::vector<SweepPoint> points;
+};
+
+struct StatusCounts {
+    std::int64_t queued = 0, running = 0, ok = 0, failed = 0, cancelled = 0;
+    std::int64_t total() const { return queued + running + ok + failed + cancelled; }
+};
+
+struct SweepRecord {
+    std::int64_t id = 0;
+    std::string specJson;
+    JobStatus status = JobStatus::queued;
+    std::int64_t createdAtMs = 0;
+    std::optional<std::int64_t> finishedAtMs;
+    StatusCounts runCounts;  // the status of each point's run
+};
+
+struct SweepRun {
+    std::int64_t position = 0;
+    std::int64_t runId = 0;
+    std::string designParametersJson;
+    JobStatus status = JobStatus::queued;
+    double progress = 0;
+};
+
+struct SweepDetail {
+    SweepRecord sweep;
+    std::vector<SweepRun> runs;  // in point order
+};
+
+struct Correlation {
+    std::string name;
+    std::string form;  // e.g. "power_law"; the optimizer knows what it means
+    std::string parametersJson;
+    double rSquared = 0;
+    std::string validRangeJson;
+    std::int64_t sweepId = 0;
+};
+
+struct CorrelationRecord {
+    std::int64_t id = 0;
+    Correlation correlation;
+    std::int64_t fittedAtMs = 0;
+};
+
+struct CalibrationRecord {
+    std::int64_t id = 0;
+    std::string targetsJson;
+    JobStatus status = JobStatus::queued;
+    std::optional<std::string> progressJson;
+    std::optional<std::string> answerJson;
+    std::optional<std::string> failureReason;
+    std::int64_t createdAtMs = 0;
+    std::optional<std::int64_t> startedAtMs;
+    std::optional<std::int64_t> finishedAtMs;
+};
+
+// ok needs answerJson; failed needs failureReason.
+struct CalibrationOutcome {
+    JobStatus status = JobStatus::ok;
+    std::optional<std::string> answerJson;
+    std::optional<std::string> failureReason;
+};
+
+struct CalibrationFilter {
+    std::optional<JobStatus> status;
+    Paging paging;
+};
+
+// key: a hash of everything that made the packing, engine version included; the spec is kept
+// so a key collision is refused at put instead of handing back a wrong packing.
+struct Packing {
+    std::string key;
+    std::string engineVersion;
+    std::string specJson;
+    std::string data;  // opaque bytes (text or binary)
+    std::int64_t particleCount = 0;
+    double porosity = 0;
+    double coordinationNumber = 0;
+};
+
+struct PackingRecord {
+    Packing packing;
+    std::int64_t createdAtMs = 0;
+};
+
+struct StoreDiagnostics {
+    std::string journalMode;
+    bool foreignKeys = false;
+    std::int64_t busyTimeoutMs = 0;
+    int schemaVersion = 0;
+    int readerConnections = 0;
+};
+
+class Store {
+  public:
+    // Creates the parent directories and the file if needed and applies pending migrations;
+    // refuses a file whose schema is newer than this code knows.
+    explicit Store(std::filesystem::path path = kDefaultDatabasePath, StoreOptions options = {});
+    ~Store();
+    Store(Store&&) noexcept;
+    Store& operator=(Store&&) noexcept;
+
+    // Runs: the job queue and the cache.
+    RunSubmission submitRun(const RunRequest& request);
+    std::optional<RunRecord> findCachedRun(const RunRequest& request);
+    std::optional<RunRecord> claimNextRun();  // oldest queued -> running; no run claimed twice
+    // Returns whether cancellation was requested, so the worker can stop.
+    bool updateRunProgress(std::int64_t runId, double percent, std::string_view phase);
+    void finishRun(std::int64_t runId, const RunOutcome& outcome);
+    CancelOutcome cancelRun(std::int64_t runId);
+    // For startup: runs left running by a crash go back to the queue (those with a cancel
+    // request become cancelled). Returns how many were re-queued. Only call it while no worker
+    // of any process is running.
+    std::int64_t requeueInterruptedRuns();
+    std::optional<RunRecord> getRun(std::int64_t runId);  // without its curves
+    std::vector<Curve> getRunCurves(std::int64_t runId);  // in the order finished with
+    Page<RunRecord> listRuns(const RunFilter& filter);    // newest first
+
+    // Sweeps: each point is submitted like submitRun, all in one transaction. A sweep starts
+    // queued; its status is the service's to set, the store only counts its runs' statuses.
+    SweepDetail createSweep(const SweepRequest& request);
+    void updateSweepStatus(std::int64_t sweepId, JobStatus status);
+    std::optional<SweepDetail> getSweep(std::int64_t sweepId);
+    Page<SweepRecord> listSweeps(const Paging& paging);  // newest first
+
+    // Correlations: a put replaces the one with the same name and sweep; all or none are put.
+    std::vector<CorrelationRecord> putCorrelations(const std::vector<Correlation>& correlations);
+    std::optional<CorrelationRecord> getCorrelation(std::int64_t correlationId);
+    std::vector<CorrelationRecord> listCorrelations(std::optional<std::int64_t> sweepId = {});
+
+    // Calibrations: queued at creation, running from the first progress report.
+    CalibrationRecord createCalibration(std::string_view targetsJson);
+    void updateCalibrationProgress(std::int64_t calibrationId, std::string_view progressJson);
+    void finishCalibration(std::int64_t calibrationId, const CalibrationOutcome& outcome);
+    std::optional<CalibrationRecord> getCalibration(std::int64_t calibrationId);
+    Page<CalibrationRecord> listCalibrations(const CalibrationFilter& filter);  // newest first
+
+    // Packings: returns false when the key already holds this packing (the first one is kept).
+    bool putPacking(const Packing& packing);
+    std::optional<PackingRecord> getPacking(std::string_view key);
+
+    // True when both PRAGMA integrity_check and PRAGMA foreign_key_check are clean.
+    bool integrityCheck();
+    StoreDiagnostics diagnostics();
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace graincal::db

@@ -1,0 +1,79 @@
+// Reading runs: the cache lookup, a run by id with or without its curves, and filtered pages.
+
+#include "curve_encoding.hpp"
+#include "run_rows.hpp"
+#include "store_impl.hpp"
+
+namespace graincal::db {
+namespace {
+
+// One static statement serves every filter combination: a NULL parameter means "any".
+constexpr std::string_view kRunFilter =
+    "WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR kind = ?2) ";
+
+void bindRunFilter(sqlite::Statement& statement, const RunFilter& filter) {
+    if (filter.status) {
+        statement.bindText(1, statusName(*filter.status));
+    } else {
+        statement.bindNull(1);
+    }
+    statement.bindOptionalText(2, filter.kind);
+}
+
+}  // namespace
+
+std::optional<RunRecord> Store::findCachedRun(const RunRequest& request) {
+    const std::string specHash = impl_->options.specHasher(request.specJson);
+    return impl_->pool.read("looking up the cache", [&](sqlite::Connection& connection) {
+        return findFinishedRun(connection, request, specHash);
+    });
+}
+
+std::optional<RunRecord> Store::getRun(std::int64_t runId) {
+    return impl_->pool.read("reading run " + std::to_string(runId),
+                            [&](sqlite::Connection& connection) -> std::optional<RunRecord> {
+                                static const std::string sql = selectRuns("WHERE id = ?1");
+                                sqlite::Statement statement(connection, sql);
+                                statement.bindInteger(1, runId);
+                                if (!statement.step()) return std::nullopt;
+                                return readRun(statement);
+                            });
+}
+
+std::vector<Curve> Store::getRunCurves(std::int64_t runId) {
+    return impl_->pool.read(
+        "reading the curves of run " + std::to_string(runId), [&](sqlite::Connection& connection) {
+            sqlite::Statement statement(connection,
+                                        "SELECT name, columns_json, samples FROM run_curves "
+                                        "WHERE run_id = ?1 ORDER BY position");
+            statement.bindInteger(1, runId);
+            std::vector<Curve> curves;
+            while (statement.step()) {
+                curves.push_back({statement.text(0), decodeColumns(statement.text(1)),
+                                  decodeSamples(statement.blob(2))});
+            }
+            return curves;
+        });
+}
+
+Page<RunRecord> Store::listRuns(const RunFilter& filter) {
+    checkPaging(filter.paging);
+    return impl_->pool.read("listing runs", [&](sqlite::Connection& connection) {
+        static const std::string pageSql =
+            selectRuns(std::string(kRunFilter) + "ORDER BY id DESC LIMIT ?3 OFFSET ?4");
+        static const std::string countSql = "SELECT COUNT(*) FROM runs " + std::string(kRunFilter);
+        Page<RunRecord> page;
+        sqlite::Statement rows(connection, pageSql);
+        bindRunFilter(rows, filter);
+        rows.bindInteger(3, filter.paging.limit).bindInteger(4, filter.paging.offset);
+        while (rows.step())
+            page.items.push_back(readRun(rows));
+        sqlite::Statement count(connection, countSql);
+        bindRunFilter(count, filter);
+        count.step();
+        page.total = count.integer(0);
+        return page;
+    });
+}
+
+}  // namespace graincal::db

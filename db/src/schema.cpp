@@ -1,0 +1,130 @@
+// The store's schema as ordered migrations (see migrations.hpp).
+//
+// Choices that hold across tables:
+// - Timestamps are INTEGER unix milliseconds (UTC): they sort, compare and subtract directly.
+// - Tables are STRICT so a value of the wrong type is refused instead of silently stored.
+// - JSON columns hold the caller's text verbatim and are CHECKed with json_valid(); the store
+//   never rewrites them. Status columns are CHECKed against the life cycle in JobStatus.
+// - Nothing has ON DELETE CASCADE: the store never deletes, and a foreign key violation is an
+//   error, not a clean-up.
+//
+// Curves are one row per curve holding a BLOB of little-endian IEEE-754 doubles, row-major
+// (point_count rows x the columns named in columns_json). Curves are written once, when a run
+// finishes, and always read whole for fitting or plotting, never queried point by point. A row
+// per point would mean ~10^4 rows per run, inserts an order of magnitude slower, and an index
+// several times the data's size; the blob is exact (no decimal round trip), compact, and loads
+// in one read. The CHECK on its length ties it to point_count and the column count.
+
+#include "migrations.hpp"
+
+namespace graincal::db {
+namespace {
+
+constexpr const char* kInitialSchema = R"sql(
+CREATE TABLE packings (
+    key                 TEXT    PRIMARY KEY CHECK (length(key) > 0),
+    engine_version      TEXT    NOT NULL CHECK (length(engine_version) > 0),
+    spec_json           TEXT    NOT NULL CHECK (json_valid(spec_json)),
+    data                BLOB    NOT NULL,
+    particle_count      INTEGER NOT NULL CHECK (particle_count >= 0),
+    porosity            REAL    NOT NULL CHECK (porosity >= 0 AND porosity < 1),
+    coordination_number REAL    NOT NULL CHECK (coordination_number >= 0),
+    created_at          INTEGER NOT NULL
+) STRICT;
+
+-- A run is one virtual laboratory test. spec_hash narrows the cache lookup; the cache decides
+-- equality on spec_json itself, so a hash collision can only cost a miss, never a wrong answer.
+CREATE TABLE runs (
+    id               INTEGER PRIMARY KEY,
+    spec_json        TEXT    NOT NULL CHECK (json_valid(spec_json)),
+    spec_hash        TEXT    NOT NULL,
+    engine_version   TEXT    NOT NULL CHECK (length(engine_version) > 0),
+    kind             TEXT    NOT NULL CHECK (length(kind) > 0),
+    status           TEXT    NOT NULL
+                     CHECK (status IN ('queued', 'running', 'ok', 'failed', 'cancelled')),
+    progress         REAL    NOT NULL DEFAULT 0 CHECK (progress BETWEEN 0 AND 100),
+    phase            TEXT    NOT NULL DEFAULT '',
+    cancel_requested INTEGER NOT NULL DEFAULT 0 CHECK (cancel_requested IN (0, 1)),
+    attempts         INTEGER NOT NULL DEFAULT 0 CHECK (attempts >= 0),
+    created_at       INTEGER NOT NULL,
+    started_at       INTEGER,
+    finished_at      INTEGER,
+    wall_seconds     REAL    CHECK (wall_seconds >= 0),
+    result_json      TEXT    CHECK (result_json IS NULL OR json_valid(result_json)),
+    failure_reason   TEXT
+) STRICT;
+CREATE INDEX runs_by_spec ON runs (spec_hash, engine_version);
+CREATE INDEX runs_by_status ON runs (status, id);
+
+CREATE TABLE run_curves (
+    run_id       INTEGER NOT NULL REFERENCES runs (id),
+    position     INTEGER NOT NULL CHECK (position >= 0),
+    name         TEXT    NOT NULL,
+    columns_json TEXT    NOT NULL
+                 CHECK (json_valid(columns_json) AND json_type(columns_json) = 'array'),
+    point_count  INTEGER NOT NULL CHECK (point_count >= 0),
+    samples      BLOB    NOT NULL
+                 CHECK (length(samples) = 8 * point_count * json_array_length(columns_json)),
+    PRIMARY KEY (run_id, position),
+    UNIQUE (run_id, name)
+) STRICT;
+
+-- A sweep's points keep their order; two points with the same canonical spec share one run,
+-- and so may points of different sweeps.
+CREATE TABLE sweeps (
+    id          INTEGER PRIMARY KEY,
+    spec_json   TEXT    NOT NULL CHECK (json_valid(spec_json)),
+    status      TEXT    NOT NULL
+                CHECK (status IN ('queued', 'running', 'ok', 'failed', 'cancelled')),
+    created_at  INTEGER NOT NULL,
+    finished_at INTEGER
+) STRICT;
+
+CREATE TABLE sweep_runs (
+    sweep_id               INTEGER NOT NULL REFERENCES sweeps (id),
+    position               INTEGER NOT NULL CHECK (position >= 0),
+    run_id                 INTEGER NOT NULL REFERENCES runs (id),
+    design_parameters_json TEXT    NOT NULL CHECK (json_valid(design_parameters_json)),
+    PRIMARY KEY (sweep_id, position)
+) WITHOUT ROWID, STRICT;
+CREATE INDEX sweep_runs_by_run ON sweep_runs (run_id);
+
+CREATE TABLE correlations (
+    id               INTEGER PRIMARY KEY,
+    sweep_id         INTEGER NOT NULL REFERENCES sweeps (id),
+    name             TEXT    NOT NULL CHECK (length(name) > 0),
+    form             TEXT    NOT NULL CHECK (length(form) > 0),
+    parameters_json  TEXT    NOT NULL CHECK (json_valid(parameters_json)),
+    r_squared        REAL    NOT NULL,
+    valid_range_json TEXT    NOT NULL CHECK (json_valid(valid_range_json)),
+    fitted_at        INTEGER NOT NULL,
+    UNIQUE (sweep_id, name)
+) STRICT;
+
+CREATE TABLE calibrations (
+    id             INTEGER PRIMARY KEY,
+    targets_json   TEXT    NOT NULL CHECK (json_valid(targets_json)),
+    status         TEXT    NOT NULL
+                   CHECK (status IN ('queued', 'running', 'ok', 'failed', 'cancelled')),
+    progress_json  TEXT    CHECK (progress_json IS NULL OR json_valid(progress_json)),
+    answer_json    TEXT    CHECK (answer_json IS NULL OR json_valid(answer_json)),
+    failure_reason TEXT,
+    created_at     INTEGER NOT NULL,
+    started_at     INTEGER,
+    finished_at    INTEGER
+) STRICT;
+CREATE INDEX calibrations_by_status ON calibrations (status, id);
+)sql";
+
+constexpr Migration kMigrations[] = {
+    {1, "initial schema: packings, runs, curves, sweeps, correlations, calibrations",
+     kInitialSchema},
+};
+
+}  // namespace
+
+std::span<const Migration> schemaMigrations() {
+    return kMigrations;
+}
+
+}  // namespace graincal::db
