@@ -1,1 +1,11 @@
-# The DEM engine and the virtual laboratory (filled in by the engine work).
+# The DEM engine and the virtual laboratory. Depends on Eigen and the standard library only.
+add_library(graincal_engine STATIC
+  src/contact_laws.cpp
+  src/material.cpp
+  src/simulation.cpp
+  src/verlet_list.cpp
+)
+target_include_directories(graincal_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(graincal_engine PUBLIC Eigen3::Eigen)
+target_compile_definitions(graincal_engine PUBLIC GRAINCAL_ENGINE_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,44 @@
+#pragma once
+// What every contact law sees of one contact, and what it answers. A law is a small value type
+// (parameters in, force out) with static functions; the loop over contacts is written once, as a
+// template over the law (HOOMD-blue's evaluator pattern), so there is no virtual call per contact
+// and a new law is one new file plus one line in registry.hpp.
+//
+// A law provides:
+//   struct Parameters { double friction; ... };          // per material pair, μ = tan φ
+//   static Parameters combine(const Material&, const Material&, const LawOptions&);
+//   static ContactResponse evaluate(const Parameters&, const ContactGeometry&);
+//   static double elasticEnergy(const Parameters&, const ContactGeometry&);
+// The tangential Coulomb slider with its history, and rolling resistance, are shared by all laws
+// (tangential_slider.hpp, rolling_resistance.hpp): a law only says how stiff and how damped.
+
+namespace graincal {
+
+struct ContactGeometry {
+    double overlap;          ///< δ > 0 [m]
+    double approachRate;     ///< dδ/dt [m/s], positive while the bodies close in
+    double radius1;          ///< [m]
+    double radius2;          ///< [m]; for a wall, the sphere's radius again (Yade's convention)
+    double effectiveRadius;  ///< R* = R1R2/(R1+R2), R1 for a wall [m]
+    double effectiveMass;    ///< m* = m1m2/(m1+m2), m1 for a wall [kg]
+};
+
+struct ContactResponse {
+    double normalForce;          ///< elastic + viscous, repulsive positive [N]
+    double elasticNormalForce;   ///< the spring alone: what the Coulomb slider and rolling cap see
+    double normalStiffness;      ///< tangent dF/dδ of the elastic part [N/m]
+    double tangentialStiffness;  ///< k_t [N/m]
+    double tangentialDamping;    ///< γ_t [N s/m]
+};
+
+struct LawOptions {
+    /// Keep F_n ≥ 0 (off by default: the slightly attractive tail of a damped impact is what makes
+    /// the rebound restitution equal e_n at every velocity, as in LIGGGHTS).
+    bool clipAttractiveNormalForce = false;
+};
+
+/// β = ln e / √(ln² e + π²), the damping ratio (negative) that gives restitution e to a linear
+/// spring–dashpot. Returns 0 for e = 1.
+double dampingRatioFromRestitution(double restitution);
+
+}  // namespace graincal

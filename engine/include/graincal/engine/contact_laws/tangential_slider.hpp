@@ -1,0 +1,49 @@
+#pragma once
+// The tangential part shared by every law: an incremental spring on the accumulated tangential
+// displacement ξ (history kept per contact), a dashpot, and a Coulomb slider |F_t| ≤ μ F_n.
+// Each step ξ is first carried with the contact: projected on the current tangent plane with its
+// length kept, and in 3D turned with the pair's mean spin about the normal.
+//
+// The slider's limit uses the elastic part of F_n (as Yade's Mindlin law). The viscous part
+// integrates to zero over an impact (its coefficient depends on δ only), so the tangential
+// impulse of a sliding impact is then exactly μ times the normal one, as rigid-body impulse
+// theory has it; and the limit never turns negative in the attractive tail of a damped impact.
+// When the slider yields, the spring alone is set to carry the sliding force, so that the
+// contact keeps sliding while the slip goes on and unloads elastically when it reverses.
+
+#include "graincal/engine/space.hpp"
+
+#include <cmath>
+
+namespace graincal {
+
+template <int D>
+struct TangentialSlider {
+    using S = Space<D>;
+    using Vec = typename S::Vec;
+    using Ang = typename S::Ang;
+
+    /// Returns the tangential force on body 2; updates `shear` (the history).
+    static Vec force(Vec& shear, const Vec& normal, const Vec& slipVelocity, const Ang& meanSpin,
+                     double stiffness, double damping, double friction, double elasticNormalForce,
+                     double dt) {
+        const double before = shear.squaredNorm();
+        if (before > 0.0) {
+            shear = S::twist(shear, meanSpin, normal, dt);
+            shear -= shear.dot(normal) * normal;
+            const double after = shear.squaredNorm();
+            if (after > 0.0) shear *= std::sqrt(before / after);
+        }
+        shear += slipVelocity * dt;
+        Vec tangential = -stiffness * shear - damping * slipVelocity;
+        const double limit = friction * elasticNormalForce;
+        const double magnitude2 = tangential.squaredNorm();
+        if (magnitude2 > limit * limit) {
+            tangential *= limit / std::sqrt(magnitude2);
+            shear = stiffness > 0.0 ? Vec(-tangential / stiffness) : S::zero();
+        }
+        return tangential;
+    }
+};
+
+}  // namespace graincal

@@ -1,0 +1,185 @@
+#pragma once
+// A DEM simulation of spheres and axis-aligned walls, in plane strain (D = 2) or 3D (D = 3).
+//
+// One step (leapfrog / velocity Verlet in kick–drift form, as Yade's NewtonIntegrator):
+//   rebuild the Verlet list if anything moved more than half the skin,
+//   contact forces F(x(t), v(t−dt/2)),  v(t+dt/2) = v(t−dt/2) + dt (F/m + g),  x(t+dt) = x + dt v,
+//   walls: servo speed from their measured force, then x_wall += dt v_wall.
+// Optional Cundall non-viscous damping ΔF_k = −λ_d |F_k| sign(F_k v_k) per component.
+// The time step is a safety factor times a critical step from the contact stiffness of each
+// particle (Yade's GlobalStiffnessTimeStepper: per degree of freedom √(m/K), with K the sum of
+// normal and tangential contact stiffness projected on it, rotations included), bounded by the
+// duration of a Hertz impact at the fastest particle's speed so that a gas or a falling particle
+// resolves its first contact; it is re-estimated every `timeStepInterval` steps.
+//
+// A Simulation owns all its state and touches nothing global: many can run at once, one per
+// thread. Identical input gives bit-identical output.
+
+#include "graincal/engine/contact_laws/registry.hpp"
+#include "graincal/engine/contact_state.hpp"
+#include "graincal/engine/material.hpp"
+#include "graincal/engine/particles.hpp"
+#include "graincal/engine/walls.hpp"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace graincal {
+
+template <int D>
+struct SimulationSettings {
+    using Vec = typename Space<D>::Vec;
+
+    ContactLaw contactLaw = HertzMindlin{};
+    LawOptions lawOptions;
+    double rollingViscousDamping = 0.3;  ///< η_r of the rolling dashpot, [0, 1]
+    Vec gravity = Vec::Zero();           ///< m/s²
+    double cundallDamping = 0.0;         ///< λ_d ∈ [0, 1)
+    double timeStepSafety = 0.5;         ///< (0, 1]
+    double fixedTimeStep = 0.0;          ///< s; > 0 replaces the estimate
+    int timeStepInterval = 50;           ///< steps between two estimates
+    double verletSkin = 0.0;             ///< m; 0 → 0.15 × the mean radius at the first step
+    double thickness = 0.0;     ///< plane strain only, m; 0 → 1.01 × the largest diameter
+    int checkInterval = 100;    ///< steps between NaN / escape / overlap checks
+    double overlapLimit = 0.5;  ///< a contact deeper than this fraction of the smaller radius fails
+
+    /// Throws InvalidParameter naming the field and its allowed range.
+    void validate() const;
+};
+
+enum class FailureKind { NotFinite, ParticleEscaped, ExcessiveOverlap, NoEquilibrium, Cancelled };
+
+/// Why a run stopped early. The state it had is kept: the caller can still read it.
+struct RunFailure {
+    FailureKind kind;
+    std::string message;
+    std::int64_t step = 0;
+    double time = 0.0;
+};
+
+const char* failureKindName(FailureKind kind);
+
+/// Diagnostics of the current state, gathered in one pass over the contacts.
+struct StateSummary {
+    double unbalancedForce = 0.0;  ///< mean |resultant| / mean |contact force| (gravity included)
+    double coordinationNumber = 0.0;            ///< mean contacts per particle, walls included
+    double mechanicalCoordinationNumber = 0.0;  ///< the same over particles with ≥ 2 contacts
+    double kineticEnergy = 0.0;                 ///< J, translation + rotation
+    double meanContactForce = 0.0;              ///< N, particle–particle contacts
+    double meanOverlap = 0.0;                   ///< m, particle–particle contacts
+    double maxOverlapRatio = 0.0;               ///< largest δ / smaller radius, walls included
+    std::size_t particleContacts = 0;
+    std::size_t wallContacts = 0;
+};
+
+template <int D>
+class Simulation {
+  public:
+    using Vec = typename Space<D>::Vec;
+    using Ang = typename Space<D>::Ang;
+    using Tensor = Eigen::Matrix<double, D, D>;
+
+    explicit Simulation(const SimulationSettings<D>& settings = {});
+    ~Simulation();
+    Simulation(Simulation&&) noexcept;
+    Simulation& operator=(Simulation&&) noexcept;
+
+    // --- set-up --------------------------------------------------------------------------
+    /// Validates the material; returns its id.
+    int addMaterial(const Material& material);
+    /// Replaces a material (e.g. the friction used while packing): pair properties follow.
+    void setMaterial(int id, const Material& material);
+    const Material& material(int id) const;
+    int addParticle(const Vec& position, double radius, int material,
+                    const Vec& velocity = Vec::Zero());
+    /// Blocks the given dof:: components; a blocked component keeps its current velocity.
+    void blockDofs(std::size_t particle, std::uint8_t mask);
+    void setAngularVelocity(std::size_t particle, const Ang& omega);
+    void setVelocity(std::size_t particle, const Vec& velocity);
+    /// Scales every radius by `factor` (mass and inertia follow): packing by radius growth.
+    void scaleRadii(double factor);
+    int addWall(int axis, WallSide side, double position, int material);
+    void fixWall(int wall);
+    void setWallVelocity(int wall, double velocity);
+    void setWallStressGoal(int wall, double stress, const StressServo& servo);
+    void setWallStressGoal(int wall, double stress);
+    void setGravity(const Vec& gravity);
+    void setCundallDamping(double lambda);
+
+    // --- running --------------------------------------------------------------------------
+    void step();
+    /// Runs up to `steps` steps; returns false as soon as the run has failed (see failure()).
+    bool run(std::int64_t steps);
+    /// Stops the run with a reason (e.g. no equilibrium reached by the caller's criterion).
+    void fail(FailureKind kind, const std::string& message);
+    bool failed() const { return failure_.has_value(); }
+    const std::optional<RunFailure>& failure() const { return failure_; }
+
+    double time() const { return time_; }
+    std::int64_t steps() const { return steps_; }
+    /// The current time step (estimated before the first step if needed).
+    double timeStep();
+    double verletSkin() const { return skin_; }
+    std::int64_t verletRebuilds() const;
+
+    // --- state and diagnostics ------------------------------------------------------------
+    const Particles<D>& particles() const { return particles_; }
+    std::size_t particleCount() const { return particles_.size(); }
+    const std::vector<Wall<D>>& walls() const { return walls_; }
+    const Wall<D>& wall(int w) const { return walls_[w]; }
+    /// Particle–particle Verlet entries; touching() ones are contacts.
+    const std::vector<ContactState<D>>& pairContacts() const;
+    /// Particle–wall Verlet entries of all walls (second = wall index).
+    const std::vector<ContactState<D>>& wallContacts() const;
+
+    /// Out-of-plane thickness used for plane-strain stresses and volumes (1 in 3D).
+    double thickness() const;
+    /// Distance between the two walls normal to `axis`, or the particles' extent if a wall is
+    /// missing.
+    double extent(int axis) const;
+    /// Area a wall's force is spread over: the other extents (× thickness in plane strain).
+    double wallArea(int wall) const;
+    /// Normal stress on a wall, compression positive.
+    double wallStress(int wall) const;
+    /// Volume of the box between the walls (area × thickness in plane strain).
+    double boxVolume() const;
+    /// 1 − Σ particle area / box area (plane strain), 1 − Σ particle volume / box volume (3D).
+    double porosity() const;
+    /// Love–Weber average stress σ = −1/V Σ_p Σ_c (x_c − x_p) ⊗ f_c, compression positive, over
+    /// every contact (walls included) in the box volume V.
+    Tensor averageStress() const;
+    StateSummary summary() const;
+    double kineticEnergy() const;
+    /// Energy stored in the normal springs of the current contacts [J].
+    double elasticEnergy() const;
+    double gravitationalEnergy() const;
+    double meanRadius() const;
+    double maxRadius() const;
+
+  private:
+    struct Impl;
+    void requireParticle(std::size_t particle, const char* what) const;
+    void requireWall(int wall, const char* what) const;
+
+    SimulationSettings<D> settings_;
+    Particles<D> particles_;
+    std::vector<Wall<D>> walls_;
+    std::vector<Material> materials_;
+    std::unique_ptr<Impl> impl_;
+    std::optional<RunFailure> failure_;
+    double time_ = 0.0;
+    double dt_ = 0.0;
+    double previousDt_ = 0.0;
+    double skin_ = 0.0;
+    double maxRadius_ = 0.0;
+    std::int64_t steps_ = 0;
+};
+
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace graincal

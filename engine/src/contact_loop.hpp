@@ -1,0 +1,186 @@
+#pragma once
+// The loops over contacts, written once as templates over the dimension, the contact law and the
+// rolling model: no virtual call and no allocation per contact.
+//
+// Geometry of a pair (i, j): n = (x_j − x_i)/|x_j − x_i|, δ = r_i + r_j − |x_j − x_i|, lever arms
+// to the contact point l = r − δ/2, relative velocity of j against i at the contact point
+//   v = v_j − v_i − (l_i ω_i + l_j ω_j) × n,   approach rate −v·n,   slip v_t = v − (v·n) n.
+// A wall is a body of infinite radius and mass moving along its axis.
+
+#include "graincal/engine/contact_laws/rolling_resistance.hpp"
+#include "graincal/engine/contact_laws/tangential_slider.hpp"
+#include "graincal/engine/contact_state.hpp"
+#include "graincal/engine/particles.hpp"
+#include "graincal/engine/walls.hpp"
+
+#include <type_traits>
+#include <vector>
+
+namespace graincal::detail {
+
+template <int D, class Law>
+struct ContactTables {
+    const std::vector<typename Law::Parameters>& law;
+    const std::vector<ElasticPlasticRolling::Parameters>& rolling;
+    std::size_t materials;
+};
+
+/// Per-particle stiffness sums for the time step estimate (see time_step.hpp).
+template <int D>
+struct StiffnessSums {
+    std::vector<typename Space<D>::Vec> translation;
+    std::vector<typename Space<D>::Ang> rotation;
+};
+
+template <int D>
+inline void resetContact(ContactState<D>& c) {
+    c.shear.setZero();
+    c.force.setZero();
+    c.rollingTorque = Space<D>::zeroAng();
+    c.normalForce = 0.0;
+    c.overlap = 0.0;
+}
+
+template <int D>
+inline void addStiffness(StiffnessSums<D>& sums, std::size_t i, const typename Space<D>::Vec& n,
+                         double kn, double kt, double lever, double rollingStiffness) {
+    for (int a = 0; a < D; ++a) {
+        const double na2 = n[a] * n[a];
+        sums.translation[i][a] += kt + (kn - kt) * na2;
+    }
+    if constexpr (D == 2) {
+        sums.rotation[i] += kt * lever * lever + rollingStiffness;
+    } else {
+        for (int a = 0; a < 3; ++a)
+            sums.rotation[i][a] += kt * lever * lever * (1.0 - n[a] * n[a]) + rollingStiffness;
+    }
+}
+
+template <int D, class Law, class Rolling, bool Stiffness>
+void particleContacts(Particles<D>& p, std::vector<ContactState<D>>& pairs,
+                      const ContactTables<D, Law>& tables, double dt, StiffnessSums<D>* sums) {
+    using S = Space<D>;
+    using Vec = typename S::Vec;
+    using Ang = typename S::Ang;
+    const std::size_t nm = tables.materials;
+    for (auto& c : pairs) {
+        const std::uint32_t i = c.first, j = c.second;
+        const Vec d = p.position[j] - p.position[i];
+        const double ri = p.radius[i], rj = p.radius[j];
+        const double reach = ri + rj;
+        const double distance2 = d.squaredNorm();
+        if (distance2 >= reach * reach) {
+            if (c.overlap != 0.0) resetContact<D>(c);
+            continue;
+        }
+        const double distance = std::sqrt(distance2);
+        const Vec n = d / distance;
+        const double overlap = reach - distance;
+        const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+        const Vec v = (p.velocity[j] - p.velocity[i]) -
+                      S::cross(Ang(li * p.angularVelocity[i] + lj * p.angularVelocity[j]), n);
+        const double vn = v.dot(n);
+        const Vec slip = v - vn * n;
+        const double mi = p.mass[i], mj = p.mass[j];
+        const double effectiveRadius = ri * rj / reach;
+        const ContactGeometry g{overlap, -vn, ri, rj, effectiveRadius, mi * mj / (mi + mj)};
+        const std::size_t pairIndex = p.material[i] * nm + p.material[j];
+        const auto& law = tables.law[pairIndex];
+        const ContactResponse r = Law::evaluate(law, g);
+        const Ang meanSpin = 0.5 * (p.angularVelocity[i] + p.angularVelocity[j]);
+        const Vec tangential =
+            TangentialSlider<D>::force(c.shear, n, slip, meanSpin, r.tangentialStiffness,
+                                       r.tangentialDamping, law.friction, r.elasticNormalForce, dt);
+        const Vec f = r.normalForce * n + tangential;
+        p.force[j] += f;
+        p.force[i] -= f;
+        const Ang arm = S::cross(n, tangential);
+        p.torque[i] -= li * arm;
+        p.torque[j] -= lj * arm;
+        double rollingStiffness = 0.0;
+        if constexpr (!std::is_same_v<Rolling, NoRolling>) {
+            const auto& rolling = tables.rolling[pairIndex];
+            const double inertia = 1.0 / (1.0 / (1.4 * mi * ri * ri) + 1.0 / (1.4 * mj * rj * rj));
+            const Ang m = Rolling::template torque<D>(
+                c.rollingTorque, n, Ang(p.angularVelocity[i] - p.angularVelocity[j]), rolling,
+                r.normalStiffness, r.elasticNormalForce, effectiveRadius, inertia, dt);
+            p.torque[i] += m;
+            p.torque[j] -= m;
+            if constexpr (Stiffness) {
+                const double muR = rolling.coefficient * effectiveRadius;
+                rollingStiffness = 2.25 * r.normalStiffness * muR * muR;
+            }
+        }
+        c.force = f;
+        c.normalForce = r.normalForce;
+        c.overlap = overlap;
+        if constexpr (Stiffness) {
+            addStiffness<D>(*sums, i, n, r.normalStiffness, r.tangentialStiffness, li,
+                            rollingStiffness);
+            addStiffness<D>(*sums, j, n, r.normalStiffness, r.tangentialStiffness, lj,
+                            rollingStiffness);
+        }
+    }
+}
+
+template <int D, class Law, class Rolling, bool Stiffness>
+void wallContacts(Particles<D>& p, std::vector<Wall<D>>& walls, std::vector<ContactState<D>>& pairs,
+                  const ContactTables<D, Law>& tables, double dt, StiffnessSums<D>* sums) {
+    using S = Space<D>;
+    using Vec = typename S::Vec;
+    using Ang = typename S::Ang;
+    const std::size_t nm = tables.materials;
+    for (auto& c : pairs) {
+        const std::uint32_t i = c.first;
+        Wall<D>& wall = walls[c.second];
+        const double ri = p.radius[i];
+        const double gap = wall.inward() * (p.position[i][wall.axis] - wall.position);
+        const double overlap = ri - gap;
+        if (overlap <= 0.0) {
+            if (c.overlap != 0.0) resetContact<D>(c);
+            continue;
+        }
+        Vec n = Vec::Zero();
+        n[wall.axis] = -wall.inward();
+        Vec wallVelocity = Vec::Zero();
+        wallVelocity[wall.axis] = wall.velocity;
+        const double li = ri - 0.5 * overlap;
+        const Vec v = wallVelocity - p.velocity[i] - S::cross(Ang(li * p.angularVelocity[i]), n);
+        const double vn = v.dot(n);
+        const Vec slip = v - vn * n;
+        const double mi = p.mass[i];
+        const ContactGeometry g{overlap, -vn, ri, ri, ri, mi};
+        const std::size_t pairIndex = p.material[i] * nm + wall.material;
+        const auto& law = tables.law[pairIndex];
+        const ContactResponse r = Law::evaluate(law, g);
+        const Vec tangential = TangentialSlider<D>::force(
+            c.shear, n, slip, Ang(0.5 * p.angularVelocity[i]), r.tangentialStiffness,
+            r.tangentialDamping, law.friction, r.elasticNormalForce, dt);
+        const Vec f = r.normalForce * n + tangential;
+        p.force[i] -= f;
+        p.torque[i] -= li * S::cross(n, tangential);
+        wall.force += f;
+        wall.normalForce += r.normalForce;
+        wall.contactStiffness += r.normalStiffness;
+        double rollingStiffness = 0.0;
+        if constexpr (!std::is_same_v<Rolling, NoRolling>) {
+            const auto& rolling = tables.rolling[pairIndex];
+            const Ang m = Rolling::template torque<D>(
+                c.rollingTorque, n, p.angularVelocity[i], rolling, r.normalStiffness,
+                r.elasticNormalForce, ri, 1.4 * mi * ri * ri, dt);
+            p.torque[i] += m;
+            if constexpr (Stiffness) {
+                const double muR = rolling.coefficient * ri;
+                rollingStiffness = 2.25 * r.normalStiffness * muR * muR;
+            }
+        }
+        c.force = f;
+        c.normalForce = r.normalForce;
+        c.overlap = overlap;
+        if constexpr (Stiffness)
+            addStiffness<D>(*sums, i, n, r.normalStiffness, r.tangentialStiffness, li,
+                            rollingStiffness);
+    }
+}
+
+}  // namespace graincal::detail

@@ -1,0 +1,531 @@
+#include "graincal/engine/simulation.hpp"
+
+#include "contact_loop.hpp"
+#include "time_step.hpp"
+#include "verlet_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace graincal {
+
+namespace {
+
+template <class Variant>
+struct TablesFor;
+template <class... Laws>
+struct TablesFor<std::variant<Laws...>> {
+    using type = std::variant<std::vector<typename Laws::Parameters>...>;
+};
+using LawTables = TablesFor<ContactLaw>::type;
+
+void require(bool ok, const std::string& field, const std::string& allowed, double value) {
+    if (!ok || std::isnan(value)) throw InvalidParameter(field, allowed, value);
+}
+
+double sign(double x) {
+    return double(x > 0.0) - double(x < 0.0);
+}
+
+const char* axisName(int axis) {
+    return axis == 0 ? "x" : axis == 1 ? "y" : "z";
+}
+
+}  // namespace
+
+const char* failureKindName(FailureKind kind) {
+    switch (kind) {
+        case FailureKind::NotFinite:
+            return "not_finite";
+        case FailureKind::ParticleEscaped:
+            return "particle_escaped";
+        case FailureKind::ExcessiveOverlap:
+            return "excessive_overlap";
+        case FailureKind::NoEquilibrium:
+            return "no_equilibrium";
+        case FailureKind::Cancelled:
+            return "cancelled";
+    }
+    return "unknown";
+}
+
+template <int D>
+void SimulationSettings<D>::validate() const {
+    require(rollingViscousDamping >= 0 && rollingViscousDamping <= 1, "rolling_viscous_damping",
+            "[0, 1]", rollingViscousDamping);
+    require(cundallDamping >= 0 && cundallDamping < 1, "cundall_damping", "[0, 1)", cundallDamping);
+    require(timeStepSafety > 0 && timeStepSafety <= 1, "time_step_safety", "(0, 1]",
+            timeStepSafety);
+    require(fixedTimeStep >= 0 && std::isfinite(fixedTimeStep), "time_step_s",
+            "0 (estimated) or (0, inf) s", fixedTimeStep);
+    require(timeStepInterval >= 1, "time_step_interval", "[1, inf) steps", timeStepInterval);
+    require(verletSkin >= 0 && std::isfinite(verletSkin), "verlet_skin_m",
+            "0 (automatic) or (0, inf) m", verletSkin);
+    require(thickness >= 0 && std::isfinite(thickness), "thickness_m",
+            "0 (1.01 x largest diameter) or (0, inf) m", thickness);
+    require(checkInterval >= 1, "check_interval", "[1, inf) steps", checkInterval);
+    require(overlapLimit > 0 && overlapLimit <= 1, "overlap_limit", "(0, 1]", overlapLimit);
+    require(gravity.allFinite(), "gravity", "finite", gravity.norm());
+}
+
+template <int D>
+struct Simulation<D>::Impl {
+    detail::VerletList<D> verlet;
+    std::vector<ContactState<D>> pairs;
+    std::vector<ContactState<D>> wallPairs;
+    LawTables lawTables;
+    std::vector<ElasticPlasticRolling::Parameters> rollingTable;
+    bool rolling = false;
+    bool tablesValid = false;
+    detail::StiffnessSums<D> sums;
+    double maxDisplacement2 = 0.0;
+};
+
+template <int D>
+Simulation<D>::Simulation(const SimulationSettings<D>& settings)
+    : settings_(settings), impl_(std::make_unique<Impl>()) {
+    settings_.validate();
+}
+
+template <int D>
+Simulation<D>::~Simulation() = default;
+template <int D>
+Simulation<D>::Simulation(Simulation&&) noexcept = default;
+template <int D>
+Simulation<D>& Simulation<D>::operator=(Simulation&&) noexcept = default;
+
+template <int D>
+int Simulation<D>::addMaterial(const Material& material) {
+    material.validate();
+    materials_.push_back(material);
+    impl_->tablesValid = false;
+    return int(materials_.size() - 1);
+}
+
+template <int D>
+void Simulation<D>::setMaterial(int id, const Material& material) {
+    if (id < 0 || id >= int(materials_.size()))
+        throw std::out_of_range("setMaterial: no material " + std::to_string(id));
+    material.validate();
+    materials_[id] = material;
+    impl_->tablesValid = false;
+}
+
+template <int D>
+const Material& Simulation<D>::material(int id) const {
+    return materials_.at(id);
+}
+
+template <int D>
+int Simulation<D>::addParticle(const Vec& position, double radius, int material,
+                               const Vec& velocity) {
+    require(radius > 0 && std::isfinite(radius), "particle.radius", "(0, inf) m", radius);
+    if (material < 0 || material >= int(materials_.size()))
+        throw std::out_of_range("addParticle: no material " + std::to_string(material));
+    if (!Space<D>::finite(position) || !Space<D>::finite(velocity))
+        throw std::invalid_argument("addParticle: position and velocity must be finite");
+    const double mass =
+        4.0 / 3.0 * std::numbers::pi * radius * radius * radius * materials_[material].density;
+    auto& p = particles_;
+    p.position.push_back(position);
+    p.velocity.push_back(velocity);
+    p.angularVelocity.push_back(Space<D>::zeroAng());
+    p.force.push_back(Vec::Zero());
+    p.torque.push_back(Space<D>::zeroAng());
+    p.radius.push_back(radius);
+    p.mass.push_back(mass);
+    p.inverseMass.push_back(1.0 / mass);
+    p.inverseInertia.push_back(1.0 / (0.4 * mass * radius * radius));
+    p.material.push_back(std::uint16_t(material));
+    p.blocked.push_back(0);
+    maxRadius_ = std::max(maxRadius_, radius);
+    impl_->verlet.invalidate();
+    return int(p.size() - 1);
+}
+
+template <int D>
+void Simulation<D>::requireParticle(std::size_t particle, const char* what) const {
+    if (particle >= particles_.size())
+        throw std::out_of_range(std::string(what) + ": no particle " + std::to_string(particle));
+}
+
+template <int D>
+void Simulation<D>::requireWall(int wall, const char* what) const {
+    if (wall < 0 || wall >= int(walls_.size()))
+        throw std::out_of_range(std::string(what) + ": no wall " + std::to_string(wall));
+}
+
+template <int D>
+void Simulation<D>::blockDofs(std::size_t particle, std::uint8_t mask) {
+    requireParticle(particle, "blockDofs");
+    particles_.blocked[particle] |= mask;
+}
+
+template <int D>
+void Simulation<D>::setAngularVelocity(std::size_t particle, const Ang& omega) {
+    requireParticle(particle, "setAngularVelocity");
+    particles_.angularVelocity[particle] = omega;
+}
+
+template <int D>
+void Simulation<D>::setVelocity(std::size_t particle, const Vec& velocity) {
+    requireParticle(particle, "setVelocity");
+    particles_.velocity[particle] = velocity;
+}
+
+template <int D>
+void Simulation<D>::scaleRadii(double factor) {
+    require(factor > 0 && std::isfinite(factor), "radius_scale", "(0, inf)", factor);
+    auto& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.radius[i] *= factor;
+        p.mass[i] *= factor * factor * factor;
+        p.inverseMass[i] = 1.0 / p.mass[i];
+        p.inverseInertia[i] = 1.0 / p.inertia(i);
+    }
+    maxRadius_ *= factor;
+    impl_->verlet.invalidate();
+}
+
+template <int D>
+int Simulation<D>::addWall(int axis, WallSide side, double position, int material) {
+    if (axis < 0 || axis >= D)
+        throw InvalidParameter("wall.axis", D == 2 ? "{0, 1}" : "{0, 1, 2}", axis);
+    if (material < 0 || material >= int(materials_.size()))
+        throw std::out_of_range("addWall: no material " + std::to_string(material));
+    Wall<D> wall;
+    wall.axis = axis;
+    wall.side = side;
+    wall.position = position;
+    wall.material = std::uint16_t(material);
+    walls_.push_back(wall);
+    impl_->verlet.invalidate();
+    return int(walls_.size() - 1);
+}
+
+template <int D>
+void Simulation<D>::fixWall(int wall) {
+    requireWall(wall, "fixWall");
+    walls_[wall].control = WallControl::Fixed;
+    walls_[wall].velocity = 0.0;
+}
+
+template <int D>
+void Simulation<D>::setWallVelocity(int wall, double velocity) {
+    requireWall(wall, "setWallVelocity");
+    require(std::isfinite(velocity), "wall.velocity", "finite m/s", velocity);
+    walls_[wall].control = WallControl::Velocity;
+    walls_[wall].velocity = velocity;
+}
+
+template <int D>
+void Simulation<D>::setWallStressGoal(int wall, double stress, const StressServo& servo) {
+    requireWall(wall, "setWallStressGoal");
+    require(stress >= 0 && std::isfinite(stress), "wall.goal_stress", "[0, inf) Pa", stress);
+    require(servo.gain > 0 && servo.gain <= 1, "servo.gain", "(0, 1]", servo.gain);
+    require(servo.smoothing >= 0 && servo.smoothing < 1, "servo.smoothing", "[0, 1)",
+            servo.smoothing);
+    require(servo.maxSpeed > 0 && std::isfinite(servo.maxSpeed), "servo.max_speed", "(0, inf) m/s",
+            servo.maxSpeed);
+    auto& w = walls_[wall];
+    if (w.control != WallControl::Stress) w.velocity = 0.0;
+    w.control = WallControl::Stress;
+    w.servo = servo;
+    w.servo.goalStress = stress;
+}
+
+template <int D>
+void Simulation<D>::setWallStressGoal(int wall, double stress) {
+    requireWall(wall, "setWallStressGoal");
+    setWallStressGoal(wall, stress, walls_[wall].servo);
+}
+
+template <int D>
+void Simulation<D>::setGravity(const Vec& gravity) {
+    require(gravity.allFinite(), "gravity", "finite", gravity.norm());
+    settings_.gravity = gravity;
+}
+
+template <int D>
+void Simulation<D>::setCundallDamping(double lambda) {
+    require(lambda >= 0 && lambda < 1, "cundall_damping", "[0, 1)", lambda);
+    settings_.cundallDamping = lambda;
+}
+
+template <int D>
+void Simulation<D>::fail(FailureKind kind, const std::string& message) {
+    if (!failure_) failure_ = RunFailure{kind, message, steps_, time_};
+}
+
+template <int D>
+std::int64_t Simulation<D>::verletRebuilds() const {
+    return impl_->verlet.rebuilds();
+}
+
+template <int D>
+const std::vector<ContactState<D>>& Simulation<D>::pairContacts() const {
+    return impl_->pairs;
+}
+
+template <int D>
+const std::vector<ContactState<D>>& Simulation<D>::wallContacts() const {
+    return impl_->wallPairs;
+}
+
+namespace {
+
+template <int D, class Law>
+std::vector<typename Law::Parameters> lawTable(const std::vector<Material>& materials,
+                                               const LawOptions& options) {
+    std::vector<typename Law::Parameters> table;
+    table.reserve(materials.size() * materials.size());
+    for (const auto& a : materials)
+        for (const auto& b : materials)
+            table.push_back(Law::combine(a, b, options));
+    return table;
+}
+
+}  // namespace
+
+template <int D>
+double Simulation<D>::timeStep() {
+    if (dt_ > 0.0) return dt_;
+    if (settings_.fixedTimeStep > 0.0) return dt_ = settings_.fixedTimeStep;
+    // Before anything is known of the contacts: the P-wave step of the smallest particle.
+    double smallest = detail::unbounded;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        const Material& m = materials_[particles_.material[i]];
+        smallest = std::min(smallest, particles_.radius[i] * std::sqrt(m.density / m.youngModulus));
+    }
+    dt_ = settings_.timeStepSafety * (std::isfinite(smallest) ? smallest : 1e-6);
+    return dt_;
+}
+
+template <int D>
+void Simulation<D>::step() {
+    if (failure_) return;
+    Impl& m = *impl_;
+    auto& p = particles_;
+    const std::size_t n = p.size();
+
+    if (!m.tablesValid) {
+        std::visit(
+            [&](const auto& law) {
+                using Law = std::decay_t<decltype(law)>;
+                m.lawTables = lawTable<D, Law>(materials_, settings_.lawOptions);
+            },
+            settings_.contactLaw);
+        m.rollingTable.clear();
+        m.rolling = false;
+        for (const auto& a : materials_)
+            for (const auto& b : materials_) {
+                m.rollingTable.push_back(
+                    ElasticPlasticRolling::combine(a, b, settings_.rollingViscousDamping));
+                m.rolling = m.rolling || m.rollingTable.back().coefficient > 0.0;
+            }
+        m.tablesValid = true;
+    }
+    if (skin_ <= 0.0)
+        skin_ = settings_.verletSkin > 0.0 ? settings_.verletSkin : 0.15 * (n ? meanRadius() : 1.0);
+    const double dt = timeStep();
+
+    if (m.verlet.stale(m.maxDisplacement2, skin_, walls_)) {
+        m.verlet.rebuild(p, walls_, skin_, m.pairs, m.wallPairs);
+        m.maxDisplacement2 = 0.0;
+    }
+
+    std::fill(p.force.begin(), p.force.end(), Vec::Zero());
+    std::fill(p.torque.begin(), p.torque.end(), Space<D>::zeroAng());
+    for (auto& w : walls_) {
+        w.normalForce = 0.0;
+        w.contactStiffness = 0.0;
+        w.force.setZero();
+    }
+    const bool estimate =
+        settings_.fixedTimeStep <= 0.0 && steps_ % settings_.timeStepInterval == 0;
+    if (estimate) {
+        m.sums.translation.assign(n, Vec::Zero());
+        m.sums.rotation.assign(n, Space<D>::zeroAng());
+    }
+
+    double nextDt = dt;
+    std::visit(
+        [&](const auto& law) {
+            using Law = std::decay_t<decltype(law)>;
+            const auto& table = std::get<std::vector<typename Law::Parameters>>(m.lawTables);
+            const detail::ContactTables<D, Law> tables{table, m.rollingTable, materials_.size()};
+            auto run = [&](auto rollingTag, auto stiffnessTag) {
+                using Rolling = decltype(rollingTag);
+                constexpr bool stiffness = decltype(stiffnessTag)::value;
+                detail::particleContacts<D, Law, Rolling, stiffness>(p, m.pairs, tables, dt,
+                                                                     &m.sums);
+                detail::wallContacts<D, Law, Rolling, stiffness>(p, walls_, m.wallPairs, tables, dt,
+                                                                 &m.sums);
+            };
+            if (m.rolling) {
+                estimate ? run(ElasticPlasticRolling{}, std::true_type{})
+                         : run(ElasticPlasticRolling{}, std::false_type{});
+            } else {
+                estimate ? run(NoRolling{}, std::true_type{}) : run(NoRolling{}, std::false_type{});
+            }
+            if (!estimate) return;
+            double critical = detail::stiffnessTimeStep<D>(p, m.sums);
+            double speed = 0.0;
+            std::size_t smallest = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                speed = std::max(speed, p.velocity[i].squaredNorm());
+                if (p.radius[i] < p.radius[smallest]) smallest = i;
+            }
+            speed = std::sqrt(speed);
+            double wallSpeed = 0.0;
+            for (const auto& w : walls_)
+                wallSpeed = std::max(wallSpeed, std::abs(w.velocity));
+            if (n > 0) {
+                const double r = p.radius[smallest], mass = p.mass[smallest];
+                const std::size_t mat = p.material[smallest];
+                const std::size_t nm = materials_.size();
+                critical = std::min(
+                    critical, detail::impactTimeStep<Law>(table[mat * nm + mat], r, r, 0.5 * r,
+                                                          0.5 * mass, 2.0 * speed));
+                for (const auto& w : walls_)
+                    critical = std::min(
+                        critical, detail::impactTimeStep<Law>(table[mat * nm + w.material], r, r, r,
+                                                              mass, speed + wallSpeed));
+            }
+            if (std::isfinite(critical)) nextDt = settings_.timeStepSafety * critical;
+        },
+        settings_.contactLaw);
+
+    // Walls: the servo reads the force just measured and sets the speed for this step.
+    for (auto& w : walls_) {
+        if (w.control != WallControl::Stress) continue;
+        const double area = wallArea(int(&w - walls_.data()));
+        const double stress = w.normalForce / area;
+        const double forceError = (w.servo.goalStress - stress) * area;
+        double inwardSpeed;
+        if (w.contactStiffness > 0.0) {
+            inwardSpeed = w.servo.gain * forceError / (w.contactStiffness * dt);
+        } else {
+            inwardSpeed = forceError > 0.0 ? w.servo.maxSpeed : -w.servo.maxSpeed;
+        }
+        const double previous = w.velocity * w.inward();
+        inwardSpeed = w.servo.smoothing * previous + (1.0 - w.servo.smoothing) * inwardSpeed;
+        inwardSpeed = std::clamp(inwardSpeed, -w.servo.maxSpeed, w.servo.maxSpeed);
+        w.velocity = inwardSpeed * w.inward();
+    }
+
+    // Velocities live at half steps: with a varying step the kick spans half of each neighbour.
+    const double kick = previousDt_ > 0.0 ? 0.5 * (previousDt_ + dt) : dt;
+    previousDt_ = dt;
+    const Vec gravity = settings_.gravity;
+    const double lambda = settings_.cundallDamping;
+    const auto& reference = m.verlet.referencePositions();
+    double maxDisplacement2 = m.maxDisplacement2;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec f = p.force[i] + p.mass[i] * gravity;
+        Ang t = p.torque[i];
+        if (lambda > 0.0) {
+            for (int a = 0; a < D; ++a)
+                f[a] -= lambda * std::abs(f[a]) * sign(f[a] * p.velocity[i][a]);
+            if constexpr (D == 2) {
+                t -= lambda * std::abs(t) * sign(t * p.angularVelocity[i]);
+            } else {
+                for (int a = 0; a < 3; ++a)
+                    t[a] -= lambda * std::abs(t[a]) * sign(t[a] * p.angularVelocity[i][a]);
+            }
+        }
+        Vec acceleration = f * p.inverseMass[i];
+        Ang angularAcceleration = t * p.inverseInertia[i];
+        if (const std::uint8_t blocked = p.blocked[i]) {
+            for (int a = 0; a < D; ++a)
+                if (blocked & (1u << a)) acceleration[a] = 0.0;
+            if constexpr (D == 2) {
+                if (blocked & dof::rotationZ) angularAcceleration = 0.0;
+            } else {
+                for (int a = 0; a < 3; ++a)
+                    if (blocked & (dof::rotationX << a)) angularAcceleration[a] = 0.0;
+            }
+        }
+        p.velocity[i] += kick * acceleration;
+        p.angularVelocity[i] += kick * angularAcceleration;
+        p.position[i] += dt * p.velocity[i];
+        maxDisplacement2 = std::max(maxDisplacement2, (p.position[i] - reference[i]).squaredNorm());
+    }
+    m.maxDisplacement2 = maxDisplacement2;
+    for (auto& w : walls_)
+        w.position += dt * w.velocity;
+
+    time_ += dt;
+    ++steps_;
+    dt_ = nextDt;
+
+    if (steps_ % settings_.checkInterval != 0) return;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!Space<D>::finite(p.position[i]) || !Space<D>::finite(p.velocity[i])) {
+            std::ostringstream out;
+            out << "particle " << i << " has a non-finite position or velocity (NaN or inf) at "
+                << "step " << steps_ << ": the time step is too large for the contact stiffness";
+            fail(FailureKind::NotFinite, out.str());
+            return;
+        }
+    }
+    for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
+        const auto& w = walls_[wi];
+        for (std::size_t i = 0; i < n; ++i) {
+            if (w.inward() * (p.position[i][w.axis] - w.position) < 0.0) {
+                std::ostringstream out;
+                out << "particle " << i << " escaped through the "
+                    << (w.side == WallSide::Lower ? "lower " : "upper ") << axisName(w.axis)
+                    << " wall (wall " << wi << ") at step " << steps_ << ", t = " << time_
+                    << " s: its centre is beyond the wall plane";
+                fail(FailureKind::ParticleEscaped, out.str());
+                return;
+            }
+        }
+    }
+    const double limit = settings_.overlapLimit;
+    for (const auto& c : m.pairs) {
+        if (c.overlap > limit * std::min(p.radius[c.first], p.radius[c.second])) {
+            std::ostringstream out;
+            out << "particles " << c.first << " and " << c.second << " overlap by "
+                << c.overlap / std::min(p.radius[c.first], p.radius[c.second]) * 100
+                << " % of the smaller radius (limit " << limit * 100 << " %) at step " << steps_
+                << ": the particles are too soft for the load or the time step is too large";
+            fail(FailureKind::ExcessiveOverlap, out.str());
+            return;
+        }
+    }
+    for (const auto& c : m.wallPairs) {
+        if (c.overlap > limit * p.radius[c.first]) {
+            std::ostringstream out;
+            out << "particle " << c.first << " overlaps wall " << c.second << " by "
+                << c.overlap / p.radius[c.first] * 100 << " % of its radius (limit " << limit * 100
+                << " %) at step " << steps_
+                << ": the particles are too soft for the load or the time step is too large";
+            fail(FailureKind::ExcessiveOverlap, out.str());
+            return;
+        }
+    }
+}
+
+template <int D>
+bool Simulation<D>::run(std::int64_t count) {
+    for (std::int64_t s = 0; s < count && !failure_; ++s)
+        step();
+    return !failure_;
+}
+
+}  // namespace graincal
+
+#include "diagnostics.ipp"
+
+namespace graincal {
+
+template class Simulation<2>;
+template class Simulation<3>;
+template struct SimulationSettings<2>;
+template struct SimulationSettings<3>;
+
+}  // namespace graincal

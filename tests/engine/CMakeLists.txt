@@ -1,0 +1,11 @@
+add_executable(engine_tests
+  binary_impact_test.cpp
+  sliding_and_rolling_test.cpp
+  oblique_impact_test.cpp
+  elastic_gas_test.cpp
+  servo_packing_test.cpp
+  validation_test.cpp
+  determinism_test.cpp
+)
+target_link_libraries(engine_tests PRIVATE graincal_engine GTest::gtest_main)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
