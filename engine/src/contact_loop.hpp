@@ -34,7 +34,7 @@ struct StiffnessSums {
 
 template <int D>
 inline void resetContact(ContactState<D>& c) {
-    c.shear.setZero();
+    c.shear = Space<D>::zeroShear();
     c.force.setZero();
     c.rollingTorque = Space<D>::zeroAng();
     c.normalForce = 0.0;
@@ -53,6 +53,33 @@ inline void addStiffness(StiffnessSums<D>& sums, std::size_t i, const typename S
     } else {
         for (int a = 0; a < 3; ++a)
             sums.rotation[i][a] += kt * lever * lever * (1.0 - n[a] * n[a]) + rollingStiffness;
+    }
+}
+
+/// The tangential force on body 2 and its moment arm n × F_t, from the relative velocity v at
+/// the contact point; updates the contact's history.
+template <int D>
+struct Tangential {
+    typename Space<D>::Vec force;
+    typename Space<D>::Ang arm;  ///< n × force
+};
+
+template <int D>
+[[gnu::always_inline]] inline Tangential<D> tangentialForce(
+    ContactState<D>& c, const typename Space<D>::Vec& n, const typename Space<D>::Vec& v,
+    const typename Space<D>::Ang& meanSpin, const ContactResponse& r, double friction, double dt) {
+    if constexpr (D == 2) {
+        const auto t = Space<2>::tangent(n);
+        const double f =
+            TangentialSlider<2>::force(c.shear, v.dot(t), r.tangentialStiffness,
+                                       r.tangentialDamping, friction, r.elasticNormalForce, dt);
+        return {f * t, f};
+    } else {
+        const auto slip = v - v.dot(n) * n;
+        const auto f =
+            TangentialSlider<3>::force(c.shear, n, slip, meanSpin, r.tangentialStiffness,
+                                       r.tangentialDamping, friction, r.elasticNormalForce, dt);
+        return {f, n.cross(f)};
     }
 }
 
@@ -79,35 +106,29 @@ void particleContacts(Particles<D>& p, std::vector<ContactState<D>>& pairs,
         const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
         const Vec v = (p.velocity[j] - p.velocity[i]) -
                       S::cross(Ang(li * p.angularVelocity[i] + lj * p.angularVelocity[j]), n);
-        const double vn = v.dot(n);
-        const Vec slip = v - vn * n;
-        const double mi = p.mass[i], mj = p.mass[j];
-        const double effectiveRadius = ri * rj / reach;
-        const ContactGeometry g{overlap, -vn, ri, rj, effectiveRadius, mi * mj / (mi + mj)};
+        const ContactGeometry g{overlap, -v.dot(n), ri, rj, c.effectiveRadius, c.effectiveMass};
         const std::size_t pairIndex = p.material[i] * nm + p.material[j];
         const auto& law = tables.law[pairIndex];
         const ContactResponse r = Law::evaluate(law, g);
         const Ang meanSpin = 0.5 * (p.angularVelocity[i] + p.angularVelocity[j]);
-        const Vec tangential =
-            TangentialSlider<D>::force(c.shear, n, slip, meanSpin, r.tangentialStiffness,
-                                       r.tangentialDamping, law.friction, r.elasticNormalForce, dt);
-        const Vec f = r.normalForce * n + tangential;
+        const Tangential<D> t = tangentialForce<D>(c, n, v, meanSpin, r, law.friction, dt);
+        const Vec f = r.normalForce * n + t.force;
         p.force[j] += f;
         p.force[i] -= f;
-        const Ang arm = S::cross(n, tangential);
-        p.torque[i] -= li * arm;
-        p.torque[j] -= lj * arm;
+        p.torque[i] -= li * t.arm;
+        p.torque[j] -= lj * t.arm;
         double rollingStiffness = 0.0;
         if constexpr (!std::is_same_v<Rolling, NoRolling>) {
             const auto& rolling = tables.rolling[pairIndex];
+            const double mi = p.mass[i], mj = p.mass[j];
             const double inertia = 1.0 / (1.0 / (1.4 * mi * ri * ri) + 1.0 / (1.4 * mj * rj * rj));
             const Ang m = Rolling::template torque<D>(
                 c.rollingTorque, n, Ang(p.angularVelocity[i] - p.angularVelocity[j]), rolling,
-                r.normalStiffness, r.elasticNormalForce, effectiveRadius, inertia, dt);
+                r.normalStiffness, r.elasticNormalForce, c.effectiveRadius, inertia, dt);
             p.torque[i] += m;
             p.torque[j] -= m;
             if constexpr (Stiffness) {
-                const double muR = rolling.coefficient * effectiveRadius;
+                const double muR = rolling.coefficient * c.effectiveRadius;
                 rollingStiffness = 2.25 * r.normalStiffness * muR * muR;
             }
         }
@@ -146,19 +167,15 @@ void wallContacts(Particles<D>& p, std::vector<Wall<D>>& walls, std::vector<Cont
         wallVelocity[wall.axis] = wall.velocity;
         const double li = ri - 0.5 * overlap;
         const Vec v = wallVelocity - p.velocity[i] - S::cross(Ang(li * p.angularVelocity[i]), n);
-        const double vn = v.dot(n);
-        const Vec slip = v - vn * n;
-        const double mi = p.mass[i];
-        const ContactGeometry g{overlap, -vn, ri, ri, ri, mi};
+        const ContactGeometry g{overlap, -v.dot(n), ri, ri, ri, c.effectiveMass};
         const std::size_t pairIndex = p.material[i] * nm + wall.material;
         const auto& law = tables.law[pairIndex];
         const ContactResponse r = Law::evaluate(law, g);
-        const Vec tangential = TangentialSlider<D>::force(
-            c.shear, n, slip, Ang(0.5 * p.angularVelocity[i]), r.tangentialStiffness,
-            r.tangentialDamping, law.friction, r.elasticNormalForce, dt);
-        const Vec f = r.normalForce * n + tangential;
+        const Tangential<D> t =
+            tangentialForce<D>(c, n, v, Ang(0.5 * p.angularVelocity[i]), r, law.friction, dt);
+        const Vec f = r.normalForce * n + t.force;
         p.force[i] -= f;
-        p.torque[i] -= li * S::cross(n, tangential);
+        p.torque[i] -= li * t.arm;
         wall.force += f;
         wall.normalForce += r.normalForce;
         wall.contactStiffness += r.normalStiffness;
@@ -167,7 +184,7 @@ void wallContacts(Particles<D>& p, std::vector<Wall<D>>& walls, std::vector<Cont
             const auto& rolling = tables.rolling[pairIndex];
             const Ang m = Rolling::template torque<D>(
                 c.rollingTorque, n, p.angularVelocity[i], rolling, r.normalStiffness,
-                r.elasticNormalForce, ri, 1.4 * mi * ri * ri, dt);
+                r.elasticNormalForce, ri, 1.4 * c.effectiveMass * ri * ri, dt);
             p.torque[i] += m;
             if constexpr (Stiffness) {
                 const double muR = rolling.coefficient * ri;

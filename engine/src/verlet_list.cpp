@@ -18,7 +18,7 @@ void carryHistory(const std::vector<ContactState<D>>& old, std::vector<ContactSt
         while (o != old.end() && key(*o) < k)
             ++o;
         if (o == old.end()) break;
-        if (key(*o) == k) entry = *o;
+        if (key(*o) == k) entry.inherit(*o);
     }
 }
 
@@ -145,6 +145,9 @@ void VerletList<D>::buildPairs(const Particles<D>& particles, double skin) {
             ContactState<D> entry;
             entry.first = std::uint32_t(i);
             entry.second = j;
+            const double rj = particles.radius[j], mi = particles.mass[i], mj = particles.mass[j];
+            entry.effectiveRadius = ri * rj / (ri + rj);
+            entry.effectiveMass = mi * mj / (mi + mj);
             fresh_.push_back(entry);
         }
     }
@@ -163,6 +166,8 @@ void VerletList<D>::buildWallPairs(const Particles<D>& particles, const std::vec
                 ContactState<D> entry;
                 entry.first = std::uint32_t(i);
                 entry.second = std::uint32_t(w);
+                entry.effectiveRadius = particles.radius[i];
+                entry.effectiveMass = particles.mass[i];
                 fresh_.push_back(entry);
             }
         }

@@ -21,9 +21,15 @@ struct Space<2> {
     static constexpr int dim = 2;
     using Vec = Eigen::Vector2d;
     using Ang = double;
+    /// Tangential history: the tangent plane of an in-plane contact is the line t = ẑ × n, so the
+    /// accumulated displacement is a scalar along it, carried with the contact exactly.
+    using Shear = double;
 
     static Vec zero() { return Vec::Zero(); }
     static Ang zeroAng() { return 0.0; }
+    static Shear zeroShear() { return 0.0; }
+    /// The in-plane tangent ẑ × n.
+    static Vec tangent(const Vec& n) { return Vec(-n.y(), n.x()); }
     /// z-component of a × b.
     static Ang cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
     /// ω ẑ × r.
@@ -33,8 +39,6 @@ struct Space<2> {
     /// Rolling acts on the part of a relative rotation that is not a twist about the normal;
     /// in plane strain every rotation is about z, perpendicular to the in-plane normal.
     static Ang tangentialPart(Ang w, const Vec&) { return w; }
-    /// A twist about the in-plane normal cannot happen in plane strain.
-    static Vec twist(const Vec& shear, Ang, const Vec&, double) { return shear; }
     static bool finite(const Vec& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 };
 
@@ -43,18 +47,15 @@ struct Space<3> {
     static constexpr int dim = 3;
     using Vec = Eigen::Vector3d;
     using Ang = Eigen::Vector3d;
+    using Shear = Eigen::Vector3d;
 
     static Vec zero() { return Vec::Zero(); }
     static Ang zeroAng() { return Ang::Zero(); }
+    static Shear zeroShear() { return Shear::Zero(); }
     static Vec cross(const Vec& a, const Vec& b) { return a.cross(b); }
     static double dot(const Ang& a, const Ang& b) { return a.dot(b); }
     static double norm(const Ang& a) { return a.norm(); }
     static Ang tangentialPart(const Ang& w, const Vec& n) { return w - w.dot(n) * n; }
-    /// Rotates the tangential history with the pair's mean spin about the normal (first order in
-    /// the angle, which is tiny per step), so a twisting contact does not store stale shear.
-    static Vec twist(const Vec& shear, const Ang& meanSpin, const Vec& n, double dt) {
-        return shear + (dt * meanSpin.dot(n)) * n.cross(shear);
-    }
     static bool finite(const Vec& v) { return v.allFinite(); }
 };
 

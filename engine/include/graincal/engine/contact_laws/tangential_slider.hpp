@@ -1,8 +1,9 @@
 #pragma once
 // The tangential part shared by every law: an incremental spring on the accumulated tangential
 // displacement ξ (history kept per contact), a dashpot, and a Coulomb slider |F_t| ≤ μ F_n.
-// Each step ξ is first carried with the contact: projected on the current tangent plane with its
-// length kept, and in 3D turned with the pair's mean spin about the normal.
+// ξ is carried with the contact plane: in plane strain it is a scalar along the tangent ẑ × n,
+// which turns with n by construction; in 3D it is projected on the current tangent plane with
+// its length kept, and turned with the pair's mean spin about the normal.
 //
 // The slider's limit uses the elastic part of F_n (as Yade's Mindlin law). The viscous part
 // integrates to zero over an impact (its coefficient depends on δ only), so the tangential
@@ -18,18 +19,36 @@
 namespace graincal {
 
 template <int D>
-struct TangentialSlider {
-    using S = Space<D>;
-    using Vec = typename S::Vec;
-    using Ang = typename S::Ang;
+struct TangentialSlider;
 
-    /// Returns the tangential force on body 2; updates `shear` (the history).
-    static Vec force(Vec& shear, const Vec& normal, const Vec& slipVelocity, const Ang& meanSpin,
+template <>
+struct TangentialSlider<2> {
+    using Vec = Space<2>::Vec;
+
+    /// Returns the tangential force on body 2 (along `tangent`); updates `shear`.
+    static double force(double& shear, double slipSpeed, double stiffness, double damping,
+                        double friction, double elasticNormalForce, double dt) {
+        shear += slipSpeed * dt;
+        const double tangential = -stiffness * shear - damping * slipSpeed;
+        const double limit = friction * elasticNormalForce;
+        if (std::abs(tangential) <= limit) return tangential;
+        const double capped = std::copysign(limit, tangential);
+        shear = stiffness > 0.0 ? -capped / stiffness : 0.0;
+        return capped;
+    }
+};
+
+template <>
+struct TangentialSlider<3> {
+    using Vec = Space<3>::Vec;
+
+    /// Returns the tangential force on body 2; updates `shear`.
+    static Vec force(Vec& shear, const Vec& normal, const Vec& slipVelocity, const Vec& meanSpin,
                      double stiffness, double damping, double friction, double elasticNormalForce,
                      double dt) {
         const double before = shear.squaredNorm();
         if (before > 0.0) {
-            shear = S::twist(shear, meanSpin, normal, dt);
+            shear += (dt * meanSpin.dot(normal)) * normal.cross(shear);
             shear -= shear.dot(normal) * normal;
             const double after = shear.squaredNorm();
             if (after > 0.0) shear *= std::sqrt(before / after);
@@ -40,7 +59,7 @@ struct TangentialSlider {
         const double magnitude2 = tangential.squaredNorm();
         if (magnitude2 > limit * limit) {
             tangential *= limit / std::sqrt(magnitude2);
-            shear = stiffness > 0.0 ? Vec(-tangential / stiffness) : S::zero();
+            shear = stiffness > 0.0 ? Vec(-tangential / stiffness) : Vec::Zero();
         }
         return tangential;
     }
