@@ -8,4 +8,4 @@ add_executable(engine_tests
   determinism_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE graincal_engine GTest::gtest_main)
-gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(engine_tests TEST_PREFIX "engine." DISCOVERY_TIMEOUT 60)

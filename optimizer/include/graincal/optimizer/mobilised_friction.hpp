@@ -1,0 +1,28 @@
+#pragma once
+// Mobilised friction angle from a pair of principal stresses (compression positive, cohesion
+// neglected): the angle of the line from the origin tangent to the Mohr circle,
+//     sin φ_mob = (σ1 − σ3) / (σ1 + σ3) = q / (q + 2σ3).
+// At the peak deviator it is the peak friction angle, at the end of the test the residual one;
+// over several confining stresses mohr_coulomb.hpp separates friction from cohesion.
+
+#include "graincal/optimizer/deviator_fit.hpp"
+
+namespace graincal::optimizer {
+
+/// φ_mob in degrees. Throws std::invalid_argument unless σ3 > 0 and σ1 ≥ σ3.
+double mobilisedFrictionAngleDeg(double sigma1Pa, double sigma3Pa);
+
+/// φ_mob in degrees from q = σ1 − σ3 and σ3. Throws unless σ3 > 0 and q ≥ 0.
+double mobilisedFrictionAngleFromDeviatorDeg(double deviatorPa, double sigma3Pa);
+
+struct MobilisedFriction {
+    /// From the fitted curve's peak deviator.
+    double peakDeg = 0.0;
+    /// From the fitted curve's deviator at the largest tested strain.
+    double residualDeg = 0.0;
+};
+
+/// Peak and residual mobilised friction of one test at confining stress σ3 = `confiningPa`.
+MobilisedFriction mobilisedFriction(const DeviatorCurveFeatures& features, double confiningPa);
+
+}  // namespace graincal::optimizer

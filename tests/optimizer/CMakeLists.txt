@@ -1,0 +1,16 @@
+add_executable(optimizer_tests
+  compression_indices_test.cpp
+  deviator_fit_test.cpp
+  dilatancy_test.cpp
+  input_validation_test.cpp
+  janbu_test.cpp
+  mohr_coulomb_test.cpp
+  oedometer_test.cpp
+  pacheco_silva_test.cpp
+  plane_strain_elasticity_test.cpp
+  soft_grains_test.cpp
+  volumetric_fit_test.cpp
+)
+target_link_libraries(optimizer_tests PRIVATE graincal_optimizer GTest::gtest_main)
+# The prefix lets `ctest -R optimizer` select this library's suites.
+gtest_discover_tests(optimizer_tests TEST_PREFIX "optimizer.")
