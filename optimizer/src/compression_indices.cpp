@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "validation.hpp"
 #include "graincal/optimizer/linear_regression.hpp"
+#include "validation.hpp"
 
 namespace graincal::optimizer {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "validation.hpp"
 #include "graincal/optimizer/linear_regression.hpp"
+#include "validation.hpp"
 
 namespace graincal::optimizer {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "validation.hpp"
 #include "graincal/optimizer/linear_regression.hpp"
 #include "graincal/optimizer/mobilised_friction.hpp"
+#include "validation.hpp"
 
 namespace graincal::optimizer {
 

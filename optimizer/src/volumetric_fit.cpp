@@ -7,10 +7,10 @@
 #include "curve_extrema.hpp"
 #include "curve_sketch.hpp"
 #include "curve_terms.hpp"
+#include "graincal/optimizer/dilatancy.hpp"
 #include "least_squares.hpp"
 #include "spikes.hpp"
 #include "validation.hpp"
-#include "graincal/optimizer/dilatancy.hpp"
 
 namespace graincal::optimizer {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "synthetic_curves.hpp"
 #include "graincal/optimizer/compression_indices.hpp"
+#include "synthetic_curves.hpp"
 
 namespace graincal::optimizer {
 namespace {

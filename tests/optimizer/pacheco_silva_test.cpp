@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
-#include "synthetic_curves.hpp"
 #include "graincal/optimizer/compression_indices.hpp"
 #include "graincal/optimizer/pacheco_silva.hpp"
+#include "synthetic_curves.hpp"
 
 namespace graincal::optimizer {
 namespace {

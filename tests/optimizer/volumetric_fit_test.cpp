@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "synthetic_curves.hpp"
 #include "graincal/optimizer/volumetric_fit.hpp"
+#include "synthetic_curves.hpp"
 
 namespace graincal::optimizer {
 namespace {

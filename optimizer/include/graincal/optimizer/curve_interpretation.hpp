@@ -3,7 +3,8 @@
 // virtual tests, as pure numerics (no engine, db or service). Include this header for all of it.
 //
 // What is here (each header states its model, equation and reference):
-//   deviator_fit.hpp / deviator_model.hpp        q(ε) of a biaxial or triaxial test, study eq. 4.10:
+//   deviator_fit.hpp / deviator_model.hpp        q(ε) of a biaxial or triaxial test, study
+//   eq. 4.10:
 //       fitDeviatorCurve → initial tangent modulus, peak (fitted and raw), residual, E50.
 //   volumetric_fit.hpp / volumetric_model.hpp    ε_v(ε), study eq. 4.11: fitVolumetricCurve →
 //       initial slope, Poisson's ratio (triaxial and plane-strain readings), dilatancy.
