@@ -1,1 +1,16 @@
-# The graincal command, HTTP API and job queue (filled in by the service work).
+# The graincal command, the laboratory's JSON contract, and the HTTP service (server/).
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(graincal_service STATIC
+  src/lab_runner.cpp
+)
+target_include_directories(graincal_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(graincal_service PUBLIC graincal_engine graincal_optimizer
+                                              nlohmann_json::nlohmann_json Threads::Threads)
+
+add_subdirectory(server)
+
+add_executable(graincal src/main.cpp)
+target_link_libraries(graincal PRIVATE graincal_service graincal_server CLI11::CLI11)

@@ -1,0 +1,57 @@
+#pragma once
+// The laboratory as the service sees it: a lab spec in JSON (the public contract, in the field's
+// units: kPa, MPa, mm, degrees) is validated and made canonical, then run. Everything the HTTP
+// API, the job queue, the command line and the calibration need from the lab goes through here.
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace graincal::service {
+
+/// A spec that cannot run: names the field (JSON pointer, e.g. "/material/E_MPa") and says what
+/// is allowed. Raised before any simulation starts.
+class SpecError : public std::invalid_argument {
+public:
+    SpecError(std::string field, const std::string& message)
+        : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
+    const std::string& field() const { return field_; }
+
+private:
+    std::string field_;
+};
+
+/// The version of the physics: a cached result is reused only under the same one.
+std::string engineVersion();
+
+/// Validates a lab spec and returns its canonical form: every default filled in, unknown fields
+/// refused, keys sorted (nlohmann::json objects are), numbers in the API's units. Two specs that
+/// run the same test have the same canonical form, so its text is the cache key.
+nlohmann::json canonicalLabSpec(const nlohmann::json& spec);
+
+/// "packing", "oedometer", "biaxial" or "triaxial", of a canonical spec.
+std::string testKind(const nlohmann::json& canonicalSpec);
+
+struct LabProgress {
+    std::string phase;            ///< e.g. "packing", "isotropic 100 kPa", "shear 100 kPa"
+    double percent = 0.0;         ///< 0–100 over the whole run
+    double etaSeconds = -1.0;     ///< < 0 when unknown
+    double axialStrain = -1.0;    ///< < 0 when not shearing
+};
+
+struct LabHooks {
+    std::function<void(const LabProgress&)> progress;  ///< may be empty; called from the run's thread
+    std::function<bool()> cancelled;                   ///< may be empty; polled every few thousand steps
+    /// Where to read and write packings keyed by their spec (may be empty: always generate).
+    std::function<std::string(const std::string& key)> loadPacking;
+    std::function<void(const std::string& key, const std::string& text)> storePacking;
+};
+
+/// Runs a canonical spec on the calling thread. Never throws for a simulation that fails: the
+/// result has "status": "failed", a "reason", and what the run had reached. Throws SpecError only
+/// if the spec is not canonical-valid.
+nlohmann::json runLab(const nlohmann::json& canonicalSpec, const LabHooks& hooks = {});
+
+}  // namespace graincal::service
