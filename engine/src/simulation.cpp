@@ -66,7 +66,7 @@ void SimulationSettings<D>::validate() const {
     require(thickness >= 0 && std::isfinite(thickness), "thickness_m",
             "0 (1.01 x largest diameter) or (0, inf) m", thickness);
     require(checkInterval >= 1, "check_interval", "[1, inf) steps", checkInterval);
-    require(overlapLimit > 0 && overlapLimit <= 1, "overlap_limit", "(0, 1]", overlapLimit);
+    require(overlapLimit > 0 && overlapLimit <= 2, "overlap_limit", "(0, 2]", overlapLimit);
     require(gravity.allFinite(), "gravity", "finite", gravity.norm());
 }
 
@@ -225,12 +225,17 @@ void Simulation<D>::setWallStressGoal(int wall, double stress, const StressServo
     requireWall(wall, "setWallStressGoal");
     require(stress >= 0 && std::isfinite(stress), "wall.goal_stress", "[0, inf) Pa", stress);
     require(servo.gain > 0 && servo.gain <= 1, "servo.gain", "(0, 1]", servo.gain);
+    require(servo.integralGain >= 0 && servo.integralGain <= servo.gain, "servo.integral_gain",
+            "[0, gain]", servo.integralGain);
     require(servo.smoothing >= 0 && servo.smoothing < 1, "servo.smoothing", "[0, 1)",
             servo.smoothing);
     require(servo.maxSpeed > 0 && std::isfinite(servo.maxSpeed), "servo.max_speed", "(0, inf) m/s",
             servo.maxSpeed);
     auto& w = walls_[wall];
-    if (w.control != WallControl::Stress) w.velocity = 0.0;
+    if (w.control != WallControl::Stress) {
+        w.velocity = 0.0;
+        w.servoIntegral = 0.0;
+    }
     w.control = WallControl::Stress;
     w.servo = servo;
     w.servo.goalStress = stress;
@@ -406,8 +411,13 @@ void Simulation<D>::step() {
         const double forceError = (w.servo.goalStress - stress) * area;
         double inwardSpeed;
         if (w.contactStiffness > 0.0) {
-            inwardSpeed = w.servo.gain * forceError / (w.contactStiffness * dt);
+            const double error = forceError / w.contactStiffness;
+            w.servoIntegral += w.servo.integralGain * error;
+            w.servoIntegral =
+                std::clamp(w.servoIntegral, -w.servo.maxSpeed * dt, w.servo.maxSpeed * dt);
+            inwardSpeed = (w.servo.gain * error + w.servoIntegral) / dt;
         } else {
+            w.servoIntegral = 0.0;
             inwardSpeed = forceError > 0.0 ? w.servo.maxSpeed : -w.servo.maxSpeed;
         }
         const double previous = w.velocity * w.inward();

@@ -43,9 +43,13 @@ struct SimulationSettings {
     double fixedTimeStep = 0.0;          ///< s; > 0 replaces the estimate
     int timeStepInterval = 50;           ///< steps between two estimates
     double verletSkin = 0.0;             ///< m; 0 → 0.15 × the mean radius at the first step
-    double thickness = 0.0;     ///< plane strain only, m; 0 → 1.01 × the largest diameter
-    int checkInterval = 100;    ///< steps between NaN / escape / overlap checks
-    double overlapLimit = 0.5;  ///< a contact deeper than this fraction of the smaller radius fails
+    double thickness = 0.0;   ///< plane strain only, m; 0 → 1.01 × the largest diameter
+    int checkInterval = 100;  ///< steps between NaN / escape / overlap checks
+    /// A contact deeper than this fraction of the smaller radius fails the run. The default, 2,
+    /// is a grain swallowed whole by its neighbour: a time step that lost control. Soft grains
+    /// under high stress overlap deeply and the run goes on (the laboratory flags it), as Yade's
+    /// does in the study's oedometer up to 32 MPa.
+    double overlapLimit = 2.0;
 
     /// Throws InvalidParameter naming the field and its allowed range.
     void validate() const;

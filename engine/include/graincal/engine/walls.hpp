@@ -3,9 +3,12 @@
 // driven by a stress servo toward a goal stress.
 //
 // The servo (as Yade's TriaxialStressController) moves the wall each step by the displacement
-// its contacts' stiffness says would remove a fraction of the force error,
-//   Δx = g (σ_goal − σ) A / K_wall,     K_wall = Σ contact normal stiffness,
-// smoothed over steps and capped at a maximum speed. The packing behind the wall is softer than
+// its contacts' stiffness says would remove a fraction of the force error, plus an integral of
+// it that learns the steady speed a moving goal needs (a sample that dilates while sheared),
+//   e = (σ_goal − σ) A / K_wall,  K_wall = Σ contact normal stiffness,
+//   I ← I + g_i e,   Δx = g e + I,
+// smoothed over steps and capped at a maximum speed. Without the integral the wall would trail
+// a steady motion by Δσ = v K dt / (g A). The packing behind the wall is softer than
 // the wall contacts, so a full correction (g = 1) would only be right for a rigid packing; and it
 // answers with a delay of many steps, so g is small (default 0.1): the wall then closes in on
 // the goal within a few thousand steps and overshoots a step change of the goal by ~1 %.
@@ -26,8 +29,9 @@ enum class WallControl : std::uint8_t { Fixed, Velocity, Stress };
 struct StressServo {
     double goalStress = 0.0;  ///< Pa, compression positive
     double gain = 0.1;        ///< fraction of the stiffness-predicted correction applied per step
-    double smoothing = 0.9;   ///< weight of the previous speed
-    double maxSpeed = 0.1;    ///< m/s
+    double integralGain = 0.002;  ///< fraction of it accumulated into the steady motion per step
+    double smoothing = 0.9;       ///< weight of the previous speed
+    double maxSpeed = 0.1;        ///< m/s
 };
 
 template <int D>
@@ -45,6 +49,7 @@ struct Wall {
     // Measured at the last step.
     double normalForce = 0.0;       ///< force the particles push it with, outward positive
     double contactStiffness = 0.0;  ///< Σ normal stiffness of its contacts
+    double servoIntegral = 0.0;     ///< m per step, the servo's learned steady motion
     Vec force = Vec::Zero();        ///< total force the particles exert on it
 
     /// +1 for a lower wall (its inward normal is +axis), −1 for an upper one.

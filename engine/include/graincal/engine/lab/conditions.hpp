@@ -1,0 +1,33 @@
+#pragma once
+// What a virtual test shares with every other: the grains' material, the walls, the contact law
+// and the numerical settings. Defaults are the study's (SPEC §1).
+
+#include "graincal/engine/contact_laws/registry.hpp"
+#include "graincal/engine/material.hpp"
+
+#include <cstdint>
+#include <optional>
+
+namespace graincal::lab {
+
+struct TestConditions {
+    Material material;
+    double wallStiffnessFactor = 10.0;
+    std::optional<double>
+        wallFriction;  ///< rad; the grains' friction when unset (the study's walls)
+    ContactLaw contactLaw = HertzMindlin{};
+    bool clipAttractiveNormalForce = false;
+    double timeStepSafety = 0.5;
+    double cundallDamping = 0.0;
+    double thickness = 0.0;  ///< plane strain; 0 → the packing's (1.01 × largest diameter)
+    double unbalancedForceLimit = 0.01;
+    double stressTolerance = 0.01;
+    std::int64_t maxStepsPerStage = 3'000'000;
+    /// Inertial-number ceiling for walls driven toward a stress (isotropic stage, oedometer
+    /// stages): their speed is capped at I d⁻¹ √(σ/ρ) times the sample size.
+    double servoInertialNumber = 1e-2;
+
+    void validate() const;  ///< InvalidParameter naming the field
+};
+
+}  // namespace graincal::lab

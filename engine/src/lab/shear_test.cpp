@@ -1,0 +1,204 @@
+#include "graincal/engine/lab/shear_test.hpp"
+
+#include "sample.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace graincal::lab {
+
+void ShearTestSpec::validate() const {
+    conditions.validate();
+    if (confiningPa.empty()) throw InvalidParameter("confining_kPa", "at least one stress", 0.0);
+    for (const double s : confiningPa)
+        if (!(s > 0) || !std::isfinite(s))
+            throw InvalidParameter("confining_kPa", "(0, inf) kPa", s * 1e-3);
+    if (!(axialStrainMax > 0 && axialStrainMax <= 0.6))
+        throw InvalidParameter("axial_strain_max", "(0, 0.6]", axialStrainMax);
+    if (strainRate && !(*strainRate > 0 && std::isfinite(*strainRate)))
+        throw InvalidParameter("strain_rate_per_s", "(0, inf) 1/s", *strainRate);
+    if (!(inertialNumberMax > 0 && inertialNumberMax <= 0.1))
+        throw InvalidParameter("inertial_number_max", "(0, 0.1]", inertialNumberMax);
+    if (!(recordEvery > 0 && recordEvery <= axialStrainMax))
+        throw InvalidParameter("record_every_strain", "(0, axial_strain_max]", recordEvery);
+    for (const double s : snapshotStrains)
+        if (!(s >= 0 && s <= axialStrainMax))
+            throw InvalidParameter("snapshots_at_strain", "[0, axial_strain_max]", s);
+}
+
+namespace {
+
+template <int D>
+double volume(const Simulation<D>& sim) {
+    double v = 1.0;
+    for (int a = 0; a < D; ++a)
+        v *= sim.extent(a);
+    return v;
+}
+
+template <int D>
+ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confining,
+                 const RunControl& control, const SnapshotSink& snapshots, double startFraction,
+                 double fractionSpan) {
+    using Vec = typename Space<D>::Vec;
+    constexpr int axial = D - 1;
+    ShearStage stage;
+    stage.confiningPa = confining;
+    auto sample = detail::buildSample<D>(packing, spec.conditions, Vec::Zero());
+    auto& sim = sample.sim;
+    const double density = spec.conditions.material.density;
+    const double meanDiameter = packing.meanDiameter();
+    const double kPa = confining * 1e-3;
+
+    // 1. Isotropic stage.
+    for (int a = 0; a < D; ++a) {
+        const auto servo = sample.servoFor(confining, spec.conditions.servoInertialNumber,
+                                           meanDiameter, density, a);
+        sim.setWallStressGoal(sample.lower[a], confining, servo);
+        sim.setWallStressGoal(sample.upper[a], confining, servo);
+    }
+    std::ostringstream isoPhase;
+    isoPhase << "isotropic " << kPa << " kPa";
+    control.report({isoPhase.str(), startFraction});
+    const auto settled =
+        detail::settle(sample, spec.conditions.unbalancedForceLimit,
+                       spec.conditions.stressTolerance, spec.conditions.maxStepsPerStage, control);
+    stage.isotropicSteps = settled.steps;
+    if (!sim.failed() && !settled.reached) {
+        std::ostringstream out;
+        out << "no isotropic equilibrium at " << kPa << " kPa after " << settled.steps
+            << " steps (unbalanced force " << settled.unbalancedForce << ", a wall off by "
+            << settled.worstStressError * 100 << " %)";
+        sim.fail(FailureKind::NoEquilibrium, out.str());
+    }
+    if (sim.failed()) {
+        stage.ok = false;
+        stage.reason = sim.failure()->message;
+        return stage;
+    }
+    const auto isotropic = sim.summary();
+    stage.isotropicPorosity = sim.porosity();
+    stage.isotropicCoordinationNumber = isotropic.coordinationNumber;
+
+    // 2. Shear at a constant axial strain rate.
+    const double rate =
+        spec.strainRate ? *spec.strainRate
+                        : spec.inertialNumberMax / (meanDiameter * std::sqrt(density / confining));
+    stage.strainRate = rate;
+    const double height0 = sim.extent(axial);
+    std::array<double, D> extent0{};
+    for (int a = 0; a < D; ++a)
+        extent0[a] = sim.extent(a);
+    const double volume0 = volume(sim);
+    sim.setWallVelocity(sample.lower[axial], 0.5 * rate * height0);
+    sim.setWallVelocity(sample.upper[axial], -0.5 * rate * height0);
+    if (spec.gravity) {
+        Vec g = Vec::Zero();
+        g[axial] = -9.81;
+        sim.setGravity(g);
+    }
+    const std::int64_t shearStart = sim.steps();
+    auto record = [&](double strain) {
+        const auto state = sim.summary();
+        ShearRecord r;
+        r.axialStrain = strain;
+        double lateral = 0.0, sigma3 = 0.0;
+        for (int a = 0; a < axial; ++a) {
+            lateral += 1.0 - sim.extent(a) / extent0[a];
+            sigma3 += sample.stress(a);
+        }
+        r.lateralStrain = lateral / axial;
+        r.sigma3Pa = sigma3 / axial;
+        r.sigma1Pa = sample.stress(axial);
+        r.deviatorPa = r.sigma1Pa - r.sigma3Pa;
+        r.volumetricStrain = 1.0 - volume(sim) / volume0;
+        r.porosity = sim.porosity();
+        r.coordinationNumber = state.coordinationNumber;
+        r.unbalancedForce = state.unbalancedForce;
+        const double mean = (r.sigma1Pa + (D - 1) * r.sigma3Pa) / D;
+        r.inertialNumber = rate * meanDiameter * std::sqrt(density / std::max(mean, 1e-9));
+        const double elastic = sim.elasticEnergy();
+        r.kineticElasticRatio = elastic > 0 ? state.kineticEnergy / elastic : 0.0;
+        stage.maxInertialNumber = std::max(stage.maxInertialNumber, r.inertialNumber);
+        stage.maxKineticElasticRatio =
+            std::max(stage.maxKineticElasticRatio, r.kineticElasticRatio);
+        stage.curve.push_back(r);
+    };
+    std::vector<double> pendingSnapshots = spec.snapshotStrains;
+    std::sort(pendingSnapshots.begin(), pendingSnapshots.end());
+    auto takeDueSnapshots = [&](double strain) {
+        while (!pendingSnapshots.empty() && pendingSnapshots.front() <= strain + 1e-12) {
+            if (snapshots) {
+                std::ostringstream label;
+                label << (D == 2 ? "biaxial_" : "triaxial_") << kPa << "kPa_strain_"
+                      << pendingSnapshots.front();
+                snapshots(detail::takeSnapshot(sim, label.str()));
+            }
+            pendingSnapshots.erase(pendingSnapshots.begin());
+        }
+    };
+    record(0.0);
+    takeDueSnapshots(0.0);
+    double nextRecord = spec.recordEvery;
+    std::ostringstream shearPhase;
+    shearPhase << "shear " << kPa << " kPa";
+    for (;;) {
+        const double strain = 1.0 - sim.extent(axial) / height0;
+        if (strain >= nextRecord - 1e-12 || strain >= spec.axialStrainMax) {
+            record(strain);
+            nextRecord += spec.recordEvery;
+            control.report(
+                {shearPhase.str(),
+                 startFraction + fractionSpan * (0.1 + 0.9 * strain / spec.axialStrainMax),
+                 strain});
+        }
+        takeDueSnapshots(strain);
+        if (strain >= spec.axialStrainMax || sim.failed()) break;
+        if (detail::cancelIfRequested(sim, control)) break;
+        // Steps to the next record, in a few chunks so progress and cancellation stay live.
+        const double toNext = std::max(0.0, std::min(nextRecord, spec.axialStrainMax) - strain);
+        const auto steps = std::int64_t(std::ceil(toNext / (rate * sim.timeStep())));
+        sim.run(std::clamp<std::int64_t>(steps, 1, 5000));
+    }
+    stage.shearSteps = sim.steps() - shearStart;
+    stage.timeStep = sim.timeStep();
+    if (sim.failed()) {
+        stage.ok = false;
+        std::ostringstream out;
+        out << "at " << kPa << " kPa, axial strain " << stage.curve.back().axialStrain << ": "
+            << sim.failure()->message;
+        stage.reason = out.str();
+    }
+    return stage;
+}
+
+}  // namespace
+
+ShearTestResult runShearTest(const Packing& packing, const ShearTestSpec& spec,
+                             const RunControl& control, const SnapshotSink& snapshots) {
+    spec.validate();
+    ShearTestResult result;
+    const double span = 1.0 / double(spec.confiningPa.size());
+    for (std::size_t k = 0; k < spec.confiningPa.size(); ++k) {
+        if (control.stopRequested()) {
+            result.ok = false;
+            result.reason = "cancelled on request";
+            break;
+        }
+        auto stage = packing.mode == Mode::PlaneStrain
+                         ? shear<2>(packing, spec, spec.confiningPa[k], control, snapshots,
+                                    double(k) * span, span)
+                         : shear<3>(packing, spec, spec.confiningPa[k], control, snapshots,
+                                    double(k) * span, span);
+        if (!stage.ok && result.ok) {
+            result.ok = false;
+            result.reason = stage.reason;
+        }
+        result.stages.push_back(std::move(stage));
+    }
+    control.report({"done", 1.0});
+    return result;
+}
+
+}  // namespace graincal::lab
