@@ -10,6 +10,7 @@ add_library(graincal_optimizer STATIC
   src/deviator_model.cpp
   src/dilatancy.cpp
   src/fit_quality.cpp
+  src/initial_slope.cpp
   src/janbu.cpp
   src/least_squares.cpp
   src/linear_regression.cpp

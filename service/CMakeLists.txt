@@ -3,14 +3,24 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_library(graincal_service STATIC
+  src/lab_report.cpp
   src/lab_runner.cpp
+  src/lab_spec.cpp
+  src/outputs.cpp
+  src/packing_source.cpp
+  src/spec_fields.cpp
 )
 target_include_directories(graincal_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_service PUBLIC graincal_engine graincal_optimizer
+target_link_libraries(graincal_service PUBLIC graincal_engine graincal_optimizer graincal_db
                                               nlohmann_json::nlohmann_json Threads::Threads)
 
 add_subdirectory(server)
 
-add_executable(graincal src/main.cpp)
+add_executable(graincal
+  src/main.cpp
+  src/commands/bench_command.cpp
+  src/commands/run_command.cpp
+)
+target_include_directories(graincal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(graincal PRIVATE graincal_service graincal_server CLI11::CLI11)

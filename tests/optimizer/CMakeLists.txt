@@ -2,6 +2,7 @@ add_executable(optimizer_tests
   compression_indices_test.cpp
   deviator_fit_test.cpp
   dilatancy_test.cpp
+  initial_slope_test.cpp
   input_validation_test.cpp
   janbu_test.cpp
   mohr_coulomb_test.cpp

@@ -1,6 +1,6 @@
 #include "graincal/engine/lab/oedometer.hpp"
 
-#include "sample.hpp"
+#include "graincal/engine/lab/sample.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -51,7 +51,7 @@ namespace {
 template <int D>
 OedometerResult run(const Packing& packing, const OedometerSpec& spec, const RunControl& control,
                     const SnapshotSink& snapshots) {
-    auto sample = detail::buildSample<D>(packing, spec.conditions, Space<D>::zero());
+    auto sample = buildSample<D>(packing, spec.conditions, Space<D>::zero());
     auto& sim = sample.sim;
     constexpr int axial = D - 1;
     for (int a = 0; a < D; ++a) {
@@ -71,9 +71,9 @@ OedometerResult run(const Packing& packing, const OedometerSpec& spec, const Run
         std::ostringstream phase;
         phase << "stage " << k + 1 << "/" << count << ": " << goal * 1e-3 << " kPa";
         control.report({phase.str(), double(k) / double(count)});
-        const auto settled = detail::settle(sample, spec.conditions.unbalancedForceLimit,
-                                            spec.conditions.stressTolerance,
-                                            spec.conditions.maxStepsPerStage, control);
+        const auto settled =
+            settle(sample, spec.conditions.unbalancedForceLimit, spec.conditions.stressTolerance,
+                   spec.conditions.maxStepsPerStage, control);
         if (sim.failed()) break;
         if (!settled.reached) {
             std::ostringstream out;
@@ -113,7 +113,7 @@ OedometerResult run(const Packing& packing, const OedometerSpec& spec, const Run
         if (snapshots) {
             std::ostringstream label;
             label << "oedometer_" << k + 1 << "_" << goal * 1e-3 << "kPa";
-            snapshots(detail::takeSnapshot(sim, label.str()));
+            snapshots(takeSnapshot(sim, label.str()));
         }
     }
     result.steps = sim.steps();

@@ -121,8 +121,9 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
         throw LabError("the sample holds only " + std::to_string(radii.size()) +
                        " grains: make it larger than a few grain diameters");
     std::sort(radii.begin(), radii.end(), std::greater<>());
-    // The last grain overshoots the target: shrink all by the same tiny factor (< 0.1 %).
-    const double exact = std::pow(wanted / solid, 1.0 / D);
+    // The last grain overshoots the target: the box grows by that much in height (a fraction of a
+    // grain), so the grains keep their sieve sizes and the porosity is the target exactly.
+    size[D - 1] *= solid / wanted;
 
     // 2. Random placement at reduced size.
     std::vector<double> small(radii);
@@ -147,15 +148,15 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
         walls[2 * a] = sim.addWall(a, WallSide::Lower, 0.0, wallMaterial);
         walls[2 * a + 1] = sim.addWall(a, WallSide::Upper, size[a], wallMaterial);
     }
-    const double perChunk = std::pow(exact / placementScale, double(growthChunk) / growthSteps);
+    const double perChunk = std::pow(1.0 / placementScale, double(growthChunk) / growthSteps);
     double scale = placementScale;
-    while (scale < exact && !sim.failed()) {
-        const double factor = std::min(perChunk, exact / scale);
+    while (scale < 1.0 && !sim.failed()) {
+        const double factor = std::min(perChunk, 1.0 / scale);
         sim.scaleRadii(factor);
         scale *= factor;
         sim.run(growthChunk);
         control.report(
-            {"packing: growing grains", 0.3 * (scale - placementScale) / (exact - placementScale)});
+            {"packing: growing grains", 0.3 * (scale - placementScale) / (1.0 - placementScale)});
         if (control.stopRequested()) throw LabError("cancelled on request");
     }
     if (sim.failed()) throw LabError("packing failed while growing: " + sim.failure()->message);

@@ -15,6 +15,7 @@ namespace graincal::lab {
 Packing readPackingText(std::istream& in, Mode mode) {
     std::vector<std::array<double, 4>> rows;
     std::optional<Box> storedBox;  // graincal's own files say where their walls stood
+    double coordination = 0.0, stress = 0.0;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         if (line.rfind("# box lower ", 0) == 0) {
@@ -25,6 +26,11 @@ Packing readPackingText(std::istream& in, Mode mode) {
                     box.upper[0] >> box.upper[1] >> box.upper[2] &&
                 upperWord == "upper")
                 storedBox = box;
+        }
+        if (line.rfind("# state coordination ", 0) == 0) {
+            std::istringstream words(line.substr(21));
+            std::string stressWord;
+            words >> coordination >> stressWord >> stress;
         }
         const auto hash = line.find('#');
         if (hash != std::string::npos) line.erase(hash);
@@ -87,6 +93,8 @@ Packing readPackingText(std::istream& in, Mode mode) {
         packing.radii.push_back(r[3]);
     }
     if (storedBox && axes == std::array<int, 3>{0, 1, 2}) packing.box = *storedBox;
+    packing.coordinationNumber = coordination;
+    packing.stressPa = stress;
     double solid = 0, box = 1;
     for (const double r : packing.radii)
         solid += dim == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -97,14 +105,16 @@ Packing readPackingText(std::istream& in, Mode mode) {
 }
 
 void writePackingText(std::ostream& out, const Packing& packing) {
+    out << std::setprecision(17);
     out << "# graincal packing: " << packing.size() << " grains, "
         << (packing.mode == Mode::PlaneStrain ? "plane strain (z constant)" : "3D") << ", porosity "
         << packing.porosity << "\n";
     out << "# box lower " << packing.box.lower[0] << " " << packing.box.lower[1] << " "
         << packing.box.lower[2] << " upper " << packing.box.upper[0] << " " << packing.box.upper[1]
         << " " << packing.box.upper[2] << "\n";
+    out << "# state coordination " << packing.coordinationNumber << " stress_Pa "
+        << packing.stressPa << "\n";
     out << "# x y z r (m)\n";
-    out << std::setprecision(17);
     for (std::size_t i = 0; i < packing.size(); ++i)
         out << packing.centres[i][0] << " " << packing.centres[i][1] << " " << packing.centres[i][2]
             << " " << packing.radii[i] << "\n";

@@ -1,9 +1,9 @@
-#include "sample.hpp"
+#include "graincal/engine/lab/sample.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace graincal::lab::detail {
+namespace graincal::lab {
 
 template <int D>
 StressServo Sample<D>::servoFor(double goalStress, double inertialNumber, double meanDiameter,
@@ -137,4 +137,4 @@ template Snapshot takeSnapshot<3>(const Simulation<3>&, const std::string&);
 template bool cancelIfRequested<2>(Simulation<2>&, const RunControl&);
 template bool cancelIfRequested<3>(Simulation<3>&, const RunControl&);
 
-}  // namespace graincal::lab::detail
+}  // namespace graincal::lab

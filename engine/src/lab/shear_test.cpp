@@ -1,6 +1,6 @@
 #include "graincal/engine/lab/shear_test.hpp"
 
-#include "sample.hpp"
+#include "graincal/engine/lab/sample.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +45,7 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     constexpr int axial = D - 1;
     ShearStage stage;
     stage.confiningPa = confining;
-    auto sample = detail::buildSample<D>(packing, spec.conditions, Vec::Zero());
+    auto sample = buildSample<D>(packing, spec.conditions, Vec::Zero());
     auto& sim = sample.sim;
     const double density = spec.conditions.material.density;
     const double meanDiameter = packing.meanDiameter();
@@ -62,8 +62,8 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     isoPhase << "isotropic " << kPa << " kPa";
     control.report({isoPhase.str(), startFraction});
     const auto settled =
-        detail::settle(sample, spec.conditions.unbalancedForceLimit,
-                       spec.conditions.stressTolerance, spec.conditions.maxStepsPerStage, control);
+        settle(sample, spec.conditions.unbalancedForceLimit, spec.conditions.stressTolerance,
+               spec.conditions.maxStepsPerStage, control);
     stage.isotropicSteps = settled.steps;
     if (!sim.failed() && !settled.reached) {
         std::ostringstream out;
@@ -91,8 +91,14 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     for (int a = 0; a < D; ++a)
         extent0[a] = sim.extent(a);
     const double volume0 = volume(sim);
-    sim.setWallVelocity(sample.lower[axial], 0.5 * rate * height0);
-    sim.setWallVelocity(sample.upper[axial], -0.5 * rate * height0);
+    // The first strains are where the initial modulus is read, and at the full rate a stress
+    // wave would still be crossing the sample: start at a tenth of the rate and reach it at 1 %.
+    auto rateAt = [&](double strain) { return rate * std::clamp(strain / 0.01, 0.1, 1.0); };
+    auto driveWalls = [&](double strain) {
+        sim.setWallVelocity(sample.lower[axial], 0.5 * rateAt(strain) * height0);
+        sim.setWallVelocity(sample.upper[axial], -0.5 * rateAt(strain) * height0);
+    };
+    driveWalls(0.0);
     if (spec.gravity) {
         Vec g = Vec::Zero();
         g[axial] = -9.81;
@@ -117,7 +123,8 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         r.coordinationNumber = state.coordinationNumber;
         r.unbalancedForce = state.unbalancedForce;
         const double mean = (r.sigma1Pa + (D - 1) * r.sigma3Pa) / D;
-        r.inertialNumber = rate * meanDiameter * std::sqrt(density / std::max(mean, 1e-9));
+        r.inertialNumber =
+            rateAt(strain) * meanDiameter * std::sqrt(density / std::max(mean, 1e-9));
         const double elastic = sim.elasticEnergy();
         r.kineticElasticRatio = elastic > 0 ? state.kineticEnergy / elastic : 0.0;
         stage.maxInertialNumber = std::max(stage.maxInertialNumber, r.inertialNumber);
@@ -133,21 +140,24 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
                 std::ostringstream label;
                 label << (D == 2 ? "biaxial_" : "triaxial_") << kPa << "kPa_strain_"
                       << pendingSnapshots.front();
-                snapshots(detail::takeSnapshot(sim, label.str()));
+                snapshots(takeSnapshot(sim, label.str()));
             }
             pendingSnapshots.erase(pendingSnapshots.begin());
         }
     };
+    // Ten times denser over the first four intervals: the initial tangent modulus is read there.
+    const double fine = 0.1 * spec.recordEvery, fineUntil = 4 * spec.recordEvery;
+    auto interval = [&](double strain) { return strain < fineUntil ? fine : spec.recordEvery; };
     record(0.0);
     takeDueSnapshots(0.0);
-    double nextRecord = spec.recordEvery;
+    double nextRecord = fine;
     std::ostringstream shearPhase;
     shearPhase << "shear " << kPa << " kPa";
     for (;;) {
         const double strain = 1.0 - sim.extent(axial) / height0;
         if (strain >= nextRecord - 1e-12 || strain >= spec.axialStrainMax) {
             record(strain);
-            nextRecord += spec.recordEvery;
+            nextRecord += interval(nextRecord);
             control.report(
                 {shearPhase.str(),
                  startFraction + fractionSpan * (0.1 + 0.9 * strain / spec.axialStrainMax),
@@ -155,10 +165,11 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         }
         takeDueSnapshots(strain);
         if (strain >= spec.axialStrainMax || sim.failed()) break;
-        if (detail::cancelIfRequested(sim, control)) break;
+        if (cancelIfRequested(sim, control)) break;
         // Steps to the next record, in a few chunks so progress and cancellation stay live.
+        driveWalls(strain);
         const double toNext = std::max(0.0, std::min(nextRecord, spec.axialStrainMax) - strain);
-        const auto steps = std::int64_t(std::ceil(toNext / (rate * sim.timeStep())));
+        const auto steps = std::int64_t(std::ceil(toNext / (rateAt(strain) * sim.timeStep())));
         sim.run(std::clamp<std::int64_t>(steps, 1, 5000));
     }
     stage.shearSteps = sim.steps() - shearStart;

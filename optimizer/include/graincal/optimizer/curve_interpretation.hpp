@@ -8,6 +8,7 @@
 //       fitDeviatorCurve → initial tangent modulus, peak (fitted and raw), residual, E50.
 //   volumetric_fit.hpp / volumetric_model.hpp    ε_v(ε), study eq. 4.11: fitVolumetricCurve →
 //       initial slope, Poisson's ratio (triaxial and plane-strain readings), dilatancy.
+//   initial_slope.hpp                          the tangent at the origin from the first points.
 //   dilatancy.hpp                              sin ψ = −(dε_v/dε_1)/(2 − dε_v/dε_1).
 //   mobilised_friction.hpp                      sin φ = (σ1 − σ3)/(σ1 + σ3), peak and residual.
 //   mohr_coulomb.hpp                            envelope over several tests: t = c cos φ + s sin φ.
@@ -46,6 +47,7 @@
 #include "graincal/optimizer/deviator_model.hpp"
 #include "graincal/optimizer/dilatancy.hpp"
 #include "graincal/optimizer/fit_quality.hpp"
+#include "graincal/optimizer/initial_slope.hpp"
 #include "graincal/optimizer/janbu.hpp"
 #include "graincal/optimizer/linear_regression.hpp"
 #include "graincal/optimizer/mobilised_friction.hpp"

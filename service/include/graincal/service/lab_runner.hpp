@@ -3,23 +3,26 @@
 // units: kPa, MPa, mm, degrees) is validated and made canonical, then run. Everything the HTTP
 // API, the job queue, the command line and the calibration need from the lab goes through here.
 
+#include "graincal/engine/lab/snapshot.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace graincal::service {
 
 /// A spec that cannot run: names the field (JSON pointer, e.g. "/material/E_MPa") and says what
 /// is allowed. Raised before any simulation starts.
 class SpecError : public std::invalid_argument {
-public:
+  public:
     SpecError(std::string field, const std::string& message)
         : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
     const std::string& field() const { return field_; }
 
-private:
+  private:
     std::string field_;
 };
 
@@ -35,23 +38,39 @@ nlohmann::json canonicalLabSpec(const nlohmann::json& spec);
 std::string testKind(const nlohmann::json& canonicalSpec);
 
 struct LabProgress {
-    std::string phase;            ///< e.g. "packing", "isotropic 100 kPa", "shear 100 kPa"
-    double percent = 0.0;         ///< 0–100 over the whole run
-    double etaSeconds = -1.0;     ///< < 0 when unknown
-    double axialStrain = -1.0;    ///< < 0 when not shearing
+    std::string phase;          ///< e.g. "packing", "isotropic 100 kPa", "shear 100 kPa"
+    double percent = 0.0;       ///< 0–100 over the whole run
+    double etaSeconds = -1.0;   ///< < 0 when unknown
+    double axialStrain = -1.0;  ///< < 0 when not shearing
+};
+
+/// A generated packing, to keep: `key` is the hash of `specJson` (what made it).
+struct StoredPacking {
+    std::string key;
+    std::string specJson;
+    std::string text;  ///< "x y z r" rows (lab::writePackingText)
+    std::size_t particles = 0;
+    double porosity = 0.0;
+    double coordinationNumber = 0.0;
 };
 
 struct LabHooks {
-    std::function<void(const LabProgress&)> progress;  ///< may be empty; called from the run's thread
-    std::function<bool()> cancelled;                   ///< may be empty; polled every few thousand steps
+    std::function<void(const LabProgress&)>
+        progress;                     ///< may be empty; called from the run's thread
+    std::function<bool()> cancelled;  ///< may be empty; polled every few thousand steps
     /// Where to read and write packings keyed by their spec (may be empty: always generate).
+    /// loadPacking returns the stored text, or "" when there is none.
     std::function<std::string(const std::string& key)> loadPacking;
-    std::function<void(const std::string& key, const std::string& text)> storePacking;
+    std::function<void(const StoredPacking&)> storePacking;
+    /// Grain snapshots (VTK output): every oedometer stage, and the shear tests at these axial
+    /// strains. Outputs only: they do not change the result, so they are not part of the spec.
+    lab::SnapshotSink snapshot;
+    std::vector<double> snapshotStrains;
 };
 
 /// Runs a canonical spec on the calling thread. Never throws for a simulation that fails: the
-/// result has "status": "failed", a "reason", and what the run had reached. Throws SpecError only
-/// if the spec is not canonical-valid.
+/// result has "status": "failed" (or "cancelled" when the hook asked), a "reason", and what the
+/// run had reached. Throws SpecError only if the spec is not valid.
 nlohmann::json runLab(const nlohmann::json& canonicalSpec, const LabHooks& hooks = {});
 
 }  // namespace graincal::service

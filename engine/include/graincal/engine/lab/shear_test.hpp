@@ -8,7 +8,10 @@
 //     gravity on (as in the study), to the axial strain asked for.
 // The rate comes from a ceiling on the inertial number I = ε̇ d √(ρ/σ_c) (d the mean grain
 // diameter) unless it is given; each record reports I at the current mean stress, so the test
-// can be judged quasi-static. Each confining stress starts from the same packing.
+// can be judged quasi-static. The shear starts at a tenth of the rate and reaches it at 1 %
+// axial strain: the initial modulus is read in the first strains, where at the full rate the
+// first stress wave would not yet have crossed the sample. Each confining stress starts from the
+// same packing.
 // Strains are compression positive: axial ε1 = 1 − H/H0, lateral ε3 = 1 − W/W0 (3D: mean of
 // both lateral axes), volumetric εv = 1 − V/V0 (areas in plane strain).
 

@@ -1,6 +1,7 @@
 #pragma once
-// A packing set up for a test: its grains and the six (four) walls of its box, with the test's
-// material, and the loop that drives stress-controlled walls to equilibrium.
+// A packing set up for a test (and for tools such as the benchmark): its grains and the six
+// (in plane strain four) walls of its box with the test's material, and the loop that drives
+// stress-controlled walls to equilibrium.
 
 #include "graincal/engine/lab/conditions.hpp"
 #include "graincal/engine/lab/packing.hpp"
@@ -10,7 +11,7 @@
 #include <array>
 #include <functional>
 
-namespace graincal::lab::detail {
+namespace graincal::lab {
 
 template <int D>
 struct Sample {
@@ -55,4 +56,4 @@ Snapshot takeSnapshot(const Simulation<D>& sim, const std::string& label);
 template <int D>
 bool cancelIfRequested(Simulation<D>& sim, const RunControl& control);
 
-}  // namespace graincal::lab::detail
+}  // namespace graincal::lab

@@ -1,0 +1,264 @@
+// graincal bench: the engine's speed on the beds people time, and the laboratory's full-size runs.
+//  - default: a ~3200-grain plane-strain packing of the study's grading at 100 kPa, and ~3200
+//    spheres of 1.2 mm settled under gravity in a 30 x 30 mm box (the bed a LIGGGHTS user would
+//    time); a fixed number of steps after a warm-up, on one thread.
+//  - --lab: the study-sized biaxial test (phi 30 deg, 100 kPa, 25 % strain, I <= 1e-3) and the
+//    oedometer to 32768 kPa, timed, with the friction angle and moduli they give.
+//  - --quasi-static: the same biaxial test at I = 1e-3 and at I = 1e-4, to show that the peak
+//    friction does not depend on the rate below the ceiling.
+// It prints figures and asserts nothing about speed.
+#include "commands.hpp"
+#include "graincal/db/store.hpp"
+#include "graincal/engine/lab/sample.hpp"
+#include "graincal/service/lab_runner.hpp"
+#include "lab_spec.hpp"
+#include "packing_source.hpp"
+#include "progress_printer.hpp"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <random>
+
+namespace graincal::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+struct BenchOptions {
+    bool json = false;
+    bool lab = false;
+    bool quasiStatic = false;
+    std::int64_t steps = 20000;
+    std::int64_t warmup = 2000;
+    std::string only;
+    std::string database = "data/graincal.sqlite";
+};
+
+double peakResidentMegabytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_maxrss) / 1024.0;
+}
+
+template <int D>
+json timeSteps(Simulation<D>& sim, std::int64_t warmup, std::int64_t steps) {
+    sim.run(warmup);
+    const auto rebuildsBefore = sim.verletRebuilds();
+    double contactSum = 0.0;
+    std::int64_t samples = 0;
+    const std::int64_t chunk = std::max<std::int64_t>(1, steps / 20);
+    const auto start = Clock::now();
+    for (std::int64_t done = 0; done < steps; done += chunk) {
+        sim.run(std::min(chunk, steps - done));
+        std::size_t touching = 0;
+        for (const auto& c : sim.pairContacts())
+            touching += c.touching();
+        for (const auto& c : sim.wallContacts())
+            touching += c.touching();
+        contactSum += double(touching);
+        ++samples;
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    const double contacts = contactSum / double(samples);
+    const double n = double(sim.particleCount());
+    const auto state = sim.summary();
+    return {{"particles", sim.particleCount()},
+            {"steps", steps},
+            {"wall_seconds", seconds},
+            {"particle_steps_per_s", n * double(steps) / seconds},
+            {"ns_per_contact", seconds * 1e9 / (contacts * double(steps))},
+            {"contacts_per_particle", state.coordinationNumber},
+            {"verlet_entries_per_particle", double(sim.pairContacts().size()) / n},
+            {"verlet_rebuilds", sim.verletRebuilds() - rebuildsBefore},
+            {"dt_s", sim.timeStep()},
+            {"failed", sim.failed()},
+            {"peak_rss_mb", peakResidentMegabytes()}};
+}
+
+service::LabHooks packingCache(db::Store* store) {
+    service::LabHooks hooks;
+    if (!store) return hooks;
+    hooks.loadPacking = [store](const std::string& key) {
+        const auto found = store->getPacking(key);
+        return found ? found->packing.data : std::string();
+    };
+    hooks.storePacking = [store](const service::StoredPacking& p) {
+        store->putPacking({p.key, service::engineVersion(), p.specJson, p.text,
+                           std::int64_t(p.particles), p.porosity, p.coordinationNumber});
+    };
+    return hooks;
+}
+
+json planeStrainBench(const BenchOptions& options, db::Store* store) {
+    const auto plan = service::detail::readLabSpec({{"test", "biaxial"}});
+    std::string source;
+    const auto packing = service::detail::obtainPacking(plan, packingCache(store), {}, source);
+    auto sample = lab::buildSample<2>(packing, plan.shear.conditions, Eigen::Vector2d::Zero());
+    for (int a = 0; a < 2; ++a) {
+        sample.sim.setWallStressGoal(sample.lower[a], 100e3);
+        sample.sim.setWallStressGoal(sample.upper[a], 100e3);
+    }
+    const auto settled = lab::settle(sample, 0.01, 0.01, 2'000'000, {});
+    json figures = timeSteps(sample.sim, options.warmup, options.steps);
+    figures["setup"] = "study grading, n = 0.16, phi 30 deg, E 800 MPa, 100 kPa isotropic";
+    figures["packing"] = source;
+    figures["settled_at_100kPa"] = settled.reached;
+    return figures;
+}
+
+json threeDBench(const BenchOptions& options) {
+    SimulationSettings<3> settings;
+    settings.gravity = {0, 0, -9.81};
+    Simulation<3> sim(settings);
+    Material grains;  // E 800 MPa, ν 0.25, e 0.5, ρ 2600
+    grains.frictionAngle = radians(30);
+    const int mat = sim.addMaterial(grains);
+    const int wallMat = sim.addMaterial(grains);
+    const double side = 0.03, d = 1.2e-3, pitch = 1.3e-3;
+    const int perRow = int(side / pitch);
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> jitter(-0.04e-3, 0.04e-3);
+    for (int k = 0; k < 3200; ++k) {
+        const int layer = k / (perRow * perRow), inLayer = k % (perRow * perRow);
+        sim.addParticle({pitch * (0.5 + inLayer % perRow) + jitter(random),
+                         pitch * (0.5 + inLayer / perRow) + jitter(random), pitch * (0.5 + layer)},
+                        0.5 * d, mat);
+    }
+    for (int a = 0; a < 2; ++a) {
+        sim.addWall(a, WallSide::Lower, 0.0, wallMat);
+        sim.addWall(a, WallSide::Upper, side, wallMat);
+    }
+    sim.addWall(2, WallSide::Lower, 0.0, wallMat);
+    // Settle: until the bed is still (kinetic energy below a millionth of its weight x height).
+    const double weight = 3200 * grains.density * M_PI / 6 * d * d * d * 9.81;
+    for (int k = 0; k < 400; ++k) {
+        sim.run(1000);
+        if (sim.kineticEnergy() < 1e-6 * weight * d) break;
+    }
+    json figures = timeSteps(sim, options.warmup, options.steps);
+    figures["setup"] =
+        "3200 spheres of 1.2 mm settled under gravity in a 30 x 30 mm box, E 800 MPa, nu 0.25, "
+        "e 0.5, phi 30 deg";
+    return figures;
+}
+
+json labRun(const json& spec, db::Store* store, bool quiet) {
+    auto hooks = packingCache(store);
+    ProgressPrinter printer;
+    if (!quiet) hooks.progress = [&](const service::LabProgress& p) { printer(p); };
+    const auto result = service::runLab(service::canonicalLabSpec(spec), hooks);
+    printer.done();
+    return result;
+}
+
+json biaxialSummary(const json& result) {
+    const auto& stage = result["stages"][0];
+    return {{"status", result["status"]},
+            {"wall_seconds", result["wall_seconds"]},
+            {"particles", result["packing"]["particles"]},
+            {"peak_friction_deg",
+             stage.value("peak", json::object()).value("friction_angle_deg", json())},
+            {"measured_peak_friction_deg", stage["measured_peak"]["friction_angle_deg"]},
+            {"E_initial_MPa", stage.value("E_initial_MPa", json())},
+            {"E50_MPa", stage.value("E50_MPa", json())},
+            {"poisson_ratio", stage.value("poisson_ratio", json())},
+            {"max_inertial_number", stage["max_inertial_number"]},
+            {"strain_rate_per_s", stage["strain_rate_per_s"]},
+            {"steps", stage["shear_steps"].get<std::int64_t>() +
+                          stage["isotropic"]["steps"].get<std::int64_t>()}};
+}
+
+int bench(const BenchOptions& options) {
+    std::unique_ptr<db::Store> store;
+    if (!options.database.empty()) store = std::make_unique<db::Store>(options.database);
+    json out = json::object();
+    const bool quiet = options.json;
+    if (options.lab) {
+        const json biaxial = {
+            {"test", "biaxial"}, {"material", {{"friction_deg", 30}}}, {"confining_kPa", {100}}};
+        const json oedometer = {{"test", "oedometer"}, {"material", {{"friction_deg", 30}}}};
+        const auto b = labRun(biaxial, store.get(), quiet);
+        out["biaxial"] = biaxialSummary(b);
+        out["biaxial"]["study"] =
+            "phi_peak ~ 29 deg at phi_micro 30 deg (eq. 4.17); E_i 18.5 MPa "
+            "at 100 kPa (Table 4.5)";
+        const auto o = labRun(oedometer, store.get(), quiet);
+        out["oedometer"] = {{"status", o["status"]},
+                            {"reason", o["reason"]},
+                            {"wall_seconds", o["wall_seconds"]},
+                            {"stages", o["stages"].size()},
+                            {"kappa", o.value("kappa", json())},
+                            {"lambda", o.value("lambda", json())},
+                            {"preconsolidation_kPa", o.value("preconsolidation_kPa", json())},
+                            {"preconsolidation_from_strain_kPa",
+                             o.value("preconsolidation_from_strain_kPa", json())},
+                            {"void_ratio_1kPa", o["stages"][0]["void_ratio"]},
+                            {"study",
+                             "kappa 0.0006-0.0022, lambda 0.02-0.08, sigma_p 2.6-7.1 MPa; "
+                             "Yade e = 0.193 at 1 kPa, 0.067 at 4 MPa, -0.007 at 8 MPa"}};
+    } else if (options.quasiStatic) {
+        for (const double inertial : {1e-3, 1e-4}) {
+            const json spec = {{"test", "biaxial"},
+                               {"material", {{"friction_deg", 30}}},
+                               {"confining_kPa", {100}},
+                               {"inertial_number_max", inertial}};
+            std::ostringstream key;
+            key << "I_" << inertial;
+            out[key.str()] = biaxialSummary(labRun(spec, store.get(), quiet));
+        }
+        const auto a = out["I_0.001"]["peak_friction_deg"],
+                   b = out["I_0.0001"]["peak_friction_deg"];
+        if (a.is_number() && b.is_number())
+            out["peak_friction_difference_deg"] = a.get<double>() - b.get<double>();
+    } else {
+        if (options.only.empty() || options.only == "plane_strain")
+            out["plane_strain"] = planeStrainBench(options, store.get());
+        if (options.only.empty() || options.only == "3d") out["3d"] = threeDBench(options);
+    }
+    out["engine_version"] = service::engineVersion();
+    if (options.json) {
+        std::cout << out.dump(2) << "\n";
+        return 0;
+    }
+    for (const auto& [name, figures] : out.items()) {
+        if (!figures.is_object()) {
+            std::cout << name << ": " << figures << "\n";
+            continue;
+        }
+        std::cout << name << "\n";
+        for (const auto& [key, value] : figures.items())
+            std::cout << "  " << std::left << std::setw(28) << key << " " << value << "\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, int& exitCode) {
+    auto options = std::make_shared<BenchOptions>();
+    auto* command = app.add_subcommand(
+        "bench",
+        "Time the engine (particle-steps per second, ns per contact) and the full-size "
+        "laboratory runs; prints figures, asserts nothing");
+    command->add_flag("--json", options->json, "Print the figures as one JSON object");
+    command->add_flag("--lab", options->lab,
+                      "Time the study-sized biaxial test and the oedometer instead");
+    command->add_flag("--quasi-static", options->quasiStatic,
+                      "Compare the peak friction of the biaxial test at I = 1e-3 and 1e-4");
+    command->add_option("--steps", options->steps, "Timed steps")->capture_default_str();
+    command->add_option("--warmup", options->warmup, "Steps before timing")->capture_default_str();
+    command->add_option("--only", options->only, "plane_strain or 3d")
+        ->check(CLI::IsMember({"plane_strain", "3d"}));
+    command
+        ->add_option("--db", options->database, "SQLite store that caches packings (empty: none)")
+        ->capture_default_str();
+    command->callback([options, &exitCode] { exitCode = bench(*options); });
+}
+
+}  // namespace graincal::cli

@@ -1,0 +1,13 @@
+#pragma once
+// The subcommands of the graincal command line.
+
+#include <CLI/CLI.hpp>
+
+namespace graincal::cli {
+
+/// graincal run SPEC.json [--out RESULT.json] [--csv DIR] [--vtk DIR] ...
+void addRunCommand(CLI::App& app, int& exitCode);
+/// graincal bench [--json] [--lab] [--quasi-static] ...
+void addBenchCommand(CLI::App& app, int& exitCode);
+
+}  // namespace graincal::cli

@@ -1,0 +1,6 @@
+add_executable(lab_service_tests
+  lab_physics_test.cpp
+  lab_spec_test.cpp
+)
+target_link_libraries(lab_service_tests PRIVATE graincal_service GTest::gtest_main)
+gtest_discover_tests(lab_service_tests TEST_PREFIX "lab." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,127 @@
+// The virtual laboratory on small samples (a few hundred grains): the mechanics a soil engineer
+// expects of a dense sand, through the public JSON contract.
+#include "graincal/service/lab_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <map>
+#include <mutex>
+
+namespace graincal::service {
+namespace {
+
+using nlohmann::json;
+
+/// Packings generated once for the whole binary.
+LabHooks cachedPackings() {
+    static std::map<std::string, std::string> store;
+    static std::mutex guard;
+    LabHooks hooks;
+    hooks.loadPacking = [](const std::string& key) {
+        std::lock_guard lock(guard);
+        const auto it = store.find(key);
+        return it == store.end() ? std::string() : it->second;
+    };
+    hooks.storePacking = [](const StoredPacking& p) {
+        std::lock_guard lock(guard);
+        store[p.key] = p.text;
+    };
+    return hooks;
+}
+
+json smallSample() {
+    return {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.18}};
+}
+
+json biaxial(double frictionDeg, json confining, double strain = 0.1) {
+    const json spec = {{"test", "biaxial"},
+                       {"material", {{"friction_deg", frictionDeg}}},
+                       {"sample", smallSample()},
+                       {"confining_kPa", confining},
+                       {"axial_strain_max", strain}};
+    const json result = runLab(canonicalLabSpec(spec), cachedPackings());
+    EXPECT_EQ(result["status"], "ok") << result["reason"];
+    return result;
+}
+
+TEST(Biaxial, InterparticleFrictionRaisesThePeakFrictionAngleByMoreThanTenDegrees) {
+    const auto rough = biaxial(30, {100});
+    const auto smooth = biaxial(0, {100});
+    const double phiRough = rough["stages"][0]["peak"]["friction_angle_deg"];
+    const double phiSmooth = smooth["stages"][0]["peak"]["friction_angle_deg"];
+    EXPECT_GT(phiRough - phiSmooth, 10.0) << phiRough << " vs " << phiSmooth;
+    // The study: about 29 deg at 30 deg of interparticle friction (SPEC §3), a few at 0.
+    EXPECT_GT(phiRough, 22.0);
+    EXPECT_LT(phiRough, 36.0);
+    EXPECT_LT(rough["stages"][0]["max_inertial_number"].get<double>(), 1.001e-3);
+}
+
+TEST(Biaxial, DenseSampleDilatesAndStiffnessGrowsWithConfiningStress) {
+    const auto r = biaxial(30, {50, 200});
+    const auto& low = r["stages"][0];
+    const auto& high = r["stages"][1];
+    for (const auto& stage : {low, high}) {
+        EXPECT_LT(stage["curve"]["volumetric_strain"].back().get<double>(), 0.0)
+            << "no dilation at " << stage["confining_kPa"];
+        EXPECT_GT(stage["dilatancy_angle_deg"].get<double>(), 2.0);
+        EXPECT_GT(stage["fits"]["deviator"]["r2"].get<double>(), 0.7);
+    }
+    EXPECT_GT(high["E_initial_MPa"].get<double>(), low["E_initial_MPa"].get<double>());
+    EXPECT_GT(high["E50_MPa"].get<double>(), low["E50_MPa"].get<double>());
+    EXPECT_GT(high["peak"]["q_kPa"].get<double>(), 2.5 * low["peak"]["q_kPa"].get<double>());
+    // Cohesionless: the envelope goes near the origin.
+    EXPECT_LT(std::abs(r["envelope"]["peak"]["cohesion_kPa"].get<double>()), 10.0);
+    EXPECT_GT(r["janbu"]["n"].get<double>(), 0.0);
+}
+
+TEST(Biaxial, NoGrainEscapesAt500kPa) {
+    const auto r = biaxial(30, {500}, 0.05);
+    EXPECT_EQ(r["stages"][0]["status"], "ok") << r["stages"][0]["reason"];
+    EXPECT_NEAR(r["stages"][0]["curve"]["sigma3_kPa"].back().get<double>(), 500, 25);
+}
+
+TEST(Oedometer, StrainGrowsMonotonicallyWithStress) {
+    const json spec = {{"test", "oedometer"},
+                       {"sample", smallSample()},
+                       {"stages_kPa", {1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024}}};
+    const json r = runLab(canonicalLabSpec(spec), cachedPackings());
+    ASSERT_EQ(r["status"], "ok") << r["reason"];
+    const auto& stages = r["stages"];
+    ASSERT_EQ(stages.size(), 11u);
+    for (std::size_t k = 1; k < stages.size(); ++k) {
+        EXPECT_GT(stages[k]["strain"].get<double>(), stages[k - 1]["strain"].get<double>());
+        EXPECT_LT(stages[k]["void_ratio"].get<double>(), stages[k - 1]["void_ratio"].get<double>());
+        EXPECT_NEAR(stages[k]["stress_kPa"].get<double>(), stages[k]["goal_kPa"].get<double>(),
+                    0.011 * stages[k]["goal_kPa"].get<double>());
+    }
+    // K0 of a dense granular sample lies well below 1 (Jaky: 1 - sin phi ~ 0.5).
+    EXPECT_LT(stages.back()["K0"].get<double>(), 0.9);
+    EXPECT_GT(r["lambda_strain"].get<double>(), r["kappa_strain"].get<double>());
+}
+
+TEST(LabRun, AFailedRunSaysWhyAndKeepsWhatItHad) {
+    const json spec = {{"test", "oedometer"},
+                       {"sample", smallSample()},
+                       {"stages_kPa", {1, 1000, 100000}},
+                       {"numerics", {{"max_steps_per_stage", 1000}}}};
+    const json r = runLab(canonicalLabSpec(spec), cachedPackings());
+    EXPECT_EQ(r["status"], "failed");
+    EXPECT_NE(r["reason"].get<std::string>().find("no equilibrium"), std::string::npos)
+        << r["reason"];
+    EXPECT_LT(r["stages"].size(), 3u);
+}
+
+TEST(LabRun, CancellationStopsTheRunAndSaysSo) {
+    std::atomic<int> reports{0};
+    LabHooks hooks = cachedPackings();
+    hooks.progress = [&](const LabProgress&) { ++reports; };
+    hooks.cancelled = [&] { return reports > 3; };
+    const json spec = {{"test", "biaxial"}, {"sample", smallSample()}};
+    const json r = runLab(canonicalLabSpec(spec), hooks);
+    EXPECT_EQ(r["status"], "cancelled") << r["reason"];
+    EXPECT_LT(r["wall_seconds"].get<double>(), 30.0);
+}
+
+}  // namespace
+}  // namespace graincal::service
