@@ -1,0 +1,80 @@
+// The graincal HTTP API (service/server/openapi.json), same origin as the page. Every error
+// answer is {error, field?}; it comes back as an ApiError carrying both.
+
+const TOKEN_KEY = "graincal.token";
+
+export class ApiError extends Error {
+  constructor(status, message, field) {
+    super(message);
+    this.name = "ApiError";
+    this.status = status;
+    this.field = field ?? null;
+  }
+}
+
+function authorization() {
+  const token = globalThis.localStorage?.getItem(TOKEN_KEY);
+  return token ? { Authorization: `Bearer ${token}` } : {};
+}
+
+async function readJson(response) {
+  const text = await response.text();
+  if (!text) return null;
+  try {
+    return JSON.parse(text);
+  } catch {
+    return { error: text };
+  }
+}
+
+async function request(method, path, body, { retryWithToken = true } = {}) {
+  const headers = { Accept: "application/json", ...authorization() };
+  if (body !== undefined) headers["Content-Type"] = "application/json";
+  let response;
+  try {
+    response = await fetch(path, {
+      method,
+      headers,
+      body: body === undefined ? undefined : JSON.stringify(body),
+    });
+  } catch (error) {
+    throw new ApiError(0, `the server cannot be reached (${error.message})`);
+  }
+  const payload = await readJson(response);
+  // A server started with --token guards POST and DELETE; ask once, keep it for the session.
+  if (response.status === 401 && retryWithToken && globalThis.prompt) {
+    const token = globalThis.prompt("This graincal server needs its access token:");
+    if (token) {
+      globalThis.localStorage?.setItem(TOKEN_KEY, token.trim());
+      return request(method, path, body, { retryWithToken: false });
+    }
+  }
+  if (!response.ok) {
+    throw new ApiError(
+      response.status,
+      payload?.error ?? `${response.status} ${response.statusText}`,
+      payload?.field,
+    );
+  }
+  return { status: response.status, body: payload };
+}
+
+/** 202 {id, status} when queued or joined; 200 with the finished run when it was cached. */
+export const submitRun = (spec) => request("POST", "/api/runs", spec);
+
+export const getRun = async (id) => (await request("GET", `/api/runs/${id}`)).body;
+
+export async function listRuns({ status, kind, limit = 50, offset = 0 } = {}) {
+  const query = new URLSearchParams();
+  if (status) query.set("status", status);
+  if (kind) query.set("kind", kind);
+  query.set("limit", String(limit));
+  query.set("offset", String(offset));
+  return (await request("GET", `/api/runs?${query}`)).body;
+}
+
+export const cancelRun = (id) => request("DELETE", `/api/runs/${id}`);
+
+export const getHealth = async () => (await request("GET", "/api/health")).body;
+
+export const isActive = (status) => status === "queued" || status === "running";
