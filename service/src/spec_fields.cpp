@@ -19,9 +19,11 @@ std::string typeName(const nlohmann::json& v) {
 }  // namespace
 
 std::string Range::describe(const std::string& unit) const {
-    std::string text =
-        (lowOpen ? "(" : "[") + show(low) + ", " + show(high) + (highOpen ? ")" : "]");
-    return unit.empty() ? text : text + " " + unit;
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, bug 105329) on "literal" + string.
+    std::string text(lowOpen ? "(" : "[");
+    text.append(show(low)).append(", ").append(show(high)).append(highOpen ? ")" : "]");
+    if (!unit.empty()) text.append(" ").append(unit);
+    return text;
 }
 
 bool Range::contains(double v) const {
