@@ -97,7 +97,7 @@ LabPlan readLabSpec(const nlohmann::json& spec) {
         p.depth = sample.number("depth_mm", 15, {0, 1e4, true}, "mm") * mm;
     else if (sample.has("depth_mm"))
         throw SpecError("/sample/depth_mm", "is for 3D samples; plane strain has thickness_mm");
-    p.porosity = sample.number("porosity", threeD ? 0.38 : 0.16, {0, 1, true, true});
+    p.porosity = sample.number("porosity", threeD ? 0.40 : 0.16, {0, 1, true, true});
     Fields grading(sample.object("grading"), "/sample/grading");
     p.grading = readGrading(grading);
     sample.canonical()["grading"] = grading.finish();

@@ -176,19 +176,26 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
     }
     StateSummary state;
     std::int64_t relaxed = 0;
+    // A packing needs less than a test (whose first stage brings it to equilibrium anyway): it is
+    // done when the walls hold the stress and the porosity has stopped changing, which comes long
+    // before the last of the unbalanced force has died out in a frictionless packing.
+    double previousPorosity = sim.porosity();
     for (;;) {
-        sim.run(1000);
-        relaxed += 1000;
+        sim.run(2000);
+        relaxed += 2000;
         state = sim.summary();
         double error = 0.0;
         for (const int w : walls)
             error = std::max(error, std::abs(sim.wallStress(w) / spec.generationStress - 1.0));
+        const double porosity = sim.porosity();
+        const bool settled = std::abs(porosity - previousPorosity) < 2e-5;
+        previousPorosity = porosity;
         control.report({"packing: relaxing", 0.3 + 0.7 * std::min(1.0, double(relaxed) / 2e5)});
         if (sim.failed())
             throw LabError("packing failed while relaxing: " + sim.failure()->message);
         if (control.stopRequested()) throw LabError("cancelled on request");
-        // A packing needs less than a test: its first stage brings it to equilibrium anyway.
-        if ((state.unbalancedForce <= 0.02 && error <= 0.02) || relaxed >= spec.maxRelaxationSteps)
+        if ((error <= 0.02 && settled && state.unbalancedForce <= 0.05) ||
+            relaxed >= spec.maxRelaxationSteps)
             break;
     }
 

@@ -2,8 +2,8 @@
 // The tangential part shared by every law: an incremental spring on the accumulated tangential
 // displacement ξ (history kept per contact), a dashpot, and a Coulomb slider |F_t| ≤ μ F_n.
 // ξ is carried with the contact plane: in plane strain it is a scalar along the tangent ẑ × n,
-// which turns with n by construction; in 3D it is projected on the current tangent plane with
-// its length kept, and turned with the pair's mean spin about the normal.
+// which turns with n by construction; in 3D it is projected on the current tangent plane and
+// turned with the pair's mean spin about the normal.
 //
 // The slider's limit uses the elastic part of F_n (as Yade's Mindlin law). The viscous part
 // integrates to zero over an impact (its coefficient depends on δ only), so the tangential
@@ -43,16 +43,13 @@ struct TangentialSlider<3> {
     using Vec = Space<3>::Vec;
 
     /// Returns the tangential force on body 2; updates `shear`.
-    static Vec force(Vec& shear, const Vec& normal, const Vec& slipVelocity, const Vec& meanSpin,
-                     double stiffness, double damping, double friction, double elasticNormalForce,
-                     double dt) {
-        const double before = shear.squaredNorm();
-        if (before > 0.0) {
-            shear += (dt * meanSpin.dot(normal)) * normal.cross(shear);
-            shear -= shear.dot(normal) * normal;
-            const double after = shear.squaredNorm();
-            if (after > 0.0) shear *= std::sqrt(before / after);
-        }
+    [[gnu::always_inline]] static Vec force(Vec& shear, const Vec& normal, const Vec& slipVelocity,
+                                            const Vec& meanSpin, double stiffness, double damping,
+                                            double friction, double elasticNormalForce, double dt) {
+        // Projection without renormalising: the normal turns by ~1e-6 rad a step in a packing,
+        // so the length lost, (θ²/2)|ξ|, is ~1e-12 of it per step.
+        shear += (dt * meanSpin.dot(normal)) * normal.cross(shear);
+        shear -= shear.dot(normal) * normal;
         shear += slipVelocity * dt;
         Vec tangential = -stiffness * shear - damping * slipVelocity;
         const double limit = friction * elasticNormalForce;
