@@ -89,7 +89,6 @@ LabPlan readLabSpec(const nlohmann::json& spec) {
     Fields sample(top.object("sample"), "/sample");
     auto& p = plan.packing;
     p.mode = plan.mode;
-    p.material = grains;
     p.wallStiffnessFactor = wallFactor;
     p.width = sample.number("width_mm", threeD ? 15 : 50, {0, 1e4, true}, "mm") * mm;
     p.height = sample.number("height_mm", threeD ? 30 : 100, {0, 1e4, true}, "mm") * mm;
@@ -175,17 +174,16 @@ LabPlan readLabSpec(const nlohmann::json& spec) {
         throw SpecError(pointerFor(e.field()), e.what());
     }
 
-    plan.packingKey = {
-        {"mode", mode},
-        {"sample", plan.canonical["sample"]},
-        {"grain_elasticity",
-         {{"E_MPa", plan.canonical["material"]["E_MPa"]},
-          {"poisson", plan.canonical["material"]["poisson"]},
-          {"density_kg_m3", plan.canonical["material"]["density_kg_m3"]},
-          {"restitution_normal", plan.canonical["material"]["restitution_normal"]},
-          {"restitution_tangential", plan.canonical["material"]["restitution_tangential"]}}},
-        {"walls_stiffness_factor", wallFactor},
-        {"engine_version", engineVersion()}};
+    // A packing is geometry: it is generated with reference grains (the study's elasticity, the
+    // spec's density), so every stiffness a calibration tries shares one, as all the study's
+    // tests shared one packing.
+    plan.packing.material = Material{};
+    plan.packing.material.density = grains.density;
+    plan.packingKey = {{"mode", mode},
+                       {"sample", plan.canonical["sample"]},
+                       {"density_kg_m3", plan.canonical["material"]["density_kg_m3"]},
+                       {"walls_stiffness_factor", wallFactor},
+                       {"engine_version", engineVersion()}};
     return plan;
 }
 
