@@ -9,6 +9,7 @@ add_library(graincal_service STATIC
   src/outputs.cpp
   src/packing_source.cpp
   src/spec_fields.cpp
+  src/stored_packings.cpp
 )
 target_include_directories(graincal_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

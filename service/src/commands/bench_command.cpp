@@ -11,6 +11,7 @@
 #include "graincal/db/store.hpp"
 #include "graincal/engine/lab/sample.hpp"
 #include "graincal/service/lab_runner.hpp"
+#include "graincal/service/stored_packings.hpp"
 #include "lab_spec.hpp"
 #include "packing_source.hpp"
 #include "progress_printer.hpp"
@@ -83,15 +84,7 @@ json timeSteps(Simulation<D>& sim, std::int64_t warmup, std::int64_t steps) {
 
 service::LabHooks packingCache(db::Store* store) {
     service::LabHooks hooks;
-    if (!store) return hooks;
-    hooks.loadPacking = [store](const std::string& key) {
-        const auto found = store->getPacking(key);
-        return found ? found->packing.data : std::string();
-    };
-    hooks.storePacking = [store](const service::StoredPacking& p) {
-        store->putPacking({p.key, service::engineVersion(), p.specJson, p.text,
-                           std::int64_t(p.particles), p.porosity, p.coordinationNumber});
-    };
+    if (store) service::usePackingStore(hooks, *store);
     return hooks;
 }
 

@@ -2,6 +2,7 @@
 #include "graincal/db/store.hpp"
 #include "graincal/service/lab_runner.hpp"
 #include "graincal/service/outputs.hpp"
+#include "graincal/service/stored_packings.hpp"
 #include "progress_printer.hpp"
 
 #include <fstream>
@@ -62,14 +63,7 @@ int run(const RunOptions& options) {
     std::unique_ptr<db::Store> store;
     if (!options.noCache) {
         store = std::make_unique<db::Store>(options.database);
-        hooks.loadPacking = [&](const std::string& key) {
-            const auto found = store->getPacking(key);
-            return found ? found->packing.data : std::string();
-        };
-        hooks.storePacking = [&](const service::StoredPacking& p) {
-            store->putPacking({p.key, service::engineVersion(), p.specJson, p.text,
-                               std::int64_t(p.particles), p.porosity, p.coordinationNumber});
-        };
+        service::usePackingStore(hooks, *store);
     }
     std::vector<std::filesystem::path> files;
     if (!options.vtk.empty()) {
