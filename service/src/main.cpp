@@ -1,5 +1,6 @@
 // graincal: the command line.
 #include "commands/commands.hpp"
+#include "graincal/server/serve_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -9,6 +10,7 @@ int main(int argc, char** argv) {
     int exitCode = 0;
     graincal::cli::addRunCommand(app, exitCode);
     graincal::cli::addBenchCommand(app, exitCode);
+    graincal::server::addServeCommand(app);
     CLI11_PARSE(app, argc, argv);
     return exitCode;
 }

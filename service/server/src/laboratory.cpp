@@ -1,0 +1,15 @@
+#include "graincal/server/laboratory.hpp"
+
+namespace graincal::server {
+
+Laboratory serviceLaboratory() {
+    return {
+        .canonicalSpec = service::canonicalLabSpec,
+        .testKind = service::testKind,
+        .engineVersion = service::engineVersion(),
+        .run = [](const nlohmann::json& canonicalSpec,
+                  const service::LabHooks& hooks) { return service::runLab(canonicalSpec, hooks); },
+    };
+}
+
+}  // namespace graincal::server

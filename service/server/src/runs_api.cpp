@@ -1,0 +1,149 @@
+#include "runs_api.hpp"
+
+#include <algorithm>
+
+#include "json_response.hpp"
+#include "request_body.hpp"
+#include "request_parameters.hpp"
+#include "run_counts.hpp"
+#include "run_json.hpp"
+
+namespace graincal::server {
+namespace {
+
+// Kinds are short identifiers ("triaxial"); a filter that could not be one is a mistake.
+bool looksLikeKind(const std::string& kind) {
+    return !kind.empty() && kind.size() <= 64 && std::ranges::all_of(kind, [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    });
+}
+
+db::RunRequest toRunRequest(const Laboratory& laboratory, const nlohmann::json& spec) {
+    try {
+        const nlohmann::json canonical = laboratory.canonicalSpec(spec);
+        return {.specJson = canonical.dump(),
+                .engineVersion = laboratory.engineVersion,
+                .kind = laboratory.testKind(canonical)};
+    } catch (const service::SpecError& error) {
+        throw ApiError(400, error.what(), error.field());
+    } catch (const nlohmann::json::exception& error) {
+        throw ApiError(400, std::string("the spec does not fit the laboratory: ") + error.what());
+    }
+}
+
+nlohmann::json acceptance(const db::RunSubmission& submission) {
+    return {{"id", submission.run.id},
+            {"status", std::string(db::statusName(submission.run.status))},
+            {"deduplicated", submission.origin == db::RunOrigin::deduplicated}};
+}
+
+}  // namespace
+
+RunsApi::RunsApi(db::Store& store, WorkerPool& workers, const Laboratory& laboratory,
+                 std::int64_t queueLimit)
+    : store_(store), workers_(workers), laboratory_(laboratory), queueLimit_(queueLimit) {}
+
+void RunsApi::addRoutes(Router& router) {
+    router.add("POST", "/api/runs",
+               [this](const auto& request, auto& response, const PathParameters&) {
+                   submit(request, response);
+               });
+    router.add("GET", "/api/runs",
+               [this](const auto& request, auto& response, const PathParameters&) {
+                   list(request, response);
+               });
+    router.add("GET", "/api/runs/{id}",
+               [this](const auto&, auto& response, const PathParameters& parameters) {
+                   show(response, parseId(parameters[0], "run"));
+               });
+    router.add("DELETE", "/api/runs/{id}",
+               [this](const auto&, auto& response, const PathParameters& parameters) {
+                   cancel(response, parseId(parameters[0], "run"));
+               });
+}
+
+void RunsApi::submit(const httplib::Request& request, httplib::Response& response) {
+    // The body first: a form-encoded one would otherwise reach us as query parameters.
+    const nlohmann::json spec = parseJsonObjectBody(request);
+    checkQueryParameters(request, {});
+    const db::RunRequest runRequest = toRunRequest(laboratory_, spec);
+    // A cached run is answered even when the queue is full: it costs nothing to run.
+    if (std::optional<db::RunRecord> cached = store_.findCachedRun(runRequest)) {
+        sendJson(response, 200, runToJson(*cached, RunView::full));
+        return;
+    }
+    const db::RunSubmission submission = admit(runRequest);
+    if (submission.origin == db::RunOrigin::cached) {
+        sendJson(response, 200, runToJson(submission.run, RunView::full));
+        return;
+    }
+    if (submission.origin == db::RunOrigin::created) workers_.wake();
+    response.set_header("Location", "/api/runs/" + std::to_string(submission.run.id));
+    sendJson(response, 202, acceptance(submission));
+}
+
+db::RunSubmission RunsApi::admit(const db::RunRequest& request) {
+    std::lock_guard lock(admission_);
+    const std::int64_t queued = countRuns(store_, db::JobStatus::queued);
+    if (queued >= queueLimit_) {
+        throw ApiError(429, "the queue is full (" + std::to_string(queued) +
+                                " runs waiting, limit " + std::to_string(queueLimit_) +
+                                "); submit again when some have run");
+    }
+    return store_.submitRun(request);
+}
+
+void RunsApi::show(httplib::Response& response, std::int64_t runId) {
+    const std::optional<db::RunRecord> run = store_.getRun(runId);
+    if (!run) throw ApiError(404, "no run " + std::to_string(runId));
+    sendJson(response, 200, runToJson(*run, RunView::full));
+}
+
+void RunsApi::list(const httplib::Request& request, httplib::Response& response) {
+    checkQueryParameters(request, {"status", "kind", "limit", "offset"});
+    db::RunFilter filter;
+    filter.paging = pagingParameters(request);
+    if (const std::optional<std::string> status = queryParameter(request, "status")) {
+        filter.status = db::parseJobStatus(*status);
+        if (!filter.status) {
+            throw ApiError(400, "status must be queued, running, ok, failed or cancelled, got '" +
+                                    *status + "'");
+        }
+    }
+    if (std::optional<std::string> kind = queryParameter(request, "kind")) {
+        if (!looksLikeKind(*kind)) {
+            throw ApiError(400, "kind is a lowercase name such as triaxial, got '" + *kind + "'");
+        }
+        filter.kind = std::move(kind);
+    }
+    const db::Page<db::RunRecord> page = store_.listRuns(filter);
+    nlohmann::json items = nlohmann::json::array();
+    for (const db::RunRecord& run : page.items)
+        items.push_back(runToJson(run, RunView::summary));
+    sendJson(response, 200,
+             {{"items", std::move(items)},
+              {"total", page.total},
+              {"limit", filter.paging.limit},
+              {"offset", filter.paging.offset}});
+}
+
+void RunsApi::cancel(httplib::Response& response, std::int64_t runId) {
+    switch (store_.cancelRun(runId)) {
+        case db::CancelOutcome::cancelled:
+            show(response, runId);
+            return;
+        case db::CancelOutcome::requested:
+            workers_.cancel(runId);
+            sendJson(response, 202,
+                     {{"id", runId}, {"status", "running"}, {"cancel_requested", true}});
+            return;
+        case db::CancelOutcome::alreadyFinished:
+            throw ApiError(409,
+                           "run " + std::to_string(runId) + " already finished as " +
+                               std::string(db::statusName(store_.getRun(runId).value().status)));
+        case db::CancelOutcome::notFound:
+            throw ApiError(404, "no run " + std::to_string(runId));
+    }
+}
+
+}  // namespace graincal::server

@@ -1,0 +1,11 @@
+#pragma once
+// The server's diagnostics go to stderr, one whole line at a time, so lines written by worker
+// and handler threads at once do not interleave.
+
+#include <string_view>
+
+namespace graincal::server {
+
+void logLine(std::string_view message);
+
+}  // namespace graincal::server

@@ -1,0 +1,62 @@
+#pragma once
+// The job queue's workers: a fixed number of threads, each claiming the oldest queued run from
+// the store and running it (run_execution.hpp). The queue itself is the runs table, so a
+// restart loses nothing and every claim is atomic in SQLite; the pool only decides when to
+// look. Idle workers sleep on a condition variable woken by each submission, and also look
+// every few seconds in case a run was queued from outside this process.
+//
+// Draining: drain() stops new claims, waits up to the grace period for running runs, then
+// raises `interrupted` on the rest and joins the threads. Interrupted runs stay `running` in the
+// store; the server re-queues them once no worker is left (Store::requeueInterruptedRuns).
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "graincal/db/store.hpp"
+#include "graincal/server/laboratory.hpp"
+#include "run_execution.hpp"
+
+namespace graincal::server {
+
+class WorkerPool {
+  public:
+    WorkerPool(db::Store& store, const Laboratory& laboratory,
+               std::chrono::milliseconds progressInterval);
+    ~WorkerPool();
+    WorkerPool(const WorkerPool&) = delete;
+    WorkerPool& operator=(const WorkerPool&) = delete;
+
+    void start(int workers);
+    /// A run was queued: wake one sleeping worker.
+    void wake();
+    /// Tells the worker running this run, if it is one of ours, to stop it.
+    void cancel(std::int64_t runId);
+    void drain(std::chrono::milliseconds grace);
+
+    int size() const { return static_cast<int>(threads_.size()); }
+
+  private:
+    void work();
+    bool waitForWork(std::uint64_t submissionsSeen, std::chrono::milliseconds timeout);
+
+    db::Store& store_;
+    const Laboratory& laboratory_;
+    std::chrono::milliseconds progressInterval_;
+
+    std::mutex mutex_;
+    std::condition_variable wakeup_;    // submissions and stopping
+    std::condition_variable finished_;  // a run left active_
+    bool stopping_ = false;
+    bool interrupting_ = false;
+    std::uint64_t submissions_ = 0;
+    std::map<std::int64_t, std::shared_ptr<RunSignals>> active_;
+    std::vector<std::thread> threads_;
+};
+
+}  // namespace graincal::server

@@ -1,0 +1,34 @@
+# The HTTP service's tests: real servers on loopback ports and real SQLite files in temporary
+# directories, with a small deterministic laboratory in place of the DEM one.
+find_package(SQLite3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(server_test_laboratory STATIC test_laboratory.cpp)
+target_link_libraries(server_test_laboratory PUBLIC graincal_server)
+
+# The serve command with the test laboratory, for the tests that kill and restart a process.
+add_executable(server_test_main server_test_main.cpp)
+target_link_libraries(server_test_main PRIVATE server_test_laboratory CLI11::CLI11)
+
+add_library(server_test_support STATIC load_generator.cpp server_test_support.cpp)
+target_link_libraries(server_test_support PUBLIC server_test_laboratory GTest::gtest
+                                          PRIVATE SQLite::SQLite3)
+
+add_executable(server_tests
+  access_test.cpp
+  hostile_requests_test.cpp
+  job_queue_test.cpp
+  load_test.cpp
+  process_test.cpp
+  runs_api_test.cpp
+  static_files_test.cpp
+)
+target_link_libraries(server_tests PRIVATE server_test_support GTest::gtest_main)
+target_compile_definitions(server_tests
+  PRIVATE GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>")
+add_dependencies(server_tests server_test_main)
+gtest_discover_tests(server_tests TEST_PREFIX "server.")
+
+# Latency under load (p50, p99); built, never run by the suite.
+add_executable(server_bench server_bench.cpp)
+target_link_libraries(server_bench PRIVATE server_test_support CLI11::CLI11)
