@@ -172,19 +172,25 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
         if (planeStrain) {
             const auto soil =
                 opt::elasticityFromBiaxialSlopes(initialModulus, -poisson / (1 - poisson));
+            const double e50 =
+                deviator.quality.ok ? f.secantModulus50Pa * (1 - poisson * poisson) : NAN;
             elasticity = {{"young_modulus_MPa", finite(soil.youngModulusPa / MPa)},
+                          {"young_modulus_50_MPa", finite(e50 / MPa)},
                           {"poisson_ratio", finite(soil.poissonRatio)},
                           {"plane_strain_modulus_MPa", initialModulus / MPa},
                           {"oedometric_modulus_MPa", finite(soil.oedometricModulusPa / MPa)},
                           {"ok", soil.ok},
                           {"note",
-                           "E_initial_MPa is the slope dq/de1 of the plane-strain test, "
-                           "E/(1 - nu^2); young_modulus_MPa is the soil's E, with nu from "
-                           "de3/de1 = -nu/(1 - nu) (the initial slope of the volumetric curve, "
-                           "(1 - 2 nu)/(1 - nu))"}};
+                           "E_initial_MPa and E50_MPa are slopes of q against e1 in plane "
+                           "strain, E/(1 - nu^2) for an elastic soil; young_modulus_MPa and "
+                           "young_modulus_50_MPa are the soil's E (initial tangent and secant at "
+                           "half the peak), with nu from de3/de1 = -nu/(1 - nu), the initial "
+                           "slope (1 - 2 nu)/(1 - nu) of the volumetric curve"}};
             if (!soil.ok) elasticity["message"] = soil.message;
         } else {
             elasticity = {{"young_modulus_MPa", initialModulus / MPa},
+                          {"young_modulus_50_MPa",
+                           deviator.quality.ok ? finite(f.secantModulus50Pa / MPa) : json()},
                           {"poisson_ratio", finite(poisson)},
                           {"note",
                            "triaxial: E is the initial slope dq/de1, nu from the initial "
