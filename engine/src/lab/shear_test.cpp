@@ -153,11 +153,27 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     double nextRecord = fine;
     std::ostringstream shearPhase;
     shearPhase << "shear " << kPa << " kPa";
+    // A record every so much strain, and also whenever q has risen 5 % of σ_c above the highest
+    // recorded: stiff grains reach their peak within a few hundredths of a percent, and the
+    // initial modulus must still be read from several points on the way up. (Only rises count:
+    // the stick-slip after the peak would otherwise trigger records all the time.)
+    const double stressStep = 0.05 * confining;
+    auto deviator = [&] {
+        double sigma3 = 0.0;
+        for (int a = 0; a < axial; ++a)
+            sigma3 += sample.stress(a);
+        return sample.stress(axial) - sigma3 / axial;
+    };
+    double highestDeviator = 0.0;
     for (;;) {
         const double strain = 1.0 - sim.extent(axial) / height0;
-        if (strain >= nextRecord - 1e-12 || strain >= spec.axialStrainMax) {
+        const double q = deviator();
+        if (strain >= nextRecord - 1e-12 || strain >= spec.axialStrainMax ||
+            q >= highestDeviator + stressStep) {
             record(strain);
-            nextRecord += interval(nextRecord);
+            highestDeviator = std::max(highestDeviator, q);
+            while (nextRecord <= strain + 1e-12)
+                nextRecord += interval(nextRecord);
             control.report(
                 {shearPhase.str(),
                  startFraction + fractionSpan * (0.1 + 0.9 * strain / spec.axialStrainMax),
@@ -166,11 +182,11 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         takeDueSnapshots(strain);
         if (strain >= spec.axialStrainMax || sim.failed()) break;
         if (cancelIfRequested(sim, control)) break;
-        // Steps to the next record, in a few chunks so progress and cancellation stay live.
+        // Steps to the next strain record, in chunks short enough to see q move.
         driveWalls(strain);
         const double toNext = std::max(0.0, std::min(nextRecord, spec.axialStrainMax) - strain);
         const auto steps = std::int64_t(std::ceil(toNext / (rateAt(strain) * sim.timeStep())));
-        sim.run(std::clamp<std::int64_t>(steps, 1, 5000));
+        sim.run(std::clamp<std::int64_t>(steps, 1, 500));
     }
     stage.shearSteps = sim.steps() - shearStart;
     stage.timeStep = sim.timeStep();
