@@ -1,13 +1,27 @@
 # Curve interpretation: the study's models and the laboratory constructions, fitted to the curves
-# the virtual laboratory produces. Pure numerics: no engine, db or service.
+# the virtual laboratory produces; designs of sweeps, micro-macro correlations and the
+# calibration (inverse design against a VirtualLaboratory). Pure numerics: no engine, db or
+# service.
 find_package(NLopt REQUIRED)
 
 add_library(graincal_optimizer STATIC
+  src/calibration.cpp
+  src/calibration_explanation.cpp
+  src/calibration_measurements.cpp
+  src/calibration_objective.cpp
+  src/calibration_search.cpp
+  src/calibration_space.cpp
+  src/calibration_surrogate.cpp
+  src/calibration_validation.cpp
+  src/calibration_verdict.cpp
+  src/calibration_verification.cpp
   src/compression_indices.cpp
+  src/correlations.cpp
   src/curve_extrema.cpp
   src/curve_sketch.cpp
   src/deviator_fit.cpp
   src/deviator_model.cpp
+  src/design.cpp
   src/dilatancy.cpp
   src/fit_quality.cpp
   src/initial_slope.cpp
@@ -19,6 +33,7 @@ add_library(graincal_optimizer STATIC
   src/oedometer.cpp
   src/pacheco_silva.cpp
   src/plane_strain_elasticity.cpp
+  src/rational_saturation.cpp
   src/soft_grains.cpp
   src/spikes.cpp
   src/validation.cpp

@@ -1,5 +1,9 @@
 add_executable(optimizer_tests
+  calibration_request_test.cpp
+  calibration_test.cpp
   compression_indices_test.cpp
+  correlations_test.cpp
+  design_test.cpp
   deviator_fit_test.cpp
   dilatancy_test.cpp
   initial_slope_test.cpp

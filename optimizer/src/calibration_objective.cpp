@@ -1,0 +1,147 @@
+#include "calibration_objective.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace graincal::optimizer::detail {
+
+std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request) {
+    const CalibrationTargets& t = request.targets;
+    const CalibrationTolerances& tol = request.tolerances;
+    std::vector<TargetSpec> specs;
+    if (t.peakFrictionDeg) {
+        specs.push_back({TargetKind::PeakFriction, "friction_deg", *t.peakFrictionDeg,
+                         tol.frictionDeg, tol.frictionWeight, t.modulusDefinition});
+    }
+    if (t.residualFrictionDeg) {
+        specs.push_back({TargetKind::ResidualFriction, "residual_friction_deg",
+                         *t.residualFrictionDeg, tol.frictionDeg, tol.frictionWeight,
+                         t.modulusDefinition});
+    }
+    if (t.youngModulusPa) {
+        specs.push_back({TargetKind::Modulus, "E_MPa", *t.youngModulusPa, tol.modulusRelative,
+                         tol.modulusWeight, t.modulusDefinition});
+    }
+    if (t.poissonRatio) {
+        specs.push_back({TargetKind::Poisson, "poisson", *t.poissonRatio, tol.poisson,
+                         tol.poissonWeight, t.modulusDefinition});
+    }
+    return specs;
+}
+
+std::optional<double> observedValue(const TargetSpec& target, const MacroResponse& response) {
+    if (!response.ok) return std::nullopt;
+    double value = 0.0;
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+            value = response.peakFrictionDeg;
+            break;
+        case TargetKind::ResidualFriction:
+            value = response.residualFrictionDeg;
+            break;
+        case TargetKind::Modulus:
+            value = target.modulus == ModulusDefinition::Initial ? response.initialModulusPa
+                                                                 : response.secantModulus50Pa;
+            if (!(value > 0.0)) return std::nullopt;
+            break;
+        case TargetKind::Poisson:
+            value = response.poissonRatio;
+            break;
+    }
+    if (!std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
+double normalisedError(const TargetSpec& target, double value) {
+    if (target.kind == TargetKind::Modulus) {
+        return std::log(value / target.value) / std::log1p(target.tolerance);
+    }
+    return (value - target.value) / target.tolerance;
+}
+
+double reportedError(const TargetSpec& target, double value) {
+    if (target.kind == TargetKind::Modulus) return value / target.value - 1.0;
+    return value - target.value;
+}
+
+bool withinTolerance(const TargetSpec& target, double value) {
+    return std::isfinite(value) &&
+           std::abs(reportedError(target, value)) <= target.tolerance * (1.0 + 1e-12);
+}
+
+double weightedError(std::span<const TargetSpec> targets, std::span<const double> values) {
+    double sum = 0.0;
+    double weights = 0.0;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        if (!calibrated(targets[i])) continue;
+        const double e = normalisedError(targets[i], values[i]);
+        sum += targets[i].weight * e * e;
+        weights += targets[i].weight;
+    }
+    return std::sqrt(sum / weights);
+}
+
+std::string describeValue(const TargetSpec& target, double value) {
+    char buffer[48];
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+        case TargetKind::ResidualFriction:
+            std::snprintf(buffer, sizeof buffer, "%.1f°", value);
+            break;
+        case TargetKind::Modulus:
+            return describeModulus(value);
+        case TargetKind::Poisson:
+            std::snprintf(buffer, sizeof buffer, "%.3f", value);
+            break;
+    }
+    return buffer;
+}
+
+std::string describeModulus(double pa) {
+    char buffer[48];
+    if (pa >= 1e12) {
+        std::snprintf(buffer, sizeof buffer, "%.0f GPa", pa / 1e9);
+    } else if (pa >= 1e9) {
+        std::snprintf(buffer, sizeof buffer, "%.3g GPa", pa / 1e9);
+    } else if (pa >= 1e6) {
+        std::snprintf(buffer, sizeof buffer, "%.3g MPa", pa / 1e6);
+    } else {
+        std::snprintf(buffer, sizeof buffer, "%.3g kPa", pa / 1e3);
+    }
+    return buffer;
+}
+
+std::string describeDifference(const TargetSpec& target, double difference) {
+    // Round-off (the scatter of identical replicates) reads as zero.
+    if (std::abs(difference) < 1e-9) difference = 0.0;
+    char buffer[48];
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+        case TargetKind::ResidualFriction:
+            std::snprintf(buffer, sizeof buffer, "%.3g°", difference);
+            break;
+        case TargetKind::Modulus:
+            std::snprintf(buffer, sizeof buffer, "%.3g %%", 100.0 * difference);
+            break;
+        case TargetKind::Poisson:
+            std::snprintf(buffer, sizeof buffer, "%.3g", difference);
+            break;
+    }
+    return buffer;
+}
+
+std::string describeTarget(const TargetSpec& target) {
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+            return "peak friction";
+        case TargetKind::ResidualFriction:
+            return "residual friction";
+        case TargetKind::Modulus:
+            return target.modulus == ModulusDefinition::Initial ? "E_initial" : "E50";
+        case TargetKind::Poisson:
+            return "Poisson's ratio";
+    }
+    return "target";
+}
+
+}  // namespace graincal::optimizer::detail

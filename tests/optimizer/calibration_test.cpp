@@ -1,0 +1,407 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "graincal/optimizer/calibration.hpp"
+#include "synthetic_laboratory.hpp"
+
+namespace graincal::optimizer {
+namespace {
+
+using testing::SyntheticLaboratory;
+using testing::SyntheticModel;
+
+constexpr double kReferencePa = 100e3;
+
+/// Targets the synthetic model produces at known parameters.
+CalibrationRequest requestFor(const SyntheticModel& model, const ParticleParameters& truth) {
+    CalibrationRequest r;
+    r.targets.peakFrictionDeg = model.peakFriction(truth);
+    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
+    r.targets.modulusDefinition = ModulusDefinition::Secant50;
+    r.targets.poissonRatio = model.poisson(truth);
+    r.targets.referenceConfiningPa = kReferencePa;
+    r.budget.maxRuns = 20;
+    r.budget.replicates = 3;
+    return r;
+}
+
+const TargetOutcome& outcome(const CalibrationResult& result, const std::string& name) {
+    for (const TargetOutcome& o : result.targets) {
+        if (o.name == name) return o;
+    }
+    throw std::runtime_error("no target " + name);
+}
+
+void expectAllWithinTolerance(const CalibrationResult& result) {
+    for (const TargetOutcome& o : result.targets) {
+        EXPECT_TRUE(o.withinTolerance)
+            << o.name << " verified " << o.verified << " against " << o.target;
+        EXPECT_LE(std::abs(o.error), o.tolerance) << o.name;
+        EXPECT_TRUE(o.reachable) << o.name;
+    }
+}
+
+ParticleParameters truth() {
+    ParticleParameters p;
+    p.frictionDeg = 35.0;
+    p.youngModulusPa = 2e9;
+    p.poissonRatio = 0.25;
+    p.rollingResistance = 0.0;
+    return p;
+}
+
+TEST(Calibration, RecoversKnownParametersOfSyntheticModelInFewRuns) {
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request = requestFor(model, truth());
+    // Tight enough that meeting them pins the parameters down (dφ_peak/dφ_μ ≈ 0.4 at 35°).
+    request.tolerances.frictionDeg = 0.5;
+    request.tolerances.modulusRelative = 0.05;
+    request.tolerances.poisson = 0.02;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    EXPECT_NEAR(result.parameters.frictionDeg, 35.0, 1.5);
+    EXPECT_NEAR(result.parameters.youngModulusPa / 2e9, 1.0, 0.10);
+    expectAllWithinTolerance(result);
+    EXPECT_LE(result.runsUsed, 20);
+    EXPECT_EQ(result.runsUsed, lab.newRuns());
+    EXPECT_EQ(result.verification.size(), 3u);
+    EXPECT_NEAR(result.stiffnessExponent, 1.0 / 3.0, 0.05);
+    // The surrogate's prediction stands next to the DEM mean, and is close to it.
+    EXPECT_NEAR(outcome(result, "friction_deg").predicted, outcome(result, "friction_deg").verified,
+                0.5);
+    EXPECT_NE(result.explanation.find("Converged"), std::string::npos);
+    std::printf("[ runs     ] exact targets: %d new runs, %d verifications\n", result.runsUsed,
+                result.iterations);
+}
+
+TEST(Calibration, ConvergesWithinToleranceOnNoisyReplicates) {
+    SyntheticModel model;
+    model.frictionNoiseDeg = 0.3;
+    model.modulusNoise = 0.03;
+    model.poissonNoise = 0.01;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request = requestFor(SyntheticModel{}, truth());
+    request.budget.maxRuns = 25;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    expectAllWithinTolerance(result);
+    EXPECT_NEAR(result.parameters.frictionDeg, 35.0, 4.0);
+    EXPECT_NEAR(result.parameters.youngModulusPa / 2e9, 1.0, 0.25);
+    EXPECT_LE(result.runsUsed, 25);
+    // Replicates scatter, and the scatter is reported.
+    EXPECT_GT(outcome(result, "friction_deg").scatter, 0.0);
+    EXPECT_EQ(outcome(result, "friction_deg").verifiedRuns, 3);
+    std::printf("[ runs     ] noisy targets: %d new runs, %d verifications\n", result.runsUsed,
+                result.iterations);
+}
+
+TEST(Calibration, AMissWithinTheScatterIsSettledOnMorePackings) {
+    // The parameters are fixed at the truth, so only more packings can tell noise from a real
+    // miss: packings 1–3 give ν 0.012 high on average (scatter 0.01), packings 4–6 as much low.
+    class Scattered : public SyntheticLaboratory {
+      public:
+        std::vector<Measurement> measure(const std::vector<MeasurementRequest>& r) override {
+            static constexpr double kOffset[] = {0.002, 0.012, 0.022, -0.022, -0.012, -0.002};
+            std::vector<Measurement> out = SyntheticLaboratory::measure(r);
+            for (Measurement& m : out)
+                m.response.poissonRatio += kOffset[(m.request.seed - 1) % 6];
+            return out;
+        }
+    };
+    Scattered lab;
+    CalibrationRequest request = requestFor(lab.model(), truth());
+    request.tolerances.poisson = 0.01;
+    request.bounds.frictionDeg[0] = request.bounds.frictionDeg[1] = truth().frictionDeg;
+    request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = truth().youngModulusPa;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    EXPECT_EQ(result.verification.size(), 6u);
+    EXPECT_EQ(outcome(result, "poisson").verifiedRuns, 6);
+    EXPECT_NEAR(outcome(result, "poisson").error, 0.0, 1e-12);
+    EXPECT_EQ(result.runsUsed, 6);
+}
+
+TEST(Calibration, ConvergesWhenTheModelIsNotTheSurrogatesTrend) {
+    // A stiffness exponent of 0.45, a friction law unlike the study's and a stiffness that
+    // grows with φ_μ unlike the trend's s: the verification loop has to correct the trend.
+    SyntheticModel model;
+    model.stiffnessExponent = 0.45;
+    model.frictionBaseDeg = 12.0;
+    model.frictionGainDeg = 30.0;
+    model.frictionSaturationDeg = 8.0;
+    SyntheticLaboratory lab(model);
+    ParticleParameters p = truth();
+    p.frictionDeg = 22.0;
+    p.youngModulusPa = 30e9;
+    CalibrationRequest request = requestFor(model, p);
+    request.targets.poissonRatio.reset();
+    request.targets.modulusDefinition = ModulusDefinition::Initial;
+    request.targets.youngModulusPa = 1.8 * model.secantModulus(p, kReferencePa);
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    expectAllWithinTolerance(result);
+    EXPECT_LE(result.runsUsed, 20);
+    EXPECT_NEAR(result.stiffnessExponent, 0.45, 0.05);
+    std::printf("[ runs     ] m = 0.45 model: %d new runs\n", result.runsUsed);
+}
+
+TEST(Calibration, FrictionAboveSmoothSpheresIsInfeasibleWithoutRollingResistance) {
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request;
+    request.targets.peakFrictionDeg = 46.0;  // the model gives at most 40.6° (φ_μ = 89°)
+    request.targets.youngModulusPa = 60e6;
+    request.budget.maxRuns = 30;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
+    EXPECT_FALSE(outcome(result, "friction_deg").reachable);
+    EXPECT_TRUE(outcome(result, "E_MPa").reachable);
+    EXPECT_TRUE(outcome(result, "E_MPa").withinTolerance) << result.explanation;
+    // The nearest reachable answer: as much friction as the bounds give.
+    EXPECT_GT(result.parameters.frictionDeg, 85.0);
+    EXPECT_NEAR(outcome(result, "friction_deg").reachableMax, 40.6, 0.5);
+    EXPECT_NE(result.explanation.find("rolling resistance"), std::string::npos);
+    EXPECT_NE(result.explanation.find("bounds.rolling_resistance"), std::string::npos);
+    EXPECT_LE(result.runsUsed, 30);
+    std::printf("[ runs     ] infeasible friction: %d new runs\n", result.runsUsed);
+}
+
+TEST(Calibration, RollingResistanceReachesFrictionAboveSmoothSpheres) {
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request;
+    request.targets.peakFrictionDeg = 46.0;
+    request.targets.youngModulusPa = 60e6;
+    request.bounds.rollingResistance[1] = 0.3;
+    request.budget.maxRuns = 30;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    expectAllWithinTolerance(result);
+    EXPECT_GT(result.parameters.rollingResistance, 0.0);
+    EXPECT_LE(result.runsUsed, 30);
+    std::printf("[ runs     ] friction with rolling resistance: %d new runs\n", result.runsUsed);
+}
+
+TEST(Calibration, PoissonRatioNoParametersGiveIsInfeasible) {
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request = requestFor(model, truth());
+    request.targets.poissonRatio = 0.15;  // the model spans 0.27–0.42
+    request.tolerances.poisson = 0.02;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
+    EXPECT_FALSE(outcome(result, "poisson").reachable);
+    EXPECT_TRUE(outcome(result, "friction_deg").reachable);
+    EXPECT_NE(result.explanation.find("Poisson's ratio 0.150 is out of reach"), std::string::npos)
+        << result.explanation;
+    EXPECT_LE(result.runsUsed, 20);
+}
+
+TEST(Calibration, AModulusOutOfReachLeavesTheOtherTargetsMet) {
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request = requestFor(model, truth());
+    request.targets.youngModulusPa = 1e9;     // 1 GPa of soil modulus ...
+    request.bounds.youngModulusPa[1] = 10e9;  // ... needs E_p far above 10 GPa
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
+    EXPECT_FALSE(outcome(result, "E_MPa").reachable);
+    EXPECT_TRUE(outcome(result, "friction_deg").withinTolerance) << result.explanation;
+    EXPECT_TRUE(outcome(result, "poisson").withinTolerance) << result.explanation;
+    EXPECT_EQ(result.parameters.youngModulusPa, 10e9);
+    EXPECT_NE(result.explanation.find("widening bounds.E_MPa to about"), std::string::npos)
+        << result.explanation;
+}
+
+TEST(Calibration, ConflictingTargetsAreInfeasibleAndTheTradeOffIsExplained) {
+    // Friction and ν both follow φ_μ: 24° asks for φ_μ ≈ 19°, ν = 0.30 for φ_μ ≈ 40°.
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request;
+    request.targets.peakFrictionDeg = 24.0;
+    request.targets.poissonRatio = 0.30;
+    request.tolerances.poisson = 0.01;
+    request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 800e6;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
+    EXPECT_TRUE(outcome(result, "friction_deg").reachable);
+    EXPECT_TRUE(outcome(result, "poisson").reachable);
+    EXPECT_NE(result.explanation.find("cannot all be met together"), std::string::npos)
+        << result.explanation;
+    EXPECT_GT(result.parameters.frictionDeg, 19.0);
+    EXPECT_LT(result.parameters.frictionDeg, 40.0);
+}
+
+TEST(Calibration, AWeightOfZeroReportsATargetWithoutCalibratingIt) {
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request = requestFor(model, truth());
+    request.targets.poissonRatio = 0.15;  // out of reach, but only monitored
+    request.tolerances.poissonWeight = 0.0;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    EXPECT_TRUE(outcome(result, "friction_deg").withinTolerance);
+    EXPECT_TRUE(outcome(result, "E_MPa").withinTolerance);
+    EXPECT_FALSE(outcome(result, "poisson").withinTolerance);
+    EXPECT_EQ(outcome(result, "poisson").verifiedRuns, 3);
+    EXPECT_NEAR(result.parameters.frictionDeg, 35.0, 2.0);
+    EXPECT_NE(result.explanation.find("weight 0: reported, not calibrated"), std::string::npos);
+}
+
+TEST(Calibration, NeverRunsMoreThanItsBudget) {
+    for (int maxRuns : {1, 2, 5, 7}) {
+        SyntheticLaboratory lab;
+        CalibrationRequest request = requestFor(lab.model(), truth());
+        request.tolerances.frictionDeg = 0.05;  // hard to meet: the budget decides
+        request.budget.maxRuns = maxRuns;
+        const CalibrationResult result = calibrate(request, lab);
+        EXPECT_LE(lab.newRuns(), maxRuns);
+        EXPECT_EQ(result.runsUsed, lab.newRuns());
+        EXPECT_LE(static_cast<int>(lab.largestBatch()), maxRuns);
+    }
+}
+
+TEST(Calibration, RunOutOfBudgetReportsItAndTheBestVerifiedAnswer) {
+    SyntheticLaboratory lab;
+    CalibrationRequest request = requestFor(lab.model(), truth());
+    request.tolerances.frictionDeg = 0.01;
+    request.tolerances.modulusRelative = 0.001;
+    request.tolerances.poisson = 0.0001;
+    request.budget.maxRuns = 8;
+    SyntheticModel noisy;
+    noisy.frictionNoiseDeg = 0.5;
+    SyntheticLaboratory noisyLab(noisy);
+    const CalibrationResult result = calibrate(request, noisyLab);
+    EXPECT_EQ(result.status, CalibrationStatus::BudgetExhausted) << result.explanation;
+    EXPECT_FALSE(result.verification.empty());
+    EXPECT_TRUE(std::isfinite(result.weightedError));
+    EXPECT_NE(result.explanation.find("Stopped before every target was met"), std::string::npos);
+}
+
+TEST(Calibration, TimeBudgetIsHonouredBetweenSteps) {
+    SyntheticLaboratory lab;
+    CalibrationRequest request = requestFor(lab.model(), truth());
+    request.budget.maxSeconds = 1e-9;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::BudgetExhausted);
+    EXPECT_TRUE(result.verification.empty());
+    EXPECT_TRUE(std::isnan(outcome(result, "friction_deg").verified));
+    EXPECT_EQ(outcome(result, "friction_deg").verifiedRuns, 0);
+    EXPECT_NE(result.explanation.find("time budget"), std::string::npos) << result.explanation;
+}
+
+TEST(Calibration, CancellationIsHonouredBetweenSteps) {
+    SyntheticLaboratory lab;
+    const CalibrationRequest request = requestFor(lab.model(), truth());
+    const CalibrationResult before = calibrate(request, lab, {}, [] { return true; });
+    EXPECT_EQ(before.status, CalibrationStatus::Cancelled);
+    EXPECT_EQ(lab.newRuns(), 0);
+
+    SyntheticLaboratory second;
+    bool cancel = false;
+    int runsWhenCancelled = -1;
+    const CalibrationResult during = calibrate(
+        request, second,
+        [&](const CalibrationProgress& p) {
+            if (p.phase == "surrogate search" && !cancel) {
+                cancel = true;
+                runsWhenCancelled = second.newRuns();
+            }
+        },
+        [&] { return cancel; });
+    EXPECT_EQ(during.status, CalibrationStatus::Cancelled);
+    EXPECT_EQ(second.newRuns(), runsWhenCancelled);
+    EXPECT_NE(during.explanation.find("Cancelled"), std::string::npos);
+}
+
+TEST(Calibration, ReportsProgressThroughItsPhases) {
+    SyntheticLaboratory lab;
+    const CalibrationRequest request = requestFor(lab.model(), truth());
+    std::vector<CalibrationProgress> reports;
+    const CalibrationResult result =
+        calibrate(request, lab, [&](const CalibrationProgress& p) { reports.push_back(p); });
+    ASSERT_FALSE(reports.empty());
+    EXPECT_EQ(reports.front().phase, "initial design");
+    EXPECT_EQ(reports.front().bestError, -1.0);
+    EXPECT_EQ(reports.back().phase, "done");
+    EXPECT_EQ(reports.back().runsDone, result.runsUsed);
+    EXPECT_GE(reports.back().bestError, 0.0);
+    EXPECT_LE(reports.back().bestError, 1.0);
+    for (std::size_t i = 1; i < reports.size(); ++i)
+        EXPECT_GE(reports[i].runsDone, reports[i - 1].runsDone);
+}
+
+TEST(Calibration, KnownMeasurementsSpareNewRuns) {
+    SyntheticLaboratory first;
+    const CalibrationRequest request = requestFor(first.model(), truth());
+    const CalibrationResult a = calibrate(request, first);
+    ASSERT_EQ(a.status, CalibrationStatus::Converged);
+
+    // The same calibration against a laboratory that already holds the first one's runs.
+    SyntheticLaboratory second(SyntheticModel{}, first.everything());
+    const CalibrationResult b = calibrate(request, second);
+    EXPECT_EQ(b.status, CalibrationStatus::Converged) << b.explanation;
+    EXPECT_LE(b.runsUsed, 3);
+    EXPECT_EQ(b.runsUsed, second.newRuns());
+
+    // A sweep already run (3 × 3 grid at the reference stress) replaces the initial design.
+    std::vector<Measurement> sweep;
+    for (double f : {10.0, 40.0, 70.0}) {
+        for (double e : {300e6, 3e9, 30e9}) {
+            ParticleParameters p;
+            p.frictionDeg = f;
+            p.youngModulusPa = e;
+            const MeasurementRequest r{p, kReferencePa, 1};
+            sweep.push_back({r, SyntheticModel{}.respond(r), true});
+        }
+    }
+    SyntheticLaboratory third(SyntheticModel{}, sweep);
+    const CalibrationResult c = calibrate(request, third);
+    EXPECT_EQ(c.status, CalibrationStatus::Converged) << c.explanation;
+    EXPECT_LT(c.runsUsed, a.runsUsed);
+    std::printf("[ runs     ] fresh %d, with its runs known %d, with a sweep known %d\n",
+                a.runsUsed, b.runsUsed, c.runsUsed);
+}
+
+TEST(Calibration, FailedRunsAreNotData) {
+    // A laboratory that fails every run at φ_μ above 60°.
+    class Failing : public SyntheticLaboratory {
+      public:
+        std::vector<Measurement> measure(const std::vector<MeasurementRequest>& r) override {
+            std::vector<Measurement> out = SyntheticLaboratory::measure(r);
+            for (Measurement& m : out) {
+                if (m.request.parameters.frictionDeg > 60.0) {
+                    m.response = MacroResponse{};
+                    m.response.reason = "a particle left the box";
+                }
+            }
+            return out;
+        }
+    };
+    Failing lab;
+    const CalibrationRequest request = requestFor(lab.model(), truth());
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    expectAllWithinTolerance(result);
+}
+
+TEST(Calibration, FixedParametersAreVerifiedAsTheyAre) {
+    SyntheticLaboratory lab;
+    CalibrationRequest request = requestFor(lab.model(), truth());
+    request.bounds.frictionDeg[0] = request.bounds.frictionDeg[1] = 35.0;
+    request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 2e9;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    EXPECT_EQ(result.parameters.frictionDeg, 35.0);
+    EXPECT_EQ(result.parameters.youngModulusPa, 2e9);
+    EXPECT_EQ(result.runsUsed, 3);
+}
+
+}  // namespace
+}  // namespace graincal::optimizer

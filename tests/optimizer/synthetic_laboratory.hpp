@@ -1,0 +1,156 @@
+#pragma once
+// A closed-form micro→macro model that resembles the study (SPEC §3), standing in for DEM in
+// the calibration and correlation tests:
+//     φ_peak = a + b φ_μ/(c + φ_μ) + G (1 − exp(−μ_r/0.08))
+//              (the study's eq. 4.17 by default: a = 4.97, b = 17.49/0.37, c = 10.756/0.37)
+//     φ_res  = 5.00 + 270.4 φ_μ/(91.5 + 21.41 φ_μ) + 0.6 G (1 − exp(−μ_r/0.08))  (eq. 4.18 +
+//     rolling) E50    = C E_p^(1−m) σ_c^m (0.2 + 0.8 φ_μ/(15 + φ_μ)),  m = 1/3,  E_i = 1.8 E50 ν =
+//     0.42 − 0.18 φ_μ/(20 + φ_μ) + 0.1 (ν_p − 0.25)
+// with optional noise that depends on the seed (the packing) and the parameters, and a cache:
+// a repeated request is answered fromCache. It counts new runs and calls.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "graincal/optimizer/calibration.hpp"
+
+namespace graincal::optimizer::testing {
+
+struct SyntheticModel {
+    double frictionBaseDeg = 4.97;
+    double frictionGainDeg = 17.49 / 0.37;
+    double frictionSaturationDeg = 10.756 / 0.37;
+    double rollingGainDeg = 14.0;
+    double stiffnessExponent = 1.0 / 3.0;
+    double modulusConstant = 0.68;
+    double frictionNoiseDeg = 0.0;
+    double modulusNoise = 0.0;  ///< relative (log-normal)
+    double poissonNoise = 0.0;
+
+    double peakFriction(const ParticleParameters& p) const {
+        return frictionBaseDeg +
+               frictionGainDeg * p.frictionDeg / (frictionSaturationDeg + p.frictionDeg) +
+               rolling(p);
+    }
+    double residualFriction(const ParticleParameters& p) const {
+        return 5.00 + 270.404 * p.frictionDeg / (91.5 + 21.41 * p.frictionDeg) + 0.6 * rolling(p);
+    }
+    double secantModulus(const ParticleParameters& p, double confiningPa) const {
+        const double m = stiffnessExponent;
+        return modulusConstant * std::pow(p.youngModulusPa, 1.0 - m) * std::pow(confiningPa, m) *
+               (0.2 + 0.8 * p.frictionDeg / (15.0 + p.frictionDeg));
+    }
+    double poisson(const ParticleParameters& p) const {
+        return 0.42 - 0.18 * p.frictionDeg / (20.0 + p.frictionDeg) + 0.1 * (p.poissonRatio - 0.25);
+    }
+
+    MacroResponse respond(const MeasurementRequest& r) const {
+        const ParticleParameters& p = r.parameters;
+        std::uint64_t state = hash(r);
+        MacroResponse out;
+        out.ok = true;
+        out.peakFrictionDeg = peakFriction(p) + frictionNoiseDeg * normal(state);
+        out.residualFrictionDeg = residualFriction(p) + frictionNoiseDeg * normal(state);
+        const double e50 = secantModulus(p, r.confiningPa) * std::exp(modulusNoise * normal(state));
+        out.secantModulus50Pa = e50;
+        out.initialModulusPa = 1.8 * e50;
+        out.poissonRatio = poisson(p) + poissonNoise * normal(state);
+        out.porosity = 0.16;
+        return out;
+    }
+
+  private:
+    double rolling(const ParticleParameters& p) const {
+        return rollingGainDeg * (1.0 - std::exp(-p.rollingResistance / 0.08));
+    }
+    static std::uint64_t mix(std::uint64_t h, double v) {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &v, sizeof bits);
+        h ^= bits + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+        return h;
+    }
+    static std::uint64_t hash(const MeasurementRequest& r) {
+        std::uint64_t h = r.seed * 0x9e3779b97f4a7c15ULL;
+        h = mix(h, r.parameters.frictionDeg);
+        h = mix(h, r.parameters.youngModulusPa);
+        h = mix(h, r.parameters.poissonRatio);
+        h = mix(h, r.parameters.rollingResistance);
+        return mix(h, r.confiningPa);
+    }
+    static std::uint64_t next(std::uint64_t& s) {
+        std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    }
+    static double normal(std::uint64_t& s) {  // Box–Muller
+        const double u1 = (static_cast<double>(next(s) >> 11) + 0.5) * 0x1.0p-53;
+        const double u2 = static_cast<double>(next(s) >> 11) * 0x1.0p-53;
+        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    }
+};
+
+class SyntheticLaboratory : public VirtualLaboratory {
+  public:
+    explicit SyntheticLaboratory(SyntheticModel model = {}, std::vector<Measurement> known = {})
+        : model_(model), known_(std::move(known)) {}
+
+    std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests) override {
+        ++calls_;
+        largestBatch_ = std::max(largestBatch_, requests.size());
+        std::vector<Measurement> out;
+        for (const MeasurementRequest& r : requests) {
+            Measurement m;
+            m.request = r;
+            m.fromCache = isCached(r);
+            m.response = model_.respond(r);
+            if (!m.fromCache) {
+                ++newRuns_;
+                measured_.push_back(m);
+            }
+            out.push_back(m);
+        }
+        return out;
+    }
+
+    std::vector<Measurement> known() override { return known_; }
+
+    int newRuns() const { return newRuns_; }
+    int calls() const { return calls_; }
+    std::size_t largestBatch() const { return largestBatch_; }
+    /// Everything run so far (to hand to another laboratory as its known()).
+    std::vector<Measurement> everything() const {
+        std::vector<Measurement> all = known_;
+        all.insert(all.end(), measured_.begin(), measured_.end());
+        return all;
+    }
+    const SyntheticModel& model() const { return model_; }
+
+  private:
+    bool isCached(const MeasurementRequest& r) const {
+        for (const Measurement& m : measured_) {
+            const ParticleParameters& p = m.request.parameters;
+            if (m.request.seed == r.seed && m.request.confiningPa == r.confiningPa &&
+                p.frictionDeg == r.parameters.frictionDeg &&
+                p.youngModulusPa == r.parameters.youngModulusPa &&
+                p.poissonRatio == r.parameters.poissonRatio &&
+                p.rollingResistance == r.parameters.rollingResistance)
+                return true;
+        }
+        return false;
+    }
+
+    SyntheticModel model_;
+    std::vector<Measurement> known_;
+    std::vector<Measurement> measured_;
+    int newRuns_ = 0;
+    int calls_ = 0;
+    std::size_t largestBatch_ = 0;
+};
+
+}  // namespace graincal::optimizer::testing
