@@ -5,11 +5,14 @@ find_package(CLI11 REQUIRED)
 add_library(graincal_service STATIC
   src/lab_report.cpp
   src/lab_runner.cpp
+  src/calibration_spec.cpp
   src/lab_spec.cpp
+  src/measurements.cpp
   src/outputs.cpp
   src/packing_source.cpp
   src/spec_fields.cpp
   src/stored_packings.cpp
+  src/sweep_spec.cpp
 )
 target_include_directories(graincal_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -21,7 +24,9 @@ add_subdirectory(server)
 add_executable(graincal
   src/main.cpp
   src/commands/bench_command.cpp
+  src/commands/json_file.cpp
   src/commands/run_command.cpp
+  src/commands/study_commands.cpp
 )
 target_include_directories(graincal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(graincal PRIVATE graincal_service graincal_server CLI11::CLI11)

@@ -16,12 +16,17 @@ configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_d
 
 add_library(graincal_server STATIC
   src/access_control.cpp
+  src/calibrations_api.cpp
+  src/correlations_api.cpp
   src/json_response.cpp
   src/laboratory.cpp
   src/request_parameters.cpp
   src/request_body.cpp
   src/request_gate.cpp
+  src/dem_laboratory.cpp
   src/router.cpp
+  src/run_admission.cpp
+  src/run_broker.cpp
   src/run_execution.cpp
   src/run_json.cpp
   src/runs_api.cpp
@@ -29,6 +34,10 @@ add_library(graincal_server STATIC
   src/server.cpp
   src/server_log.cpp
   src/static_files.cpp
+  src/studies.cpp
+  src/study_json.cpp
+  src/study_queue.cpp
+  src/sweeps_api.cpp
   src/system_api.cpp
   src/worker_pool.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp

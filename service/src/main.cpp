@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
     int exitCode = 0;
     graincal::cli::addRunCommand(app, exitCode);
     graincal::cli::addBenchCommand(app, exitCode);
+    graincal::cli::addSweepCommand(app, exitCode);
+    graincal::cli::addCalibrateCommand(app, exitCode);
     graincal::server::addServeCommand(app);
     CLI11_PARSE(app, argc, argv);
     return exitCode;

@@ -60,6 +60,16 @@ std::optional<std::string> queryParameter(const httplib::Request& request,
     return request.get_param_value(name);
 }
 
+std::optional<std::int64_t> idParameter(const httplib::Request& request, const std::string& name) {
+    const std::optional<std::string> text = queryParameter(request, name);
+    if (!text) return std::nullopt;
+    const std::optional<std::int64_t> id = parseDecimal(*text);
+    if (!id || *id <= 0) {
+        throw ApiError(400, name + " must be a positive integer, got '" + *text + "'");
+    }
+    return id;
+}
+
 db::Paging pagingParameters(const httplib::Request& request) {
     return {
         .limit = integerParameter(request, "limit", kDefaultPageSize, kMaxPageSize),

@@ -27,6 +27,9 @@ void checkQueryParameters(const httplib::Request& request,
 
 std::optional<std::string> queryParameter(const httplib::Request& request, const std::string& name);
 
+/// An id given as a filter (?sweep_id=3): absent, or a positive decimal (400 otherwise).
+std::optional<std::int64_t> idParameter(const httplib::Request& request, const std::string& name);
+
 /// limit (0 to kMaxPageSize, default kDefaultPageSize) and offset (0 or more, default 0).
 db::Paging pagingParameters(const httplib::Request& request);
 

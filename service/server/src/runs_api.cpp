@@ -5,7 +5,6 @@
 #include "json_response.hpp"
 #include "request_body.hpp"
 #include "request_parameters.hpp"
-#include "run_counts.hpp"
 #include "run_json.hpp"
 
 namespace graincal::server {
@@ -40,8 +39,8 @@ nlohmann::json acceptance(const db::RunSubmission& submission) {
 }  // namespace
 
 RunsApi::RunsApi(db::Store& store, WorkerPool& workers, const Laboratory& laboratory,
-                 std::int64_t queueLimit)
-    : store_(store), workers_(workers), laboratory_(laboratory), queueLimit_(queueLimit) {}
+                 RunAdmission& admission)
+    : store_(store), workers_(workers), laboratory_(laboratory), admission_(admission) {}
 
 void RunsApi::addRoutes(Router& router) {
     router.add("POST", "/api/runs",
@@ -72,7 +71,8 @@ void RunsApi::submit(const httplib::Request& request, httplib::Response& respons
         sendJson(response, 200, runToJson(*cached, RunView::full));
         return;
     }
-    const db::RunSubmission submission = admit(runRequest);
+    const db::RunSubmission submission =
+        admission_.admit([&] { return store_.submitRun(runRequest); });
     if (submission.origin == db::RunOrigin::cached) {
         sendJson(response, 200, runToJson(submission.run, RunView::full));
         return;
@@ -80,17 +80,6 @@ void RunsApi::submit(const httplib::Request& request, httplib::Response& respons
     if (submission.origin == db::RunOrigin::created) workers_.wake();
     response.set_header("Location", "/api/runs/" + std::to_string(submission.run.id));
     sendJson(response, 202, acceptance(submission));
-}
-
-db::RunSubmission RunsApi::admit(const db::RunRequest& request) {
-    std::lock_guard lock(admission_);
-    const std::int64_t queued = countRuns(store_, db::JobStatus::queued);
-    if (queued >= queueLimit_) {
-        throw ApiError(429, "the queue is full (" + std::to_string(queued) +
-                                " runs waiting, limit " + std::to_string(queueLimit_) +
-                                "); submit again when some have run");
-    }
-    return store_.submitRun(request);
 }
 
 void RunsApi::show(httplib::Response& response, std::int64_t runId) {

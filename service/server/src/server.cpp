@@ -8,12 +8,18 @@
 #include <thread>
 
 #include "access_control.hpp"
+#include "calibrations_api.hpp"
+#include "correlations_api.hpp"
+#include "graincal/server/run_broker.hpp"
 #include "json_response.hpp"
 #include "request_gate.hpp"
 #include "router.hpp"
+#include "run_admission.hpp"
 #include "runs_api.hpp"
 #include "server_log.hpp"
 #include "static_files.hpp"
+#include "study_queue.hpp"
+#include "sweeps_api.hpp"
 #include "system_api.hpp"
 #include "worker_pool.hpp"
 
@@ -61,9 +67,17 @@ struct Server::Impl {
     int workers = 0;
     int port = 0;
 
+    // Declared in dependency order, so that destruction stops the studies before the workers
+    // and both before the store.
     std::unique_ptr<db::Store> store;
     std::unique_ptr<WorkerPool> pool;
+    std::unique_ptr<RunBroker> broker;
+    std::unique_ptr<StudyQueue> studies;
+    std::unique_ptr<RunAdmission> admission;
     std::unique_ptr<RunsApi> runs;
+    std::unique_ptr<SweepsApi> sweeps;
+    std::unique_ptr<CorrelationsApi> correlations;
+    std::unique_ptr<CalibrationsApi> calibrations;
     std::unique_ptr<SystemApi> system;
     std::unique_ptr<StaticFiles> staticFiles;
     Router router;
@@ -81,9 +95,16 @@ struct Server::Impl {
 };
 
 void Server::Impl::buildRoutes() {
-    runs = std::make_unique<RunsApi>(*store, *pool, laboratory, options.queueLimit);
+    admission = std::make_unique<RunAdmission>(*store, options.queueLimit);
+    runs = std::make_unique<RunsApi>(*store, *pool, laboratory, *admission);
+    sweeps = std::make_unique<SweepsApi>(*store, *broker, *studies, *admission);
+    correlations = std::make_unique<CorrelationsApi>(*store);
+    calibrations = std::make_unique<CalibrationsApi>(*store, *broker, *studies);
     system = std::make_unique<SystemApi>(*store, *pool, laboratory);
     runs->addRoutes(router);
+    sweeps->addRoutes(router);
+    correlations->addRoutes(router);
+    calibrations->addRoutes(router);
     system->addRoutes(router);
     router.setFallback([this](const httplib::Request& request, httplib::Response& response) {
         staticFiles->serve(request, response);
@@ -170,11 +191,22 @@ int Server::start() {
     }
     impl.pool =
         std::make_unique<WorkerPool>(*impl.store, impl.laboratory, impl.options.progressInterval);
+    WorkerPool* pool = impl.pool.get();
+    impl.broker =
+        std::make_unique<RunBroker>(*impl.store, impl.laboratory, [pool] { pool->wake(); });
+    // As many studies at once as workers: each mostly waits for runs, and more would only
+    // queue more runs behind one another.
+    impl.studies = std::make_unique<StudyQueue>(impl.workers,
+                                                static_cast<std::size_t>(impl.options.queueLimit));
     impl.buildRoutes();
+    // Studies the last process left unfinished wait in the queue until the threads start.
+    impl.calibrations->resumeInterrupted();
+    impl.sweeps->resumeUnfinished();
     impl.configureHttp();
     impl.bind();
     impl.started = true;
     impl.pool->start(impl.workers);
+    impl.studies->start();
     impl.listen();
     return impl.port;
 }
@@ -187,6 +219,9 @@ void Server::stop() {
     // or the store past this point.
     impl.http.stop();
     impl.listener.join();
+    // Calibrations end cancelled and sweeps stop following before the workers drain: a
+    // calibration waits for its cancelled runs to end, and only running workers end them.
+    impl.studies->stop();
     impl.pool->drain(impl.options.shutdownGrace);
     try {
         if (const std::int64_t requeued = impl.store->requeueInterruptedRuns(); requeued > 0) {

@@ -6,10 +6,14 @@
 //    oedometer to 32768 kPa, timed, with the friction angle and moduli they give.
 //  - --quasi-static: the same biaxial test at I = 1e-3 and at I = 1e-4, to show that the peak
 //    friction does not depend on the rate below the ceiling.
+//  - --calibration: calibrate study-sized samples to phi 32 deg, E50 20 MPa at 100 kPa, nu 0.3
+//    with a cold cache (a new store), then again with the warm one.
 // It prints figures and asserts nothing about speed.
 #include "commands.hpp"
 #include "graincal/db/store.hpp"
 #include "graincal/engine/lab/sample.hpp"
+#include "graincal/server/laboratory.hpp"
+#include "graincal/server/studies.hpp"
 #include "graincal/service/lab_runner.hpp"
 #include "graincal/service/stored_packings.hpp"
 #include "lab_spec.hpp"
@@ -19,10 +23,12 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <random>
+#include <thread>
 
 namespace graincal::cli {
 
@@ -35,6 +41,7 @@ struct BenchOptions {
     bool json = false;
     bool lab = false;
     bool quasiStatic = false;
+    bool calibration = false;
     std::int64_t steps = 20000;
     std::int64_t warmup = 2000;
     std::string only;
@@ -167,6 +174,51 @@ json biaxialSummary(const json& result) {
                           stage["isotropic"]["steps"].get<std::int64_t>()}};
 }
 
+json calibrationBench(const BenchOptions& options) {
+    const json request = {
+        {"targets",
+         {{"friction_deg", 32},
+          {"E_MPa", 20},
+          {"E_definition", "E50"},
+          {"reference_confining_kPa", 100},
+          {"poisson", 0.3}}},
+        {"tolerances", {{"friction_deg", 1}, {"E_relative", 0.1}, {"poisson", 0.05}}},
+        {"sample", {{"width_mm", 50}, {"height_mm", 100}, {"porosity", 0.16}}},
+        {"bounds", {{"friction_deg", {0, 89}}, {"E_MPa", {10, 100000}}}},
+        {"budget", {{"max_runs", 60}, {"max_minutes", 15}, {"replicates", 3}}}};
+    const auto plan = service::readCalibrationSpec(request);
+    const auto folder = std::filesystem::temp_directory_path() /
+                        ("graincal-bench-" + std::to_string(std::random_device{}()));
+    json out;
+    {
+        db::Store store(folder / "store.sqlite");
+        const auto laboratory = server::serviceLaboratory();
+        const int workers = int(std::max(1u, std::thread::hardware_concurrency()));
+        auto broker = server::RunBroker::withOwnWorkers(store, laboratory, workers);
+        server::StudyHooks hooks;
+        if (!options.json)
+            hooks.progress = [](const json& p) { std::cerr << "  " << p.dump() << "\n"; };
+        for (const char* cache : {"cold", "warm"}) {
+            const auto start = Clock::now();
+            const auto record = store.createCalibration(plan.canonical.dump());
+            const auto answer = server::runCalibration(*broker, record.id, plan, hooks);
+            const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+            out[cache] = {{"wall_seconds", seconds},
+                          {"status", answer["status"]},
+                          {"runs_used", answer["runs_used"]},
+                          {"runs_from_cache", answer["runs_from_cache"]},
+                          {"parameters", answer["parameters"]},
+                          {"verified", answer["verified"]},
+                          {"scatter", answer["scatter"]},
+                          {"within_tolerance", answer["within_tolerance"]},
+                          {"explanation", answer["explanation"]}};
+        }
+        out["workers"] = workers;
+    }
+    std::filesystem::remove_all(folder);
+    return out;
+}
+
 int bench(const BenchOptions& options) {
     std::unique_ptr<db::Store> store;
     if (!options.database.empty()) store = std::make_unique<db::Store>(options.database);
@@ -195,6 +247,8 @@ int bench(const BenchOptions& options) {
                             {"study",
                              "kappa 0.0006-0.0022, lambda 0.02-0.08, sigma_p 2.6-7.1 MPa; "
                              "Yade e = 0.193 at 1 kPa, 0.067 at 4 MPa, -0.007 at 8 MPa"}};
+    } else if (options.calibration) {
+        out["calibration"] = calibrationBench(options);
     } else if (options.quasiStatic) {
         for (const double inertial : {1e-3, 1e-4}) {
             const json spec = {{"test", "biaxial"},
@@ -244,6 +298,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                       "Time the study-sized biaxial test and the oedometer instead");
     command->add_flag("--quasi-static", options->quasiStatic,
                       "Compare the peak friction of the biaxial test at I = 1e-3 and 1e-4");
+    command->add_flag("--calibration", options->calibration,
+                      "Calibrate study-sized samples to phi 32, E50 20 MPa, nu 0.3: cold, then "
+                      "warm cache");
     command->add_option("--steps", options->steps, "Timed steps")->capture_default_str();
     command->add_option("--warmup", options->warmup, "Steps before timing")->capture_default_str();
     command->add_option("--only", options->only, "plane_strain or 3d")

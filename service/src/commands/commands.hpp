@@ -9,5 +9,9 @@ namespace graincal::cli {
 void addRunCommand(CLI::App& app, int& exitCode);
 /// graincal bench [--json] [--lab] [--quasi-static] ...
 void addBenchCommand(CLI::App& app, int& exitCode);
+/// graincal sweep SWEEP.json [--out RESULT.json] [--db PATH] [--workers N]
+void addSweepCommand(CLI::App& app, int& exitCode);
+/// graincal calibrate TARGETS.json [--out RESULT.json] [--db PATH] [--workers N]
+void addCalibrateCommand(CLI::App& app, int& exitCode);
 
 }  // namespace graincal::cli

@@ -3,6 +3,7 @@
 #include "graincal/service/lab_runner.hpp"
 #include "graincal/service/outputs.hpp"
 #include "graincal/service/stored_packings.hpp"
+#include "json_file.hpp"
 #include "progress_printer.hpp"
 
 #include <fstream>
@@ -24,31 +25,10 @@ struct RunOptions {
     bool noCache = false;
 };
 
-nlohmann::json readSpec(const std::string& path) {
-    std::string text;
-    if (path == "-") {
-        std::ostringstream all;
-        all << std::cin.rdbuf();
-        text = all.str();
-    } else {
-        std::ifstream in(path);
-        if (!in) throw std::runtime_error("cannot open " + path);
-        std::ostringstream all;
-        all << in.rdbuf();
-        text = all.str();
-    }
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw std::runtime_error(path + ": not valid JSON (byte " + std::to_string(e.byte) +
-                                 "): " + e.what());
-    }
-}
-
 int run(const RunOptions& options) {
     nlohmann::json canonical;
     try {
-        canonical = service::canonicalLabSpec(readSpec(options.spec));
+        canonical = service::canonicalLabSpec(readJsonFile(options.spec));
     } catch (const service::SpecError& e) {
         std::cerr << "graincal run: bad spec at " << e.field() << ": " << e.what() << "\n";
         return 2;

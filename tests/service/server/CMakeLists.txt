@@ -1,5 +1,6 @@
 # The HTTP service's tests: real servers on loopback ports and real SQLite files in temporary
-# directories, with a small deterministic laboratory in place of the DEM one.
+# directories, with a small deterministic laboratory in place of the DEM one, and for sweeps and
+# calibrations a synthetic one that answers real lab specs from a closed-form model.
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -10,18 +11,25 @@ target_link_libraries(server_test_laboratory PUBLIC graincal_server)
 add_executable(server_test_main server_test_main.cpp)
 target_link_libraries(server_test_main PRIVATE server_test_laboratory CLI11::CLI11)
 
-add_library(server_test_support STATIC load_generator.cpp server_test_support.cpp)
+add_library(server_test_support STATIC
+  load_generator.cpp
+  server_test_support.cpp
+  study_test_support.cpp
+  synthetic_laboratory.cpp
+)
 target_link_libraries(server_test_support PUBLIC server_test_laboratory GTest::gtest
                                           PRIVATE SQLite::SQLite3)
 
 add_executable(server_tests
   access_test.cpp
+  calibrations_api_test.cpp
   hostile_requests_test.cpp
   job_queue_test.cpp
   load_test.cpp
   process_test.cpp
   runs_api_test.cpp
   static_files_test.cpp
+  sweeps_api_test.cpp
 )
 target_link_libraries(server_tests PRIVATE server_test_support GTest::gtest_main)
 target_compile_definitions(server_tests

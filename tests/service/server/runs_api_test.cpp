@@ -192,6 +192,12 @@ TEST_F(RunsApi, OpenApiDocumentDescribesEveryRoute) {
     const std::map<std::string, std::vector<std::string>> routes = {
         {"/api/runs", {"get", "post"}},
         {"/api/runs/{id}", {"get", "delete"}},
+        {"/api/sweeps", {"get", "post"}},
+        {"/api/sweeps/{id}", {"get"}},
+        {"/api/correlations", {"get"}},
+        {"/api/correlations/{id}", {"get"}},
+        {"/api/calibrations", {"get", "post"}},
+        {"/api/calibrations/{id}", {"get", "delete"}},
         {"/api/health", {"get"}},
         {"/api/openapi.json", {"get"}},
     };

@@ -208,9 +208,16 @@ std::vector<std::string> queryRows(const std::filesystem::path& database, const 
 }
 
 std::vector<std::string> databaseSnapshot(const std::filesystem::path& database) {
+    static constexpr const char* kContents[] = {
+        "SELECT * FROM runs ORDER BY id",
+        "SELECT run_id, position, name FROM run_curves ORDER BY run_id",
+        "SELECT * FROM sweeps ORDER BY id",
+        "SELECT * FROM sweep_runs ORDER BY sweep_id, position",
+        "SELECT * FROM correlations ORDER BY id",
+        "SELECT * FROM calibrations ORDER BY id",
+    };
     std::vector<std::string> snapshot = queryRows(database, "SELECT sql FROM sqlite_master");
-    for (const char* sql : {"SELECT * FROM runs ORDER BY id",
-                            "SELECT run_id, position, name FROM run_curves ORDER BY run_id"}) {
+    for (const char* sql : kContents) {
         const std::vector<std::string> rows = queryRows(database, sql);
         snapshot.insert(snapshot.end(), rows.begin(), rows.end());
     }

@@ -84,7 +84,7 @@ nlohmann::json waitForRunStatus(int port, std::int64_t runId, const std::set<std
 
 /// Every row of a query on a connection of its own, columns joined by '|'.
 std::vector<std::string> queryRows(const std::filesystem::path& database, const std::string& sql);
-/// The schema and every run and curve row: equal snapshots mean nothing changed.
+/// The schema and every row of runs, curves and studies: equal snapshots mean nothing changed.
 std::vector<std::string> databaseSnapshot(const std::filesystem::path& database);
 
 }  // namespace graincal::server::testing

@@ -1,12 +1,15 @@
 #pragma once
 // The graincal HTTP service: a JSON API over the store, a bounded pool of workers that run the
-// laboratory on queued runs, and the web page's static files. One Server owns one database
-// file; it is the only process expected to run workers on that file.
+// laboratory on queued runs, as many study threads that follow sweeps and calibrations, and the
+// web page's static files. One Server owns one database file; it is the only process expected
+// to run workers on that file.
 //
 // Life cycle. start() opens the store, puts runs a crash left `running` back in the queue,
-// starts the workers and listens. stop() drains: it stops accepting requests, lets running runs
-// finish for up to the grace period, then cancels the rest back to `queued`, so the next start
-// runs them again. The destructor stops a started server.
+// fails calibrations a crash left running and queues again the studies left unfinished (see
+// sweeps_api.hpp, calibrations_api.hpp), starts the workers and the studies and listens.
+// stop() drains: it stops accepting requests, cancels running calibrations and stops following
+// sweeps, lets running runs finish for up to the grace period, then cancels the rest back to
+// `queued`, so the next start runs them again. The destructor stops a started server.
 
 #include <chrono>
 #include <cstddef>

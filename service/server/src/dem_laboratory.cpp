@@ -1,0 +1,71 @@
+#include "graincal/server/dem_laboratory.hpp"
+
+#include "graincal/service/measurements.hpp"
+
+namespace graincal::server {
+
+using nlohmann::json;
+
+DemLaboratory::DemLaboratory(RunBroker& broker, json baseSpec, std::function<bool()> cancelled)
+    : broker_(broker),
+      baseSpec_(std::move(baseSpec)),
+      baseKey_(sampleKey(baseSpec_)),
+      cancelled_(std::move(cancelled)) {}
+
+json DemLaboratory::sampleKey(json spec) {
+    for (const char* key : {"friction_deg", "E_MPa", "poisson", "rolling_resistance"})
+        spec["material"].erase(key);
+    spec["sample"].erase("seed");
+    spec.erase("confining_kPa");
+    return spec;
+}
+
+std::vector<optimizer::Measurement> DemLaboratory::measure(
+    const std::vector<optimizer::MeasurementRequest>& requests) {
+    std::vector<json> specs;
+    for (const auto& r : requests)
+        specs.push_back(service::withParticleParameters(baseSpec_, r.parameters, r.seed,
+                                                        {r.confiningPa / 1e3}));
+    const auto runs = broker_.runAll(specs, cancelled_);
+    std::vector<optimizer::Measurement> out;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const auto& run = runs[k].run;
+        runIds_.push_back(run.id);
+        optimizer::Measurement m;
+        m.request = requests[k];
+        m.fromCache = runs[k].fromCache;
+        if (run.resultJson) {
+            const auto measured = service::measurementsOf(json::parse(*run.resultJson));
+            if (!measured.empty()) m.response = measured.front().response;
+        }
+        if (!m.response.ok && m.response.reason.empty())
+            m.response.reason = run.failureReason.value_or("the run did not finish");
+        out.push_back(m);
+    }
+    return out;
+}
+
+std::vector<optimizer::Measurement> DemLaboratory::known() {
+    std::vector<optimizer::Measurement> out;
+    auto& store = broker_.store();
+    db::RunFilter filter;
+    filter.status = db::JobStatus::ok;
+    filter.kind = baseSpec_["test"].get<std::string>();
+    filter.paging.limit = 200;
+    for (filter.paging.offset = 0;; filter.paging.offset += filter.paging.limit) {
+        const auto page = store.listRuns(filter);
+        for (const auto& listed : page.items) {
+            if (sampleKey(json::parse(listed.specJson)) != baseKey_) continue;
+            const auto run = listed.resultJson ? listed : store.getRun(listed.id).value_or(listed);
+            if (!run.resultJson) continue;
+            for (auto& m : service::measurementsOf(json::parse(*run.resultJson))) {
+                m.fromCache = true;
+                out.push_back(m);
+            }
+        }
+        if (filter.paging.offset + filter.paging.limit >= page.total) break;
+    }
+    return out;
+}
+
+}  // namespace graincal::server

@@ -1,0 +1,146 @@
+#include "graincal/server/studies.hpp"
+
+#include "graincal/optimizer/correlations.hpp"
+#include "graincal/server/dem_laboratory.hpp"
+#include "graincal/service/measurements.hpp"
+
+namespace graincal::server {
+
+using nlohmann::json;
+
+std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan) {
+    const auto& laboratory = broker.laboratory();
+    db::SweepRequest request;
+    request.specJson = plan.canonical.dump();
+    for (const auto& r : plan.requests) {
+        const auto spec = service::sweepRunSpec(plan, r);
+        request.points.push_back(
+            {{spec.dump(), laboratory.engineVersion, laboratory.testKind(spec)},
+             service::requestParameters(r).dump()});
+    }
+    const auto detail = broker.store().createSweep(request);
+    broker.wake();
+    return detail.sweep.id;
+}
+
+json correlationJson(const optimizer::Correlation& c) {
+    json parameters = json::object();
+    for (const auto& [name, value] : c.parameters)
+        parameters[name] = value;
+    json ranges = json::array();
+    for (const auto& r : c.ranges)
+        ranges.push_back({{"name", r.name}, {"unit", r.unit}, {"min", r.min}, {"max", r.max}});
+    json checks = json::array();
+    for (const auto& k : c.checks)
+        checks.push_back({{"description", k.description},
+                          {"predicted", k.predicted},
+                          {"measured", k.measured},
+                          {"relative_error", k.relativeError}});
+    return {{"name", c.name},
+            {"equation", c.equation},
+            {"parameters", parameters},
+            {"r2", std::isfinite(c.quality.rSquared) ? json(c.quality.rSquared) : json()},
+            {"points", c.quality.pointCount},
+            {"ranges", ranges},
+            {"validity", c.validity},
+            {"checks", checks}};
+}
+
+db::Correlation storedCorrelation(const optimizer::Correlation& c, std::int64_t sweepId) {
+    const json j = correlationJson(c);
+    json range = {{"ranges", j["ranges"]},
+                  {"validity", c.validity},
+                  {"checks", j["checks"]},
+                  {"points", c.quality.pointCount}};
+    return {c.name,
+            c.equation,
+            j["parameters"].dump(),
+            std::isfinite(c.quality.rSquared) ? c.quality.rSquared : 0.0,
+            range.dump(),
+            sweepId};
+}
+
+json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& hooks,
+                   bool withResults) {
+    auto& store = broker.store();
+    const auto detail = store.getSweep(sweepId);
+    if (!detail) throw std::runtime_error("no sweep " + std::to_string(sweepId));
+    std::vector<std::int64_t> ids;
+    for (const auto& run : detail->runs)
+        ids.push_back(run.runId);
+    const auto runs = broker.waitFor(ids, hooks.cancelled, [&](std::size_t done, std::size_t all) {
+        if (hooks.progress)
+            hooks.progress({{"phase", "running"}, {"runs_done", done}, {"runs_total", all}});
+    });
+    std::vector<optimizer::Measurement> measurements;
+    json list = json::array();
+    std::size_t failed = 0;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const auto& run = runs[k].run;
+        json entry = {{"run_id", run.id},
+                      {"parameters", json::parse(detail->runs[k].designParametersJson)},
+                      {"status", db::statusName(run.status)}};
+        if (run.status != db::JobStatus::ok) {
+            ++failed;
+            entry["reason"] = run.failureReason.value_or("");
+        }
+        if (run.resultJson) {
+            const json result = json::parse(*run.resultJson);
+            for (auto& m : service::measurementsOf(result))
+                measurements.push_back(m);
+            if (withResults) entry["result"] = result;
+        }
+        list.push_back(entry);
+    }
+    const bool cancelled = hooks.cancelled && hooks.cancelled();
+    json correlations = json::array();
+    std::vector<db::Correlation> stored;
+    for (const auto& c : optimizer::fitCorrelations(measurements)) {
+        correlations.push_back(correlationJson(c));
+        stored.push_back(storedCorrelation(c, sweepId));
+    }
+    if (!stored.empty()) store.putCorrelations(stored);
+    const auto status = cancelled                                ? db::JobStatus::cancelled
+                        : failed == runs.size() && !runs.empty() ? db::JobStatus::failed
+                                                                 : db::JobStatus::ok;
+    store.updateSweepStatus(sweepId, status);
+    return {{"sweep_id", sweepId},
+            {"status", db::statusName(status)},
+            {"runs_failed", failed},
+            {"runs", list},
+            {"correlations", correlations}};
+}
+
+json runCalibration(RunBroker& broker, std::int64_t calibrationId,
+                    const service::CalibrationPlan& plan, const StudyHooks& hooks) {
+    auto& store = broker.store();
+    try {
+        DemLaboratory laboratory(broker, plan.baseSpec, hooks.cancelled);
+        const auto result = optimizer::calibrate(
+            plan.request, laboratory,
+            [&](const optimizer::CalibrationProgress& p) {
+                const json progress = {
+                    {"phase", p.phase},
+                    {"runs_done", p.runsDone},
+                    {"iteration", p.iteration},
+                    {"best_error", p.bestError >= 0 ? json(p.bestError) : json()}};
+                store.updateCalibrationProgress(calibrationId, progress.dump());
+                if (hooks.progress) hooks.progress(progress);
+            },
+            hooks.cancelled);
+        json answer = service::calibrationAnswer(result, plan);
+        answer["calibration_id"] = calibrationId;
+        answer["run_ids"] = laboratory.runIds();
+        const auto status = result.status == optimizer::CalibrationStatus::Cancelled
+                                ? db::JobStatus::cancelled
+                                : db::JobStatus::ok;
+        store.finishCalibration(calibrationId, {status, answer.dump(), std::nullopt});
+        return answer;
+    } catch (const std::exception& e) {
+        store.finishCalibration(calibrationId,
+                                {db::JobStatus::failed, std::nullopt, std::string(e.what())});
+        throw;
+    }
+}
+
+}  // namespace graincal::server

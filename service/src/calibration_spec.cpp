@@ -1,0 +1,198 @@
+#include "graincal/service/calibration_spec.hpp"
+
+#include "graincal/service/lab_runner.hpp"
+#include "spec_fields.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace graincal::service {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+/// A [lower, upper] pair inside `range`, lower ≤ upper.
+void readBounds(detail::Fields& f, const std::string& key, const std::vector<double>& fallback,
+                const detail::Range& range, const std::string& unit, double (&out)[2]) {
+    const auto values = f.numbers(key, fallback, range, unit);
+    if (values.size() != 2) throw SpecError(f.pointerTo(key), "must be a pair [lower, upper]");
+    if (values[0] > values[1]) throw SpecError(f.pointerTo(key), "lower bound above the upper one");
+    out[0] = values[0];
+    out[1] = values[1];
+}
+
+std::string pointerOf(const std::string& dotted) {
+    std::string pointer = "/" + dotted;
+    for (auto& c : pointer)
+        if (c == '.') c = '/';
+    return pointer;
+}
+
+}  // namespace
+
+CalibrationPlan readCalibrationSpec(const json& spec) {
+    if (!spec.is_object()) throw SpecError("/", "a calibration request must be a JSON object");
+    CalibrationPlan plan;
+    auto& request = plan.request;
+    detail::Fields top(&spec, "");
+
+    detail::Fields targets(top.object("targets"), "/targets");
+    if (!top.has("targets")) throw SpecError("/targets", "is required");
+    auto& t = request.targets;
+    t.peakFrictionDeg = targets.optionalNumber("friction_deg", {0, 90, false, true}, "deg");
+    t.residualFrictionDeg =
+        targets.optionalNumber("residual_friction_deg", {0, 90, false, true}, "deg");
+    const auto modulus = targets.optionalNumber("E_MPa", {0, 1e6, true}, "MPa");
+    if (modulus) t.youngModulusPa = *modulus * 1e6;
+    t.modulusDefinition = targets.choice("E_definition", "E50", {"E50", "initial"}) == "E50"
+                              ? optimizer::ModulusDefinition::Secant50
+                              : optimizer::ModulusDefinition::Initial;
+    t.poissonRatio = targets.optionalNumber("poisson", {-1, 0.5, true, true});
+    const double reference = targets.number("reference_confining_kPa", 100, {0, 1e5, true}, "kPa");
+    t.referenceConfiningPa = reference * 1e3;
+    if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio)
+        throw SpecError("/targets",
+                        "names no target: give friction_deg, residual_friction_deg, "
+                        "E_MPa or poisson");
+    top.canonical()["targets"] = targets.finish();
+
+    detail::Fields tolerances(top.object("tolerances"), "/tolerances");
+    auto& tol = request.tolerances;
+    tol.frictionDeg = tolerances.number("friction_deg", 1.0, {0, 90, true}, "deg");
+    tol.modulusRelative = tolerances.number("E_relative", 0.10, {0, 1, true});
+    tol.poisson = tolerances.number("poisson", 0.05, {0, 1, true});
+    top.canonical()["tolerances"] = tolerances.finish();
+
+    detail::Fields weights(top.object("weights"), "/weights");
+    tol.frictionWeight = weights.number("friction", 1, {0, 1e3});
+    tol.modulusWeight = weights.number("E", 1, {0, 1e3});
+    tol.poissonWeight = weights.number("poisson", 1, {0, 1e3});
+    top.canonical()["weights"] = weights.finish();
+
+    detail::Fields bounds(top.object("bounds"), "/bounds");
+    auto& b = request.bounds;
+    readBounds(bounds, "friction_deg", {0, 89}, {0, 90, false, true}, "deg", b.frictionDeg);
+    readBounds(bounds, "E_MPa", {10, 100000}, {0, 1e7, true}, "MPa", b.youngModulusPa);
+    b.youngModulusPa[0] *= 1e6;
+    b.youngModulusPa[1] *= 1e6;
+    readBounds(bounds, "poisson", {0.25, 0.25}, {-1, 0.5, true, true}, "", b.poissonRatio);
+    readBounds(bounds, "rolling_resistance", {0, 0}, {0, 1}, "", b.rollingResistance);
+    top.canonical()["bounds"] = bounds.finish();
+
+    detail::Fields budget(top.object("budget"), "/budget");
+    auto& money = request.budget;
+    money.maxRuns = int(budget.integer("max_runs", 60, 1, 10000));
+    money.maxSeconds = 60 * budget.number("max_minutes", 15, {0, 1440, true}, "min");
+    money.replicates = int(budget.integer("replicates", 3, 1, 10));
+    top.canonical()["budget"] = budget.finish();
+
+    // The lab spec of every run: the calibration's test and sample, at the reference stress.
+    const std::string test = top.choice("test", "biaxial", {"biaxial", "triaxial"});
+    const double strain =
+        top.number("axial_strain_max", t.residualFrictionDeg ? 0.25 : 0.10, {0, 0.6, true});
+    json lab = {{"test", test}, {"confining_kPa", {reference}}, {"axial_strain_max", strain}};
+    for (const char* key : {"sample", "numerics", "walls"}) {
+        const auto* part = top.object(key);
+        if (part) lab[key] = *part;
+    }
+    detail::Fields material(top.object("material"), "/material");
+    json grains = json::object();
+    for (const char* key : {"density_kg_m3", "restitution_normal", "restitution_tangential"})
+        if (material.has(key)) grains[key] = (*top.object("material"))[key];
+    material.optionalNumber("density_kg_m3", {0, inf, true});
+    material.optionalNumber("restitution_normal", {0, 1, true, false});
+    material.optionalNumber("restitution_tangential", {0, 1, true, false});
+    material.finish();
+    if (!grains.empty()) lab["material"] = grains;
+    plan.baseSpec = canonicalLabSpec(lab);
+    top.canonical()["sample"] = plan.baseSpec["sample"];
+    top.canonical()["numerics"] = plan.baseSpec["numerics"];
+    top.canonical()["walls"] = plan.baseSpec["walls"];
+    top.canonical()["material"] = grains;
+    plan.canonical = top.finish();
+
+    try {
+        optimizer::validateCalibrationRequest(request);
+    } catch (const std::invalid_argument& e) {
+        const std::string message = e.what();
+        const auto colon = message.find(':');
+        const auto space = message.find(' ');
+        const std::string field = message.substr(0, std::min(colon, space));
+        throw SpecError(field.find('.') != std::string::npos ? pointerOf(field) : "/", message);
+    }
+    return plan;
+}
+
+namespace {
+const char* statusName(optimizer::CalibrationStatus status) {
+    switch (status) {
+        case optimizer::CalibrationStatus::Converged:
+            return "converged";
+        case optimizer::CalibrationStatus::Infeasible:
+            return "infeasible";
+        case optimizer::CalibrationStatus::BudgetExhausted:
+            return "budget_exhausted";
+        case optimizer::CalibrationStatus::Cancelled:
+            return "cancelled";
+    }
+    return "unknown";
+}
+
+json finiteOrNull(double v) {
+    return std::isfinite(v) ? json(v) : json(nullptr);
+}
+}  // namespace
+
+json calibrationAnswer(const optimizer::CalibrationResult& result, const CalibrationPlan& plan) {
+    const auto& p = result.parameters;
+    json answer = {{"status", statusName(result.status)},
+                   {"parameters",
+                    {{"friction_deg", p.frictionDeg},
+                     {"E_MPa", p.youngModulusPa / 1e6},
+                     {"poisson", p.poissonRatio},
+                     {"rolling_resistance", p.rollingResistance}}},
+                   {"runs_used", result.runsUsed},
+                   {"runs_from_cache", result.runsFromCache},
+                   {"iterations", result.iterations},
+                   {"wall_seconds", result.wallSeconds},
+                   {"explanation", result.explanation},
+                   {"request", plan.canonical}};
+    json predicted = json::object(), verified = json::object(), scatter = json::object(),
+         error = json::object(), within = json::object(), reachable = json::object();
+    for (const auto& target : result.targets) {
+        const double scale = target.name == "E_MPa" ? 1e-6 : 1.0;
+        predicted[target.name] = finiteOrNull(target.predicted * scale);
+        verified[target.name] = finiteOrNull(target.verified * scale);
+        scatter[target.name] = finiteOrNull(target.scatter * scale);
+        error[target.name] = finiteOrNull(target.error);
+        within[target.name] = target.withinTolerance;
+        reachable[target.name] = target.reachable;
+    }
+    answer["predicted"] = predicted;
+    answer["verified"] = verified;
+    answer["scatter"] = scatter;
+    answer["error"] = error;
+    answer["within_tolerance"] = within;
+    answer["reachable"] = reachable;
+    json verification = json::array();
+    for (const auto& m : result.verification) {
+        const auto& r = m.response;
+        verification.push_back({{"seed", m.request.seed},
+                                {"confining_kPa", m.request.confiningPa / 1e3},
+                                {"ok", r.ok},
+                                {"reason", r.reason},
+                                {"friction_deg", finiteOrNull(r.peakFrictionDeg)},
+                                {"residual_friction_deg", finiteOrNull(r.residualFrictionDeg)},
+                                {"E50_MPa", finiteOrNull(r.secantModulus50Pa / 1e6)},
+                                {"E_initial_MPa", finiteOrNull(r.initialModulusPa / 1e6)},
+                                {"poisson", finiteOrNull(r.poissonRatio)},
+                                {"from_cache", m.fromCache}});
+    }
+    answer["verification"] = verification;
+    return answer;
+}
+
+}  // namespace graincal::service

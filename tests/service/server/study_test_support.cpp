@@ -1,0 +1,68 @@
+#include "study_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "server_test_support.hpp"
+
+namespace graincal::server::testing {
+
+using nlohmann::json;
+
+StudyServer::StudyServer(ServerOptions options, std::shared_ptr<SyntheticLabControl> control)
+    : control_(control),
+      server_(std::move(options), syntheticLaboratory(control)),
+      port_(server_.start()) {}
+
+json sweepRequest() {
+    return {{"test", "biaxial"},
+            {"confining_kPa", {50, 100, 200}},
+            {"axial_strain_max", 0.1},
+            {"design", {{"kind", "grid"}, {"friction_deg", {10, 20, 30, 45}}, {"E_MPa", {800}}}}};
+}
+
+optimizer::ParticleParameters calibrationTruth() {
+    return {
+        .frictionDeg = 35.0, .youngModulusPa = 2e9, .poissonRatio = 0.25, .rollingResistance = 0.0};
+}
+
+json calibrationRequest() {
+    const optimizer::ParticleParameters truth = calibrationTruth();
+    return {{"targets",
+             {{"friction_deg", syntheticPeakFrictionDeg(truth)},
+              {"E_MPa", syntheticSecantModulusPa(truth, 100e3) / 1e6},
+              {"poisson", syntheticPoissonRatio(truth)},
+              {"reference_confining_kPa", 100}}},
+            {"bounds", {{"friction_deg", {5, 60}}, {"E_MPa", {200, 20000}}}},
+            {"budget", {{"max_runs", 30}, {"replicates", 2}}}};
+}
+
+json waitForStatus(int port, const std::string& path, const std::set<std::string>& statuses,
+                   std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    json study;
+    while (std::chrono::steady_clock::now() < deadline) {
+        study = get(port, path).json();
+        if (study.is_object() && study.contains("status") && statuses.contains(study["status"])) {
+            return study;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ADD_FAILURE() << path << " did not reach the expected status; last: " << study;
+    return study;
+}
+
+void waitForRunCount(int port, const std::string& status, int count,
+                     std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    json page;
+    while (std::chrono::steady_clock::now() < deadline) {
+        page = get(port, "/api/runs?limit=0&status=" + status).json();
+        if (page.is_object() && page.value("total", 0) >= count) return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ADD_FAILURE() << "fewer than " << count << " runs " << status << "; last: " << page;
+}
+
+}  // namespace graincal::server::testing
