@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 #include "calibration_campaign.hpp"
 
@@ -40,6 +42,7 @@ Campaign::Campaign(const CalibrationRequest& request, VirtualLaboratory& laborat
       space_(request.bounds) {
     for (const TargetSpec& t : targets_)
         weights_.push_back(t.weight);
+    setRelaxed(std::vector<bool>(targets_.size(), false));
     for (Measurement& m : laboratory_.known())
         data_.push_back(std::move(m));
 }
@@ -47,7 +50,137 @@ Campaign::Campaign(const CalibrationRequest& request, VirtualLaboratory& laborat
 bool Campaign::mayAddPackings(const Verification& v) const {
     const int runs = *std::min_element(v.count.begin(), v.count.end());
     return runs < kMaxReplicateBlocks * request_.budget.replicates &&
-           missMayBeNoise(targets_, v, kNoiseStandardErrors);
+           missMayBeNoise(judged_, v, kNoiseStandardErrors);
+}
+
+void Campaign::setRelaxed(std::vector<bool> relaxed) {
+    relaxed_ = std::move(relaxed);
+    searchWeights_ = weights_;
+    judged_ = targets_;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!relaxed_[t]) continue;
+        searchWeights_[t] *= kRelaxedWeight;
+        judged_[t].weight = 0.0;
+    }
+    best_.reset();
+    for (std::size_t i = 0; i < verifications_.size(); ++i)
+        consider(i);
+}
+
+bool Campaign::anyRelaxed() const {
+    return std::find(relaxed_.begin(), relaxed_.end(), true) != relaxed_.end();
+}
+
+bool Campaign::meetsKeptTargets(const Verification& v) const {
+    bool any = false;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(judged_[t])) continue;
+        if (!withinTolerance(targets_[t], v.mean[t])) return false;
+        any = true;
+    }
+    return any;
+}
+
+double Campaign::score(const Verification& v) const {
+    double sum = 0.0;
+    double weights = 0.0;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(targets_[t])) continue;
+        if (!std::isfinite(v.mean[t])) {
+            if (relaxed_[t]) continue;
+            return std::numeric_limits<double>::infinity();
+        }
+        const double e = normalisedError(targets_[t], v.mean[t]);
+        sum += searchWeights_[t] * e * e;
+        weights += searchWeights_[t];
+    }
+    return weights > 0.0 ? std::sqrt(sum / weights) : std::numeric_limits<double>::infinity();
+}
+
+bool Campaign::better(const Verification& v, const Verification& w) const {
+    auto full = [this](const Verification& x) {
+        return !x.count.empty() &&
+               *std::min_element(x.count.begin(), x.count.end()) >= request_.budget.replicates;
+    };
+    if (full(v) != full(w)) return full(v);
+    return score(v) < score(w);
+}
+
+double Campaign::conflictMargin(const Surrogate& surrogate, std::size_t t) const {
+    const TargetSpec& spec = targets_[t];
+    const double scale =
+        spec.kind == TargetKind::Modulus ? std::log1p(spec.tolerance) : spec.tolerance;
+    return 1.0 + kConflictStandardErrors * surrogate.target(t).noise() /
+                     (scale * std::sqrt(static_cast<double>(request_.budget.replicates)));
+}
+
+void Campaign::relaxConflictingTargets(const Surrogate& surrogate, SurrogateAnswer& answer) {
+    std::vector<std::size_t> candidates;
+    bool conflict = false;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(targets_[t])) continue;
+        candidates.push_back(t);
+        conflict = conflict || std::abs(normalisedError(targets_[t], answer.predicted[t])) >
+                                   conflictMargin(surrogate, t);
+    }
+    std::vector<bool> relaxed(targets_.size(), false);
+    if (!conflict || candidates.size() < 2) {
+        setRelaxed(relaxed);
+        return;
+    }
+    // Every proper, non-empty subset of the calibrated targets to give up, in the order they
+    // are tried: fewer targets first, then the least weight given up, then the ones a
+    // geotechnical calibration holds least dear (the later in target order: ν before E before
+    // residual before peak friction).
+    const std::size_t n = candidates.size();
+    struct Option {
+        unsigned mask;
+        int count;
+        double weight;
+        unsigned priority;
+    };
+    std::vector<Option> options;
+    for (unsigned mask = 1; mask + 1 < (1u << n); ++mask) {
+        Option o{mask, 0, 0.0, 0};
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!(mask & (1u << k))) continue;
+            ++o.count;
+            o.weight += weights_[candidates[k]];
+            o.priority += 1u << (n - 1 - k);
+        }
+        options.push_back(o);
+    }
+    std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) {
+        if (a.count != b.count) return a.count < b.count;
+        if (a.weight != b.weight) return a.weight < b.weight;
+        return a.priority < b.priority;
+    });
+    for (const Option& o : options) {
+        std::vector<double> weights = weights_;
+        for (std::size_t k = 0; k < n; ++k) {
+            if (o.mask & (1u << k)) weights[candidates[k]] *= kRelaxedWeight;
+        }
+        SurrogateAnswer candidate =
+            searchAnswer(surrogate, targets_, weights, space_, reference(), searchStarts());
+        // Worth it only when the compromise traded a kept target and this answer meets them all.
+        bool keptMet = true;
+        bool keptTraded = false;
+        for (std::size_t k = 0; k < n; ++k) {
+            if (o.mask & (1u << k)) continue;
+            const std::size_t t = candidates[k];
+            keptMet =
+                keptMet && std::abs(normalisedError(targets_[t], candidate.predicted[t])) <= 1.0;
+            keptTraded =
+                keptTraded || std::abs(normalisedError(targets_[t], answer.predicted[t])) > 1.0;
+        }
+        if (!keptMet || !keptTraded) continue;
+        for (std::size_t k = 0; k < n; ++k)
+            relaxed[candidates[k]] = (o.mask & (1u << k)) != 0;
+        setRelaxed(relaxed);
+        answer = std::move(candidate);
+        return;
+    }
+    setRelaxed(relaxed);
 }
 
 void Campaign::addPackings(std::size_t index) {
@@ -70,7 +203,7 @@ void Campaign::addPackings(std::size_t index) {
 void Campaign::consider(std::size_t index) {
     const Verification& v = verifications_[index];
     if (!std::isfinite(v.error)) return;
-    if (!best_ || better(v, verifications_[*best_], request_.budget.replicates)) best_ = index;
+    if (!best_ || better(v, verifications_[*best_])) best_ = index;
 }
 
 void Campaign::report(const std::string& phase) const {
@@ -91,7 +224,7 @@ std::optional<std::size_t> Campaign::settledOn(const Surrogate& surrogate,
         const std::vector<double> there = surrogate.predict(v.parameters, reference());
         bool close = true;
         for (std::size_t t = 0; t < targets_.size(); ++t) {
-            if (!calibrated(targets_[t])) continue;
+            if (!calibrated(judged_[t])) continue;
             const double change =
                 targets_[t].kind == TargetKind::Modulus
                     ? std::abs(std::log(next[t] / there[t])) / std::log1p(targets_[t].tolerance)
@@ -99,6 +232,65 @@ std::optional<std::size_t> Campaign::settledOn(const Surrogate& surrogate,
             close = close && change < kSettledFraction;
         }
         if (close) return i;
+    }
+    return std::nullopt;
+}
+
+const Verification& Campaign::verify(const SurrogateAnswer& answer) {
+    std::vector<MeasurementRequest> requests;
+    for (int seed = 1; seed <= request_.budget.replicates; ++seed)
+        requests.push_back({answer.parameters, reference(), static_cast<std::uint64_t>(seed)});
+    verifications_.push_back(
+        summarise(targets_, answer.parameters, answer.predicted, measure(requests)));
+    ++iterations_;
+    consider(verifications_.size() - 1);
+    return verifications_.back();
+}
+
+std::optional<SurrogateAnswer> Campaign::otherEndOfTradeOff(const Surrogate& surrogate,
+                                                            const Verification& there) {
+    std::vector<std::size_t> met;
+    std::vector<std::size_t> missed;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(targets_[t])) continue;
+        (withinTolerance(targets_[t], there.mean[t]) ? met : missed).push_back(t);
+    }
+    if (met.empty() || missed.empty() || met.size() > 8) return std::nullopt;
+    // The fewest met targets to give up (the least weight, then the least dear, first) so that
+    // the surrogate meets the missed ones with the rest.
+    std::vector<unsigned> masks;
+    for (unsigned mask = 1; mask < (1u << met.size()); ++mask)
+        masks.push_back(mask);
+    auto cost = [&](unsigned mask) {
+        int count = 0;
+        double weight = 0.0;
+        unsigned dearness = 0;
+        for (std::size_t k = 0; k < met.size(); ++k) {
+            if (!(mask & (1u << k))) continue;
+            ++count;
+            weight += weights_[met[k]];
+            dearness += 1u << (met.size() - 1 - k);
+        }
+        return std::tuple(count, weight, dearness);
+    };
+    std::sort(masks.begin(), masks.end(),
+              [&](unsigned a, unsigned b) { return cost(a) < cost(b); });
+    for (const unsigned mask : masks) {
+        std::vector<double> weights = weights_;
+        for (std::size_t k = 0; k < met.size(); ++k) {
+            if (mask & (1u << k)) weights[met[k]] *= kRelaxedWeight;
+        }
+        SurrogateAnswer answer =
+            searchAnswer(surrogate, targets_, weights, space_, reference(), {});
+        bool keptMet = !sameParameters(answer.parameters, there.parameters);
+        for (std::size_t t = 0; t < targets_.size(); ++t) {
+            const bool givenUp =
+                std::find(met.begin(), met.end(), t) != met.end() &&
+                (mask & (1u << (std::find(met.begin(), met.end(), t) - met.begin())));
+            if (!calibrated(targets_[t]) || givenUp) continue;
+            keptMet = keptMet && std::abs(normalisedError(targets_[t], answer.predicted[t])) <= 1.0;
+        }
+        if (keptMet) return answer;
     }
     return std::nullopt;
 }
@@ -126,16 +318,31 @@ CalibrationResult Campaign::run() {
         report("surrogate search");
         const Surrogate surrogate(targets_, data_, reference());
         last = searchAnswer(surrogate, targets_, weights_, space_, reference(), searchStarts());
+        relaxConflictingTargets(surrogate, *last);
         const std::optional<std::size_t> settled = settledOn(surrogate, last->parameters);
         if (settled && remainingRuns() > 0 && mayAddPackings(verifications_[*settled])) {
             report("verification");
             addPackings(*settled);
             ++iterations_;
-            if (verifications_[*settled].allWithin) {
+            if (meetsKeptTargets(verifications_[*settled])) {
                 stop = StopReason::Converged;
                 break;
             }
             continue;
+        }
+        if (settled && !challenged_ && remainingRuns() > 0 &&
+            !meetsKeptTargets(verifications_[*settled])) {
+            // Settled on a miss: before conceding it, DEM at the other end of the trade-off.
+            challenged_ = true;
+            if (const std::optional<SurrogateAnswer> other =
+                    otherEndOfTradeOff(surrogate, verifications_[*settled])) {
+                report("verification");
+                if (verify(*other).allWithin) {
+                    stop = StopReason::Converged;
+                    break;
+                }
+                continue;
+            }
         }
         if (settled) {
             const Verification& there = verifications_[*settled];
@@ -151,16 +358,7 @@ CalibrationResult Campaign::run() {
             stop = StopReason::Cancelled;
             break;
         }
-        report("verification");
-        std::vector<MeasurementRequest> requests;
-        for (int seed = 1; seed <= request_.budget.replicates; ++seed)
-            requests.push_back({last->parameters, reference(), static_cast<std::uint64_t>(seed)});
-        verifications_.push_back(
-            summarise(targets_, last->parameters, last->predicted, measure(requests)));
-        ++iterations_;
-        const Verification& v = verifications_.back();
-        consider(verifications_.size() - 1);
-        if (v.allWithin) {
+        if (meetsKeptTargets(verify(*last))) {
             stop = StopReason::Converged;
             break;
         }

@@ -40,6 +40,9 @@ constexpr double kConflictStandardErrors = 2.0;
 // this many times the requested replicates.
 constexpr double kNoiseStandardErrors = 2.0;
 constexpr int kMaxReplicateBlocks = 3;
+// When the targets conflict, the ones given up keep this fraction of their weight in the
+// search: enough to take them as close as the others allow, too little to trade the others.
+constexpr double kRelaxedWeight = 0.01;
 
 class Campaign {
   public:
@@ -76,6 +79,30 @@ class Campaign {
     /// Runs `replicates` more packings (the next seeds) at a verified point and re-judges it.
     void addPackings(std::size_t verification);
     std::vector<TargetRange> reachableRanges(const Surrogate& surrogate) const;
+    /// How far beyond its tolerance the surrogate may miss a target before that reads as a
+    /// conflict rather than noise (in tolerances).
+    double conflictMargin(const Surrogate& surrogate, std::size_t target) const;
+    /// When the surrogate's best compromise misses a target by more than its conflict margin,
+    /// gives up the fewest targets that lets it meet the rest (the least weight first, then ν,
+    /// E, residual friction before peak friction), searches again and replaces `answer`;
+    /// otherwise relaxes nothing.
+    void relaxConflictingTargets(const Surrogate& surrogate, SurrogateAnswer& answer);
+    void setRelaxed(std::vector<bool> relaxed);
+    /// DEM at `answer` on the first `replicates` seeds, judged and considered for best.
+    const Verification& verify(const SurrogateAnswer& answer);
+    /// Where the surrogate meets the targets missed at `there`, giving up the fewest of those
+    /// met there (nothing when it cannot, or the answer is `there` itself).
+    std::optional<SurrogateAnswer> otherEndOfTradeOff(const Surrogate& surrogate,
+                                                      const Verification& there);
+    bool anyRelaxed() const;
+    /// Every calibrated target that is not relaxed is within tolerance on the replicate mean.
+    bool meetsKeptTargets(const Verification& v) const;
+    /// The weighted normalised error with the relaxed targets' reduced weights (∞ when a kept
+    /// target has no usable value).
+    double score(const Verification& v) const;
+    /// Whether `v` is a better answer than `w`: a verification on every replicate beats one the
+    /// budget cut short, then the smaller score wins.
+    bool better(const Verification& v, const Verification& w) const;
     CalibrationResult verdict(StopReason stop, const std::optional<SurrogateAnswer>& last);
 
     const CalibrationRequest& request_;
@@ -85,12 +112,16 @@ class Campaign {
     std::chrono::steady_clock::time_point start_;
     std::vector<TargetSpec> targets_;
     std::vector<double> weights_;
+    std::vector<bool> relaxed_;          ///< targets given up because they conflict with the rest
+    std::vector<double> searchWeights_;  ///< weights_, the relaxed ones times kRelaxedWeight
+    std::vector<TargetSpec> judged_;     ///< targets_, the relaxed ones monitored (weight 0)
     SearchSpace space_;
     std::vector<Measurement> data_;
     std::vector<Verification> verifications_;
     int runsUsed_ = 0;
     int runsFromCache_ = 0;
     int iterations_ = 0;
+    bool challenged_ = false;  ///< the other end of a trade-off was verified once
     std::optional<std::size_t> best_;
 };
 

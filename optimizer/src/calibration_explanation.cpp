@@ -246,6 +246,21 @@ bool sensitive(const ExplanationInput& in, std::size_t target, std::size_t k,
     return std::abs(change) >= kMatters;
 }
 
+/// With targets given up for the others: which were kept and which relaxed ("" if none).
+std::string relaxedSentence(const ExplanationInput& in) {
+    std::vector<std::string> kept;
+    std::vector<std::string> relaxed;
+    for (std::size_t i = 0; i < in.targets.size(); ++i) {
+        if (!calibrated(in.targets[i])) continue;
+        (in.result->targets[i].relaxed ? relaxed : kept).push_back(describeTarget(in.targets[i]));
+    }
+    if (relaxed.empty() || kept.empty()) return "";
+    return std::string("The search kept ") + joinList(kept) + " and gave up " + joinList(relaxed) +
+           ", taken only as close as the kept targets allow (the least weight gives way first; at "
+           "equal "
+           "weights Poisson's ratio, then E, then residual friction before peak friction)";
+}
+
 std::string conflictSentence(const ExplanationInput& in) {
     const SearchSpace& space = *in.space;
     // The parameter that the targets pinning it down disagree on most.
@@ -281,6 +296,10 @@ std::string conflictSentence(const ExplanationInput& in) {
     std::vector<std::string> weights;
     for (const TargetSpec& t : in.targets) {
         if (calibrated(t)) weights.push_back(describeTarget(t) + " " + format("%.3g", t.weight));
+    }
+    if (!relaxedSentence(in).empty()) {
+        return text + std::string(" (weights: ") + joinList(weights) +
+               "); give a relaxed target more weight than the others to keep it instead.";
     }
     text += "; the answer is the compromise that minimises the weighted error (weights: " +
             joinList(weights) + "); raise a target's weight to favour it.";
@@ -333,6 +352,11 @@ std::string explainCalibration(const ExplanationInput& in) {
                    ").";
             break;
         case CalibrationStatus::Infeasible:
+            if (const std::string relaxed = relaxedSentence(in); !relaxed.empty()) {
+                text = "The targets cannot all be met together within the bounds. " + relaxed +
+                       ": " + answer + " (" + runsAndTime(result) + ").";
+                break;
+            }
             text = (in.conflict ? "The targets cannot all be met together within the bounds; "
                                   "the best compromise is "
                                 : "Not every target can be reached within the bounds; the "
@@ -353,16 +377,26 @@ std::string explainCalibration(const ExplanationInput& in) {
                    answer + " (" + runsAndTime(result) + ").";
             break;
     }
-    for (std::size_t i = 0; i < in.targets.size(); ++i)
-        text += " " + outcomeSentence(in.targets[i], result.targets[i]);
+    for (std::size_t i = 0; i < in.targets.size(); ++i) {
+        text += ' ';
+        text += outcomeSentence(in.targets[i], result.targets[i]);
+    }
     bool anyUnreachable = false;
     for (std::size_t i = 0; i < in.targets.size(); ++i) {
         if (result.targets[i].reachable || !calibrated(in.targets[i])) continue;
         anyUnreachable = true;
-        text += " " + unreachableSentence(in, i);
+        text += ' ';
+        text += unreachableSentence(in, i);
     }
-    if (anyUnreachable && in.targets.size() > 1) text += " " + tradeOffSentence(in);
-    if (in.conflict && !in.alone.empty()) text += " " + conflictSentence(in);
+    // Appended piecewise: `" " + f()` trips a GCC 12 -Wrestrict false positive when inlined.
+    if (anyUnreachable && in.targets.size() > 1) {
+        text += ' ';
+        text += tradeOffSentence(in);
+    }
+    if (in.conflict && !in.alone.empty()) {
+        text += ' ';
+        text += conflictSentence(in);
+    }
     for (std::size_t i = 0; i < in.targets.size(); ++i) {
         if (in.targets[i].kind != TargetKind::Modulus) continue;
         const TargetSurrogate& model = in.surrogate->target(i);

@@ -65,19 +65,50 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
         allReachable =
             allReachable && (!calibrated(targets_[t]) || reachable(targets_[t], ranges[t]));
     if (allReachable) {
-        const double replicates = request_.budget.replicates;
         for (std::size_t t = 0; t < targets_.size(); ++t) {
-            const TargetSpec& spec = targets_[t];
-            if (!calibrated(spec)) continue;
-            const double scale =
-                spec.kind == TargetKind::Modulus ? std::log1p(spec.tolerance) : spec.tolerance;
-            const double margin = 1.0 + kConflictStandardErrors * surrogate.target(t).noise() /
-                                            (scale * std::sqrt(replicates));
-            conflict = conflict || std::abs(normalisedError(spec, final.predicted[t])) > margin;
+            if (!calibrated(targets_[t])) continue;
+            conflict = conflict || std::abs(normalisedError(targets_[t], final.predicted[t])) >
+                                       conflictMargin(surrogate, t);
         }
+        // Targets given up during the search conflicted with the surrogate of that time.
+        conflict = conflict || anyRelaxed();
     }
 
     const Verification* answer = best_ ? &verifications_[*best_] : nullptr;
+    // The search settled on a verified answer that meets some targets and misses the others by
+    // more than their tolerance plus two standard errors of the replicate mean (so not by
+    // noise), after the other end of the trade-off was tried: those targets conflict with the
+    // rest, though the surrogate's margin alone did not say so.
+    std::vector<bool> givenUp = relaxed_;
+    if (allReachable && !conflict && answer && stop == StopReason::Settled) {
+        bool anyMet = false;
+        bool anyMissed = false;
+        bool missesAreReal = true;
+        for (std::size_t t = 0; t < targets_.size(); ++t) {
+            const TargetSpec& spec = targets_[t];
+            if (!calibrated(spec)) continue;
+            const int count = answer->count[t];
+            if (count > 0 && withinTolerance(spec, answer->mean[t])) {
+                anyMet = true;
+                continue;
+            }
+            anyMissed = true;
+            if (count < 2) {
+                missesAreReal = false;
+                continue;
+            }
+            const double scatter = spec.kind == TargetKind::Modulus
+                                       ? answer->scatter[t] / answer->mean[t]
+                                       : answer->scatter[t];
+            const double beyond =
+                spec.tolerance + kNoiseStandardErrors * scatter / std::sqrt(count);
+            missesAreReal =
+                missesAreReal && std::abs(reportedError(spec, answer->mean[t])) > beyond;
+            givenUp[t] = true;
+        }
+        conflict = anyMet && anyMissed && missesAreReal;
+        if (!conflict) givenUp = relaxed_;
+    }
     if (answer) {
         result.parameters = answer->parameters;
         result.verification = answer->runs;
@@ -113,6 +144,7 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
         o.reachable = reachable(targets_[t], ranges[t]);
         o.reachableMin = ranges[t].min;
         o.reachableMax = ranges[t].max;
+        o.relaxed = allReachable && givenUp[t];
         result.targets.push_back(o);
     }
 

@@ -63,14 +63,6 @@ Verification summarise(std::span<const TargetSpec> targets, const ParticleParame
     return v;
 }
 
-bool better(const Verification& v, const Verification& w, int replicates) {
-    auto full = [replicates](const Verification& x) {
-        return !x.count.empty() && *std::min_element(x.count.begin(), x.count.end()) >= replicates;
-    };
-    if (full(v) != full(w)) return full(v);
-    return v.error < w.error;
-}
-
 bool missMayBeNoise(std::span<const TargetSpec> targets, const Verification& v,
                     double standardErrors) {
     if (v.allWithin || !std::isfinite(v.error)) return false;

@@ -31,10 +31,6 @@ struct Verification {
 Verification summarise(std::span<const TargetSpec> targets, const ParticleParameters& parameters,
                        std::vector<double> predicted, std::vector<Measurement> runs);
 
-/// Whether `v` is a better answer than `w`: a verification on every replicate beats one the
-/// budget cut short, then the smaller weighted error wins.
-bool better(const Verification& v, const Verification& w, int replicates);
-
 /// Whether a verification that misses its tolerances may do so by noise alone: every target
 /// within its tolerance plus `standardErrors` standard errors of its replicate mean (and at least
 /// two runs, so that there is a scatter to judge by).

@@ -219,23 +219,51 @@ TEST(Calibration, AModulusOutOfReachLeavesTheOtherTargetsMet) {
         << result.explanation;
 }
 
-TEST(Calibration, ConflictingTargetsAreInfeasibleAndTheTradeOffIsExplained) {
-    // Friction and ν both follow φ_μ: 24° asks for φ_μ ≈ 19°, ν = 0.30 for φ_μ ≈ 40°.
-    const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+CalibrationRequest conflictingFrictionAndPoisson() {
+    // Friction and ν both follow φ_μ alone here: 24° asks for φ_μ ≈ 19°, ν = 0.30 for
+    // φ_μ ≈ 40° (ν_p fixed at its default).
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 24.0;
     request.targets.poissonRatio = 0.30;
     request.tolerances.poisson = 0.01;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 800e6;
-    const CalibrationResult result = calibrate(request, lab);
+    return request;
+}
+
+TEST(Calibration, ConflictingTargetsKeepTheWeightierAndGiveUpPoissonsRatio) {
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    const CalibrationResult result = calibrate(conflictingFrictionAndPoisson(), lab);
     EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
     EXPECT_TRUE(outcome(result, "friction_deg").reachable);
     EXPECT_TRUE(outcome(result, "poisson").reachable);
+    // At equal weights ν gives way: friction is met, ν taken as close as that allows.
+    EXPECT_TRUE(outcome(result, "friction_deg").withinTolerance) << result.explanation;
+    EXPECT_FALSE(outcome(result, "friction_deg").relaxed);
+    EXPECT_TRUE(outcome(result, "poisson").relaxed);
+    // The closed form inverted: 24° = 4.97 + 47.27 φ/(29.07 + φ) at φ_μ = 19.1°.
+    EXPECT_NEAR(result.parameters.frictionDeg, 19.1, 1.5);
+    EXPECT_NEAR(outcome(result, "poisson").verified, model.poisson(result.parameters), 1e-9);
     EXPECT_NE(result.explanation.find("cannot all be met together"), std::string::npos)
         << result.explanation;
-    EXPECT_GT(result.parameters.frictionDeg, 19.0);
-    EXPECT_LT(result.parameters.frictionDeg, 40.0);
+    EXPECT_NE(result.explanation.find("gave up Poisson's ratio"), std::string::npos)
+        << result.explanation;
+}
+
+TEST(Calibration, ConflictingTargetsGiveUpTheLighterOne) {
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request = conflictingFrictionAndPoisson();
+    request.tolerances.poissonWeight = 3.0;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
+    EXPECT_TRUE(outcome(result, "poisson").withinTolerance) << result.explanation;
+    EXPECT_TRUE(outcome(result, "friction_deg").relaxed);
+    EXPECT_FALSE(outcome(result, "poisson").relaxed);
+    // 0.30 = 0.42 − 0.18 φ/(20 + φ) at φ_μ = 40°.
+    EXPECT_NEAR(result.parameters.frictionDeg, 40.0, 3.0);
+    EXPECT_NE(result.explanation.find("gave up peak friction"), std::string::npos)
+        << result.explanation;
 }
 
 TEST(Calibration, AWeightOfZeroReportsATargetWithoutCalibratingIt) {

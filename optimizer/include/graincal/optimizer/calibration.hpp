@@ -47,10 +47,14 @@
 //     range the surrogate spans over the bounds (its minimum and maximum, searched like the
 //     answer) joined with the range observed in the data inside the bounds. Targets reachable
 //     one by one conflict when the surrogate's best compromise misses one by more than its
-//     tolerance plus two standard errors of a replicate mean. An unreachable target, or a
-//     conflict, makes the status Infeasible when the verified answer is not within tolerance;
-//     the answer is then the nearest reachable one (the minimum of J), and the explanation says
-//     what would reach the target and what the answer traded.
+//     tolerance plus two standard errors of a replicate mean. Then the search gives up the
+//     fewest targets that lets it meet all the others (the least weight first; at equal weight
+//     ν, then E, then residual friction before peak friction): they keep 1 % of their weight,
+//     so the answer meets the rest and takes them as close as that allows, and the loop
+//     converges on the rest. An unreachable target, or a conflict, makes the status Infeasible
+//     when the verified answer is not within tolerance on every target; the explanation says
+//     which targets were kept and which given up, what each alone would need, and what would
+//     reach an unreachable one.
 //
 // Units: SI, angles in degrees where the name says Deg.
 
@@ -181,6 +185,9 @@ struct TargetOutcome {
     /// The range the surrogate and the data span over the bounds at the reference stress.
     double reachableMin = 0.0;
     double reachableMax = 0.0;
+    /// Reachable alone but given up because it conflicts with the other targets: the answer
+    /// meets those and takes this one only as close as they allow.
+    bool relaxed = false;
 };
 
 struct CalibrationProgress {
