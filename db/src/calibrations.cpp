@@ -113,6 +113,21 @@ std::optional<CalibrationRecord> Store::getCalibration(std::int64_t calibrationI
         });
 }
 
+std::optional<CalibrationRecord> Store::findAnsweredCalibration(std::string_view targetsJson,
+                                                                std::int64_t except) {
+    return impl_->pool.read(
+        "looking up an answered calibration",
+        [&](sqlite::Connection& connection) -> std::optional<CalibrationRecord> {
+            // The status index narrows the scan to finished calibrations, a few per request.
+            static const std::string sql = selectCalibrations(
+                "WHERE status = 'ok' AND targets_json = ?1 AND id != ?2 ORDER BY id DESC LIMIT 1");
+            sqlite::Statement statement(connection, sql);
+            statement.bindText(1, targetsJson).bindInteger(2, except);
+            if (!statement.step()) return std::nullopt;
+            return readCalibration(statement);
+        });
+}
+
 Page<CalibrationRecord> Store::listCalibrations(const CalibrationFilter& filter) {
     checkPaging(filter.paging);
     return impl_->pool.read("listing calibrations", [&](sqlite::Connection& connection) {

@@ -161,7 +161,8 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
                    {"explanation", result.explanation},
                    {"request", plan.canonical}};
     json predicted = json::object(), verified = json::object(), scatter = json::object(),
-         error = json::object(), within = json::object(), reachable = json::object();
+         error = json::object(), within = json::object(), reachable = json::object(),
+         relaxed = json::array();
     for (const auto& target : result.targets) {
         const double scale = target.name == "E_MPa" ? 1e-6 : 1.0;
         predicted[target.name] = finiteOrNull(target.predicted * scale);
@@ -170,6 +171,7 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
         error[target.name] = finiteOrNull(target.error);
         within[target.name] = target.withinTolerance;
         reachable[target.name] = target.reachable;
+        if (target.relaxed) relaxed.push_back(target.name);
     }
     answer["predicted"] = predicted;
     answer["verified"] = verified;
@@ -177,6 +179,8 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
     answer["error"] = error;
     answer["within_tolerance"] = within;
     answer["reachable"] = reachable;
+    // The targets given up because they conflict with the others (see the explanation).
+    answer["relaxed"] = relaxed;
     json verification = json::array();
     for (const auto& m : result.verification) {
         const auto& r = m.response;

@@ -66,10 +66,13 @@ std::vector<optimizer::Measurement> measurementsOf(const json& result) {
             elasticity.is_object() ? number(elasticity, "young_modulus_50_MPa") * 1e6 : NAN;
         r.poissonRatio = number(stage, "poisson_ratio");
         r.porosity = stage.contains("isotropic") ? number(stage["isotropic"], "porosity") : NAN;
-        const bool complete = std::isfinite(r.peakFrictionDeg) &&
-                              std::isfinite(r.secantModulus50Pa) &&
-                              std::isfinite(r.initialModulusPa) && std::isfinite(r.poissonRatio);
-        r.ok = stage.value("status", "") == "ok" && complete;
+        // A field the curve does not give (no clear peak, a volumetric curve without a linear
+        // start) stays NaN and is skipped for its own target only: the run still tells the
+        // calibration what it measured.
+        const bool anything = std::isfinite(r.peakFrictionDeg) ||
+                              std::isfinite(r.secantModulus50Pa) ||
+                              std::isfinite(r.initialModulusPa) || std::isfinite(r.poissonRatio);
+        r.ok = stage.value("status", "") == "ok" && anything;
         if (!r.ok)
             r.reason = stage.value("status", "") != "ok" ? stage.value("reason", "stage failed")
                                                          : "the curve could not be interpreted";

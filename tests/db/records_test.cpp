@@ -105,6 +105,27 @@ TEST_F(Calibrations, ListFiltersByStatusNewestFirst) {
     EXPECT_EQ(failed.items.at(0).failureReason, "no feasible parameters");
 }
 
+TEST_F(Calibrations, AnIdenticalRequestFindsTheLatestAnswerOnly) {
+    Store store = openStore();
+    const std::string request = R"({"targets":{"friction_deg":32}})";
+    const auto failed = store.createCalibration(request).id;
+    store.finishCalibration(failed, {JobStatus::failed, {}, "interrupted"});
+    const auto older = store.createCalibration(request).id;
+    store.finishCalibration(older, {JobStatus::ok, R"({"status":"converged","n":1})", {}});
+    const auto newer = store.createCalibration(request).id;
+    store.finishCalibration(newer, {JobStatus::ok, R"({"status":"converged","n":2})", {}});
+    const auto other = store.createCalibration(R"({"targets":{"friction_deg":33}})").id;
+    store.finishCalibration(other, {JobStatus::ok, R"({"status":"converged"})", {}});
+    const auto asking = store.createCalibration(request).id;
+
+    const auto found = store.findAnsweredCalibration(request, asking);
+    ASSERT_TRUE(found.has_value());
+    EXPECT_EQ(found->id, newer);
+    // Not itself, even once finished; not a near-identical request.
+    EXPECT_EQ(store.findAnsweredCalibration(request, newer)->id, older);
+    EXPECT_FALSE(store.findAnsweredCalibration(R"({"targets":{"friction_deg":34}})").has_value());
+}
+
 Packing densePacking(std::string data) {
     const std::string spec = R"({"particles":5000,"target_porosity":0.38})";
     return {hashSpec("2.0.0\n" + spec), "2.0.0", spec, std::move(data), 5000, 0.381, 5.2};

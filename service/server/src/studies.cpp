@@ -1,5 +1,10 @@
 #include "graincal/server/studies.hpp"
 
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <string>
+
 #include "graincal/optimizer/correlations.hpp"
 #include "graincal/server/dem_laboratory.hpp"
 #include "graincal/service/measurements.hpp"
@@ -111,10 +116,57 @@ json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& ho
             {"correlations", correlations}};
 }
 
+namespace {
+
+// An identical request (the canonical one: targets, tolerances, sample, bounds, budget) that
+// an earlier calibration of this engine answered as converged or infeasible gets that answer
+// again without a run: the DEM behind it is what this request would run. One that ran out of
+// budget is calibrated again: with the earlier runs in the store it starts where that one
+// stopped.
+std::optional<json> earlierAnswer(db::Store& store, const std::string& engineVersion,
+                                  std::int64_t calibrationId,
+                                  const service::CalibrationPlan& plan) {
+    const auto earlier = store.findAnsweredCalibration(plan.canonical.dump(), calibrationId);
+    if (!earlier || !earlier->answerJson) return std::nullopt;
+    json answer = json::parse(*earlier->answerJson, nullptr, false);
+    if (!answer.is_object() || answer.value("engine_version", "") != engineVersion)
+        return std::nullopt;
+    const std::string status = answer.value("status", "");
+    if (status != "converged" && status != "infeasible") return std::nullopt;
+    answer["cached_from"] = {{"calibration_id", earlier->id},
+                             {"runs_used", answer["runs_used"]},
+                             {"wall_seconds", answer["wall_seconds"]},
+                             {"best_error", answer.value("best_error", json())}};
+    answer["explanation"] = "Answered from calibration " + std::to_string(earlier->id) +
+                            ", an identical request, without new runs. " +
+                            answer.value("explanation", std::string());
+    answer["calibration_id"] = calibrationId;
+    answer["runs_from_cache"] = answer.value("runs_used", 0) + answer.value("runs_from_cache", 0);
+    answer["runs_used"] = 0;
+    return answer;
+}
+
+}  // namespace
+
 json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                     const service::CalibrationPlan& plan, const StudyHooks& hooks) {
     auto& store = broker.store();
+    const auto start = std::chrono::steady_clock::now();
     try {
+        if (auto answer =
+                earlierAnswer(store, broker.laboratory().engineVersion, calibrationId, plan)) {
+            (*answer)["wall_seconds"] =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const json progress = {{"phase", "done"},
+                                   {"runs_done", 0},
+                                   {"iteration", 0},
+                                   {"best_error", (*answer)["cached_from"]["best_error"]}};
+            store.updateCalibrationProgress(calibrationId, progress.dump());
+            if (hooks.progress) hooks.progress(progress);
+            store.finishCalibration(calibrationId,
+                                    {db::JobStatus::ok, answer->dump(), std::nullopt});
+            return *answer;
+        }
         DemLaboratory laboratory(broker, plan.baseSpec, hooks.cancelled);
         const auto result = optimizer::calibrate(
             plan.request, laboratory,
@@ -131,6 +183,9 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
         json answer = service::calibrationAnswer(result, plan);
         answer["calibration_id"] = calibrationId;
         answer["run_ids"] = laboratory.runIds();
+        answer["engine_version"] = broker.laboratory().engineVersion;
+        answer["best_error"] =
+            std::isfinite(result.weightedError) ? json(result.weightedError) : json();
         const auto status = result.status == optimizer::CalibrationStatus::Cancelled
                                 ? db::JobStatus::cancelled
                                 : db::JobStatus::ok;

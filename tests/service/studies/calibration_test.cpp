@@ -1,6 +1,7 @@
 // Calibration end to end on real DEM runs (a few hundred grains): targets measured by a DEM run
 // at known particle parameters are recovered; a friction target beyond what smooth spheres reach
-// is reported as such; and a second identical calibration needs no new run.
+// is reported as such; a second identical calibration is answered from the store, and one for
+// the same targets with another budget needs at most one new run.
 #include "study_fixture.hpp"
 
 #include "graincal/service/measurements.hpp"
@@ -45,10 +46,27 @@ TEST_F(StudyTest, CalibrationRecoversTheInterparticleFrictionOfADemTarget) {
     ASSERT_TRUE(stored && stored->answerJson);
     EXPECT_EQ(stored->status, db::JobStatus::ok);
 
-    // The same calibration again: everything it needs is in the store.
+    // The same calibration again: its answer is in the store.
     const auto again = store_->createCalibration(plan.canonical.dump());
-    const auto warm = runCalibration(*broker_, again.id, plan, {});
-    EXPECT_EQ(warm["status"], "converged");
+    const auto repeated = runCalibration(*broker_, again.id, plan, {});
+    EXPECT_EQ(repeated["status"], "converged");
+    EXPECT_EQ(repeated["runs_used"].get<int>(), 0);
+    EXPECT_EQ(repeated["cached_from"]["calibration_id"].get<std::int64_t>(), record.id);
+    EXPECT_EQ(repeated["calibration_id"].get<std::int64_t>(), again.id);
+    EXPECT_EQ(repeated["parameters"], answer["parameters"]);
+    EXPECT_EQ(repeated["explanation"].get<std::string>().rfind("Answered from calibration", 0), 0u)
+        << repeated["explanation"];
+    EXPECT_EQ(store_->getCalibration(again.id)->status, db::JobStatus::ok);
+
+    // A different request for the same targets (another budget) calibrates again, from the
+    // runs the first one stored.
+    json wider = request;
+    wider["budget"]["max_runs"] = 40;
+    const auto widerPlan = service::readCalibrationSpec(wider);
+    const auto third = store_->createCalibration(widerPlan.canonical.dump());
+    const auto warm = runCalibration(*broker_, third.id, widerPlan, {});
+    EXPECT_EQ(warm["status"], "converged") << warm["explanation"];
+    EXPECT_FALSE(warm.contains("cached_from"));
     EXPECT_LE(warm["runs_used"].get<int>(), 1);
 }
 

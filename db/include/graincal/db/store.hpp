@@ -268,6 +268,10 @@ class Store {
     void finishCalibration(std::int64_t calibrationId, const CalibrationOutcome& outcome);
     std::optional<CalibrationRecord> getCalibration(std::int64_t calibrationId);
     Page<CalibrationRecord> listCalibrations(const CalibrationFilter& filter);  // newest first
+    /// The latest calibration finished ok whose request is exactly `targetsJson`, other than
+    /// `except` (the one asking): the answer an identical request already has.
+    std::optional<CalibrationRecord> findAnsweredCalibration(std::string_view targetsJson,
+                                                             std::int64_t except = 0);
 
     // Packings: returns false when the key already holds this packing (the first one is kept).
     bool putPacking(const Packing& packing);
