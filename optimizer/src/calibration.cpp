@@ -324,18 +324,28 @@ CalibrationResult Campaign::run() {
             report("verification");
             addPackings(*settled);
             ++iterations_;
-            if (meetsKeptTargets(verifications_[*settled])) {
+            if (verifications_[*settled].allWithin) {
                 stop = StopReason::Converged;
                 break;
             }
+            if (meetsKeptTargets(verifications_[*settled])) {
+                if (challenged_ || remainingRuns() <= 0) {
+                    stop = StopReason::Converged;
+                    break;
+                }
+                challengeNext_ = *settled;
+            }
             continue;
         }
-        if (settled && !challenged_ && remainingRuns() > 0 &&
-            !meetsKeptTargets(verifications_[*settled])) {
-            // Settled on a miss: before conceding it, DEM at the other end of the trade-off.
+        const std::optional<std::size_t> challenge = challengeNext_ ? challengeNext_ : settled;
+        challengeNext_.reset();
+        if (challenge && !challenged_ && remainingRuns() > 0 &&
+            !verifications_[*challenge].allWithin) {
+            // Settled on a miss, or met only the kept targets: before conceding the rest, DEM at
+            // the other end of the trade-off.
             challenged_ = true;
             if (const std::optional<SurrogateAnswer> other =
-                    otherEndOfTradeOff(surrogate, verifications_[*settled])) {
+                    otherEndOfTradeOff(surrogate, verifications_[*challenge])) {
                 report("verification");
                 if (verify(*other).allWithin) {
                     stop = StopReason::Converged;
@@ -358,9 +368,19 @@ CalibrationResult Campaign::run() {
             stop = StopReason::Cancelled;
             break;
         }
-        if (meetsKeptTargets(verify(*last))) {
+        const Verification& v = verify(*last);
+        if (v.allWithin) {
             stop = StopReason::Converged;
             break;
+        }
+        if (meetsKeptTargets(v)) {
+            // The kept targets are met; the relaxed ones are conceded only once the other end
+            // of the trade-off has been verified too (on the refitted surrogate, next round).
+            if (challenged_ || remainingRuns() <= 0) {
+                stop = StopReason::Converged;
+                break;
+            }
+            challengeNext_ = verifications_.size() - 1;
         }
     }
     if (stop != StopReason::Converged && stop != StopReason::Cancelled && remainingRuns() <= 0 &&

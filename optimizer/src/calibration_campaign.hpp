@@ -122,6 +122,8 @@ class Campaign {
     int runsFromCache_ = 0;
     int iterations_ = 0;
     bool challenged_ = false;  ///< the other end of a trade-off was verified once
+    /// A verification that met only the kept targets: the next round challenges it.
+    std::optional<std::size_t> challengeNext_;
     std::optional<std::size_t> best_;
 };
 
