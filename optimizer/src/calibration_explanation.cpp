@@ -261,6 +261,34 @@ std::string relaxedSentence(const ExplanationInput& in) {
            "weights Poisson's ratio, then E, then residual friction before peak friction)";
 }
 
+/// Whether target `target` can still be met with dimension `dimension` held at `p`'s value:
+/// then that target does not really pin the dimension (another parameter makes up for it, as
+/// E_p does for a modulus when φ_μ is set by friction).
+bool adaptsWithout(const ExplanationInput& in, std::size_t target, int dimension,
+                   const ParticleParameters& p) {
+    ParameterBounds bounds = in.request->bounds;
+    switch (dimension) {
+        case kFriction:
+            bounds.frictionDeg[0] = bounds.frictionDeg[1] = p.frictionDeg;
+            break;
+        case kLogModulus:
+            bounds.youngModulusPa[0] = bounds.youngModulusPa[1] = p.youngModulusPa;
+            break;
+        case kPoisson:
+            bounds.poissonRatio[0] = bounds.poissonRatio[1] = p.poissonRatio;
+            break;
+        default:
+            bounds.rollingResistance[0] = bounds.rollingResistance[1] = p.rollingResistance;
+            break;
+    }
+    std::vector<double> weights(in.targets.size(), 0.0);
+    weights[target] = 1.0;
+    const SurrogateAnswer answer =
+        searchAnswer(*in.surrogate, in.targets, weights, SearchSpace(bounds),
+                     in.request->targets.referenceConfiningPa, {});
+    return std::abs(normalisedError(in.targets[target], answer.predicted[target])) <= 1.0;
+}
+
 std::string conflictSentence(const ExplanationInput& in) {
     const SearchSpace& space = *in.space;
     // The parameter that the targets pinning it down disagree on most.
@@ -274,6 +302,13 @@ std::string conflictSentence(const ExplanationInput& in) {
         for (std::size_t i = 0; i < in.alone.size(); ++i) {
             if (!calibrated(in.targets[i]) || !sensitive(in, i, k, in.alone[i].parameters))
                 continue;
+            // Pinned only if the target cannot be met at another target's choice of it.
+            bool adapts = true;
+            for (std::size_t j = 0; j < in.alone.size() && adapts; ++j) {
+                if (j != i && calibrated(in.targets[j]))
+                    adapts = adaptsWithout(in, i, space.free()[k], in.alone[j].parameters);
+            }
+            if (adapts) continue;
             pinning.push_back(i);
             const double u = space.unit(in.alone[i].parameters)[k];
             low = std::min(low, u);

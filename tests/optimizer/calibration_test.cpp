@@ -250,6 +250,24 @@ TEST(Calibration, ConflictingTargetsKeepTheWeightierAndGiveUpPoissonsRatio) {
         << result.explanation;
 }
 
+TEST(Calibration, TheTradeOffNamesOnlyTheTargetsThatPinAParameter) {
+    // With E_p free, E50 can be met at any φ_μ: only friction and ν disagree about φ_μ.
+    const SyntheticModel model;
+    SyntheticLaboratory lab(model);
+    CalibrationRequest request = conflictingFrictionAndPoisson();
+    request.bounds.youngModulusPa[0] = 100e6;
+    request.bounds.youngModulusPa[1] = 100e9;
+    request.targets.youngModulusPa = 30e6;
+    request.budget.maxRuns = 40;
+    const CalibrationResult result = calibrate(request, lab);
+    EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
+    EXPECT_TRUE(outcome(result, "E_MPa").withinTolerance) << result.explanation;
+    const std::string& text = result.explanation;
+    EXPECT_NE(text.find("peak friction alone would need φ_μ"), std::string::npos) << text;
+    EXPECT_NE(text.find("Poisson's ratio alone would need φ_μ"), std::string::npos) << text;
+    EXPECT_EQ(text.find("E50 alone would need"), std::string::npos) << text;
+}
+
 TEST(Calibration, ConflictingTargetsGiveUpTheLighterOne) {
     const SyntheticModel model;
     SyntheticLaboratory lab(model);
