@@ -320,7 +320,27 @@ std::string conflictSentence(const ExplanationInput& in) {
             contenders = pinning;
         }
     }
-    if (dimension < 0) return "The answer is the compromise that minimises the weighted error.";
+    if (dimension < 0) {
+        std::vector<std::string> relaxed;
+        std::vector<std::string> parameters;
+        for (std::size_t i = 0; i < in.targets.size(); ++i) {
+            if (calibrated(in.targets[i]) && in.result->targets[i].relaxed)
+                relaxed.push_back(describeTarget(in.targets[i]));
+        }
+        static const char* const kNames[] = {"φ_μ", "E_p", "ν_p", "μ_r"};
+        for (const int d : space.free())
+            parameters.push_back(kNames[d]);
+        if (relaxed.empty() || parameters.empty())
+            return "The answer is the compromise that minimises the weighted error.";
+        // No one parameter that the targets disagree on: the conflict is in how they share
+        // all of them.
+        return std::string(
+                   "No single parameter separates them: the kept targets take up the "
+                   "freedom of ") +
+               joinList(parameters) + " that " + joinList(relaxed) +
+               " would need; give a relaxed target more weight than the others to keep it "
+               "instead.";
+    }
     std::string text = "They pull apart: ";
     for (std::size_t n = 0; n < contenders.size(); ++n) {
         const std::size_t i = contenders[n];
