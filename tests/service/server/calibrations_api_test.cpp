@@ -18,30 +18,9 @@ using nlohmann::json;
 
 const std::set<std::string> kFinished = {"ok", "failed", "cancelled"};
 
-class CalibrationsApi : public ::testing::Test {
+class CalibrationsApi : public StudyApiTest {
   protected:
-    CalibrationsApi() { start(); }
-
-    void start(ServerOptions options) {
-        server_.reset();
-        server_ = std::make_unique<StudyServer>(std::move(options), control_);
-    }
-    void start() { start(testServerOptions(directory_.path())); }
-
-    int port() const { return server_->port(); }
-    std::string database() const { return (directory_.path() / "graincal.sqlite").string(); }
-    static std::string path(std::int64_t id) { return "/api/calibrations/" + std::to_string(id); }
-
-    // POST /api/calibrations expecting 202; returns the calibration's id.
-    std::int64_t submit(const json& request) {
-        const Reply reply = postJson(port(), "/api/calibrations", request.dump());
-        EXPECT_EQ(reply.status, 202) << reply.body;
-        return reply.json().value("id", std::int64_t{0});
-    }
-
-    TemporaryDirectory directory_;
-    std::shared_ptr<SyntheticLabControl> control_ = std::make_shared<SyntheticLabControl>();
-    std::unique_ptr<StudyServer> server_;
+    CalibrationsApi() : StudyApiTest("/api/calibrations") {}
 };
 
 TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {

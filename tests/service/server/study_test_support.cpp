@@ -8,6 +8,33 @@
 
 namespace graincal::server::testing {
 
+StudyApiTest::StudyApiTest(std::string collection) : collection_(std::move(collection)) {
+    start();
+}
+
+void StudyApiTest::start(ServerOptions options) {
+    server_.reset();
+    server_ = std::make_unique<StudyServer>(std::move(options), control_);
+}
+
+void StudyApiTest::start() {
+    start(testServerOptions(directory_.path()));
+}
+
+std::string StudyApiTest::database() const {
+    return (directory_.path() / "graincal.sqlite").string();
+}
+
+std::string StudyApiTest::path(std::int64_t id) const {
+    return collection_ + "/" + std::to_string(id);
+}
+
+std::int64_t StudyApiTest::submit(const nlohmann::json& request) {
+    const Reply reply = postJson(port(), collection_, request.dump());
+    EXPECT_EQ(reply.status, 202) << reply.body;
+    return reply.json().value("id", std::int64_t{0});
+}
+
 using nlohmann::json;
 
 StudyServer::StudyServer(ServerOptions options, std::shared_ptr<SyntheticLabControl> control)

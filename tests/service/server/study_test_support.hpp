@@ -7,10 +7,14 @@
 #include <set>
 #include <string>
 
+#include <gtest/gtest.h>
+
+#include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "graincal/optimizer/calibration.hpp"
 #include "graincal/server/server.hpp"
+#include "server_test_support.hpp"
 #include "synthetic_laboratory.hpp"
 
 namespace graincal::server::testing {
@@ -28,6 +32,28 @@ class StudyServer {
     std::shared_ptr<SyntheticLabControl> control_;
     Server server_;
     int port_;
+};
+
+/// A fixture with a StudyServer on a fresh temporary database, started before the test, for
+/// the studies under `collection` ("/api/sweeps", "/api/calibrations").
+class StudyApiTest : public ::testing::Test {
+  protected:
+    explicit StudyApiTest(std::string collection);
+
+    void start(ServerOptions options);
+    void start();
+    int port() const { return server_->port(); }
+    std::string database() const;
+    std::string path(std::int64_t id) const;
+    /// POST to the collection expecting 202; returns the study's id.
+    std::int64_t submit(const nlohmann::json& request);
+
+    TemporaryDirectory directory_;
+    std::shared_ptr<SyntheticLabControl> control_ = std::make_shared<SyntheticLabControl>();
+    std::unique_ptr<StudyServer> server_;
+
+  private:
+    std::string collection_;
 };
 
 /// A biaxial grid sweep: φ_μ in {10, 20, 30, 45}° at E_p = 800 MPa, at 50, 100 and 200 kPa

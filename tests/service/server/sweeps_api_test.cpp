@@ -13,34 +13,13 @@ namespace {
 
 using nlohmann::json;
 
-class SweepsApi : public ::testing::Test {
+class SweepsApi : public StudyApiTest {
   protected:
-    SweepsApi() { start(); }
+    SweepsApi() : StudyApiTest("/api/sweeps") {}
 
-    void start(ServerOptions options) {
-        server_.reset();
-        server_ = std::make_unique<StudyServer>(std::move(options), control_);
+    nlohmann::json finished(std::int64_t sweepId) {
+        return waitForStatus(port(), path(sweepId), {"ok", "failed", "cancelled"});
     }
-    void start() { start(testServerOptions(directory_.path())); }
-
-    int port() const { return server_->port(); }
-    std::string database() const { return (directory_.path() / "graincal.sqlite").string(); }
-
-    // POST /api/sweeps expecting 202; returns the sweep's id.
-    std::int64_t submit(const json& request) {
-        const Reply reply = postJson(port(), "/api/sweeps", request.dump());
-        EXPECT_EQ(reply.status, 202) << reply.body;
-        return reply.json().value("id", std::int64_t{0});
-    }
-
-    json finished(std::int64_t sweepId) {
-        return waitForStatus(port(), "/api/sweeps/" + std::to_string(sweepId),
-                             {"ok", "failed", "cancelled"});
-    }
-
-    TemporaryDirectory directory_;
-    std::shared_ptr<SyntheticLabControl> control_ = std::make_shared<SyntheticLabControl>();
-    std::unique_ptr<StudyServer> server_;
 };
 
 const json& correlationNamed(const json& correlations, const std::string& name) {
