@@ -114,6 +114,57 @@ double Campaign::conflictMargin(const Surrogate& surrogate, std::size_t t) const
                      (scale * std::sqrt(static_cast<double>(request_.budget.replicates)));
 }
 
+std::optional<Campaign::GivingUp> Campaign::giveUpFewest(
+    const Surrogate& surrogate, const std::vector<std::size_t>& candidates, bool keepOne,
+    const std::vector<ParticleParameters>& starts,
+    const std::function<bool(const SurrogateAnswer&, const std::vector<bool>&)>& accept) const {
+    const std::size_t n = candidates.size();
+    if (n == 0 || n > 8) return std::nullopt;
+    // Subsets to give up, in the order they are tried: fewer targets first, then the least
+    // weight given up, then the ones a geotechnical calibration holds least dear (the later in
+    // target order: ν before E before residual before peak friction).
+    auto cost = [&](unsigned mask) {
+        int count = 0;
+        double weight = 0.0;
+        unsigned dearness = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!(mask & (1u << k))) continue;
+            ++count;
+            weight += weights_[candidates[k]];
+            dearness += 1u << (n - 1 - k);
+        }
+        return std::tuple(count, weight, dearness);
+    };
+    std::vector<unsigned> masks;
+    const unsigned all = (1u << n) - 1;
+    for (unsigned mask = 1; mask <= all; ++mask) {
+        if (!(keepOne && mask == all)) masks.push_back(mask);
+    }
+    std::sort(masks.begin(), masks.end(),
+              [&](unsigned x, unsigned y) { return cost(x) < cost(y); });
+    for (const unsigned mask : masks) {
+        std::vector<bool> givenUp(targets_.size(), false);
+        std::vector<double> weights = weights_;
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!(mask & (1u << k))) continue;
+            givenUp[candidates[k]] = true;
+            weights[candidates[k]] *= kRelaxedWeight;
+        }
+        SurrogateAnswer answer =
+            searchAnswer(surrogate, targets_, weights, space_, reference(), starts);
+        if (accept(answer, givenUp)) return GivingUp{std::move(answer), std::move(givenUp)};
+    }
+    return std::nullopt;
+}
+
+bool Campaign::meetsTheRest(const SurrogateAnswer& answer, const std::vector<bool>& givenUp) const {
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(targets_[t]) || givenUp[t]) continue;
+        if (std::abs(normalisedError(targets_[t], answer.predicted[t])) > 1.0) return false;
+    }
+    return true;
+}
+
 void Campaign::relaxConflictingTargets(const Surrogate& surrogate, SurrogateAnswer& answer) {
     std::vector<std::size_t> candidates;
     bool conflict = false;
@@ -123,64 +174,22 @@ void Campaign::relaxConflictingTargets(const Surrogate& surrogate, SurrogateAnsw
         conflict = conflict || std::abs(normalisedError(targets_[t], answer.predicted[t])) >
                                    conflictMargin(surrogate, t);
     }
-    std::vector<bool> relaxed(targets_.size(), false);
-    if (!conflict || candidates.size() < 2) {
-        setRelaxed(relaxed);
+    std::optional<GivingUp> relaxed;
+    if (conflict && candidates.size() >= 2) {
+        // Worth it only when the compromise traded a kept target and this answer meets them
+        // all.
+        relaxed = giveUpFewest(
+            surrogate, candidates, true, searchStarts(),
+            [&](const SurrogateAnswer& candidate, const std::vector<bool>& givenUp) {
+                return meetsTheRest(candidate, givenUp) && !meetsTheRest(answer, givenUp);
+            });
+    }
+    if (!relaxed) {
+        setRelaxed(std::vector<bool>(targets_.size(), false));
         return;
     }
-    // Every proper, non-empty subset of the calibrated targets to give up, in the order they
-    // are tried: fewer targets first, then the least weight given up, then the ones a
-    // geotechnical calibration holds least dear (the later in target order: ν before E before
-    // residual before peak friction).
-    const std::size_t n = candidates.size();
-    struct Option {
-        unsigned mask;
-        int count;
-        double weight;
-        unsigned priority;
-    };
-    std::vector<Option> options;
-    for (unsigned mask = 1; mask + 1 < (1u << n); ++mask) {
-        Option o{mask, 0, 0.0, 0};
-        for (std::size_t k = 0; k < n; ++k) {
-            if (!(mask & (1u << k))) continue;
-            ++o.count;
-            o.weight += weights_[candidates[k]];
-            o.priority += 1u << (n - 1 - k);
-        }
-        options.push_back(o);
-    }
-    std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) {
-        if (a.count != b.count) return a.count < b.count;
-        if (a.weight != b.weight) return a.weight < b.weight;
-        return a.priority < b.priority;
-    });
-    for (const Option& o : options) {
-        std::vector<double> weights = weights_;
-        for (std::size_t k = 0; k < n; ++k) {
-            if (o.mask & (1u << k)) weights[candidates[k]] *= kRelaxedWeight;
-        }
-        SurrogateAnswer candidate =
-            searchAnswer(surrogate, targets_, weights, space_, reference(), searchStarts());
-        // Worth it only when the compromise traded a kept target and this answer meets them all.
-        bool keptMet = true;
-        bool keptTraded = false;
-        for (std::size_t k = 0; k < n; ++k) {
-            if (o.mask & (1u << k)) continue;
-            const std::size_t t = candidates[k];
-            keptMet =
-                keptMet && std::abs(normalisedError(targets_[t], candidate.predicted[t])) <= 1.0;
-            keptTraded =
-                keptTraded || std::abs(normalisedError(targets_[t], answer.predicted[t])) > 1.0;
-        }
-        if (!keptMet || !keptTraded) continue;
-        for (std::size_t k = 0; k < n; ++k)
-            relaxed[candidates[k]] = (o.mask & (1u << k)) != 0;
-        setRelaxed(relaxed);
-        answer = std::move(candidate);
-        return;
-    }
-    setRelaxed(relaxed);
+    setRelaxed(relaxed->givenUp);
+    answer = std::move(relaxed->answer);
 }
 
 void Campaign::addPackings(std::size_t index) {
@@ -250,49 +259,26 @@ const Verification& Campaign::verify(const SurrogateAnswer& answer) {
 std::optional<SurrogateAnswer> Campaign::otherEndOfTradeOff(const Surrogate& surrogate,
                                                             const Verification& there) {
     std::vector<std::size_t> met;
-    std::vector<std::size_t> missed;
+    bool missed = false;
     for (std::size_t t = 0; t < targets_.size(); ++t) {
         if (!calibrated(targets_[t])) continue;
-        (withinTolerance(targets_[t], there.mean[t]) ? met : missed).push_back(t);
+        if (withinTolerance(targets_[t], there.mean[t])) {
+            met.push_back(t);
+        } else {
+            missed = true;
+        }
     }
-    if (met.empty() || missed.empty() || met.size() > 8) return std::nullopt;
-    // The fewest met targets to give up (the least weight, then the least dear, first) so that
-    // the surrogate meets the missed ones with the rest.
-    std::vector<unsigned> masks;
-    for (unsigned mask = 1; mask < (1u << met.size()); ++mask)
-        masks.push_back(mask);
-    auto cost = [&](unsigned mask) {
-        int count = 0;
-        double weight = 0.0;
-        unsigned dearness = 0;
-        for (std::size_t k = 0; k < met.size(); ++k) {
-            if (!(mask & (1u << k))) continue;
-            ++count;
-            weight += weights_[met[k]];
-            dearness += 1u << (met.size() - 1 - k);
-        }
-        return std::tuple(count, weight, dearness);
-    };
-    std::sort(masks.begin(), masks.end(),
-              [&](unsigned a, unsigned b) { return cost(a) < cost(b); });
-    for (const unsigned mask : masks) {
-        std::vector<double> weights = weights_;
-        for (std::size_t k = 0; k < met.size(); ++k) {
-            if (mask & (1u << k)) weights[met[k]] *= kRelaxedWeight;
-        }
-        SurrogateAnswer answer =
-            searchAnswer(surrogate, targets_, weights, space_, reference(), {});
-        bool keptMet = !sameParameters(answer.parameters, there.parameters);
-        for (std::size_t t = 0; t < targets_.size(); ++t) {
-            const bool givenUp =
-                std::find(met.begin(), met.end(), t) != met.end() &&
-                (mask & (1u << (std::find(met.begin(), met.end(), t) - met.begin())));
-            if (!calibrated(targets_[t]) || givenUp) continue;
-            keptMet = keptMet && std::abs(normalisedError(targets_[t], answer.predicted[t])) <= 1.0;
-        }
-        if (keptMet) return answer;
-    }
-    return std::nullopt;
+    if (!missed) return std::nullopt;
+    // The fewest of the targets met there to give up so that the surrogate meets the missed
+    // ones with the rest.
+    std::optional<GivingUp> other =
+        giveUpFewest(surrogate, met, false, {},
+                     [&](const SurrogateAnswer& candidate, const std::vector<bool>& givenUp) {
+                         return !sameParameters(candidate.parameters, there.parameters) &&
+                                meetsTheRest(candidate, givenUp);
+                     });
+    if (!other) return std::nullopt;
+    return std::move(other->answer);
 }
 
 CalibrationResult Campaign::run() {

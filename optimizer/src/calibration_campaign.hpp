@@ -87,6 +87,19 @@ class Campaign {
     /// E, residual friction before peak friction), searches again and replaces `answer`;
     /// otherwise relaxes nothing.
     void relaxConflictingTargets(const Surrogate& surrogate, SurrogateAnswer& answer);
+    struct GivingUp {
+        SurrogateAnswer answer;
+        std::vector<bool> givenUp;  ///< per target
+    };
+    /// Searches with subsets of `candidates` given up (kRelaxedWeight of their weight) — the
+    /// fewest, the least weight, then the least dear first; all of them unless `keepOne` — and
+    /// returns the first answer `accept` takes.
+    std::optional<GivingUp> giveUpFewest(
+        const Surrogate& surrogate, const std::vector<std::size_t>& candidates, bool keepOne,
+        const std::vector<ParticleParameters>& starts,
+        const std::function<bool(const SurrogateAnswer&, const std::vector<bool>&)>& accept) const;
+    /// The surrogate meets every calibrated target not given up, within tolerance.
+    bool meetsTheRest(const SurrogateAnswer& answer, const std::vector<bool>& givenUp) const;
     void setRelaxed(std::vector<bool> relaxed);
     /// DEM at `answer` on the first `replicates` seeds, judged and considered for best.
     const Verification& verify(const SurrogateAnswer& answer);
