@@ -7,10 +7,13 @@ add_library(graincal_service STATIC
   src/lab_runner.cpp
   src/calibration_spec.cpp
   src/lab_spec.cpp
+  src/lab_spec_table.cpp
   src/measurements.cpp
   src/outputs.cpp
   src/packing_source.cpp
   src/spec_fields.cpp
+  src/spec_schema.cpp
+  src/spec_table.cpp
   src/stored_packings.cpp
   src/sweep_spec.cpp
 )
@@ -26,6 +29,7 @@ add_executable(graincal
   src/commands/bench_command.cpp
   src/commands/json_file.cpp
   src/commands/run_command.cpp
+  src/commands/schema_command.cpp
   src/commands/study_commands.cpp
 )
 target_include_directories(graincal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

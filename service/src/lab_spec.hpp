@@ -6,6 +6,8 @@
 #include "graincal/engine/lab/packing.hpp"
 #include "graincal/engine/lab/shear_test.hpp"
 
+#include "spec_table.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -25,6 +27,13 @@ struct LabPlan {
     /// key.
     nlohmann::json packingKey;
 };
+
+/// The lab spec's fields (lab_spec_table.cpp): what validation, canonicalisation, the OpenAPI
+/// schema and the page's form are made from.
+const SpecTable& labSpecTable();
+
+/// The test and mode a spec asks for (refused with its own message when they disagree).
+Variant labSpecVariant(const nlohmann::json& spec);
 
 /// Validates and reads a spec; throws SpecError naming the field.
 LabPlan readLabSpec(const nlohmann::json& spec);

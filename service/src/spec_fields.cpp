@@ -18,6 +18,16 @@ std::string typeName(const nlohmann::json& v) {
 }
 }  // namespace
 
+std::string showNumber(double value) {
+    return show(value);
+}
+
+SpecError outOfRange(const std::string& pointer, double value, const Range& range,
+                     const std::string& unit) {
+    return SpecError(pointer,
+                     "is " + show(value) + ", outside the allowed range " + range.describe(unit));
+}
+
 std::string Range::describe(const std::string& unit) const {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, bug 105329) on "literal" + string.
     std::string text(lowOpen ? "(" : "[");
@@ -116,17 +126,17 @@ bool Fields::boolean(const std::string& key, bool fallback) {
 }
 
 std::string Fields::choice(const std::string& key, const std::string& fallback,
-                           std::initializer_list<const char*> allowed) {
+                           const std::vector<std::string>& allowed) {
     const auto* v = find(key);
     std::string x = fallback;
     std::string list;
-    for (const char* a : allowed)
-        list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
+    for (const auto& a : allowed)
+        list += (list.empty() ? "\"" : ", \"") + a + "\"";
     if (v) {
         if (!v->is_string()) throw SpecError(pointerTo(key), "must be one of " + list);
         x = v->get<std::string>();
         bool known = false;
-        for (const char* a : allowed)
+        for (const auto& a : allowed)
             known = known || x == a;
         if (!known) throw SpecError(pointerTo(key), "is \"" + x + "\"; allowed: " + list);
     }

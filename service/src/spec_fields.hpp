@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <initializer_list>
 #include <optional>
 #include <set>
 #include <string>
@@ -25,6 +24,14 @@ struct Range {
     bool contains(double value) const;
 };
 
+/// A number as messages show it (shortest form; infinities as inf).
+std::string showNumber(double value);
+
+/// "<pointer>: is <value>, outside the allowed range <range> <unit>": for checks that involve
+/// several fields, worded as the table's own range checks.
+SpecError outOfRange(const std::string& pointer, double value, const Range& range,
+                     const std::string& unit = "");
+
 class Fields {
   public:
     /// `object` may be null (then every field takes its default); `pointer` is where it sits.
@@ -38,7 +45,7 @@ class Fields {
                          std::int64_t high);
     bool boolean(const std::string& key, bool fallback);
     std::string choice(const std::string& key, const std::string& fallback,
-                       std::initializer_list<const char*> allowed);
+                       const std::vector<std::string>& allowed);
     std::optional<std::string> optionalText(const std::string& key);
     /// A list of numbers (a single number is taken as a list of one).
     std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,

@@ -61,7 +61,7 @@ describe("the spec builder", () => {
       width_mm: 15,
       height_mm: 30,
       depth_mm: 15,
-      porosity: 0.38,
+      porosity: 0.4,
     });
   });
 
@@ -142,7 +142,7 @@ describe("the spec builder", () => {
   it("moves the sample to the new mode's defaults unless the user changed it", () => {
     const untouched = withTest(defaultFormValues("biaxial"), "triaxial");
     expect(untouched.fields["/sample/width_mm"]).toBe("15");
-    expect(untouched.fields["/sample/porosity"]).toBe("0.38");
+    expect(untouched.fields["/sample/porosity"]).toBe("0.4");
     const changed = withTest(
       edited(defaultFormValues("biaxial"), { "/sample/width_mm": "20" }),
       "triaxial",

@@ -5,6 +5,8 @@
 #include "request_parameters.hpp"
 #include "run_counts.hpp"
 
+#include "graincal/service/spec_schema.hpp"
+
 namespace graincal::server {
 namespace {
 
@@ -27,6 +29,15 @@ void SystemApi::addRoutes(Router& router) {
         [](const httplib::Request& request, httplib::Response& response, const PathParameters&) {
             checkQueryParameters(request, {});
             response.set_content(std::string(openApiDocument()), "application/json");
+        });
+    // The contracts' fields with their defaults and bounds, from the tables the server
+    // validates with: enough for a client to build a valid spec.
+    router.add(
+        "GET", "/api/schema",
+        [](const httplib::Request& request, httplib::Response& response, const PathParameters&) {
+            checkQueryParameters(request, {});
+            static const std::string document = service::specSchemaDocument().dump();
+            response.set_content(document, "application/json");
         });
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// /api/health and /api/openapi.json: what a monitor and a client generator need. The database
+// /api/health, /api/openapi.json and /api/schema: what a monitor, a client generator and a
+// form builder need. The database
 // integrity check reads the whole file, so its verdict is kept for a while instead of being
 // recomputed for every health probe.
 

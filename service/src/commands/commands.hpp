@@ -13,5 +13,7 @@ void addBenchCommand(CLI::App& app, int& exitCode);
 void addSweepCommand(CLI::App& app, int& exitCode);
 /// graincal calibrate TARGETS.json [--out RESULT.json] [--db PATH] [--workers N]
 void addCalibrateCommand(CLI::App& app, int& exitCode);
+/// graincal schema [--markdown] [--openapi FILE] [--readme FILE]
+void addSchemaCommand(CLI::App& app, int& exitCode);
 
 }  // namespace graincal::cli

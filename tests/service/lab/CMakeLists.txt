@@ -3,4 +3,5 @@ add_executable(lab_service_tests
   lab_spec_test.cpp
 )
 target_link_libraries(lab_service_tests PRIVATE graincal_service GTest::gtest_main)
+target_compile_definitions(lab_service_tests PRIVATE GRAINCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lab_service_tests TEST_PREFIX "lab." DISCOVERY_TIMEOUT 60)

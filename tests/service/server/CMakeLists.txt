@@ -28,6 +28,7 @@ add_executable(server_tests
   load_test.cpp
   process_test.cpp
   runs_api_test.cpp
+  schema_api_test.cpp
   static_files_test.cpp
   sweeps_api_test.cpp
 )

@@ -200,6 +200,7 @@ TEST_F(RunsApi, OpenApiDocumentDescribesEveryRoute) {
         {"/api/calibrations/{id}", {"get", "delete"}},
         {"/api/health", {"get"}},
         {"/api/openapi.json", {"get"}},
+        {"/api/schema", {"get"}},
     };
     for (const auto& [path, methods] : routes) {
         ASSERT_TRUE(document["paths"].contains(path)) << path;

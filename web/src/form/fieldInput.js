@@ -15,7 +15,7 @@ export function errorSlot(pointer) {
   });
 }
 
-function control(field, value, onChange, disabled) {
+function control(field, value, onChange, disabled, choices) {
   const common = {
     id: inputId(field.pointer),
     name: field.pointer,
@@ -26,7 +26,7 @@ function control(field, value, onChange, disabled) {
     return h(
       "select",
       { ...common, onChange: (event) => onChange(event.target.value) },
-      field.options.map(([option, label]) =>
+      choices.map(([option, label]) =>
         h("option", { value: option, selected: option === value, text: label }),
       ),
     );
@@ -55,8 +55,9 @@ function control(field, value, onChange, disabled) {
  * @param {object} field an entry of SPEC_FIELDS
  * @param {string|boolean} value what the form holds for it
  * @param {(value: string|boolean) => void} onChange
+ * @param {{disabled?: boolean, choices?: string[][]}} options choices: [value, label] of a choice
  */
-export function fieldInput(field, value, onChange, { disabled = false } = {}) {
+export function fieldInput(field, value, onChange, { disabled = false, choices = [] } = {}) {
   const isCheckbox = field.kind === "boolean" || field.kind === "toggle";
   const label = h(
     "label",
@@ -71,8 +72,8 @@ export function fieldInput(field, value, onChange, { disabled = false } = {}) {
       dataset: { field: field.pointer },
     },
     isCheckbox
-      ? [control(field, value, onChange, disabled), label]
-      : [label, control(field, value, onChange, disabled)],
+      ? [control(field, value, onChange, disabled, choices), label]
+      : [label, control(field, value, onChange, disabled, choices)],
     field.hint ? h("small", { class: "hint", text: field.hint }) : null,
     errorSlot(field.pointer),
   );

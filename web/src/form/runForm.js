@@ -4,7 +4,7 @@
 
 import { ApiError, submitRun } from "../api/client.js";
 import { buildSpec, defaultFormValues, withTest } from "../spec/specBuilder.js";
-import { SPEC_FIELDS, fieldApplies, modeOf } from "../spec/specFields.js";
+import { SPEC_FIELDS, choicesOf, fieldApplies, modeOf } from "../spec/specFields.js";
 import { h } from "../ui/dom.js";
 import { clearFieldError, clearFieldErrors, showFieldErrors } from "./fieldErrors.js";
 import { fieldInput } from "./fieldInput.js";
@@ -73,6 +73,7 @@ export function createRunForm({ onSubmitted }) {
     const inputs = fields.map((field) =>
       fieldInput(field, values.fields[field.pointer], (value) => setField(field.pointer, value), {
         disabled: field.enabledBy ? !values.fields[field.enabledBy] : false,
+        choices: field.kind === "choice" ? choicesOf(field, test, mode) : [],
       }),
     );
     const body = h("div", { class: "field-grid" }, inputs);

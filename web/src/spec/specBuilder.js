@@ -15,8 +15,8 @@ import {
   modeOf,
 } from "./specFields.js";
 
-// The server's canonical spec carries binary noise (0.8999999999999999 mm); twelve significant
-// digits are more than any input of this form means.
+// Specs stored before the server kept numbers as written carry binary noise
+// (0.8999999999999999 mm); twelve significant digits are more than any input of this form means.
 const tidy = (value) => (typeof value === "number" ? Number(value.toPrecision(12)) : value);
 
 function formText(field, value) {
@@ -28,9 +28,10 @@ function formText(field, value) {
 
 /** The study's defaults for a test, as the form shows them. */
 export function defaultFormValues(test = "biaxial") {
-  const mode = modeOf(test, "plane_strain");
+  const mode = modeOf(test);
   const fields = {};
-  for (const field of SPEC_FIELDS) fields[field.pointer] = formText(field, defaultFor(field, mode));
+  for (const field of SPEC_FIELDS)
+    fields[field.pointer] = formText(field, defaultFor(field, test, mode));
   fields["/test"] = test;
   return { fields, grading: STUDY_GRADING.map((row) => row.map(String)) };
 }
@@ -40,12 +41,15 @@ export function defaultFormValues(test = "biaxial") {
  * follow the new mode unless the user changed them, so a triaxial starts from its own sample.
  */
 export function withTest(values, test) {
-  const oldMode = modeOf(values.fields["/test"], values.fields["/mode"]);
+  const oldTest = values.fields["/test"];
+  const oldMode = modeOf(oldTest, values.fields["/mode"]);
   const newMode = modeOf(test, values.fields["/mode"]);
   const fields = { ...values.fields, "/test": test };
   for (const field of SPEC_FIELDS) {
-    const untouched = fields[field.pointer] === formText(field, defaultFor(field, oldMode));
-    if (untouched) fields[field.pointer] = formText(field, defaultFor(field, newMode));
+    if (field.pointer === "/test") continue;
+    const was = formText(field, defaultFor(field, oldTest, oldMode));
+    if (fields[field.pointer] === was)
+      fields[field.pointer] = formText(field, defaultFor(field, test, newMode));
   }
   return { ...values, fields };
 }
@@ -137,7 +141,7 @@ export function formValuesFromSpec(spec) {
     const value = valueAt(spec, field.pointer);
     if (field.kind === "toggle") values.fields[field.pointer] = Boolean(value);
     else if (value !== undefined) values.fields[field.pointer] = formText(field, value);
-    else values.fields[field.pointer] = formText(field, defaultFor(field, mode));
+    else values.fields[field.pointer] = formText(field, defaultFor(field, test, mode));
   }
   const diameters = valueAt(spec, GRADING_DIAMETER_POINTER);
   const passing = valueAt(spec, GRADING_PASSING_POINTER);

@@ -1,42 +1,37 @@
 // The fields of a lab spec that the form offers, one entry each, named by their JSON pointer in
-// the spec. The form renders from this table, the spec builder reads values through it and the
-// server's error pointers land on the same names, so one list keeps all three in step.
-// Defaults are the study's (and the server's): the page pre-fills them so that what is sent is
-// what is seen.
+// the spec. What a field is (which tests and modes have it, its default, its choices) is the
+// server's: it comes from the OpenAPI document's LabSpec (labSpecSchema.js). What is kept here
+// is how the page shows it: the group, the label, the unit as written for people, a hint, the
+// labels of the choices. The form renders from this table, the spec builder reads values
+// through it and the server's error pointers land on the same names.
 
-export const SHEAR_TESTS = ["biaxial", "triaxial"];
+import { fieldSchema, modesOf } from "./labSpecSchema.js";
 
-/** The study's grading (its Table 3.2): diameters in mm, cumulative % passing by mass. */
-export const STUDY_GRADING = Object.freeze([
-  [0.6, 0.1],
-  [0.9, 7.3],
-  [1.2, 41.3],
-  [1.5, 76.8],
-  [1.8, 93.5],
-  [2.1, 98.5],
-  [2.4, 100],
-]);
+const serverDefault = (pointer, test) => fieldSchema(pointer, test, modesOf(test)[0]).default;
 
-/** The study's oedometer stages: 1 kPa doubling up to 32768 kPa (16 stages). */
-export const STUDY_OEDOMETER_STAGES_KPA = Object.freeze(
-  Array.from({ length: 16 }, (_, k) => 2 ** k),
+/** The study's grading (its Table 3.2), as the server's default: [diameter mm, % passing]. */
+export const STUDY_GRADING = Object.freeze(
+  serverDefault("/sample/grading/diameters_mm", "biaxial").map((d, k) =>
+    Object.freeze([d, serverDefault("/sample/grading/passing_percent", "biaxial")[k]]),
+  ),
 );
 
-/** A test's mode is fixed by its kind except for the oedometer, which can run either. */
-export function modeOf(test, oedometerMode) {
-  if (test === "biaxial") return "plane_strain";
-  if (test === "triaxial") return "3d";
-  return oedometerMode === "3d" ? "3d" : "plane_strain";
-}
+/** The study's oedometer stages, as the server's default: 1 kPa doubling up to 32768 kPa. */
+export const STUDY_OEDOMETER_STAGES_KPA = Object.freeze(serverDefault("/stages_kPa", "oedometer"));
 
-const byMode = (planeStrain, threeD) => ({ plane_strain: planeStrain, "3d": threeD });
+/** A test's mode: the one asked for where the test runs in it, else the test's default. */
+export function modeOf(test, askedMode) {
+  const modes = modesOf(test);
+  return modes.includes(askedMode) ? askedMode : modes[0];
+}
 
 /**
  * kind: choice | number | integer | numberList | boolean | toggle (an object sent only when on,
  *   null when off, filled by the fields whose enabledBy names it).
  * optional: a blank entry is sent as null (the server then derives the value).
- * tests / modes: where the field exists; elsewhere the server refuses it, so it is not sent.
- * default: a value, or {plane_strain, 3d} where the sample's mode changes it.
+ * labels: how the choices read; a choice the server adds and the page has no label for shows
+ *   as its name.
+ * suggested: what a field the server requires (no default) starts with when it is enabled.
  */
 export const SPEC_FIELDS = [
   {
@@ -44,24 +39,22 @@ export const SPEC_FIELDS = [
     group: "test",
     label: "Test",
     kind: "choice",
-    options: [
-      ["biaxial", "Biaxial (plane strain)"],
-      ["triaxial", "Triaxial (3D)"],
-      ["oedometer", "Oedometer"],
-    ],
-    default: "biaxial",
+    first: "biaxial",
+    labels: {
+      biaxial: "Biaxial (plane strain)",
+      triaxial: "Triaxial (3D)",
+      oedometer: "Oedometer",
+    },
   },
   {
     pointer: "/mode",
     group: "test",
     label: "Mode",
     kind: "choice",
-    options: [
-      ["plane_strain", "Plane strain"],
-      ["3d", "3D"],
-    ],
-    default: "plane_strain",
-    tests: ["oedometer"],
+    labels: {
+      plane_strain: "Plane strain",
+      "3d": "3D",
+    },
   },
 
   {
@@ -70,7 +63,6 @@ export const SPEC_FIELDS = [
     label: "Friction angle φμ",
     unit: "°",
     kind: "number",
-    default: 30,
   },
   {
     pointer: "/material/E_MPa",
@@ -78,7 +70,6 @@ export const SPEC_FIELDS = [
     label: "Young's modulus Eₚ",
     unit: "MPa",
     kind: "number",
-    default: 800,
   },
   {
     pointer: "/material/poisson",
@@ -86,7 +77,6 @@ export const SPEC_FIELDS = [
     label: "Poisson's ratio νₚ",
     unit: "–",
     kind: "number",
-    default: 0.25,
   },
   {
     pointer: "/material/density_kg_m3",
@@ -94,7 +84,6 @@ export const SPEC_FIELDS = [
     label: "Density ρ",
     unit: "kg/m³",
     kind: "number",
-    default: 2600,
   },
   {
     pointer: "/material/restitution_normal",
@@ -102,7 +91,6 @@ export const SPEC_FIELDS = [
     label: "Restitution eₙ",
     unit: "–",
     kind: "number",
-    default: 0.5,
   },
   {
     pointer: "/material/restitution_tangential",
@@ -110,7 +98,6 @@ export const SPEC_FIELDS = [
     label: "Restitution eₜ",
     unit: "–",
     kind: "number",
-    default: 0.5,
   },
   {
     pointer: "/material/rolling_resistance",
@@ -118,7 +105,6 @@ export const SPEC_FIELDS = [
     label: "Rolling resistance μᵣ",
     unit: "–",
     kind: "number",
-    default: 0,
   },
 
   {
@@ -127,7 +113,6 @@ export const SPEC_FIELDS = [
     label: "Wall stiffness factor",
     unit: "× Eₚ",
     kind: "number",
-    default: 10,
   },
   {
     pointer: "/walls/friction_deg",
@@ -136,7 +121,6 @@ export const SPEC_FIELDS = [
     unit: "°",
     kind: "number",
     optional: true,
-    default: null,
     hint: "blank: same as the grains",
   },
 
@@ -146,7 +130,6 @@ export const SPEC_FIELDS = [
     label: "Width",
     unit: "mm",
     kind: "number",
-    default: byMode(50, 15),
   },
   {
     pointer: "/sample/height_mm",
@@ -154,7 +137,6 @@ export const SPEC_FIELDS = [
     label: "Height",
     unit: "mm",
     kind: "number",
-    default: byMode(100, 30),
   },
   {
     pointer: "/sample/depth_mm",
@@ -162,8 +144,6 @@ export const SPEC_FIELDS = [
     label: "Depth",
     unit: "mm",
     kind: "number",
-    default: 15,
-    modes: ["3d"],
   },
   {
     pointer: "/sample/porosity",
@@ -171,7 +151,6 @@ export const SPEC_FIELDS = [
     label: "Porosity n",
     unit: "–",
     kind: "number",
-    default: byMode(0.16, 0.38),
     hint: "plane strain: by area; 3D: by volume",
   },
   {
@@ -180,7 +159,6 @@ export const SPEC_FIELDS = [
     label: "Seed",
     unit: "–",
     kind: "integer",
-    default: 1,
   },
   {
     pointer: "/sample/generation_friction_deg",
@@ -188,7 +166,6 @@ export const SPEC_FIELDS = [
     label: "Friction while packing",
     unit: "°",
     kind: "number",
-    default: 0,
   },
   {
     pointer: "/sample/generation_stress_kPa",
@@ -196,18 +173,16 @@ export const SPEC_FIELDS = [
     label: "Packing stress",
     unit: "kPa",
     kind: "number",
-    default: 1,
   },
   {
     pointer: "/sample/grading/kind",
     group: "grading",
     label: "Grading kind",
     kind: "choice",
-    options: [
-      ["discrete", "Discrete sizes"],
-      ["continuous", "Continuous"],
-    ],
-    default: "discrete",
+    labels: {
+      discrete: "Discrete sizes",
+      continuous: "Continuous",
+    },
     hint: "discrete: only the listed diameters; continuous: any between them",
   },
 
@@ -217,8 +192,6 @@ export const SPEC_FIELDS = [
     label: "Confining stresses σ₃",
     unit: "kPa",
     kind: "numberList",
-    default: [100],
-    tests: SHEAR_TESTS,
     hint: "one test each; the study used 1, 5, 10, 50, 100, 500",
   },
   {
@@ -227,8 +200,6 @@ export const SPEC_FIELDS = [
     label: "Final axial strain ε₁",
     unit: "fraction, 0.25 = 25 %",
     kind: "number",
-    default: 0.25,
-    tests: SHEAR_TESTS,
   },
   {
     pointer: "/inertial_number_max",
@@ -236,8 +207,6 @@ export const SPEC_FIELDS = [
     label: "Max inertial number I",
     unit: "–",
     kind: "number",
-    default: 0.001,
-    tests: SHEAR_TESTS,
     hint: "sets the strain rate for quasi-static shearing",
   },
   {
@@ -247,8 +216,6 @@ export const SPEC_FIELDS = [
     unit: "1/s",
     kind: "number",
     optional: true,
-    default: null,
-    tests: SHEAR_TESTS,
     hint: "blank: from the inertial number",
   },
   {
@@ -256,8 +223,6 @@ export const SPEC_FIELDS = [
     group: "shear",
     label: "Gravity",
     kind: "boolean",
-    default: true,
-    tests: SHEAR_TESTS,
   },
 
   {
@@ -266,16 +231,12 @@ export const SPEC_FIELDS = [
     label: "Vertical stress stages σᵥ",
     unit: "kPa",
     kind: "numberList",
-    default: STUDY_OEDOMETER_STAGES_KPA,
-    tests: ["oedometer"],
   },
   {
     pointer: "/unload_reload",
     group: "oedometer",
     label: "Unload–reload loop",
     kind: "toggle",
-    default: false,
-    tests: ["oedometer"],
   },
   {
     pointer: "/unload_reload/from_kPa",
@@ -283,8 +244,7 @@ export const SPEC_FIELDS = [
     label: "Unload from",
     unit: "kPa",
     kind: "number",
-    default: 512,
-    tests: ["oedometer"],
+    suggested: 512,
     enabledBy: "/unload_reload",
   },
   {
@@ -293,8 +253,7 @@ export const SPEC_FIELDS = [
     label: "Unload to",
     unit: "kPa",
     kind: "number",
-    default: 64,
-    tests: ["oedometer"],
+    suggested: 64,
     enabledBy: "/unload_reload",
   },
 
@@ -303,11 +262,10 @@ export const SPEC_FIELDS = [
     group: "numerics",
     label: "Contact law",
     kind: "choice",
-    options: [
-      ["hertz_mindlin", "Hertz–Mindlin"],
-      ["linear_spring_dashpot", "Linear spring–dashpot"],
-    ],
-    default: "hertz_mindlin",
+    labels: {
+      hertz_mindlin: "Hertz–Mindlin",
+      linear_spring_dashpot: "Linear spring–dashpot",
+    },
   },
   {
     pointer: "/numerics/time_step_safety",
@@ -315,7 +273,6 @@ export const SPEC_FIELDS = [
     label: "Time step safety factor",
     unit: "–",
     kind: "number",
-    default: 0.5,
   },
   {
     pointer: "/numerics/unbalanced_force_max",
@@ -323,7 +280,6 @@ export const SPEC_FIELDS = [
     label: "Equilibrium: unbalanced force ≤",
     unit: "–",
     kind: "number",
-    default: 0.01,
   },
   {
     pointer: "/numerics/stress_tolerance",
@@ -331,7 +287,6 @@ export const SPEC_FIELDS = [
     label: "Stress tolerance",
     unit: "fraction",
     kind: "number",
-    default: 0.01,
   },
   {
     pointer: "/numerics/cundall_damping",
@@ -339,24 +294,49 @@ export const SPEC_FIELDS = [
     label: "Cundall damping λd",
     unit: "–",
     kind: "number",
-    default: 0,
   },
 ];
+
+/**
+ * The server's fields the form does not offer: a spec from the page leaves them to the server's
+ * default. Every other field of the tests the page runs has an entry above (a unit test checks
+ * both lists against the server's schema, so a field the server adds shows up there).
+ */
+export const LEFT_TO_THE_SERVER = Object.freeze([
+  "/sample/packing_file",
+  "/sample/thickness_mm",
+  "/numerics/clip_attractive_normal_force",
+  "/numerics/max_steps_per_stage",
+  "/numerics/servo_inertial_number",
+  "/record_every_strain",
+]);
 
 /** Grading cells are named like the spec's array elements, so error pointers reach them. */
 export const GRADING_DIAMETER_POINTER = "/sample/grading/diameters_mm";
 export const GRADING_PASSING_POINTER = "/sample/grading/passing_percent";
 
-/** Whether a field belongs to the spec of this test in this mode. */
+/** Whether the spec of this test in this mode has the field (the mode: where there is a choice). */
 export function fieldApplies(field, test, mode) {
-  if (field.tests && !field.tests.includes(test)) return false;
-  if (field.modes && !field.modes.includes(mode)) return false;
-  return true;
+  if (field.pointer === "/mode") return modesOf(test).length > 1;
+  return fieldSchema(field.pointer, test, mode) !== null;
 }
 
-/** A field's default for a mode, or null when it has none. */
-export function defaultFor(field, mode) {
-  const value = field.default;
-  if (value !== null && typeof value === "object" && !Array.isArray(value)) return value[mode];
-  return value;
+/** The form's starting value of a field: the server's default (a toggle starts off). */
+export function defaultFor(field, test, mode) {
+  if (field.kind === "toggle") return false;
+  if (field.suggested !== undefined) return field.suggested;
+  if (field.pointer === "/test") return field.first;
+  if (field.pointer === "/mode") return modesOf(test)[0];
+  return fieldSchema(field.pointer, test, mode)?.default ?? null;
+}
+
+/** The choices of a field in this test and mode, as [value, label]. */
+export function choicesOf(field, test, mode) {
+  const values =
+    field.pointer === "/test"
+      ? Object.keys(field.labels)
+      : field.pointer === "/mode"
+        ? modesOf(test)
+        : fieldSchema(field.pointer, test, mode).enum;
+  return values.map((value) => [value, field.labels?.[value] ?? value]);
 }
