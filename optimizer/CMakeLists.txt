@@ -6,6 +6,7 @@ find_package(NLopt REQUIRED)
 
 add_library(graincal_optimizer STATIC
   src/calibration.cpp
+  src/calibration_candidates.cpp
   src/calibration_explanation.cpp
   src/calibration_measurements.cpp
   src/calibration_objective.cpp

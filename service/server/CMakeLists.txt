@@ -16,6 +16,7 @@ configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_d
 
 add_library(graincal_server STATIC
   src/access_control.cpp
+  src/calibration_candidates_json.cpp
   src/calibrations_api.cpp
   src/correlations_api.cpp
   src/json_response.cpp

@@ -1,4 +1,5 @@
 add_executable(optimizer_tests
+  calibration_candidates_test.cpp
   calibration_request_test.cpp
   calibration_test.cpp
   compression_indices_test.cpp

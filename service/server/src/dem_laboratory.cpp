@@ -1,16 +1,20 @@
 #include "graincal/server/dem_laboratory.hpp"
 
+#include <optional>
+
 #include "graincal/service/measurements.hpp"
 
 namespace graincal::server {
 
 using nlohmann::json;
 
-DemLaboratory::DemLaboratory(RunBroker& broker, json baseSpec, std::function<bool()> cancelled)
+DemLaboratory::DemLaboratory(RunBroker& broker, json baseSpec, std::function<bool()> cancelled,
+                             RunsFinished runsFinished)
     : broker_(broker),
       baseSpec_(std::move(baseSpec)),
       baseKey_(sampleKey(baseSpec_)),
-      cancelled_(std::move(cancelled)) {}
+      cancelled_(std::move(cancelled)),
+      runsFinished_(std::move(runsFinished)) {}
 
 json DemLaboratory::sampleKey(json spec) {
     for (const char* key : {"friction_deg", "E_MPa", "poisson", "rolling_resistance"})
@@ -26,7 +30,13 @@ std::vector<optimizer::Measurement> DemLaboratory::measure(
     for (const auto& r : requests)
         specs.push_back(service::withParticleParameters(baseSpec_, r.parameters, r.seed,
                                                         {r.confiningPa / 1e3}));
-    const auto runs = broker_.runAll(specs, cancelled_);
+    // The broker reports at every look; only a change is news.
+    std::optional<std::size_t> reported;
+    const auto runs = broker_.runAll(specs, cancelled_, [&](std::size_t finished, std::size_t all) {
+        if (!runsFinished_ || reported == finished) return;
+        reported = finished;
+        runsFinished_(finished, all);
+    });
     std::vector<optimizer::Measurement> out;
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const auto& run = runs[k].run;
@@ -41,6 +51,7 @@ std::vector<optimizer::Measurement> DemLaboratory::measure(
         if (!m.response.ok && m.response.reason.empty())
             m.response.reason = run.failureReason.value_or("the run did not finish");
         out.push_back(m);
+        measurements_.push_back(m);
     }
     return out;
 }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "calibration_candidates_json.hpp"
 #include "graincal/optimizer/correlations.hpp"
 #include "graincal/server/dem_laboratory.hpp"
 #include "graincal/service/measurements.hpp"
@@ -146,6 +147,16 @@ std::optional<json> earlierAnswer(db::Store& store, const std::string& engineVer
     return answer;
 }
 
+// The candidates of the calibration whose answer is reused, from its last progress.
+json earlierCandidates(db::Store& store, const json& answer) {
+    const auto earlier =
+        store.getCalibration(answer["cached_from"]["calibration_id"].get<std::int64_t>());
+    if (!earlier || !earlier->progressJson) return json::array();
+    const json progress = json::parse(*earlier->progressJson, nullptr, false);
+    return progress.is_object() && progress.contains("candidates") ? progress["candidates"]
+                                                                   : json::array();
+}
+
 }  // namespace
 
 json runCalibration(RunBroker& broker, std::int64_t calibrationId,
@@ -157,25 +168,34 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                 earlierAnswer(store, broker.laboratory().engineVersion, calibrationId, plan)) {
             (*answer)["wall_seconds"] =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            const json progress = {{"phase", "done"},
-                                   {"runs_done", 0},
-                                   {"iteration", 0},
-                                   {"best_error", (*answer)["cached_from"]["best_error"]}};
+            json progress = {{"phase", "done"},
+                             {"runs_done", 0},
+                             {"iteration", 0},
+                             {"best_error", (*answer)["cached_from"]["best_error"]},
+                             {"candidates", earlierCandidates(store, *answer)}};
             store.updateCalibrationProgress(calibrationId, progress.dump());
             if (hooks.progress) hooks.progress(progress);
             store.finishCalibration(calibrationId,
                                     {db::JobStatus::ok, answer->dump(), std::nullopt});
             return *answer;
         }
-        DemLaboratory laboratory(broker, plan.baseSpec, hooks.cancelled);
+        // The optimizer reports between its steps; within one, the laboratory tells how many of
+        // the step's runs have ended, so that a reader sees the runs advance.
+        json progress;
+        DemLaboratory laboratory(
+            broker, plan.baseSpec, hooks.cancelled, [&](std::size_t finished, std::size_t total) {
+                progress["step_runs"] = {{"finished", finished}, {"total", total}};
+                store.updateCalibrationProgress(calibrationId, progress.dump());
+            });
         const auto result = optimizer::calibrate(
             plan.request, laboratory,
             [&](const optimizer::CalibrationProgress& p) {
-                const json progress = {
-                    {"phase", p.phase},
-                    {"runs_done", p.runsDone},
-                    {"iteration", p.iteration},
-                    {"best_error", p.bestError >= 0 ? json(p.bestError) : json()}};
+                progress = {{"phase", p.phase},
+                            {"runs_done", p.runsDone},
+                            {"iteration", p.iteration},
+                            {"best_error", p.bestError >= 0 ? json(p.bestError) : json()},
+                            {"candidates", candidatesJson(plan.request, laboratory.measurements(),
+                                                          laboratory.runIds())}};
                 store.updateCalibrationProgress(calibrationId, progress.dump());
                 if (hooks.progress) hooks.progress(progress);
             },

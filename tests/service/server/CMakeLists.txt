@@ -22,6 +22,7 @@ target_link_libraries(server_test_support PUBLIC server_test_laboratory GTest::g
 
 add_executable(server_tests
   access_test.cpp
+  calibration_progress_test.cpp
   calibrations_api_test.cpp
   hostile_requests_test.cpp
   job_queue_test.cpp

@@ -17,8 +17,11 @@ namespace graincal::server {
 
 class DemLaboratory : public optimizer::VirtualLaboratory {
   public:
+    using RunsFinished = std::function<void(std::size_t finished, std::size_t total)>;
+
     /// `baseSpec` is a canonical lab spec (biaxial or triaxial).
-    DemLaboratory(RunBroker& broker, nlohmann::json baseSpec, std::function<bool()> cancelled = {});
+    DemLaboratory(RunBroker& broker, nlohmann::json baseSpec, std::function<bool()> cancelled = {},
+                  RunsFinished runsFinished = {});
 
     std::vector<optimizer::Measurement> measure(
         const std::vector<optimizer::MeasurementRequest>& requests) override;
@@ -26,6 +29,8 @@ class DemLaboratory : public optimizer::VirtualLaboratory {
 
     /// The runs measure() went through, in order (for the answer's "verification_runs").
     const std::vector<std::int64_t>& runIds() const { return runIds_; }
+    /// What measure() returned, in the same order as runIds().
+    const std::vector<optimizer::Measurement>& measurements() const { return measurements_; }
 
   private:
     /// The spec with what a calibration varies taken out: equal for runs on the same sample.
@@ -35,7 +40,9 @@ class DemLaboratory : public optimizer::VirtualLaboratory {
     nlohmann::json baseSpec_;
     nlohmann::json baseKey_;
     std::function<bool()> cancelled_;
+    RunsFinished runsFinished_;
     std::vector<std::int64_t> runIds_;
+    std::vector<optimizer::Measurement> measurements_;
 };
 
 }  // namespace graincal::server
