@@ -21,6 +21,9 @@ add_library(graincal_server STATIC
   src/correlations_api.cpp
   src/json_response.cpp
   src/laboratory.cpp
+  src/liggghts_material.cpp
+  src/material_api.cpp
+  src/material_export.cpp
   src/request_parameters.cpp
   src/request_body.cpp
   src/request_gate.cpp
@@ -38,9 +41,11 @@ add_library(graincal_server STATIC
   src/studies.cpp
   src/study_json.cpp
   src/study_queue.cpp
+  src/sweep_measurements_api.cpp
   src/sweeps_api.cpp
   src/system_api.cpp
   src/worker_pool.cpp
+  src/yade_material.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )
 target_include_directories(graincal_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -12,6 +12,7 @@
 #include "correlations_api.hpp"
 #include "graincal/server/run_broker.hpp"
 #include "json_response.hpp"
+#include "material_api.hpp"
 #include "request_gate.hpp"
 #include "router.hpp"
 #include "run_admission.hpp"
@@ -19,6 +20,7 @@
 #include "server_log.hpp"
 #include "static_files.hpp"
 #include "study_queue.hpp"
+#include "sweep_measurements_api.hpp"
 #include "sweeps_api.hpp"
 #include "system_api.hpp"
 #include "worker_pool.hpp"
@@ -78,6 +80,8 @@ struct Server::Impl {
     std::unique_ptr<SweepsApi> sweeps;
     std::unique_ptr<CorrelationsApi> correlations;
     std::unique_ptr<CalibrationsApi> calibrations;
+    std::unique_ptr<MaterialApi> material;
+    std::unique_ptr<SweepMeasurementsApi> sweepMeasurements;
     std::unique_ptr<SystemApi> system;
     std::unique_ptr<StaticFiles> staticFiles;
     Router router;
@@ -100,11 +104,15 @@ void Server::Impl::buildRoutes() {
     sweeps = std::make_unique<SweepsApi>(*store, *broker, *studies, *admission);
     correlations = std::make_unique<CorrelationsApi>(*store);
     calibrations = std::make_unique<CalibrationsApi>(*store, *broker, *studies);
+    material = std::make_unique<MaterialApi>(*store);
+    sweepMeasurements = std::make_unique<SweepMeasurementsApi>(*store);
     system = std::make_unique<SystemApi>(*store, *pool, laboratory);
     runs->addRoutes(router);
     sweeps->addRoutes(router);
     correlations->addRoutes(router);
     calibrations->addRoutes(router);
+    material->addRoutes(router);
+    sweepMeasurements->addRoutes(router);
     system->addRoutes(router);
     router.setFallback([this](const httplib::Request& request, httplib::Response& response) {
         staticFiles->serve(request, response);

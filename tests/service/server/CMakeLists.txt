@@ -27,10 +27,13 @@ add_executable(server_tests
   hostile_requests_test.cpp
   job_queue_test.cpp
   load_test.cpp
+  material_api_test.cpp
+  material_export_test.cpp
   process_test.cpp
   runs_api_test.cpp
   schema_api_test.cpp
   static_files_test.cpp
+  sweep_measurements_test.cpp
   sweeps_api_test.cpp
 )
 target_link_libraries(server_tests PRIVATE server_test_support GTest::gtest_main)
