@@ -1,24 +1,38 @@
-// The page: a composer with the runs list (#/), or one run (#/runs/<id>). The form lives for
-// the whole visit, so going back to it after opening a run keeps what was typed.
+// The page: calibrate (#/), one calibration, sweeps and correlations, single runs, history
+// (routes.js). The forms live for the whole visit, so going back to one keeps what was typed.
 
 import "./styles.css";
 import { getHealth } from "./api/client.js";
+import { createCalibratePage } from "./calibration/calibratePage.js";
+import { createCalibrationForm } from "./calibration/calibrationForm.js";
+import { createCalibrationPage } from "./calibration/calibrationPage.js";
+import { calibrationValuesFromRequest } from "./calibration/requestBuilder.js";
 import { createRunForm } from "./form/runForm.js";
+import { createHistoryPage } from "./history/historyPage.js";
+import { calibrationUrl, parseRoute, runUrl, sectionOf } from "./routes.js";
 import { createRunPage } from "./run/runPage.js";
 import { createRunsList } from "./runs/runsList.js";
 import { formValuesFromSpec } from "./spec/specBuilder.js";
+import { createSweepPage } from "./sweeps/sweepPage.js";
+import { createSweepsPage } from "./sweeps/sweepsPage.js";
 import { h } from "./ui/dom.js";
 
 const view = document.getElementById("view");
 const healthLine = document.getElementById("health");
 
+const calibrationForm = createCalibrationForm({
+  onSubmitted: (id) => {
+    location.hash = calibrationUrl(id);
+  },
+});
+const calibratePage = createCalibratePage(calibrationForm);
 const runForm = createRunForm({
   onSubmitted: (id) => {
-    location.hash = `#/runs/${id}`;
+    location.hash = runUrl(id);
   },
 });
 const runsList = createRunsList();
-const home = h(
+const runsHome = h(
   "div",
   { class: "home" },
   h(
@@ -30,25 +44,47 @@ const home = h(
   runsList.element,
 );
 
-let currentPage = null;
+let current = null;
+
+function pageFor(route) {
+  switch (route.page) {
+    case "calibration":
+      return createCalibrationPage(route.id, {
+        onEditRequest: (request) => {
+          calibrationForm.load(calibrationValuesFromRequest(request));
+          location.hash = "#/";
+        },
+      });
+    case "sweeps":
+      return createSweepsPage();
+    case "sweep":
+      return createSweepPage(route.id);
+    case "runs":
+      runsList.start();
+      return { element: runsHome, stop: () => runsList.stop() };
+    case "run":
+      return createRunPage(route.id, {
+        onEditSpec: (spec) => {
+          runForm.load(formValuesFromSpec(spec));
+          location.hash = "#/runs";
+        },
+      });
+    case "history":
+      return createHistoryPage();
+    default:
+      calibratePage.start();
+      return calibratePage;
+  }
+}
 
 function route() {
-  currentPage?.stop();
-  currentPage = null;
-  const match = /^#\/runs\/(\d+)$/.exec(location.hash);
-  if (match) {
-    runsList.stop();
-    currentPage = createRunPage(Number(match[1]), {
-      onEditSpec: (spec) => {
-        runForm.load(formValuesFromSpec(spec));
-        location.hash = "#/";
-      },
-    });
-    view.replaceChildren(currentPage.element);
-  } else {
-    view.replaceChildren(home);
-    runsList.start();
-  }
+  current?.stop();
+  const where = parseRoute(location.hash);
+  current = pageFor(where);
+  view.replaceChildren(current.element);
+  const section = sectionOf(where.page);
+  for (const link of document.querySelectorAll("nav.sections a"))
+    link.toggleAttribute("aria-current", link.dataset.section === section);
   window.scrollTo(0, 0);
 }
 

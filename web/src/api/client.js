@@ -77,4 +77,46 @@ export const cancelRun = (id) => request("DELETE", `/api/runs/${id}`);
 
 export const getHealth = async () => (await request("GET", "/api/health")).body;
 
+function pageQuery({ status, limit = 50, offset = 0 } = {}) {
+  const query = new URLSearchParams();
+  if (status) query.set("status", status);
+  query.set("limit", String(limit));
+  query.set("offset", String(offset));
+  return query;
+}
+
+/** 202 {id, status: "queued"}; a 400 names the refused field. */
+export const submitCalibration = (body) => request("POST", "/api/calibrations", body);
+
+export const getCalibration = async (id) => (await request("GET", `/api/calibrations/${id}`)).body;
+
+export const listCalibrations = async (filter) =>
+  (await request("GET", `/api/calibrations?${pageQuery(filter)}`)).body;
+
+export const cancelCalibration = (id) => request("DELETE", `/api/calibrations/${id}`);
+
+/** {format, profile, native_profile, filename, media_type, text, warnings}. */
+export const getMaterial = async (id, format) =>
+  (await request("GET", `/api/calibrations/${id}/material?format=${encodeURIComponent(format)}`))
+    .body;
+
+/** 202 {id, status, runs}. */
+export const submitSweep = (body) => request("POST", "/api/sweeps", body);
+
+export const getSweep = async (id) => (await request("GET", `/api/sweeps/${id}`)).body;
+
+export async function listSweeps({ limit = 50, offset = 0 } = {}) {
+  const query = new URLSearchParams({ limit: String(limit), offset: String(offset) });
+  return (await request("GET", `/api/sweeps?${query}`)).body;
+}
+
+/** What each run of a sweep measured: {items: [{run_id, friction_deg, ..., peak_friction_deg}]}. */
+export const getSweepMeasurements = async (id) =>
+  (await request("GET", `/api/sweeps/${id}/measurements`)).body;
+
+export async function listCorrelations({ sweepId } = {}) {
+  const query = sweepId ? `?sweep_id=${sweepId}` : "";
+  return (await request("GET", `/api/correlations${query}`)).body;
+}
+
 export const isActive = (status) => status === "queued" || status === "running";

@@ -34,6 +34,13 @@ function seriesStyle(series) {
         paths: () => null,
         points: { show: true, size: 9, stroke: MARKER_COLOUR, fill: MARKER_COLOUR },
       };
+    case "points":
+      return {
+        stroke: colour,
+        fill: colour,
+        paths: () => null,
+        points: { show: true, size: 7, stroke: colour, fill: colour },
+      };
     case "circle":
       return { stroke: colour, width: 1.5, points: { show: false }, spanGaps: true };
     case "envelope":
@@ -57,9 +64,12 @@ function equalAspectRange(chart, dataMin, dataMax) {
 /**
  * Draws a plot into a new element and returns it (with .destroy()).
  * @param {{id: string, title: string, xLabel: string, yLabel: string, xLog?: boolean,
- *          yDown?: boolean, equalAspect?: boolean, series: object[], note?: string}} plot
+ *          yLog?: boolean, yDown?: boolean, equalAspect?: boolean, series: object[],
+ *          note?: string}} plot
  *          yDown: values grow downwards, as compression curves are drawn; equalAspect: a kPa is
  *          as long on both axes, so that Mohr circles are round
+ * The figure says how many points it draws (data-point-count) and keeps the uPlot instance as
+ * figure.uplot, so a test can tell a plot with data from one with only axes.
  */
 export function lineChart(plot) {
   const canvasHolder = h("div", { class: "chart-canvas" });
@@ -72,16 +82,26 @@ export function lineChart(plot) {
   );
   if (plot.series.length === 0) {
     canvasHolder.append(h("p", { class: "empty", text: "Nothing to plot yet." }));
+    figure.dataset.pointCount = "0";
     figure.destroy = () => {};
     return figure;
   }
   const { x, ys } = alignSeries(plot.series);
+  figure.dataset.pointCount = String(
+    ys.reduce((sum, column) => sum + column.filter((v) => v !== null).length, 0),
+  );
   const options = {
     width: 600,
     height: HEIGHT_PX,
     scales: {
       x: plot.xLog ? { time: false, distr: 3, log: 10 } : { time: false },
-      y: plot.yDown ? { dir: -1 } : plot.equalAspect ? { range: equalAspectRange } : {},
+      y: plot.yDown
+        ? { dir: -1 }
+        : plot.equalAspect
+          ? { range: equalAspectRange }
+          : plot.yLog
+            ? { distr: 3, log: 10 }
+            : {},
     },
     axes: [{ label: plot.xLabel }, { label: plot.yLabel, size: 60 }],
     series: [
@@ -92,6 +112,7 @@ export function lineChart(plot) {
     cursor: { drag: { x: true, y: true, uni: 50 } },
   };
   const chart = new uPlot(options, [x, ...ys], canvasHolder);
+  figure.uplot = chart;
   // uPlot draws at a fixed size: follow the width the layout gives the plot.
   const resize = new ResizeObserver(() => {
     const width = Math.floor(canvasHolder.clientWidth);

@@ -3,6 +3,8 @@
 
 import { h } from "../ui/dom.js";
 
+const LIST_KINDS = ["numberList", "list", "pair"];
+
 export const inputId = (pointer) => `field${pointer.replace(/[^A-Za-z0-9]/g, "_")}`;
 
 /** The slot where the messages about a field appear. */
@@ -39,10 +41,12 @@ function control(field, value, onChange, disabled, choices) {
       onChange: (event) => onChange(event.target.checked),
     });
   }
+  // Lists (and [lower, upper] pairs) need the comma and semicolon a decimal keyboard may lack.
+  const list = LIST_KINDS.includes(field.kind);
   return h("input", {
     ...common,
     type: "text",
-    inputmode: field.kind === "numberList" ? "text" : "decimal",
+    inputmode: list ? "text" : "decimal",
     autocomplete: "off",
     spellcheck: "false",
     value,

@@ -67,7 +67,7 @@ export function createRunPage(id, { onEditSpec }) {
   const element = h(
     "section",
     { class: "run-page", dataset: { runId: String(id) } },
-    h("p", {}, h("a", { href: "#/", text: "← New run and all runs" })),
+    h("p", {}, h("a", { href: "#/runs", text: "← Single runs" })),
     header,
     reportHolder,
   );

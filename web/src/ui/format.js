@@ -40,3 +40,9 @@ export function formatDuration(seconds) {
   if (minutes < 60) return `${minutes} min ${Math.round(seconds - minutes * 60)} s`;
   return `${Math.floor(minutes / 60)} h ${minutes % 60} min`;
 }
+
+/** A number as a person writes it: up to `digits` significant digits, no padding zeros. */
+export function formatCompact(value, digits = 4) {
+  if (!Number.isFinite(value)) return MISSING;
+  return String(Number(value.toPrecision(digits)));
+}

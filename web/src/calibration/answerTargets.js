@@ -1,0 +1,104 @@
+// A calibration's answer, per target: what was asked and its tolerance, what the surrogate
+// predicted, what DEM verified (the mean over the replicate packings, their scatter and each
+// replicate), the error and the verdict; and per parameter the value found with its interval
+// when the answer gives one. Pure: the page tables and draws these rows.
+
+const TARGETS = [
+  { name: "friction_deg", label: "Peak friction angle φ_peak", unit: "°", decimals: 2 },
+  { name: "residual_friction_deg", label: "Residual friction angle φ_res", unit: "°", decimals: 2 },
+  { name: "E_MPa", label: "Young's modulus E", unit: "MPa", digits: 4 },
+  { name: "poisson", label: "Poisson's ratio ν", unit: "–", decimals: 3 },
+];
+
+export const PARAMETERS = [
+  { name: "friction_deg", label: "Interparticle friction φ_μ", unit: "°", decimals: 2 },
+  { name: "E_MPa", label: "Particle modulus E_p", unit: "MPa", digits: 4 },
+  { name: "poisson", label: "Particle Poisson's ratio ν_p", unit: "–", decimals: 3 },
+  { name: "rolling_resistance", label: "Rolling resistance μ_r", unit: "–", decimals: 3 },
+];
+
+const finiteOrNull = (value) => (Number.isFinite(value) ? value : null);
+
+/** The field of a verification replicate that measures a target. */
+export function replicateField(target, request) {
+  if (target !== "E_MPa") return target;
+  return request?.targets?.E_definition === "initial" ? "E_initial_MPa" : "E50_MPa";
+}
+
+/** ± tolerance in the target's units (E's is relative to the target). */
+export function absoluteTolerance(target, asked, tolerances) {
+  if (target === "friction_deg" || target === "residual_friction_deg")
+    return tolerances?.friction_deg ?? 1;
+  if (target === "E_MPa") return (tolerances?.E_relative ?? 0.1) * asked;
+  return tolerances?.poisson ?? 0.05;
+}
+
+function modulusLabel(request) {
+  return request?.targets?.E_definition === "initial"
+    ? "Young's modulus E_initial"
+    : "Young's modulus E50";
+}
+
+/**
+ * @returns {object[]} one row per target the request asked for: {name, label, unit, asked,
+ *   tolerance, lower, upper, predicted, verified, scatter, replicates: number[], count, error,
+ *   within, reachable, relaxed, decimals|digits}
+ */
+export function targetRows(answer, request) {
+  const targets = request?.targets ?? answer?.request?.targets ?? {};
+  const tolerances = request?.tolerances ?? answer?.request?.tolerances ?? {};
+  const verification = Array.isArray(answer?.verification) ? answer.verification : [];
+  const relaxed = new Set(answer?.relaxed ?? []);
+  return TARGETS.filter((t) => Number.isFinite(targets[t.name])).map((t) => {
+    const asked = targets[t.name];
+    const tolerance = absoluteTolerance(t.name, asked, tolerances);
+    const field = replicateField(t.name, request ?? answer?.request);
+    const replicates = verification
+      .filter((v) => v.ok !== false)
+      .map((v) => v[field])
+      .filter(Number.isFinite);
+    return {
+      ...t,
+      label: t.name === "E_MPa" ? modulusLabel(request ?? answer?.request) : t.label,
+      asked,
+      tolerance,
+      lower: asked - tolerance,
+      upper: asked + tolerance,
+      predicted: finiteOrNull(answer?.predicted?.[t.name]),
+      verified: finiteOrNull(answer?.verified?.[t.name]),
+      scatter: finiteOrNull(answer?.scatter?.[t.name]),
+      replicates,
+      count: replicates.length,
+      error: finiteOrNull(answer?.error?.[t.name]),
+      within: answer?.within_tolerance?.[t.name] ?? null,
+      reachable: answer?.reachable?.[t.name] ?? null,
+      relaxed: relaxed.has(t.name),
+    };
+  });
+}
+
+/** An interval as [lower, upper] from the forms an answer may give ({lower, upper} or a pair). */
+export function intervalOf(value) {
+  if (Array.isArray(value) && value.length === 2) return value;
+  if (value && typeof value === "object") {
+    const lower = value.lower ?? value.low ?? value.min;
+    const upper = value.upper ?? value.high ?? value.max;
+    if (Number.isFinite(lower) && Number.isFinite(upper)) return [lower, upper];
+  }
+  return null;
+}
+
+/** One row per particle parameter: {name, label, unit, value, interval: [lo, hi] | null, fixed}. */
+export function parameterRows(answer, request) {
+  const intervals = answer?.intervals ?? answer?.parameter_intervals ?? {};
+  const bounds = request?.bounds ?? answer?.request?.bounds ?? {};
+  return PARAMETERS.map((p) => {
+    const bound = bounds[p.name];
+    return {
+      ...p,
+      value: finiteOrNull(answer?.parameters?.[p.name]),
+      interval: intervalOf(intervals[p.name]),
+      fixed: Array.isArray(bound) && bound[0] === bound[1],
+    };
+  });
+}

@@ -1,0 +1,174 @@
+import { describe, expect, it } from "vitest";
+import { answerCsv } from "../src/calibration/answerCsv.js";
+import { intervalOf, parameterRows, targetRows } from "../src/calibration/answerTargets.js";
+import {
+  NO_VALUE_COLOUR,
+  candidatePlotModel,
+  errorColour,
+} from "../src/calibration/candidateMap.js";
+import { bandGeometry } from "../src/calibration/toleranceBand.js";
+import { summariseTargets } from "../src/calibration/targetSummary.js";
+import { verifyingRunIds } from "../src/calibration/verificationSeries.js";
+
+// An answer in the server's form (service/src/calibration_spec.cpp calibrationAnswer).
+const request = {
+  test: "biaxial",
+  targets: { friction_deg: 28, E_MPa: 25, E_definition: "E50", reference_confining_kPa: 100 },
+  tolerances: { friction_deg: 1.5, E_relative: 0.15, poisson: 0.05 },
+  bounds: {
+    friction_deg: [5, 60],
+    E_MPa: [100, 10000],
+    poisson: [0.25, 0.25],
+    rolling_resistance: [0, 0],
+  },
+};
+const answer = {
+  status: "converged",
+  parameters: { friction_deg: 21.5, E_MPa: 1234.5, poisson: 0.25, rolling_resistance: 0 },
+  predicted: { friction_deg: 28.2, E_MPa: 24.0 },
+  verified: { friction_deg: 27.6, E_MPa: 26.0 },
+  scatter: { friction_deg: 0.8, E_MPa: 1.4 },
+  error: { friction_deg: -0.4, E_MPa: 0.04 },
+  within_tolerance: { friction_deg: true, E_MPa: true },
+  reachable: { friction_deg: true, E_MPa: true },
+  relaxed: [],
+  verification: [
+    {
+      seed: 1,
+      confining_kPa: 100,
+      ok: true,
+      friction_deg: 27.0,
+      E50_MPa: 25.0,
+      E_initial_MPa: 40,
+      poisson: 0.3,
+    },
+    {
+      seed: 2,
+      confining_kPa: 100,
+      ok: true,
+      friction_deg: 28.2,
+      E50_MPa: 27.0,
+      E_initial_MPa: 44,
+      poisson: 0.31,
+    },
+    { seed: 3, confining_kPa: 100, ok: false, reason: "lost a particle" },
+  ],
+  run_ids: [4, 5, 6, 7, 8],
+};
+
+describe("an answer per target", () => {
+  const rows = targetRows(answer, request);
+
+  it("has the targets asked for, with their tolerance band in their own units", () => {
+    expect(rows.map((r) => r.name)).toEqual(["friction_deg", "E_MPa"]);
+    expect(rows[0]).toMatchObject({ asked: 28, tolerance: 1.5, lower: 26.5, upper: 29.5 });
+    // E's tolerance is relative: 15 % of 25 MPa.
+    expect(rows[1].tolerance).toBeCloseTo(3.75, 12);
+    expect(rows[1].label).toBe("Young's modulus E50");
+  });
+
+  it("keeps each usable replicate by the target's definition", () => {
+    expect(rows[0].replicates).toEqual([27.0, 28.2]);
+    expect(rows[1].replicates).toEqual([25.0, 27.0]);
+    const initial = targetRows(answer, {
+      ...request,
+      targets: { ...request.targets, E_definition: "initial" },
+    });
+    expect(initial[1].replicates).toEqual([40, 44]);
+    expect(rows[0]).toMatchObject({
+      predicted: 28.2,
+      verified: 27.6,
+      scatter: 0.8,
+      within: true,
+      count: 2,
+    });
+  });
+
+  it("gives the parameters, fixed ones said, intervals when the answer has them", () => {
+    const params = parameterRows(answer, request);
+    expect(params.map((p) => [p.name, p.value, p.fixed])).toEqual([
+      ["friction_deg", 21.5, false],
+      ["E_MPa", 1234.5, false],
+      ["poisson", 0.25, true],
+      ["rolling_resistance", 0, true],
+    ]);
+    expect(params[0].interval).toBeNull();
+    const withIntervals = parameterRows(
+      { ...answer, intervals: { friction_deg: { lower: 19, upper: 24 } } },
+      request,
+    );
+    expect(withIntervals[0].interval).toEqual([19, 24]);
+    expect(intervalOf([1, 2])).toEqual([1, 2]);
+    expect(intervalOf("x")).toBeNull();
+  });
+
+  it("draws the band where the tolerance is and every replicate inside the strip", () => {
+    const g = bandGeometry(rows[0]);
+    expect(g.domain[0]).toBeLessThan(26.5);
+    expect(g.domain[1]).toBeGreaterThan(29.5);
+    expect(g.band.x).toBeCloseTo(g.x(26.5), 9);
+    expect(g.band.width).toBeCloseTo(g.x(29.5) - g.x(26.5), 9);
+    expect(g.replicates).toHaveLength(2);
+    expect(g.replicates[0]).toBeLessThan(g.asked);
+    expect(g.replicates[1]).toBeGreaterThan(g.asked);
+    expect(g.spread[0]).toBeCloseTo(g.x(26.8), 9);
+  });
+
+  it("writes parameters, targets and replicates as CSV tables", () => {
+    const csv = answerCsv(answer, request).split("\n");
+    expect(csv[0]).toBe("parameter,value,interval_lower,interval_upper,unit");
+    expect(csv[1]).toBe("friction_deg,21.5,,,°");
+    expect(csv).toContain("friction_deg,28,26.5,29.5,28.2,27.6,0.8,2,true,°");
+    expect(csv).toContain("3,100,false,,,,,,,lost a particle");
+  });
+
+  it("summarises the request in a line", () => {
+    expect(summariseTargets(request)).toBe(
+      "φ_peak 28 ± 1.5°, E50 25 MPa ± 15 % at σ_c = 100 kPa (biaxial)",
+    );
+  });
+});
+
+describe("the candidates map", () => {
+  const candidates = [
+    { friction_deg: 10, E_MPa: 500, error: 4.2, runs: 1, run_ids: [4], within_tolerance: false },
+    {
+      friction_deg: 21.5,
+      E_MPa: 1234.5,
+      error: 0.6,
+      runs: 3,
+      run_ids: [6, 7, 8],
+      within_tolerance: true,
+    },
+    { friction_deg: 55, E_MPa: 9000, error: null, runs: 1, run_ids: [5], within_tolerance: false },
+  ];
+
+  it("spans the bounds searched and marks the answer", () => {
+    const model = candidatePlotModel(candidates, request.bounds, answer.parameters);
+    expect(model.frictionDomain).toEqual([5, 60]);
+    expect(model.modulusDomain).toEqual([100, 10000]);
+    expect(model.points.map((p) => p.answer)).toEqual([false, true, false]);
+    expect(model.points[1].runs).toBe(3);
+  });
+
+  it("colours by error: green within tolerance, red far off, grey without a value", () => {
+    expect(errorColour(0.6)).toBe(errorColour(1));
+    expect(errorColour(0.6)).not.toBe(errorColour(4.2));
+    expect(errorColour(100)).toBe(errorColour(10));
+    expect(errorColour(null)).toBe(NO_VALUE_COLOUR);
+    const [r, g] = errorColour(10).match(/\d+/g).map(Number);
+    expect(r).toBeGreaterThan(g);
+  });
+
+  it("falls back on the points' own span when a bound fixes the parameter", () => {
+    const model = candidatePlotModel(candidates, { friction_deg: [30, 30], E_MPa: [800, 800] });
+    expect(model.frictionDomain).toEqual([10, 55]);
+    expect(model.modulusDomain).toEqual([500, 9000]);
+  });
+
+  it("finds the verifying runs at the answer's parameters", () => {
+    const withRest = candidates.map((c) => ({ poisson: 0.25, rolling_resistance: 0, ...c }));
+    expect(verifyingRunIds(withRest, answer.parameters)).toEqual([6, 7, 8]);
+    expect(verifyingRunIds(withRest, { ...answer.parameters, E_MPa: 1 })).toEqual([]);
+  });
+});

@@ -1,0 +1,123 @@
+import { describe, expect, it } from "vitest";
+import { SMOOTH_SPHERE_FRICTION_LIMIT_DEG } from "../src/calibration/calibrationFields.js";
+import {
+  buildCalibrationRequest,
+  calibrationValuesFromRequest,
+  defaultCalibrationValues,
+  needsRollingResistance,
+  withCalibrationTest,
+} from "../src/calibration/requestBuilder.js";
+
+const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
+
+describe("the calibration request builder", () => {
+  it("sends the README's example request from the defaults", () => {
+    const { request, errors } = buildCalibrationRequest(defaultCalibrationValues());
+    expect(errors).toEqual([]);
+    expect(request.targets).toEqual({
+      friction_deg: 32,
+      E_MPa: 20,
+      E_definition: "E50",
+      reference_confining_kPa: 100,
+      poisson: 0.3,
+    });
+    expect(request.tolerances).toEqual({ friction_deg: 1, E_relative: 0.1, poisson: 0.05 });
+    expect(request.bounds).toEqual({
+      friction_deg: [0, 89],
+      E_MPa: [10, 100000],
+      poisson: [0.25, 0.25],
+      rolling_resistance: [0, 0],
+    });
+    expect(request.budget).toEqual({ max_runs: 60, max_minutes: 15, replicates: 3 });
+    expect(request.sample).toMatchObject({ width_mm: 50, height_mm: 100, porosity: 0.16 });
+    expect(request.sample.grading.diameters_mm).toEqual([0.6, 0.9, 1.2, 1.5, 1.8, 2.1, 2.4]);
+    expect(request.sample).not.toHaveProperty("depth_mm");
+    expect(request).not.toHaveProperty("axial_strain_max");
+  });
+
+  it("leaves out the targets left blank and refuses a request with none", () => {
+    const values = edited(defaultCalibrationValues(), {
+      "/targets/E_MPa": "",
+      "/targets/poisson": " ",
+    });
+    const { request } = buildCalibrationRequest(values);
+    expect(Object.keys(request.targets).sort()).toEqual([
+      "E_definition",
+      "friction_deg",
+      "reference_confining_kPa",
+    ]);
+    const none = edited(values, { "/targets/friction_deg": "" });
+    expect(buildCalibrationRequest(none).errors).toContainEqual({
+      pointer: "/targets",
+      message: "give at least one target",
+    });
+  });
+
+  it("reads decimal commas, one value for fixed bounds, and names a bad entry", () => {
+    const values = edited(defaultCalibrationValues(), {
+      "/targets/poisson": "0,28",
+      "/bounds/rolling_resistance": "0; 0,3",
+      "/bounds/poisson": "0.2",
+      "/bounds/E_MPa": "100, abc",
+      "/budget/replicates": "2.5",
+    });
+    const { request, errors } = buildCalibrationRequest(values);
+    expect(request.targets.poisson).toBe(0.28);
+    expect(request.bounds.rolling_resistance).toEqual([0, 0.3]);
+    expect(request.bounds.poisson).toEqual([0.2, 0.2]);
+    expect(errors).toEqual([
+      { pointer: "/bounds/E_MPa/1", message: '"abc" is not a number' },
+      { pointer: "/budget/replicates", message: "must be a whole number" },
+    ]);
+  });
+
+  it("follows the 3D sample defaults for a triaxial test unless they were edited", () => {
+    const values = edited(defaultCalibrationValues(), { "/sample/height_mm": "80" });
+    const triaxial = withCalibrationTest(values, "triaxial");
+    const { request } = buildCalibrationRequest(triaxial);
+    expect(request.test).toBe("triaxial");
+    expect(request.sample).toMatchObject({
+      width_mm: 15,
+      height_mm: 80,
+      depth_mm: 15,
+      porosity: 0.4,
+    });
+  });
+
+  it("reads a stored request back into the form", () => {
+    const stored = {
+      test: "biaxial",
+      targets: { E_MPa: 25, E_definition: "initial", reference_confining_kPa: 200 },
+      tolerances: { friction_deg: 1.5, E_relative: 0.15, poisson: 0.05 },
+      bounds: { friction_deg: [5, 60], E_MPa: [100, 10000] },
+      budget: { max_runs: 30, max_minutes: 10, replicates: 2 },
+      sample: {
+        width_mm: 15,
+        height_mm: 30,
+        porosity: 0.18,
+        grading: { diameters_mm: [1, 2], passing_percent: [40, 100], kind: "continuous" },
+      },
+    };
+    const values = calibrationValuesFromRequest(stored);
+    expect(values.fields["/targets/friction_deg"]).toBe("");
+    expect(values.fields["/targets/E_definition"]).toBe("initial");
+    expect(values.fields["/bounds/E_MPa"]).toBe("100, 10000");
+    expect(values.grading).toEqual([
+      ["1", "40"],
+      ["2", "100"],
+    ]);
+    const again = buildCalibrationRequest(values).request;
+    expect(again.targets).toEqual(stored.targets);
+    expect(again.budget).toEqual(stored.budget);
+    expect(again.sample.grading).toEqual(stored.sample.grading);
+  });
+
+  it("says when a friction target needs rolling resistance", () => {
+    const limit = SMOOTH_SPHERE_FRICTION_LIMIT_DEG;
+    const steep = edited(defaultCalibrationValues(), { "/targets/friction_deg": "45" });
+    expect(needsRollingResistance(steep, limit)).toBe(true);
+    const opened = edited(steep, { "/bounds/rolling_resistance": "0, 0.3" });
+    expect(needsRollingResistance(opened, limit)).toBe(false);
+    expect(needsRollingResistance(defaultCalibrationValues(), limit)).toBe(false);
+  });
+});
