@@ -87,19 +87,16 @@ double medianDiameter(const json& grading) {
 std::string describeTargets(const json& request) {
     const json& targets = request.at("targets");
     std::string words;
-    const auto add = [&words](const std::string& part) {
-        words += (words.empty() ? "" : ", ") + part;
+    // The canonical request names every target, null for those not asked.
+    const auto add = [&](const char* key, const std::string& before, const std::string& unit) {
+        if (!targets.contains(key) || !targets[key].is_number()) return;
+        words += (words.empty() ? "" : ", ") + before + " " +
+                 detail::number(targets[key].get<double>()) + unit;
     };
-    if (targets.contains("friction_deg"))
-        add("peak friction " + detail::number(targets["friction_deg"].get<double>()) + " deg");
-    if (targets.contains("residual_friction_deg"))
-        add("residual friction " + detail::number(targets["residual_friction_deg"].get<double>()) +
-            " deg");
-    if (targets.contains("E_MPa"))
-        add(targets.value("E_definition", std::string("E50")) + " " +
-            detail::number(targets["E_MPa"].get<double>()) + " MPa");
-    if (targets.contains("poisson"))
-        add("Poisson's ratio " + detail::number(targets["poisson"].get<double>()));
+    add("friction_deg", "peak friction", " deg");
+    add("residual_friction_deg", "residual friction", " deg");
+    add("E_MPa", targets.value("E_definition", std::string("E50")), " MPa");
+    add("poisson", "Poisson's ratio", "");
     return words + " at a confining stress of " +
            detail::number(targets.value("reference_confining_kPa", 100.0)) + " kPa";
 }

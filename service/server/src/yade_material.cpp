@@ -38,7 +38,7 @@ double clippedHertzRestitution(double ratio) {
         const double overlap = std::max(x, 0.0);
         return -std::pow(overlap, 1.5) - damping * std::pow(overlap, 0.25) * v;
     };
-    constexpr double step = 2e-4;
+    constexpr double step = 1e-3;
     double x = 0.0;
     double v = 1.0;
     for (int k = 0; k < 1'000'000; ++k) {
@@ -59,7 +59,7 @@ double normalDampingRatio(const CalibratedMaterial& m) {
     if (m.restitutionNormal >= 1.0) return 0.0;
     double low = 0.0;
     double high = 4.0;
-    for (int k = 0; k < 40; ++k) {
+    for (int k = 0; k < 30; ++k) {
         const double middle = 0.5 * (low + high);
         (clippedHertzRestitution(middle) > m.restitutionNormal ? low : high) = middle;
     }

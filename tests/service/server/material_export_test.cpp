@@ -11,6 +11,7 @@
 #include <string>
 
 #include "graincal/server/material_export.hpp"
+#include "graincal/service/calibration_spec.hpp"
 #include "graincal/service/lab_runner.hpp"
 
 namespace graincal::server {
@@ -128,6 +129,21 @@ TEST(MaterialExport, YadeTextNamesBothMaterialsInSiUnits) {
     EXPECT_EQ(out.mediaType, "text/x-python");
     ASSERT_EQ(out.warnings.size(), 1u);
     EXPECT_NE(out.warnings[0].find("increments the tangential force"), std::string::npos);
+}
+
+TEST(MaterialExport, ReadsTheRequestAsTheStoreKeepsIt) {
+    // Canonical: every target named, null for those not asked.
+    json stored = service::readCalibrationSpec(request()).canonical;
+    stored["targets"].erase("E_MPa");
+    stored = service::readCalibrationSpec(stored).canonical;
+    ASSERT_TRUE(stored["targets"].contains("poisson"));
+    for (const MaterialFormat format : {MaterialFormat::yade, MaterialFormat::liggghts}) {
+        const MaterialExport out = exportMaterial(7, stored, answer(), format);
+        EXPECT_NE(
+            out.text.find("# Targets: peak friction 28 deg at a confining stress of 200 kPa."),
+            std::string::npos)
+            << out.text;
+    }
 }
 
 TEST(MaterialExport, AnUnsettledAnswerIsExportedWithAWarning) {
