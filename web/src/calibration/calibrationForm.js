@@ -97,7 +97,9 @@ export function createCalibrationForm({ onSubmitted }) {
       (field) => field.group === group.id && fieldApplies(field, mode),
     );
     const inputs = fields.map((field) =>
-      fieldInput(field, values.fields[field.pointer], (value) => setField(field.pointer, value)),
+      fieldInput(field, values.fields[field.pointer], (value) => setField(field.pointer, value), {
+        choices: field.options,
+      }),
     );
     const body = [
       h("div", { class: "field-grid" }, inputs),

@@ -45,12 +45,17 @@ export function createSweepForm({ onSubmitted }) {
     replaceContent(
       grid,
       sweepFieldsFor(kind()).map((field) =>
-        fieldInput(field, values[fieldKey(field)], (value) => {
-          values = { ...values, [fieldKey(field)]: value };
-          clearFieldError(form, field.pointer);
-          if (field.pointer === "/design/kind") render();
-          update();
-        }),
+        fieldInput(
+          field,
+          values[fieldKey(field)],
+          (value) => {
+            values = { ...values, [fieldKey(field)]: value };
+            clearFieldError(form, field.pointer);
+            if (field.pointer === "/design/kind") render();
+            update();
+          },
+          { choices: field.options },
+        ),
       ),
     );
     update();
