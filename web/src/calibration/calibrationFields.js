@@ -1,14 +1,22 @@
 // The fields of a calibration request that the form offers, one entry each, named by their
 // JSON pointer in the request (service/src/calibration_spec.cpp reads them; the README and
-// examples/calibrate*.json show them). Defaults are the server's, and the study's for the
-// sample and grains, so that what is sent is what is seen. This table is the one place the page
-// knows the request: when the server declares it as a schema (as it will the lab spec), this
-// module is what reads that instead.
+// examples/calibrate*.json show them). The test's sample and grains are a lab spec's, so their
+// defaults come from the server's declaration of the lab spec (labSpecSchema.js); the targets,
+// tolerances, bounds and budget are written here with the server's defaults until the server
+// declares the calibration request the same way, and this module is the one place that will
+// read that instead.
+
+import { fieldSchema } from "../spec/labSpecSchema.js";
 
 /** Peak friction above which smooth spheres in plane strain need rolling resistance (SPEC §1). */
 export const SMOOTH_SPHERE_FRICTION_LIMIT_DEG = 42;
 
-const byMode = (planeStrain, threeD) => ({ plane_strain: planeStrain, "3d": threeD });
+// A lab spec field's default as the server declares it, for plane strain (the biaxial test)
+// and 3D (the triaxial test); null where the mode has no such field.
+const labDefault = (pointer) => ({
+  plane_strain: fieldSchema(pointer, "biaxial", "plane_strain")?.default ?? null,
+  "3d": fieldSchema(pointer, "triaxial", "3d")?.default ?? null,
+});
 
 /**
  * kind: number | integer | pair (two numbers, [lower, upper]) | choice.
@@ -210,7 +218,7 @@ export const CALIBRATION_FIELDS = [
     label: "Width",
     unit: "mm",
     kind: "number",
-    default: byMode(50, 15),
+    default: labDefault("/sample/width_mm"),
   },
   {
     pointer: "/sample/height_mm",
@@ -218,7 +226,7 @@ export const CALIBRATION_FIELDS = [
     label: "Height",
     unit: "mm",
     kind: "number",
-    default: byMode(100, 30),
+    default: labDefault("/sample/height_mm"),
   },
   {
     pointer: "/sample/depth_mm",
@@ -226,7 +234,7 @@ export const CALIBRATION_FIELDS = [
     label: "Depth",
     unit: "mm",
     kind: "number",
-    default: byMode(null, 15),
+    default: labDefault("/sample/depth_mm"),
     modes: ["3d"],
   },
   {
@@ -235,7 +243,7 @@ export const CALIBRATION_FIELDS = [
     label: "Porosity n",
     unit: "–",
     kind: "number",
-    default: byMode(0.16, 0.4),
+    default: labDefault("/sample/porosity"),
     hint: "the study's 0.16 (plane strain)",
   },
   {
@@ -257,7 +265,7 @@ export const CALIBRATION_FIELDS = [
       ["discrete", "Discrete: grains of the sieve sizes (the study)"],
       ["continuous", "Continuous between sieves"],
     ],
-    default: "discrete",
+    default: labDefault("/sample/grading/kind"),
   },
 
   {
@@ -266,7 +274,7 @@ export const CALIBRATION_FIELDS = [
     label: "Grain density ρ",
     unit: "kg/m³",
     kind: "number",
-    default: 2600,
+    default: labDefault("/material/density_kg_m3"),
   },
   {
     pointer: "/material/restitution_normal",
@@ -274,7 +282,7 @@ export const CALIBRATION_FIELDS = [
     label: "Normal restitution e_n",
     unit: "–",
     kind: "number",
-    default: 0.5,
+    default: labDefault("/material/restitution_normal"),
   },
   {
     pointer: "/material/restitution_tangential",
@@ -282,7 +290,7 @@ export const CALIBRATION_FIELDS = [
     label: "Tangential restitution e_t",
     unit: "–",
     kind: "number",
-    default: 0.5,
+    default: labDefault("/material/restitution_tangential"),
   },
 ];
 
