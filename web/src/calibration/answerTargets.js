@@ -88,17 +88,92 @@ export function intervalOf(value) {
   return null;
 }
 
-/** One row per particle parameter: {name, label, unit, value, interval: [lo, hi] | null, fixed}. */
+/**
+ * One row per particle parameter: {name, label, unit, value, interval: [lo, hi] | null,
+ * openBelow, openAbove (the interval reaches that end of the bounds searched), pinnedBy (the
+ * target that moves most with it), best (the most probable point's value), fixed}. The interval
+ * and best point are the answer's uncertainty region when it gives one (answer.uncertainty).
+ */
 export function parameterRows(answer, request) {
-  const intervals = answer?.intervals ?? answer?.parameter_intervals ?? {};
+  const region = answer?.uncertainty ?? {};
+  const intervals = region.intervals ?? answer?.intervals ?? {};
   const bounds = request?.bounds ?? answer?.request?.bounds ?? {};
   return PARAMETERS.map((p) => {
     const bound = bounds[p.name];
+    const interval = intervals[p.name];
     return {
       ...p,
       value: finiteOrNull(answer?.parameters?.[p.name]),
-      interval: intervalOf(intervals[p.name]),
-      fixed: Array.isArray(bound) && bound[0] === bound[1],
+      interval: intervalOf(interval),
+      openBelow: Boolean(interval?.at_lower_bound),
+      openAbove: Boolean(interval?.at_upper_bound),
+      pinnedBy: interval?.pinned_by ?? null,
+      best: finiteOrNull(region.best?.[p.name]),
+      fixed: (Array.isArray(bound) && bound[0] === bound[1]) || interval?.free === false,
     };
   });
+}
+
+/** The answer's statistical verdict on a target, when it gives one (answer.verdicts). */
+export function verdictOf(answer, target) {
+  const verdict = answer?.verdicts?.[target];
+  if (!verdict || typeof verdict !== "object") return null;
+  return {
+    settled: verdict.settled ?? null,
+    standardError: finiteOrNull(verdict.standard_error),
+    replicatesToSettle: Number.isFinite(verdict.replicates_to_settle)
+      ? verdict.replicates_to_settle
+      : null,
+    grainsToSettle: finiteOrNull(verdict.grains_to_settle),
+  };
+}
+
+/** What would settle each unsettled target, in words ("cannot settle at this size"). */
+export function settlingAdvice(answer) {
+  const rows = targetRows(answer, answer?.request);
+  const advice = [];
+  for (const row of rows) {
+    const verdict = verdictOf(answer, row.name);
+    if (verdict?.settled !== "unsettled") continue;
+    const ways = [];
+    if (verdict.replicatesToSettle > 0)
+      ways.push(`${verdict.replicatesToSettle} replicate packings`);
+    if (verdict.grainsToSettle > 0)
+      ways.push(`samples of about ${Math.round(verdict.grainsToSettle)} grains`);
+    advice.push(
+      `${row.label}: the packings scatter too much to tell whether it is met` +
+        (ways.length ? `; ${ways.join(" or ")} would settle it.` : "."),
+    );
+  }
+  return advice;
+}
+
+/**
+ * The sensitivities of the answer's uncertainty as a table: {parameters, rows: [{target,
+ * cells: [{value: tolerances per step, derivative, unit}]}], steps}, or null without them.
+ */
+export function sensitivityTable(answer) {
+  const sensitivities = answer?.uncertainty?.sensitivities ?? answer?.sensitivities;
+  if (!sensitivities || typeof sensitivities !== "object") return null;
+  const targets = Object.keys(sensitivities);
+  const parameters = PARAMETERS.map((p) => p.name).filter((name) =>
+    targets.some((t) => sensitivities[t]?.[name] !== undefined),
+  );
+  if (parameters.length === 0) return null;
+  return {
+    parameters,
+    steps: answer?.uncertainty?.steps ?? null,
+    rows: targets.map((target) => ({
+      target,
+      cells: parameters.map((name) => {
+        const cell = sensitivities[target]?.[name];
+        if (Number.isFinite(cell)) return { value: cell, derivative: null, unit: null };
+        return {
+          value: finiteOrNull(cell?.tolerances_per_step),
+          derivative: finiteOrNull(cell?.derivative),
+          unit: cell?.unit ?? null,
+        };
+      }),
+    })),
+  };
 }

@@ -7,7 +7,14 @@ import { lineChart } from "../charts/lineChart.js";
 import { runUrl } from "../routes.js";
 import { h } from "../ui/dom.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
-import { parameterRows, targetRows } from "./answerTargets.js";
+import {
+  PARAMETERS,
+  parameterRows,
+  sensitivityTable,
+  settlingAdvice,
+  targetRows,
+  verdictOf,
+} from "./answerTargets.js";
 import { candidatePlot } from "./candidatePlot.js";
 import { materialPanel } from "./materialPanel.js";
 import { bandLegend, toleranceBand } from "./toleranceBand.js";
@@ -16,6 +23,8 @@ import { verificationSeries, verifyingRunIds } from "./verificationSeries.js";
 const OUTCOME_WORDS = {
   converged: "Converged: every target is met within its tolerance on the mean of the replicates.",
   infeasible: "Infeasible: not every target can be met together with these bounds.",
+  unsettled:
+    "Unsettled: the means may meet the targets, but the packings scatter too much to tell with this budget.",
   budget_exhausted: "Budget exhausted: the runs or minutes ran out before the targets were met.",
   cancelled: "Cancelled: the best answer found before it was stopped.",
 };
@@ -55,13 +64,33 @@ function verdict(answer) {
           ", an identical request.",
         )
       : null,
-    answer.advice ? h("p", { class: "advice", text: String(answer.advice) }) : null,
+    settlingAdvice(answer).map((text) => h("p", { class: "advice", text })),
   );
+}
+
+function parameterNote(row) {
+  if (row.fixed) return "fixed by its bounds";
+  const notes = [];
+  if (row.openBelow || row.openAbove)
+    notes.push(`the interval reaches the ${row.openBelow ? "lower" : "upper"} bound searched`);
+  if (row.pinnedBy) notes.push(`pinned by ${row.pinnedBy}`);
+  return notes.join("; ");
 }
 
 function parametersTable(answer, request) {
   const rows = parameterRows(answer, request);
   const anyInterval = rows.some((row) => row.interval);
+  const anyBest = rows.some((row) => row.best !== null);
+  const level = answer.uncertainty?.level;
+  const heads = [
+    "Parameter",
+    "Value",
+    anyInterval
+      ? `Interval${Number.isFinite(level) ? ` (${Math.round(level * 100)} %)` : ""}`
+      : null,
+    anyBest ? "Most probable" : null,
+    "",
+  ].filter((t) => t !== null);
   return h(
     "table",
     { class: "parameters answer-parameters" },
@@ -71,9 +100,7 @@ function parametersTable(answer, request) {
       h(
         "tr",
         {},
-        ["Parameter", "Value", anyInterval ? "Interval" : null, ""]
-          .filter((t) => t !== null)
-          .map((t) => h("th", { text: t })),
+        heads.map((t) => h("th", { text: t })),
       ),
     ),
     h(
@@ -93,19 +120,21 @@ function parametersTable(answer, request) {
           anyInterval
             ? h("td", {
                 class: "number",
+                dataset: { interval: row.name },
                 text: row.interval
                   ? `${show(row, row.interval[0])} – ${show(row, row.interval[1])}`
                   : "—",
               })
             : null,
-          h("td", { class: "note", text: row.fixed ? "fixed by its bounds" : "" }),
+          anyBest ? h("td", { class: "number", text: show(row, row.best) }) : null,
+          h("td", { class: "note", text: parameterNote(row) }),
         ),
       ),
     ),
   );
 }
 
-function targetsTable(rows) {
+function targetsTable(answer, rows) {
   const heads = [
     "Target",
     "Asked",
@@ -131,7 +160,18 @@ function targetsTable(rows) {
       "tbody",
       {},
       rows.map((row) => {
-        const within = row.within === true ? "within" : row.within === false ? "missed" : "—";
+        const verdict = verdictOf(answer, row.name);
+        const within = verdict?.settled
+          ? verdict.settled === "within"
+            ? "within (settled)"
+            : verdict.settled === "outside"
+              ? "outside (settled)"
+              : "unsettled"
+          : row.within === true
+            ? "within"
+            : row.within === false
+              ? "missed"
+              : "—";
         const words = [
           within,
           row.relaxed ? "given up" : null,
@@ -174,38 +214,101 @@ function targetsTable(rows) {
   );
 }
 
-function optionalTables(answer) {
-  const sensitivities = answer.sensitivities;
-  if (!sensitivities || typeof sensitivities !== "object") return null;
-  const targets = Object.keys(sensitivities);
-  const parameters = [...new Set(targets.flatMap((t) => Object.keys(sensitivities[t] ?? {})))];
+function sensitivitySection(answer) {
+  const table = sensitivityTable(answer);
+  if (!table) return null;
+  const label = (name) => PARAMETERS.find((p) => p.name === name)?.label ?? name;
   return h(
     "section",
-    {},
-    h("h3", { text: "Sensitivity of each target to each parameter" }),
+    { dataset: { testid: "sensitivities" } },
+    h("h3", { text: "How much each parameter pins each target" }),
+    h("p", {
+      class: "note",
+      text:
+        "Tolerances the target moves per step of the parameter (1° of friction, 10 % of E_p, " +
+        "0.01 of ν_p and μ_r): 1 or more pins the parameter to within a step.",
+    }),
     h(
-      "table",
-      { class: "parameters" },
+      "div",
+      { class: "table-scroll" },
       h(
-        "thead",
-        {},
+        "table",
+        { class: "parameters" },
         h(
-          "tr",
+          "thead",
           {},
-          h("th", { text: "Target" }),
-          parameters.map((p) => h("th", { text: p })),
-        ),
-      ),
-      h(
-        "tbody",
-        {},
-        targets.map((t) =>
           h(
             "tr",
             {},
-            h("th", { scope: "row", text: t }),
-            parameters.map((p) =>
-              h("td", { class: "number", text: formatNumber(sensitivities[t]?.[p]) }),
+            h("th", { text: "Target" }),
+            table.parameters.map((p) => h("th", { text: label(p) })),
+          ),
+        ),
+        h(
+          "tbody",
+          {},
+          table.rows.map((row) =>
+            h(
+              "tr",
+              {},
+              h("th", { scope: "row", text: row.target }),
+              row.cells.map((cell) =>
+                h("td", {
+                  class: "number",
+                  title:
+                    cell.derivative !== null
+                      ? `${formatNumber(cell.derivative)} ${cell.unit ?? ""}`
+                      : null,
+                  text: formatNumber(cell.value),
+                }),
+              ),
+            ),
+          ),
+        ),
+      ),
+    ),
+  );
+}
+
+function evidenceSection(answer) {
+  const evidence = Array.isArray(answer.evidence) ? answer.evidence : [];
+  if (evidence.length === 0) return null;
+  const targets = [...new Set(evidence.flatMap((e) => Object.keys(e.targets ?? {})))];
+  return h(
+    "section",
+    { dataset: { testid: "evidence" } },
+    h("h3", { text: "The nearest verified candidates" }),
+    h(
+      "div",
+      { class: "table-scroll" },
+      h(
+        "table",
+        { class: "parameters" },
+        h(
+          "thead",
+          {},
+          h(
+            "tr",
+            {},
+            ["φ_μ (°)", "E_p (MPa)", "Replicates", ...targets].map((t) => h("th", { text: t })),
+          ),
+        ),
+        h(
+          "tbody",
+          {},
+          evidence.map((e) =>
+            h(
+              "tr",
+              {},
+              h("td", { class: "number", text: formatFixed(e.parameters?.friction_deg, 2) }),
+              h("td", { class: "number", text: formatNumber(e.parameters?.E_MPa, 4) }),
+              h("td", { class: "number", text: String(e.replicates ?? "—") }),
+              targets.map((t) =>
+                h("td", {
+                  class: "number",
+                  text: `${formatNumber(e.targets?.[t]?.mean)} (${e.targets?.[t]?.settled ?? "—"})`,
+                }),
+              ),
             ),
           ),
         ),
@@ -248,11 +351,12 @@ export function answerView(calibration) {
       "section",
       {},
       h("h3", { text: "Targets: asked, predicted, verified by DEM" }),
-      h("div", { class: "table-scroll" }, targetsTable(rows)),
+      h("div", { class: "table-scroll" }, targetsTable(answer, rows)),
       h("div", { class: "bands" }, rows.map(toleranceBand)),
       bandLegend(),
     ),
-    optionalTables(answer),
+    sensitivitySection(answer),
+    evidenceSection(answer),
     h("section", {}, h("h3", { text: "The verifying runs, each replicate" }), curvesHolder),
     candidatePlot(calibration.progress?.candidates ?? [], request?.bounds, answer.parameters),
     runLinks(answer),
