@@ -1,6 +1,9 @@
 import { describe, expect, it } from "vitest";
+import { declaredChoices } from "../src/calibration/calibrationFields.js";
 import {
+  modulusName,
   parameterRows,
+  replicateValue,
   sensitivityTable,
   settlingAdvice,
   verdictOf,
@@ -93,5 +96,30 @@ describe("an answer's uncertainty", () => {
     });
     expect(table.rows[0].cells[1].value).toBeNull();
     expect(sensitivityTable({ status: "converged" })).toBeNull();
+  });
+});
+
+describe("the target definitions", () => {
+  it("offers a definition only where the server declares it, with its choices", () => {
+    const declared = {
+      friction_definition: { type: "string", enum: ["measured_peak", "fitted_peak", "residual"] },
+      E_definition: { type: "string", enum: ["E50", "initial", "E_ur"] },
+    };
+    expect(declaredChoices("friction_definition", declared)).toEqual([
+      "measured_peak",
+      "fitted_peak",
+      "residual",
+    ]);
+    expect(declaredChoices("poisson_definition", declared)).toBeNull();
+  });
+
+  it("reads each replicate under the request's definition", () => {
+    const ur = { targets: { E_MPa: 60, E_definition: "E_ur" } };
+    expect(replicateValue({ E_ur_MPa: 61, E50_MPa: 20 }, "E_MPa", ur)).toBe(61);
+    expect(replicateValue({ E_MPa: 59, E_ur_MPa: 61 }, "E_MPa", ur)).toBe(59);
+    expect(
+      replicateValue({ E_initial_MPa: 40 }, "E_MPa", { targets: { E_definition: "initial" } }),
+    ).toBe(40);
+    expect(modulusName(ur)).toBe("E_ur");
   });
 });

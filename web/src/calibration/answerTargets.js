@@ -19,10 +19,20 @@ export const PARAMETERS = [
 
 const finiteOrNull = (value) => (Number.isFinite(value) ? value : null);
 
-/** The field of a verification replicate that measures a target. */
-export function replicateField(target, request) {
-  if (target !== "E_MPa") return target;
-  return request?.targets?.E_definition === "initial" ? "E_initial_MPa" : "E50_MPa";
+const MODULUS_NAMES = { E50: "E50", initial: "E_initial", E_ur: "E_ur" };
+
+/** E's name under the request's definition: "E50", "E_initial", "E_ur". */
+export const modulusName = (request) =>
+  MODULUS_NAMES[request?.targets?.E_definition ?? "E50"] ?? request.targets.E_definition;
+
+/**
+ * The value of a verification replicate that measures a target: its own field, under the
+ * request's definitions; for E, answers that predate E_MPa in replicates name it by definition.
+ */
+export function replicateValue(replicate, target, request) {
+  if (target !== "E_MPa" || Number.isFinite(replicate.E_MPa)) return replicate[target];
+  const definition = request?.targets?.E_definition ?? "E50";
+  return replicate[definition === "initial" ? "E_initial_MPa" : `${definition}_MPa`];
 }
 
 /** ± tolerance in the target's units (E's is relative to the target). */
@@ -33,10 +43,12 @@ export function absoluteTolerance(target, asked, tolerances) {
   return tolerances?.poisson ?? 0.05;
 }
 
-function modulusLabel(request) {
-  return request?.targets?.E_definition === "initial"
-    ? "Young's modulus E_initial"
-    : "Young's modulus E50";
+function labelOf(target, request) {
+  const definition = request?.targets?.friction_definition;
+  if (target.name === "E_MPa") return `Young's modulus ${modulusName(request)}`;
+  if (target.name === "friction_deg" && definition && definition !== "fitted_peak")
+    return `Friction angle (${definition.replace("_", " ")})`;
+  return target.label;
 }
 
 /**
@@ -52,14 +64,13 @@ export function targetRows(answer, request) {
   return TARGETS.filter((t) => Number.isFinite(targets[t.name])).map((t) => {
     const asked = targets[t.name];
     const tolerance = absoluteTolerance(t.name, asked, tolerances);
-    const field = replicateField(t.name, request ?? answer?.request);
     const replicates = verification
       .filter((v) => v.ok !== false)
-      .map((v) => v[field])
+      .map((v) => replicateValue(v, t.name, request ?? answer?.request))
       .filter(Number.isFinite);
     return {
       ...t,
-      label: t.name === "E_MPa" ? modulusLabel(request ?? answer?.request) : t.label,
+      label: labelOf(t, request ?? answer?.request),
       asked,
       tolerance,
       lower: asked - tolerance,

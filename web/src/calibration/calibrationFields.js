@@ -6,7 +6,45 @@
 // declares the calibration request the same way, and this module is the one place that will
 // read that instead.
 
+import { components } from "../../../service/server/openapi.json";
 import { fieldSchema } from "../spec/labSpecSchema.js";
+
+// The targets as the OpenAPI document declares them: a definition the server takes is offered,
+// with the choices it declares, and one it does not know is never sent.
+const DECLARED_TARGETS =
+  components.schemas.CalibrationRequest?.properties?.targets?.properties ?? {};
+
+/** The declared choices of a target field, or null when the server does not declare it. */
+export function declaredChoices(name, declared = DECLARED_TARGETS) {
+  const values = declared[name]?.enum;
+  return Array.isArray(values) && values.length > 0 ? values : null;
+}
+
+const DEFINITION_LABELS = {
+  measured_peak: "measured peak: the largest q recorded",
+  fitted_peak: "fitted peak: of the study's deviator model",
+  residual: "residual: at the largest strain",
+  E50: "E50: secant at half the peak deviator",
+  initial: "initial: tangent (slope) at the origin",
+  E_ur: "E_ur: unload–reload",
+  secant50: "secant at half the peak deviator",
+  unload_reload: "unload–reload",
+};
+
+// A choice among the declared definitions, labelled; null (left out of the form) when the server
+// does not declare the field.
+function definitionField(name, field) {
+  const values = declaredChoices(name);
+  if (!values) return null;
+  return {
+    ...field,
+    pointer: `/targets/${name}`,
+    group: "targets",
+    kind: "choice",
+    options: values.map((value) => [value, DEFINITION_LABELS[value] ?? value]),
+    default: DECLARED_TARGETS[name]?.default ?? values[0],
+  };
+}
 
 /** Peak friction above which smooth spheres in plane strain need rolling resistance (SPEC §1). */
 export const SMOOTH_SPHERE_FRICTION_LIMIT_DEG = 42;
@@ -34,6 +72,7 @@ export const CALIBRATION_FIELDS = [
     default: 32,
     hint: "from the fitted peak of q–ε₁ (leave blank not to target it)",
   },
+  definitionField("friction_definition", { label: "Friction definition" }),
   {
     pointer: "/targets/residual_friction_deg",
     group: "targets",
@@ -54,17 +93,7 @@ export const CALIBRATION_FIELDS = [
     default: 20,
     hint: "the soil's E (plane strain converted), at the reference confining stress",
   },
-  {
-    pointer: "/targets/E_definition",
-    group: "targets",
-    label: "E definition",
-    kind: "choice",
-    options: [
-      ["E50", "E50: secant at half the peak deviator"],
-      ["initial", "E_initial: tangent at the origin"],
-    ],
-    default: "E50",
-  },
+  definitionField("E_definition", { label: "E definition" }),
   {
     pointer: "/targets/reference_confining_kPa",
     group: "targets",
@@ -82,8 +111,9 @@ export const CALIBRATION_FIELDS = [
     kind: "number",
     optional: true,
     default: 0.3,
-    hint: "initial slope of εv–ε₁, plane strain converted (below 0.5)",
+    hint: "plane strain converted (below 0.5)",
   },
+  definitionField("poisson_definition", { label: "ν definition" }),
 
   {
     pointer: "/tolerances/friction_deg",
@@ -292,7 +322,7 @@ export const CALIBRATION_FIELDS = [
     kind: "number",
     default: labDefault("/material/restitution_tangential"),
   },
-];
+].filter(Boolean);
 
 /** The groups of the form, in order; `collapsed` ones start closed. */
 export const CALIBRATION_GROUPS = [

@@ -2,6 +2,7 @@
 // σ_c = 100 kPa (biaxial)".
 
 import { formatCompact } from "../ui/format.js";
+import { modulusName } from "./answerTargets.js";
 
 export function summariseTargets(request) {
   const t = request?.targets ?? {};
@@ -16,7 +17,7 @@ export function summariseTargets(request) {
       `φ_res ${formatCompact(t.residual_friction_deg)} ± ${formatCompact(tol.friction_deg ?? 1)}°`,
     );
   if (Number.isFinite(t.E_MPa)) {
-    const name = t.E_definition === "initial" ? "E_initial" : "E50";
+    const name = modulusName(request);
     parts.push(
       `${name} ${formatCompact(t.E_MPa)} MPa ± ${formatCompact(100 * (tol.E_relative ?? 0.1))} %`,
     );
