@@ -3,15 +3,22 @@
 # calibration (inverse design against a VirtualLaboratory). Pure numerics: no engine, db or
 # service.
 find_package(NLopt REQUIRED)
+# Boost.Math (header-only): the normal and Student's t distributions of the calibration's verdicts.
+find_package(Boost REQUIRED)
 
 add_library(graincal_optimizer STATIC
   src/calibration.cpp
   src/calibration_candidates.cpp
   src/calibration_explanation.cpp
+  src/calibration_explanation_uncertainty.cpp
+  src/calibration_intervals.cpp
+  src/calibration_kriging.cpp
   src/calibration_measurements.cpp
+  src/calibration_noise.cpp
   src/calibration_objective.cpp
   src/calibration_search.cpp
   src/calibration_space.cpp
+  src/calibration_statistics.cpp
   src/calibration_surrogate.cpp
   src/calibration_validation.cpp
   src/calibration_verdict.cpp
@@ -44,4 +51,4 @@ add_library(graincal_optimizer STATIC
 target_include_directories(graincal_optimizer
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_optimizer PUBLIC Eigen3::Eigen NLopt::nlopt)
+target_link_libraries(graincal_optimizer PUBLIC Eigen3::Eigen NLopt::nlopt PRIVATE Boost::headers)

@@ -20,10 +20,38 @@ std::string_view toString(CalibrationStatus status) {
             return "converged";
         case CalibrationStatus::Infeasible:
             return "infeasible";
+        case CalibrationStatus::Unsettled:
+            return "unsettled";
         case CalibrationStatus::BudgetExhausted:
             return "budget_exhausted";
         case CalibrationStatus::Cancelled:
             return "cancelled";
+    }
+    return "unknown";
+}
+
+std::string_view toString(Settlement settlement) {
+    switch (settlement) {
+        case Settlement::Within:
+            return "within";
+        case Settlement::Outside:
+            return "outside";
+        case Settlement::Unsettled:
+            return "unsettled";
+    }
+    return "unknown";
+}
+
+std::string_view toString(Parameter parameter) {
+    switch (parameter) {
+        case Parameter::Friction:
+            return "friction_deg";
+        case Parameter::Modulus:
+            return "E_MPa";
+        case Parameter::Poisson:
+            return "poisson";
+        case Parameter::Rolling:
+            return "rolling_resistance";
     }
     return "unknown";
 }
@@ -47,10 +75,52 @@ Campaign::Campaign(const CalibrationRequest& request, VirtualLaboratory& laborat
         data_.push_back(std::move(m));
 }
 
-bool Campaign::mayAddPackings(const Verification& v) const {
+int Campaign::packingsToAdd(const Verification& v) const {
+    if (!std::isfinite(v.error) || remainingRuns() <= 0) return 0;
+    const std::vector<TargetVerdict> verdicts = judge(v);
+    int needed = 0;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(judged_[t])) continue;
+        if (verdicts[t].settled == Settlement::Outside) return 0;
+        if (verdicts[t].settled != Settlement::Unsettled) continue;
+        // A mean on the tolerance's edge: no number settles it there, but more packings move
+        // the mean.
+        needed =
+            std::max(needed, verdicts[t].replicatesToSettle < 0 ? std::numeric_limits<int>::max()
+                                                                : verdicts[t].replicatesToSettle);
+    }
+    if (needed == 0) return 0;
     const int runs = *std::min_element(v.count.begin(), v.count.end());
-    return runs < kMaxReplicateBlocks * request_.budget.replicates &&
-           missMayBeNoise(judged_, v, kNoiseStandardErrors);
+    // Blocks of `replicates` first (the mean of three packings is too rough to say how many
+    // would settle it), then at once as many as would settle every target if the budget has
+    // them.
+    if (runs < kMaxReplicateBlocks * request_.budget.replicates)
+        return std::min(request_.budget.replicates, remainingRuns());
+    if (needed == std::numeric_limits<int>::max() || needed - runs > remainingRuns()) return 0;
+    return needed - runs;
+}
+
+std::vector<TargetVerdict> Campaign::judge(const Verification& v) const {
+    std::vector<TargetVerdict> verdicts;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        const NoiseModel scatter(targets_[t], data_);
+        verdicts.push_back(judgeTarget(targets_[t], v.mean[t], v.count[t],
+                                       scatter.pooled(surrogateLocation(v.parameters, reference())),
+                                       typicalReplicateVariance(targets_[t].kind), kVerdictLevel));
+    }
+    return verdicts;
+}
+
+bool Campaign::settledWithin(const Verification& v, bool keptOnly) const {
+    if (!std::isfinite(v.error)) return false;
+    const std::vector<TargetVerdict> verdicts = judge(v);
+    bool any = false;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(keptOnly ? judged_[t] : targets_[t])) continue;
+        if (verdicts[t].settled != Settlement::Within) return false;
+        any = true;
+    }
+    return any;
 }
 
 void Campaign::setRelaxed(std::vector<bool> relaxed) {
@@ -69,16 +139,6 @@ void Campaign::setRelaxed(std::vector<bool> relaxed) {
 
 bool Campaign::anyRelaxed() const {
     return std::find(relaxed_.begin(), relaxed_.end(), true) != relaxed_.end();
-}
-
-bool Campaign::meetsKeptTargets(const Verification& v) const {
-    bool any = false;
-    for (std::size_t t = 0; t < targets_.size(); ++t) {
-        if (!calibrated(judged_[t])) continue;
-        if (!withinTolerance(targets_[t], v.mean[t])) return false;
-        any = true;
-    }
-    return any;
 }
 
 double Campaign::score(const Verification& v) const {
@@ -106,11 +166,15 @@ bool Campaign::better(const Verification& v, const Verification& w) const {
     return score(v) < score(w);
 }
 
-double Campaign::conflictMargin(const Surrogate& surrogate, std::size_t t) const {
+double Campaign::conflictMargin(std::size_t t, const ParticleParameters& at) const {
     const TargetSpec& spec = targets_[t];
     const double scale =
         spec.kind == TargetKind::Modulus ? std::log1p(spec.tolerance) : spec.tolerance;
-    return 1.0 + kConflictStandardErrors * surrogate.target(t).noise() /
+    const PooledVariance pooled =
+        NoiseModel(spec, data_).pooled(surrogateLocation(at, reference()));
+    const double scatter = std::sqrt(
+        pooled.degreesOfFreedom >= 1.0 ? pooled.variance : typicalReplicateVariance(spec.kind));
+    return 1.0 + kConflictStandardErrors * scatter /
                      (scale * std::sqrt(static_cast<double>(request_.budget.replicates)));
 }
 
@@ -172,7 +236,7 @@ void Campaign::relaxConflictingTargets(const Surrogate& surrogate, SurrogateAnsw
         if (!calibrated(targets_[t])) continue;
         candidates.push_back(t);
         conflict = conflict || std::abs(normalisedError(targets_[t], answer.predicted[t])) >
-                                   conflictMargin(surrogate, t);
+                                   conflictMargin(t, answer.parameters);
     }
     std::optional<GivingUp> relaxed;
     if (conflict && candidates.size() >= 2) {
@@ -192,13 +256,13 @@ void Campaign::relaxConflictingTargets(const Surrogate& surrogate, SurrogateAnsw
     answer = std::move(relaxed->answer);
 }
 
-void Campaign::addPackings(std::size_t index) {
+void Campaign::addPackings(std::size_t index, int count) {
     const Verification& v = verifications_[index];
     std::uint64_t lastSeed = 0;
     for (const Measurement& m : v.runs)
         lastSeed = std::max(lastSeed, m.request.seed);
     std::vector<MeasurementRequest> requests;
-    for (int k = 1; k <= request_.budget.replicates; ++k)
+    for (int k = 1; k <= count; ++k)
         requests.push_back({v.parameters, reference(), lastSeed + static_cast<std::uint64_t>(k)});
     std::vector<Measurement> runs = v.runs;
     for (Measurement& m : measure(requests))
@@ -284,7 +348,7 @@ std::optional<SurrogateAnswer> Campaign::otherEndOfTradeOff(const Surrogate& sur
 CalibrationResult Campaign::run() {
     if (cancelled()) return verdict(StopReason::Cancelled, std::nullopt);
     adoptKnownVerifications();
-    if (best_ && verifications_[*best_].allWithin) {
+    if (best_ && settledWithin(verifications_[*best_])) {
         report("done");
         return verdict(StopReason::Converged, std::nullopt);
     }
@@ -306,15 +370,16 @@ CalibrationResult Campaign::run() {
         last = searchAnswer(surrogate, targets_, weights_, space_, reference(), searchStarts());
         relaxConflictingTargets(surrogate, *last);
         const std::optional<std::size_t> settled = settledOn(surrogate, last->parameters);
-        if (settled && remainingRuns() > 0 && mayAddPackings(verifications_[*settled])) {
+        const int packings = settled ? packingsToAdd(verifications_[*settled]) : 0;
+        if (packings > 0) {
             report("verification");
-            addPackings(*settled);
+            addPackings(*settled, packings);
             ++iterations_;
-            if (verifications_[*settled].allWithin) {
+            if (settledWithin(verifications_[*settled])) {
                 stop = StopReason::Converged;
                 break;
             }
-            if (meetsKeptTargets(verifications_[*settled])) {
+            if (settledWithin(verifications_[*settled], true)) {
                 if (challenged_ || remainingRuns() <= 0) {
                     stop = StopReason::Converged;
                     break;
@@ -326,14 +391,14 @@ CalibrationResult Campaign::run() {
         const std::optional<std::size_t> challenge = challengeNext_ ? challengeNext_ : settled;
         challengeNext_.reset();
         if (challenge && !challenged_ && remainingRuns() > 0 &&
-            !verifications_[*challenge].allWithin) {
+            !settledWithin(verifications_[*challenge])) {
             // Settled on a miss, or met only the kept targets: before conceding the rest, DEM at
             // the other end of the trade-off.
             challenged_ = true;
             if (const std::optional<SurrogateAnswer> other =
                     otherEndOfTradeOff(surrogate, verifications_[*challenge])) {
                 report("verification");
-                if (verify(*other).allWithin) {
+                if (settledWithin(verify(*other))) {
                     stop = StopReason::Converged;
                     break;
                 }
@@ -355,11 +420,11 @@ CalibrationResult Campaign::run() {
             break;
         }
         const Verification& v = verify(*last);
-        if (v.allWithin) {
+        if (settledWithin(v)) {
             stop = StopReason::Converged;
             break;
         }
-        if (meetsKeptTargets(v)) {
+        if (settledWithin(v, true)) {
             // The kept targets are met; the relaxed ones are conceded only once the other end
             // of the trade-off has been verified too (on the refitted surrogate, next round).
             if (challenged_ || remainingRuns() <= 0) {

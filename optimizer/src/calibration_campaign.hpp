@@ -35,11 +35,15 @@ constexpr double kSameStress = 1e-6;
 // Targets conflict when the surrogate's best compromise misses one by more than its tolerance
 // plus this many standard errors of a replicate mean: closer misses may be noise.
 constexpr double kConflictStandardErrors = 2.0;
-// When the answer has settled on a verified point that misses by no more than this many
-// standard errors beyond tolerance, the miss may be noise: more packings are run there, up to
-// this many times the requested replicates.
-constexpr double kNoiseStandardErrors = 2.0;
+// The one-sided level of the verdicts' t-tests (Settlement) and of the intervals.
+constexpr double kVerdictLevel = 0.9;
+constexpr double kIntervalLevel = 0.9;
+// When the answer has settled on a verified point that the t-tests cannot settle (and no target
+// is settled outside), more packings are run there: blocks of the requested replicates up to
+// this many, then what would settle it if the budget allows.
 constexpr int kMaxReplicateBlocks = 3;
+// Infeasibility rests on the DEM at this many of the best verified candidates.
+constexpr std::size_t kEvidenceCandidates = 2;
 // When the targets conflict, the ones given up keep this fraction of their weight in the
 // search: enough to take them as close as the others allow, too little to trade the others.
 constexpr double kRelaxedWeight = 0.01;
@@ -73,15 +77,22 @@ class Campaign {
     std::vector<ParticleParameters> searchStarts() const;
     std::optional<std::size_t> settledOn(const Surrogate& surrogate,
                                          const ParticleParameters& answer) const;
-    /// Whether a settled verification deserves more packings: its miss may be noise, and it has
-    /// not had kMaxReplicateBlocks times the replicates yet.
-    bool mayAddPackings(const Verification& v) const;
-    /// Runs `replicates` more packings (the next seeds) at a verified point and re-judges it.
-    void addPackings(std::size_t verification);
+    /// How many more packings a settled verification deserves: none when a kept target is
+    /// settled outside or none is unsettled; a block of `replicates` while it has had fewer
+    /// than kMaxReplicateBlocks blocks; then as many as would settle every target, if the
+    /// budget has them.
+    int packingsToAdd(const Verification& v) const;
+    /// Per target, the t-tests at a verification, its scatter pooled from every measurement held.
+    std::vector<TargetVerdict> judge(const Verification& v) const;
+    /// Every calibrated target (not given up, with `keptOnly`) is settled within tolerance.
+    bool settledWithin(const Verification& v, bool keptOnly = false) const;
+    /// Runs `count` more packings (the next seeds) at a verified point and re-judges it.
+    void addPackings(std::size_t verification, int count);
     std::vector<TargetRange> reachableRanges(const Surrogate& surrogate) const;
-    /// How far beyond its tolerance the surrogate may miss a target before that reads as a
-    /// conflict rather than noise (in tolerances).
-    double conflictMargin(const Surrogate& surrogate, std::size_t target) const;
+    /// How far beyond its tolerance the surrogate may miss a target at `at` before that reads
+    /// as a conflict rather than noise (in tolerances): two standard errors of a replicate mean,
+    /// the scatter pooled from the replicates nearby (a typical one without any).
+    double conflictMargin(std::size_t target, const ParticleParameters& at) const;
     /// When the surrogate's best compromise misses a target by more than its conflict margin,
     /// gives up the fewest targets that lets it meet the rest (the least weight first, then ν,
     /// E, residual friction before peak friction), searches again and replaces `answer`;
@@ -108,14 +119,14 @@ class Campaign {
     std::optional<SurrogateAnswer> otherEndOfTradeOff(const Surrogate& surrogate,
                                                       const Verification& there);
     bool anyRelaxed() const;
-    /// Every calibrated target that is not relaxed is within tolerance on the replicate mean.
-    bool meetsKeptTargets(const Verification& v) const;
     /// The weighted normalised error with the relaxed targets' reduced weights (∞ when a kept
     /// target has no usable value).
     double score(const Verification& v) const;
     /// Whether `v` is a better answer than `w`: a verification on every replicate beats one the
     /// budget cut short, then the smaller score wins.
     bool better(const Verification& v, const Verification& w) const;
+    /// The kEvidenceCandidates best verifications with their verdicts, the best first.
+    std::vector<CandidateEvidence> nearestCandidates() const;
     CalibrationResult verdict(StopReason stop, const std::optional<SurrogateAnswer>& last);
 
     const CalibrationRequest& request_;

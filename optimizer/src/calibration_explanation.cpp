@@ -17,12 +17,6 @@ constexpr double kMatters = 0.25;
 // The study's ceiling for smooth spheres in plane strain (SPEC §3), quoted, not used to decide.
 constexpr double kSmoothSphereCeilingDeg = 42.0;
 
-std::string format(const char* pattern, double value) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, pattern, value);
-    return buffer;
-}
-
 std::string modulusText(double pa) {
     return describeModulus(pa);
 }
@@ -76,10 +70,6 @@ std::string boundsReached(const ExplanationInput& in, std::size_t target,
         text += dimensionValue(d, p) + " (" + side + " end of " + boundsName(d) + ")";
     }
     return text;
-}
-
-std::string plural(int n, const char* one, const char* many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
 std::string runsAndTime(const CalibrationResult& r) {
@@ -385,6 +375,16 @@ std::string stopSentence(const ExplanationInput& in) {
 
 }  // namespace
 
+std::string format(const char* pattern, double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, pattern, value);
+    return buffer;
+}
+
+std::string plural(int n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 std::string describeParameters(const ParticleParameters& p) {
     return dimensionValue(kFriction, p) + ", " + dimensionValue(kLogModulus, p) + ", " +
            dimensionValue(kPoisson, p) + ", " + dimensionValue(kRolling, p);
@@ -400,11 +400,17 @@ std::string explainCalibration(const ExplanationInput& in) {
             text = "Converged: " + answer +
                    " reproduce every target within tolerance on the mean of " +
                    plural(static_cast<int>(result.verification.size()), "packing", "packings") +
-                   " (" + runsAndTime(result) + ", " +
+                   ", settled by one-sided t-tests at " +
+                   format("%.0f %%", 100.0 * result.verdictLevel) + " (" + runsAndTime(result) +
+                   ", " +
                    (result.iterations == 0
                         ? "verified earlier: the laboratory already held these runs"
                         : plural(result.iterations, "verification", "verifications")) +
                    ").";
+            break;
+        case CalibrationStatus::Unsettled:
+            text = "Unsettled: " + answer + " may meet every target, but " + unsettledSentence(in) +
+                   " (" + runsAndTime(result) + ").";
             break;
         case CalibrationStatus::Infeasible:
             if (const std::string relaxed = relaxedSentence(in); !relaxed.empty()) {
@@ -436,6 +442,12 @@ std::string explainCalibration(const ExplanationInput& in) {
         text += ' ';
         text += outcomeSentence(in.targets[i], result.targets[i]);
     }
+    if (result.status == CalibrationStatus::Infeasible && !result.evidence.empty()) {
+        text += ' ';
+        text += evidenceSentence(in);
+    }
+    text += ' ';
+    text += intervalsSentence(in);
     bool anyUnreachable = false;
     for (std::size_t i = 0; i < in.targets.size(); ++i) {
         if (result.targets[i].reachable || !calibrated(in.targets[i])) continue;

@@ -46,4 +46,21 @@ std::string explainCalibration(const ExplanationInput& input);
 /// "φ_μ = 35.0°, E_p = 2.00 GPa, ν_p = 0.25, μ_r = 0".
 std::string describeParameters(const ParticleParameters& parameters);
 
+/// printf of one number.
+std::string format(const char* pattern, double value);
+/// "1 run", "3 runs".
+std::string plural(int n, const char* one, const char* many);
+
+// The sentences about the answer's uncertainty (calibration_explanation_uncertainty.cpp), made
+// from the result's fields.
+
+/// "At 90 %, the parameters whose expected responses meet every target lie in φ_μ 31.2–35.8°
+/// (peak friction pins it: 0.41 tolerances per 1°) and ...; the most probable is ...".
+std::string intervalsSentence(const ExplanationInput& input);
+/// "the packings scatter too much to settle E50 (mean 21.3 MPa ± 8 %) with this budget: 11
+/// replicates would, or 3.7 times the grains per sample with 3".
+std::string unsettledSentence(const ExplanationInput& input);
+/// "DEM at the nearest candidates misses by more than the scatter allows: ...".
+std::string evidenceSentence(const ExplanationInput& input);
+
 }  // namespace graincal::optimizer::detail

@@ -52,6 +52,10 @@ std::optional<double> observedValue(const TargetSpec& target, const MacroRespons
     return value;
 }
 
+double modelVariable(const TargetSpec& target, double value, const ParticleParameters& p) {
+    return target.kind == TargetKind::Modulus ? std::log(value / p.youngModulusPa) : value;
+}
+
 double normalisedError(const TargetSpec& target, double value) {
     if (target.kind == TargetKind::Modulus) {
         return std::log(value / target.value) / std::log1p(target.tolerance);

@@ -39,6 +39,10 @@ std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request);
 /// The measured value of a target, or nothing when the run failed or the field is unusable.
 std::optional<double> observedValue(const TargetSpec& target, const MacroResponse& response);
 
+/// What the surrogate models: the value itself, or ln(E/E_p) for a modulus (dimensionless, and
+/// its scatter relative).
+double modelVariable(const TargetSpec& target, double value, const ParticleParameters& parameters);
+
 double normalisedError(const TargetSpec& target, double value);
 /// value − target, relative for E.
 double reportedError(const TargetSpec& target, double value);

@@ -1,10 +1,13 @@
 // The end of a calibration: the final surrogate, the reachable range of every target, the
-// status (converged, infeasible, out of budget, cancelled), the outcomes and the explanation.
+// verdict of each target's verified mean, the intervals, the status (converged, infeasible,
+// unsettled, out of budget, cancelled) with its evidence, the outcomes and the explanation.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "calibration_campaign.hpp"
+#include "calibration_intervals.hpp"
 
 namespace graincal::optimizer::detail {
 
@@ -42,6 +45,24 @@ std::vector<TargetRange> Campaign::reachableRanges(const Surrogate& surrogate) c
     return ranges;
 }
 
+std::vector<CandidateEvidence> Campaign::nearestCandidates() const {
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < verifications_.size(); ++i) {
+        if (std::isfinite(verifications_[i].error)) order.push_back(i);
+    }
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return better(verifications_[a], verifications_[b]);
+    });
+    order.resize(std::min<std::size_t>(order.size(), kEvidenceCandidates));
+    std::vector<CandidateEvidence> out;
+    for (const std::size_t i : order) {
+        const Verification& v = verifications_[i];
+        out.push_back(
+            {v.parameters, v.mean, judge(v), *std::min_element(v.count.begin(), v.count.end())});
+    }
+    return out;
+}
+
 CalibrationResult Campaign::verdict(StopReason stop, const std::optional<SurrogateAnswer>& last) {
     const Surrogate surrogate(targets_, data_, reference());
     const std::vector<TargetRange> ranges = reachableRanges(surrogate);
@@ -52,6 +73,7 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
     result.runsUsed = runsUsed_;
     result.runsFromCache = runsFromCache_;
     result.iterations = iterations_;
+    result.verdictLevel = kVerdictLevel;
     result.weightedError = std::numeric_limits<double>::quiet_NaN();
     result.stiffnessExponent = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t t = 0; t < targets_.size(); ++t) {
@@ -68,17 +90,19 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
         for (std::size_t t = 0; t < targets_.size(); ++t) {
             if (!calibrated(targets_[t])) continue;
             conflict = conflict || std::abs(normalisedError(targets_[t], final.predicted[t])) >
-                                       conflictMargin(surrogate, t);
+                                       conflictMargin(t, final.parameters);
         }
         // Targets given up during the search conflicted with the surrogate of that time.
         conflict = conflict || anyRelaxed();
     }
 
     const Verification* answer = best_ ? &verifications_[*best_] : nullptr;
+    const std::vector<TargetVerdict> verdicts =
+        answer ? judge(*answer) : std::vector<TargetVerdict>{};
     // The search settled on a verified answer that meets some targets and misses the others by
-    // more than their tolerance plus two standard errors of the replicate mean (so not by
-    // noise), after the other end of the trade-off was tried: those targets conflict with the
-    // rest, though the surrogate's margin alone did not say so.
+    // more than their scatter allows (settled outside), after the other end of the trade-off was
+    // tried: those targets conflict with the rest, though the surrogate's margin alone did not
+    // say so.
     std::vector<bool> givenUp = relaxed_;
     if (allReachable && !conflict && answer && stop == StopReason::Settled) {
         bool anyMet = false;
@@ -87,23 +111,12 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
         for (std::size_t t = 0; t < targets_.size(); ++t) {
             const TargetSpec& spec = targets_[t];
             if (!calibrated(spec)) continue;
-            const int count = answer->count[t];
-            if (count > 0 && withinTolerance(spec, answer->mean[t])) {
+            if (answer->count[t] > 0 && withinTolerance(spec, answer->mean[t])) {
                 anyMet = true;
                 continue;
             }
             anyMissed = true;
-            if (count < 2) {
-                missesAreReal = false;
-                continue;
-            }
-            const double scatter = spec.kind == TargetKind::Modulus
-                                       ? answer->scatter[t] / answer->mean[t]
-                                       : answer->scatter[t];
-            const double beyond =
-                spec.tolerance + kNoiseStandardErrors * scatter / std::sqrt(count);
-            missesAreReal =
-                missesAreReal && std::abs(reportedError(spec, answer->mean[t])) > beyond;
+            missesAreReal = missesAreReal && verdicts[t].settled == Settlement::Outside;
             givenUp[t] = true;
         }
         conflict = anyMet && anyMissed && missesAreReal;
@@ -134,12 +147,15 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
         o.predicted = predicted[t];
         o.verified = std::numeric_limits<double>::quiet_NaN();
         o.error = std::numeric_limits<double>::quiet_NaN();
+        if (answer) o.verdict = verdicts[t];
         if (answer && answer->count[t] > 0) {
             o.verified = answer->mean[t];
             o.scatter = answer->scatter[t];
             o.verifiedRuns = answer->count[t];
             o.error = reportedError(targets_[t], o.verified);
             o.withinTolerance = withinTolerance(targets_[t], o.verified);
+        } else {
+            o.verdict = judgeTarget(targets_[t], o.verified, 0, {}, 0.0, kVerdictLevel);
         }
         o.reachable = reachable(targets_[t], ranges[t]);
         o.reachableMin = ranges[t].min;
@@ -148,12 +164,55 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
         result.targets.push_back(o);
     }
 
+    // The region for every calibrated target; when that is empty and targets were given up, the
+    // intervals are those of the targets kept.
+    UncertaintyInput region;
+    region.surrogate = &surrogate;
+    region.targets = targets_;
+    region.space = &space_;
+    region.confiningPa = reference();
+    region.level = kIntervalLevel;
+    region.answer = result.parameters;
+    for (const TargetSpec& t : targets_)
+        region.include.push_back(calibrated(t));
+    result.uncertainty = computeUncertainty(region);
+    const bool regionEmpty = result.uncertainty.regionEmpty;
+    if (regionEmpty && std::find(givenUp.begin(), givenUp.end(), true) != givenUp.end()) {
+        for (std::size_t t = 0; t < targets_.size(); ++t)
+            region.include[t] = calibrated(targets_[t]) && !(allReachable && givenUp[t]);
+        result.uncertainty = computeUncertainty(region);
+    }
+
+    // Infeasible only on DEM evidence: nothing in the bounds is plausible, and every one of the
+    // nearest verified candidates misses some target by more than its scatter allows.
+    const std::vector<CandidateEvidence> candidates = nearestCandidates();
+    bool provedOutside = regionEmpty && !candidates.empty();
+    for (const CandidateEvidence& c : candidates) {
+        bool outside = false;
+        for (std::size_t t = 0; t < targets_.size(); ++t)
+            outside = outside ||
+                      (calibrated(targets_[t]) && c.verdicts[t].settled == Settlement::Outside);
+        provedOutside = provedOutside && outside;
+    }
+    bool noneOutside = answer != nullptr;
+    bool anyUnsettled = false;
+    for (std::size_t t = 0; t < targets_.size() && answer; ++t) {
+        if (!calibrated(targets_[t])) continue;
+        noneOutside = noneOutside && verdicts[t].settled != Settlement::Outside;
+        anyUnsettled = anyUnsettled || verdicts[t].settled == Settlement::Unsettled;
+    }
+
     if (stop == StopReason::Cancelled) {
         result.status = CalibrationStatus::Cancelled;
-    } else if (answer && answer->allWithin) {
+    } else if (answer && settledWithin(*answer)) {
         result.status = CalibrationStatus::Converged;
-    } else if (answer && (!allReachable || conflict)) {
+    } else if (provedOutside) {
         result.status = CalibrationStatus::Infeasible;
+        result.evidence = candidates;
+        // Reachable one by one, not together.
+        if (allReachable) conflict = true;
+    } else if (noneOutside && anyUnsettled) {
+        result.status = CalibrationStatus::Unsettled;
     } else {
         result.status = CalibrationStatus::BudgetExhausted;
     }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "calibration_statistics.hpp"
+
 namespace graincal::optimizer::detail {
 
 bool sameRequest(const MeasurementRequest& a, const MeasurementRequest& b) {
@@ -63,19 +65,66 @@ Verification summarise(std::span<const TargetSpec> targets, const ParticleParame
     return v;
 }
 
-bool missMayBeNoise(std::span<const TargetSpec> targets, const Verification& v,
-                    double standardErrors) {
-    if (v.allWithin || !std::isfinite(v.error)) return false;
-    if (*std::min_element(v.count.begin(), v.count.end()) < 2) return false;
-    for (std::size_t t = 0; t < targets.size(); ++t) {
-        const TargetSpec& spec = targets[t];
-        if (!calibrated(spec)) continue;
-        const double scatter =
-            spec.kind == TargetKind::Modulus ? v.scatter[t] / v.mean[t] : v.scatter[t];
-        const double allowed = spec.tolerance + standardErrors * scatter / std::sqrt(v.count[t]);
-        if (std::abs(reportedError(spec, v.mean[t])) > allowed) return false;
+namespace {
+
+// More replicates than this settle nothing a calibration can afford: "no number would".
+constexpr int kMostReplicates = 10000;
+
+}  // namespace
+
+TargetVerdict judgeTarget(const TargetSpec& target, double mean, int count,
+                          const PooledVariance& scatter, double fallbackVariance, double level) {
+    TargetVerdict verdict;
+    if (count <= 0 || !std::isfinite(mean)) {
+        verdict.standardError = std::numeric_limits<double>::quiet_NaN();
+        verdict.replicatesToSettle = -1;
+        verdict.grainsFactorToSettle = std::numeric_limits<double>::quiet_NaN();
+        return verdict;
     }
-    return true;
+    const bool pooled = scatter.degreesOfFreedom >= 1.0;
+    const double variance = pooled ? scatter.variance : fallbackVariance;
+    const double degrees = pooled ? scatter.degreesOfFreedom : 1.0;
+    // The relative error of E has the log scatter as its relative standard error.
+    const double scale = target.kind == TargetKind::Modulus ? mean / target.value : 1.0;
+    const double deviation = scale * std::sqrt(variance);
+    verdict.standardError = deviation / std::sqrt(static_cast<double>(count));
+    verdict.degreesOfFreedom = degrees;
+    const double error = std::abs(reportedError(target, mean));
+    const double t = studentQuantile(level, degrees);
+    const double slack = 1e-12 * target.tolerance;
+    if (error + t * verdict.standardError <= target.tolerance + slack) {
+        verdict.settled = Settlement::Within;
+    } else if (error - t * verdict.standardError > target.tolerance) {
+        verdict.settled = Settlement::Outside;
+    }
+    if (verdict.settled != Settlement::Unsettled) return verdict;
+
+    // What would settle it on the side its mean is on, the mean and scatter staying as they are.
+    const double margin = std::abs(target.tolerance - error);
+    if (!(margin > slack) || !(deviation > 0.0)) {
+        verdict.replicatesToSettle = -1;
+        verdict.grainsFactorToSettle = std::numeric_limits<double>::quiet_NaN();
+        return verdict;
+    }
+    // t·s/√n falls with n (t with the degrees of freedom the new replicates add): bisect.
+    auto settles = [&](int n) {
+        const double more = degrees + (n - count);
+        return studentQuantile(level, more) * deviation / std::sqrt(static_cast<double>(n)) <
+               margin;
+    };
+    verdict.replicatesToSettle = -1;
+    if (settles(kMostReplicates)) {
+        int low = count;  // does not settle
+        int high = kMostReplicates;
+        while (high - low > 1) {
+            const int middle = low + (high - low) / 2;
+            (settles(middle) ? high : low) = middle;
+        }
+        verdict.replicatesToSettle = high;
+    }
+    const double ratio = t * verdict.standardError / margin;
+    verdict.grainsFactorToSettle = ratio * ratio;
+    return verdict;
 }
 
 }  // namespace graincal::optimizer::detail

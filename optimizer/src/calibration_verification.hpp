@@ -1,13 +1,20 @@
 #pragma once
 // A verification: DEM at one candidate answer on several packings (seeds), summarised per
 // target as the replicate mean, the sample standard deviation and the count, and judged against
-// the tolerances on the mean.
+// the tolerances: on the mean, and by two one-sided t-tests (Schuirmann 1987) on the mean and
+// its standard error:
+//     within   |e| + t·SE ≤ tol        outside   |e| − t·SE > tol
+// e = mean − target (relative for E), t the one-sided `level` quantile of Student's t on the
+// scatter's degrees of freedom. The scatter is the replicates' pooled with that of verified
+// points nearby (calibration_noise.hpp), so that three packings at a new point borrow the
+// degrees of freedom of their neighbours.
 
 #include <limits>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "calibration_noise.hpp"
 #include "calibration_objective.hpp"
 #include "graincal/optimizer/calibration.hpp"
 
@@ -31,10 +38,11 @@ struct Verification {
 Verification summarise(std::span<const TargetSpec> targets, const ParticleParameters& parameters,
                        std::vector<double> predicted, std::vector<Measurement> runs);
 
-/// Whether a verification that misses its tolerances may do so by noise alone: every target
-/// within its tolerance plus `standardErrors` standard errors of its replicate mean (and at least
-/// two runs, so that there is a scatter to judge by).
-bool missMayBeNoise(std::span<const TargetSpec> targets, const Verification& v,
-                    double standardErrors);
+/// The t-tests of one target's verified `mean` over `count` replicates. `scatter` is the pooled
+/// replicate variance at the point in the surrogate's model variable (relative for E) with its
+/// degrees of freedom; with less than one degree of freedom `fallbackVariance` (a typical
+/// scatter) stands in, on one.
+TargetVerdict judgeTarget(const TargetSpec& target, double mean, int count,
+                          const PooledVariance& scatter, double fallbackVariance, double level);
 
 }  // namespace graincal::optimizer::detail

@@ -133,6 +133,8 @@ const char* statusName(optimizer::CalibrationStatus status) {
             return "converged";
         case optimizer::CalibrationStatus::Infeasible:
             return "infeasible";
+        case optimizer::CalibrationStatus::Unsettled:
+            return "unsettled";
         case optimizer::CalibrationStatus::BudgetExhausted:
             return "budget_exhausted";
         case optimizer::CalibrationStatus::Cancelled:
@@ -144,16 +146,88 @@ const char* statusName(optimizer::CalibrationStatus status) {
 json finiteOrNull(double v) {
     return std::isfinite(v) ? json(v) : json(nullptr);
 }
+
+/// The API's unit per SI unit of a target (MPa for E) or of a parameter (MPa for E_p).
+double targetScale(const std::string& name) {
+    return name == "E_MPa" ? 1e-6 : 1.0;
+}
+double parameterScale(optimizer::Parameter p) {
+    return p == optimizer::Parameter::Modulus ? 1e-6 : 1.0;
+}
+const char* targetUnit(const std::string& name) {
+    return name == "E_MPa" ? "MPa" : name == "poisson" ? "1" : "deg";
+}
+const char* parameterUnit(optimizer::Parameter p) {
+    switch (p) {
+        case optimizer::Parameter::Friction:
+            return "deg";
+        case optimizer::Parameter::Modulus:
+            return "MPa";
+        default:
+            return "1";
+    }
+}
+
+json parametersJson(const optimizer::ParticleParameters& p) {
+    return {{"friction_deg", p.frictionDeg},
+            {"E_MPa", p.youngModulusPa / 1e6},
+            {"poisson", p.poissonRatio},
+            {"rolling_resistance", p.rollingResistance}};
+}
+
+/// A target's verdict; the standard error in the target's unit (MPa for E).
+json verdictJson(const optimizer::TargetVerdict& v, const std::string& name, double target) {
+    const double unit = name == "E_MPa" ? target * 1e-6 : 1.0;
+    return {{"settled", std::string(optimizer::toString(v.settled))},
+            {"standard_error", finiteOrNull(v.standardError * unit)},
+            {"degrees_of_freedom", v.degreesOfFreedom},
+            {"replicates_to_settle",
+             v.replicatesToSettle >= 0 ? json(v.replicatesToSettle) : json(nullptr)},
+            {"grains_factor_to_settle", finiteOrNull(v.grainsFactorToSettle)}};
+}
+
+json uncertaintyJson(const optimizer::CalibrationUncertainty& u) {
+    json intervals = json::object();
+    for (const auto& i : u.intervals) {
+        const double scale = parameterScale(i.parameter);
+        intervals[std::string(optimizer::toString(i.parameter))] = {
+            {"free", i.free},
+            {"lower", finiteOrNull(i.lower * scale)},
+            {"upper", finiteOrNull(i.upper * scale)},
+            {"at_lower_bound", i.atLowerBound},
+            {"at_upper_bound", i.atUpperBound},
+            {"pinned_by", i.pinnedBy.empty() ? json(nullptr) : json(i.pinnedBy)}};
+    }
+    json sensitivities = json::object();
+    for (const auto& s : u.sensitivities) {
+        const std::string parameter(optimizer::toString(s.parameter));
+        sensitivities[s.target][parameter] = {
+            {"derivative",
+             finiteOrNull(s.derivative * targetScale(s.target) / parameterScale(s.parameter))},
+            {"unit", std::string(targetUnit(s.target)) + "/" + parameterUnit(s.parameter)},
+            {"tolerances_per_step", finiteOrNull(s.tolerancesPerStep)}};
+    }
+    return {{"level", u.level},
+            {"targets", u.targets},
+            {"region_empty", u.regionEmpty},
+            {"intervals", intervals},
+            {"best", u.regionEmpty ? json(nullptr) : parametersJson(u.best)},
+            {"best_probability", u.regionEmpty ? json(nullptr) : json(u.bestProbability)},
+            {"answer_inside", u.answerInside},
+            {"sensitivities", sensitivities},
+            {"steps",
+             {{"friction_deg", 1.0},
+              {"E_relative", 0.1},
+              {"poisson", 0.01},
+              {"rolling_resistance", 0.01}}}};
+}
 }  // namespace
 
 json calibrationAnswer(const optimizer::CalibrationResult& result, const CalibrationPlan& plan) {
     const auto& p = result.parameters;
     json answer = {{"status", statusName(result.status)},
-                   {"parameters",
-                    {{"friction_deg", p.frictionDeg},
-                     {"E_MPa", p.youngModulusPa / 1e6},
-                     {"poisson", p.poissonRatio},
-                     {"rolling_resistance", p.rollingResistance}}},
+                   {"parameters", parametersJson(p)},
+                   {"verdict_level", result.verdictLevel},
                    {"runs_used", result.runsUsed},
                    {"runs_from_cache", result.runsFromCache},
                    {"iterations", result.iterations},
@@ -162,7 +236,7 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
                    {"request", plan.canonical}};
     json predicted = json::object(), verified = json::object(), scatter = json::object(),
          error = json::object(), within = json::object(), reachable = json::object(),
-         relaxed = json::array();
+         verdicts = json::object(), relaxed = json::array();
     for (const auto& target : result.targets) {
         const double scale = target.name == "E_MPa" ? 1e-6 : 1.0;
         predicted[target.name] = finiteOrNull(target.predicted * scale);
@@ -171,6 +245,7 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
         error[target.name] = finiteOrNull(target.error);
         within[target.name] = target.withinTolerance;
         reachable[target.name] = target.reachable;
+        verdicts[target.name] = verdictJson(target.verdict, target.name, target.target);
         if (target.relaxed) relaxed.push_back(target.name);
     }
     answer["predicted"] = predicted;
@@ -179,6 +254,23 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
     answer["error"] = error;
     answer["within_tolerance"] = within;
     answer["reachable"] = reachable;
+    answer["verdicts"] = verdicts;
+    answer["uncertainty"] = uncertaintyJson(result.uncertainty);
+    json evidence = json::array();
+    for (const auto& candidate : result.evidence) {
+        json targets = json::object();
+        for (std::size_t t = 0; t < result.targets.size(); ++t) {
+            const auto& name = result.targets[t].name;
+            json entry = verdictJson(candidate.verdicts[t], name, result.targets[t].target);
+            entry["mean"] = finiteOrNull(candidate.mean[t] * targetScale(name));
+            targets[name] = entry;
+        }
+        evidence.push_back({{"parameters", parametersJson(candidate.parameters)},
+                            {"replicates", candidate.replicates},
+                            {"targets", targets}});
+    }
+    // For an infeasible answer: the nearest verified candidates and how each target fares there.
+    answer["evidence"] = evidence;
     // The targets given up because they conflict with the others (see the explanation).
     answer["relaxed"] = relaxed;
     json verification = json::array();

@@ -2,6 +2,7 @@ add_executable(optimizer_tests
   calibration_candidates_test.cpp
   calibration_request_test.cpp
   calibration_test.cpp
+  calibration_uncertainty_test.cpp
   compression_indices_test.cpp
   correlations_test.cpp
   design_test.cpp
@@ -17,6 +18,8 @@ add_executable(optimizer_tests
   soft_grains_test.cpp
   volumetric_fit_test.cpp
 )
-target_link_libraries(optimizer_tests PRIVATE graincal_optimizer GTest::gtest_main)
+# Boost.Math: the calibration tests check the t-tests' numbers against Student's t.
+find_package(Boost REQUIRED)
+target_link_libraries(optimizer_tests PRIVATE graincal_optimizer Boost::headers GTest::gtest_main)
 # The prefix lets `ctest -R optimizer` select this library's suites.
 gtest_discover_tests(optimizer_tests TEST_PREFIX "optimizer.")

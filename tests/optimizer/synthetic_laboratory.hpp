@@ -1,13 +1,20 @@
 #pragma once
-// A closed-form micro→macro model that resembles the study (SPEC §3), standing in for DEM in
-// the calibration and correlation tests:
+// Closed-form micro→macro models standing in for DEM in the calibration and correlation tests,
+// and the laboratory that answers with them (a cache: a repeated request is answered fromCache;
+// it counts new runs and calls).
+//
+// SyntheticModel resembles the study (SPEC §3) — and is the calibration surrogate's prior:
 //     φ_peak = a + b φ_μ/(c + φ_μ) + G (1 − exp(−μ_r/0.08))
 //              (the study's eq. 4.17 by default: a = 4.97, b = 17.49/0.37, c = 10.756/0.37)
 //     φ_res  = 5.00 + 270.4 φ_μ/(91.5 + 21.41 φ_μ) + 0.6 G (1 − exp(−μ_r/0.08))  (eq. 4.18 +
 //     rolling) E50    = C E_p^(1−m) σ_c^m (0.2 + 0.8 φ_μ/(15 + φ_μ)),  m = 1/3,  E_i = 1.8 E50 ν =
 //     0.42 − 0.18 φ_μ/(20 + φ_μ) + 0.1 (ν_p − 0.25)
-// with optional noise that depends on the seed (the packing) and the parameters, and a cache:
-// a repeated request is answered fromCache. It counts new runs and calls.
+// with optional noise that depends on the seed (the packing) and the parameters.
+//
+// CoupledModel is not the surrogate's prior in any term, so that a calibration against it tests
+// the method, not its priors: other functional forms (tanh, power, exponential saturation),
+// coupled terms (friction falls with softer grains; ν rises with E_p), m = 0.42, and noise of a
+// known size that grows with φ_μ (heteroscedastic), as DEM's does.
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +27,35 @@
 #include "graincal/optimizer/calibration.hpp"
 
 namespace graincal::optimizer::testing {
+
+/// Deterministic noise: a normal draw per (request, stream), the same for the same request.
+struct PackingNoise {
+    static std::uint64_t mix(std::uint64_t h, double v) {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &v, sizeof bits);
+        h ^= bits + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+        return h;
+    }
+    static std::uint64_t hash(const MeasurementRequest& r, std::uint64_t stream = 0) {
+        std::uint64_t h = r.seed * 0x9e3779b97f4a7c15ULL + stream * 0xd1b54a32d192ed03ULL;
+        h = mix(h, r.parameters.frictionDeg);
+        h = mix(h, r.parameters.youngModulusPa);
+        h = mix(h, r.parameters.poissonRatio);
+        h = mix(h, r.parameters.rollingResistance);
+        return mix(h, r.confiningPa);
+    }
+    static std::uint64_t next(std::uint64_t& s) {
+        std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    }
+    static double normal(std::uint64_t& s) {  // Box–Muller
+        const double u1 = (static_cast<double>(next(s) >> 11) + 0.5) * 0x1.0p-53;
+        const double u2 = static_cast<double>(next(s) >> 11) * 0x1.0p-53;
+        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    }
+};
 
 struct SyntheticModel {
     double frictionBaseDeg = 4.97;
@@ -51,15 +87,17 @@ struct SyntheticModel {
 
     MacroResponse respond(const MeasurementRequest& r) const {
         const ParticleParameters& p = r.parameters;
-        std::uint64_t state = hash(r);
+        std::uint64_t state = PackingNoise::hash(r);
         MacroResponse out;
         out.ok = true;
-        out.peakFrictionDeg = peakFriction(p) + frictionNoiseDeg * normal(state);
-        out.residualFrictionDeg = residualFriction(p) + frictionNoiseDeg * normal(state);
-        const double e50 = secantModulus(p, r.confiningPa) * std::exp(modulusNoise * normal(state));
+        out.peakFrictionDeg = peakFriction(p) + frictionNoiseDeg * PackingNoise::normal(state);
+        out.residualFrictionDeg =
+            residualFriction(p) + frictionNoiseDeg * PackingNoise::normal(state);
+        const double e50 =
+            secantModulus(p, r.confiningPa) * std::exp(modulusNoise * PackingNoise::normal(state));
         out.secantModulus50Pa = e50;
         out.initialModulusPa = 1.8 * e50;
-        out.poissonRatio = poisson(p) + poissonNoise * normal(state);
+        out.poissonRatio = poisson(p) + poissonNoise * PackingNoise::normal(state);
         out.porosity = 0.16;
         return out;
     }
@@ -68,36 +106,67 @@ struct SyntheticModel {
     double rolling(const ParticleParameters& p) const {
         return rollingGainDeg * (1.0 - std::exp(-p.rollingResistance / 0.08));
     }
-    static std::uint64_t mix(std::uint64_t h, double v) {
-        std::uint64_t bits = 0;
-        std::memcpy(&bits, &v, sizeof bits);
-        h ^= bits + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-        return h;
+};
+
+struct CoupledModel {
+    /// Scale the noise terms (0: exact); `noiseStream` makes other packings of the same seeds,
+    /// for repeating a calibration on independent noise.
+    double frictionNoise = 1.0;
+    double modulusNoise = 1.0;
+    double poissonNoise = 1.0;
+    std::uint64_t noiseStream = 0;
+
+    double peakFriction(const ParticleParameters& p) const {
+        return 17.0 + 23.0 * std::tanh(p.frictionDeg / 24.0) +
+               1.2 * std::log10(p.youngModulusPa / 1e9) * p.frictionDeg / 60.0 +
+               10.0 * std::sqrt(p.rollingResistance);
     }
-    static std::uint64_t hash(const MeasurementRequest& r) {
-        std::uint64_t h = r.seed * 0x9e3779b97f4a7c15ULL;
-        h = mix(h, r.parameters.frictionDeg);
-        h = mix(h, r.parameters.youngModulusPa);
-        h = mix(h, r.parameters.poissonRatio);
-        h = mix(h, r.parameters.rollingResistance);
-        return mix(h, r.confiningPa);
+    double residualFriction(const ParticleParameters& p) const {
+        return 14.0 + 12.0 * (1.0 - std::exp(-p.frictionDeg / 9.0)) +
+               6.0 * std::sqrt(p.rollingResistance);
     }
-    static std::uint64_t next(std::uint64_t& s) {
-        std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
+    double secantModulus(const ParticleParameters& p, double confiningPa) const {
+        constexpr double m = 0.42;
+        return 0.9 * std::pow(p.youngModulusPa, 1.0 - m) * std::pow(confiningPa, m) *
+               std::pow(1.0 - 0.85 * std::exp(-p.frictionDeg / 12.0), 1.3);
     }
-    static double normal(std::uint64_t& s) {  // Box–Muller
-        const double u1 = (static_cast<double>(next(s) >> 11) + 0.5) * 0x1.0p-53;
-        const double u2 = static_cast<double>(next(s) >> 11) * 0x1.0p-53;
-        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    double poisson(const ParticleParameters& p) const {
+        return 0.38 - 0.14 * (1.0 - std::exp(-p.frictionDeg / 30.0)) +
+               0.015 * std::log10(p.youngModulusPa / 1e9) + 0.05 * (p.poissonRatio - 0.25);
+    }
+    /// Standard deviations between packings: they grow with φ_μ, as DEM's do.
+    double frictionScatterDeg(const ParticleParameters& p) const {
+        return frictionNoise * (0.35 + 0.012 * p.frictionDeg);
+    }
+    double modulusScatter(const ParticleParameters& p) const {  ///< relative (log-normal)
+        return modulusNoise * (0.04 + 0.0008 * p.frictionDeg);
+    }
+    double poissonScatter(const ParticleParameters& p) const {
+        return poissonNoise * (0.012 + 0.0002 * p.frictionDeg);
+    }
+
+    MacroResponse respond(const MeasurementRequest& r) const {
+        const ParticleParameters& p = r.parameters;
+        std::uint64_t state = PackingNoise::hash(r, noiseStream);
+        MacroResponse out;
+        out.ok = true;
+        out.peakFrictionDeg = peakFriction(p) + frictionScatterDeg(p) * PackingNoise::normal(state);
+        out.residualFrictionDeg =
+            residualFriction(p) + frictionScatterDeg(p) * PackingNoise::normal(state);
+        const double e50 = secantModulus(p, r.confiningPa) *
+                           std::exp(modulusScatter(p) * PackingNoise::normal(state));
+        out.secantModulus50Pa = e50;
+        out.initialModulusPa = 1.6 * e50;
+        out.poissonRatio = poisson(p) + poissonScatter(p) * PackingNoise::normal(state);
+        out.porosity = 0.17;
+        return out;
     }
 };
 
-class SyntheticLaboratory : public VirtualLaboratory {
+template <typename Model>
+class ModelLaboratory : public VirtualLaboratory {
   public:
-    explicit SyntheticLaboratory(SyntheticModel model = {}, std::vector<Measurement> known = {})
+    explicit ModelLaboratory(Model model = {}, std::vector<Measurement> known = {})
         : model_(model), known_(std::move(known)) {}
 
     std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests) override {
@@ -129,7 +198,7 @@ class SyntheticLaboratory : public VirtualLaboratory {
         all.insert(all.end(), measured_.begin(), measured_.end());
         return all;
     }
-    const SyntheticModel& model() const { return model_; }
+    const Model& model() const { return model_; }
 
   private:
     bool isCached(const MeasurementRequest& r) const {
@@ -145,12 +214,15 @@ class SyntheticLaboratory : public VirtualLaboratory {
         return false;
     }
 
-    SyntheticModel model_;
+    Model model_;
     std::vector<Measurement> known_;
     std::vector<Measurement> measured_;
     int newRuns_ = 0;
     int calls_ = 0;
     std::size_t largestBatch_ = 0;
 };
+
+using SyntheticLaboratory = ModelLaboratory<SyntheticModel>;
+using CoupledLaboratory = ModelLaboratory<CoupledModel>;
 
 }  // namespace graincal::optimizer::testing

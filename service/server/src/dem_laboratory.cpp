@@ -45,8 +45,15 @@ std::vector<optimizer::Measurement> DemLaboratory::measure(
         m.request = requests[k];
         m.fromCache = runs[k].fromCache;
         if (run.resultJson) {
-            const auto measured = service::measurementsOf(json::parse(*run.resultJson));
+            const json result = json::parse(*run.resultJson);
+            const auto measured = service::measurementsOf(result);
             if (!measured.empty()) m.response = measured.front().response;
+            const json particles =
+                result.value("packing", json::object()).value("particles", json());
+            if (particles.is_number()) {
+                particleSum_ += particles.get<double>();
+                ++particleRuns_;
+            }
         }
         if (!m.response.ok && m.response.reason.empty())
             m.response.reason = run.failureReason.value_or("the run did not finish");

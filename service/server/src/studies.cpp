@@ -122,8 +122,9 @@ namespace {
 // An identical request (the canonical one: targets, tolerances, sample, bounds, budget) that
 // an earlier calibration of this engine answered as converged or infeasible gets that answer
 // again without a run: the DEM behind it is what this request would run. One that ran out of
-// budget is calibrated again: with the earlier runs in the store it starts where that one
-// stopped.
+// budget, or could not settle a target with it (unsettled), is calibrated again: with the
+// earlier runs in the store it starts where that one stopped, with a budget of its own for
+// more replicates.
 std::optional<json> earlierAnswer(db::Store& store, const std::string& engineVersion,
                                   std::int64_t calibrationId,
                                   const service::CalibrationPlan& plan) {
@@ -203,6 +204,16 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
         json answer = service::calibrationAnswer(result, plan);
         answer["calibration_id"] = calibrationId;
         answer["run_ids"] = laboratory.runIds();
+        // What would settle an unsettled target in grains per sample (SD ∝ 1/√grains).
+        const double grains = laboratory.meanParticles();
+        answer["grains_per_sample"] = grains > 0 ? json(grains) : json();
+        for (auto& [name, verdict] : answer["verdicts"].items()) {
+            const json factor = verdict["grains_factor_to_settle"];
+            verdict["grains_to_settle"] =
+                factor.is_number() && grains > 0 && verdict["settled"] == "unsettled"
+                    ? json(std::ceil(factor.get<double>() * grains))
+                    : json();
+        }
         answer["engine_version"] = broker.laboratory().engineVersion;
         answer["best_error"] =
             std::isfinite(result.weightedError) ? json(result.weightedError) : json();

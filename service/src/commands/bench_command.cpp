@@ -8,6 +8,8 @@
 //    friction does not depend on the rate below the ceiling.
 //  - --calibration: calibrate study-sized samples to phi 32 deg, E50 20 MPa at 100 kPa, nu 0.3
 //    with a cold cache (a new store), then again with the warm one.
+//  - --recovery: calibrations to targets made by one DEM test at known parameters
+//    (recovery_bench.cpp).
 // It prints figures and asserts nothing about speed.
 #include "commands.hpp"
 #include "graincal/db/store.hpp"
@@ -19,6 +21,7 @@
 #include "lab_spec.hpp"
 #include "packing_source.hpp"
 #include "progress_printer.hpp"
+#include "recovery_bench.hpp"
 
 #include <sys/resource.h>
 
@@ -42,6 +45,7 @@ struct BenchOptions {
     bool lab = false;
     bool quasiStatic = false;
     bool calibration = false;
+    bool recovery = false;
     std::int64_t steps = 20000;
     std::int64_t warmup = 2000;
     std::string only;
@@ -211,6 +215,8 @@ json calibrationBench(const BenchOptions& options) {
                           {"verified", answer["verified"]},
                           {"scatter", answer["scatter"]},
                           {"within_tolerance", answer["within_tolerance"]},
+                          {"verdicts", answer["verdicts"]},
+                          {"intervals", answer["uncertainty"]["intervals"]},
                           {"explanation", answer["explanation"]}};
         }
         out["workers"] = workers;
@@ -249,6 +255,8 @@ int bench(const BenchOptions& options) {
                              "Yade e = 0.193 at 1 kPa, 0.067 at 4 MPa, -0.007 at 8 MPa"}};
     } else if (options.calibration) {
         out["calibration"] = calibrationBench(options);
+    } else if (options.recovery) {
+        out["recovery"] = recoveryBench(options.json);
     } else if (options.quasiStatic) {
         for (const double inertial : {1e-3, 1e-4}) {
             const json spec = {{"test", "biaxial"},
@@ -301,6 +309,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--calibration", options->calibration,
                       "Calibrate study-sized samples to phi 32, E50 20 MPa, nu 0.3: cold, then "
                       "warm cache");
+    command->add_flag("--recovery", options->recovery,
+                      "Calibrate from cold stores to targets made by one DEM test at six known "
+                      "(phi_mu, E_p); is each truth inside its 90 % interval?");
     command->add_option("--steps", options->steps, "Timed steps")->capture_default_str();
     command->add_option("--warmup", options->warmup, "Steps before timing")->capture_default_str();
     command->add_option("--only", options->only, "plane_strain or 3d")

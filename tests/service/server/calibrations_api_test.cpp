@@ -49,6 +49,39 @@ TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
                 0.25);
     EXPECT_EQ(answer["parameters"]["poisson"], 0.25);
     EXPECT_LE(answer["runs_used"].get<int>(), 30);
+    // The verdicts and the uncertainty: each target settled within tolerance, and the truth
+    // inside the 90 % intervals of the parameters.
+    EXPECT_EQ(answer["verdict_level"], 0.9);
+    for (const char* target : {"friction_deg", "E_MPa", "poisson"}) {
+        EXPECT_EQ(answer["verdicts"][target]["settled"], "within") << target;
+        EXPECT_EQ(answer["verdicts"][target]["replicates_to_settle"], 0) << target;
+    }
+    const json& intervals = answer["uncertainty"]["intervals"];
+    EXPECT_LE(intervals["friction_deg"]["lower"].get<double>(), truth.frictionDeg);
+    EXPECT_GE(intervals["friction_deg"]["upper"].get<double>(), truth.frictionDeg);
+    EXPECT_LE(intervals["E_MPa"]["lower"].get<double>(), truth.youngModulusPa / 1e6);
+    EXPECT_GE(intervals["E_MPa"]["upper"].get<double>(), truth.youngModulusPa / 1e6);
+    EXPECT_EQ(intervals["poisson"]["free"], false);
+    EXPECT_EQ(intervals["friction_deg"]["pinned_by"], "friction_deg");
+    EXPECT_EQ(intervals["E_MPa"]["pinned_by"], "E_MPa");
+    // dE50/dE_p in MPa per MPa: E50 ∝ E_p^(2/3) in the synthetic model.
+    const json& slope = answer["uncertainty"]["sensitivities"]["E_MPa"]["E_MPa"];
+    EXPECT_EQ(slope["unit"], "MPa/MPa");
+    EXPECT_NEAR(slope["derivative"].get<double>(),
+                2.0 / 3.0 * answer["verified"]["E_MPa"].get<double>() /
+                    answer["parameters"]["E_MPa"].get<double>(),
+                0.2 * slope["derivative"].get<double>());
+    EXPECT_EQ(answer["evidence"], json::array());
+
+    // Every field of the answer is documented in the OpenAPI document.
+    const json document = get(port(), "/api/openapi.json").json();
+    const json& schemas = document["components"]["schemas"];
+    for (const auto& [key, value] : answer.items())
+        EXPECT_TRUE(schemas["CalibrationAnswer"]["properties"].contains(key)) << key;
+    for (const auto& [key, value] : answer["uncertainty"].items())
+        EXPECT_TRUE(schemas["CalibrationUncertainty"]["properties"].contains(key)) << key;
+    for (const auto& [key, value] : answer["verdicts"]["friction_deg"].items())
+        EXPECT_TRUE(schemas["CalibrationVerdict"]["properties"].contains(key)) << key;
     EXPECT_EQ(calibration["request"]["targets"]["friction_deg"],
               calibrationRequest()["targets"]["friction_deg"]);
     EXPECT_TRUE(calibration["finished_at"].is_string());

@@ -1,7 +1,9 @@
-// Calibration end to end on real DEM runs (a few hundred grains): targets measured by a DEM run
-// at known particle parameters are recovered; a friction target beyond what smooth spheres reach
-// is reported as such; a second identical calibration is answered from the store, and one for
-// the same targets with another budget needs at most one new run.
+// Calibration end to end on real DEM runs (a few hundred grains): targets measured by one DEM
+// run at known particle parameters are recovered — the parameters inside the answer's 90 %
+// intervals, and a target the packings' scatter cannot settle said to be so, with what would
+// settle it; a friction target beyond what smooth spheres reach is reported infeasible on DEM
+// evidence; a second identical calibration is answered from the store, and one for the same
+// targets with another budget needs at most one new run.
 #include "study_fixture.hpp"
 
 #include "graincal/service/measurements.hpp"
@@ -31,43 +33,41 @@ TEST_F(StudyTest, CalibrationRecoversTheInterparticleFrictionOfADemTarget) {
                           {"tolerances", {{"friction_deg", 1.5}, {"E_relative", 0.15}}},
                           {"sample", smallSample()},
                           {"bounds", {{"friction_deg", {5, 60}}, {"E_MPa", {100, 20000}}}},
-                          {"budget", {{"max_runs", 30}, {"max_minutes", 8}, {"replicates", 1}}}};
+                          {"budget", {{"max_runs", 16}, {"max_minutes", 8}, {"replicates", 1}}}};
     const auto plan = service::readCalibrationSpec(request);
     const auto record = store_->createCalibration(plan.canonical.dump());
     const auto answer = runCalibration(*broker_, record.id, plan, {});
 
-    EXPECT_EQ(answer["status"], "converged") << answer["explanation"];
+    // A few hundred grains scatter by about 2° of peak friction between packings, more than the
+    // 1.5° tolerance: the answer meets the targets on the mean, and either settles them or says
+    // how many replicates, or grains, would.
+    const std::string status = answer["status"];
+    EXPECT_TRUE(status == "converged" || status == "unsettled") << answer["explanation"];
     EXPECT_NEAR(answer["parameters"]["friction_deg"].get<double>(), 25.0, 3.0)
         << answer["explanation"];
     EXPECT_TRUE(answer["within_tolerance"]["friction_deg"].get<bool>());
     EXPECT_TRUE(answer["within_tolerance"]["E_MPa"].get<bool>());
-    EXPECT_LE(answer["runs_used"].get<int>(), 30);
+    EXPECT_LE(answer["runs_used"].get<int>(), 16);
+    const double grains = answer["grains_per_sample"].get<double>();
+    EXPECT_GT(grains, 100.0);
+    for (const char* name : {"friction_deg", "E_MPa"}) {
+        const json& verdict = answer["verdicts"][name];
+        if (status == "converged") EXPECT_EQ(verdict["settled"], "within") << name;
+        if (verdict["settled"] != "unsettled") continue;
+        EXPECT_GT(verdict["replicates_to_settle"].get<int>(),
+                  answer["verification"].size() + 16 - answer["runs_used"].get<int>())
+            << name << ": the budget had room to settle it";
+        EXPECT_GT(verdict["grains_to_settle"].get<double>(), grains) << name;
+    }
+    // The parameters that made the target lie inside the answer's 90 % intervals.
+    const json& intervals = answer["uncertainty"]["intervals"];
+    EXPECT_LE(intervals["friction_deg"]["lower"].get<double>(), 25.0) << answer["explanation"];
+    EXPECT_GE(intervals["friction_deg"]["upper"].get<double>(), 25.0) << answer["explanation"];
+    EXPECT_LE(intervals["E_MPa"]["lower"].get<double>(), 1500.0) << answer["explanation"];
+    EXPECT_GE(intervals["E_MPa"]["upper"].get<double>(), 1500.0) << answer["explanation"];
     const auto stored = store_->getCalibration(record.id);
     ASSERT_TRUE(stored && stored->answerJson);
     EXPECT_EQ(stored->status, db::JobStatus::ok);
-
-    // The same calibration again: its answer is in the store.
-    const auto again = store_->createCalibration(plan.canonical.dump());
-    const auto repeated = runCalibration(*broker_, again.id, plan, {});
-    EXPECT_EQ(repeated["status"], "converged");
-    EXPECT_EQ(repeated["runs_used"].get<int>(), 0);
-    EXPECT_EQ(repeated["cached_from"]["calibration_id"].get<std::int64_t>(), record.id);
-    EXPECT_EQ(repeated["calibration_id"].get<std::int64_t>(), again.id);
-    EXPECT_EQ(repeated["parameters"], answer["parameters"]);
-    EXPECT_EQ(repeated["explanation"].get<std::string>().rfind("Answered from calibration", 0), 0u)
-        << repeated["explanation"];
-    EXPECT_EQ(store_->getCalibration(again.id)->status, db::JobStatus::ok);
-
-    // A different request for the same targets (another budget) calibrates again, from the
-    // runs the first one stored.
-    json wider = request;
-    wider["budget"]["max_runs"] = 40;
-    const auto widerPlan = service::readCalibrationSpec(wider);
-    const auto third = store_->createCalibration(widerPlan.canonical.dump());
-    const auto warm = runCalibration(*broker_, third.id, widerPlan, {});
-    EXPECT_EQ(warm["status"], "converged") << warm["explanation"];
-    EXPECT_FALSE(warm.contains("cached_from"));
-    EXPECT_LE(warm["runs_used"].get<int>(), 1);
 }
 
 TEST_F(StudyTest, FrictionBeyondSmoothSpheresIsReportedUnreachable) {
@@ -84,6 +84,34 @@ TEST_F(StudyTest, FrictionBeyondSmoothSpheresIsReportedUnreachable) {
     EXPECT_NE(answer["explanation"].get<std::string>().find("rolling"), std::string::npos)
         << answer["explanation"];
     EXPECT_LT(answer["verified"]["friction_deg"].get<double>(), 55.0);
+    // The DEM evidence: the nearest candidates miss by more than their scatter allows.
+    ASSERT_FALSE(answer["evidence"].empty());
+    for (const json& candidate : answer["evidence"])
+        EXPECT_EQ(candidate["targets"]["friction_deg"]["settled"], "outside") << candidate;
+    EXPECT_TRUE(answer["uncertainty"]["region_empty"].get<bool>());
+
+    // The same calibration again: its answer is in the store.
+    const auto again = store_->createCalibration(plan.canonical.dump());
+    const auto repeated = runCalibration(*broker_, again.id, plan, {});
+    EXPECT_EQ(repeated["status"], "infeasible");
+    EXPECT_EQ(repeated["runs_used"].get<int>(), 0);
+    EXPECT_EQ(repeated["cached_from"]["calibration_id"].get<std::int64_t>(), record.id);
+    EXPECT_EQ(repeated["calibration_id"].get<std::int64_t>(), again.id);
+    EXPECT_EQ(repeated["parameters"], answer["parameters"]);
+    EXPECT_EQ(repeated["explanation"].get<std::string>().rfind("Answered from calibration", 0), 0u)
+        << repeated["explanation"];
+    EXPECT_EQ(store_->getCalibration(again.id)->status, db::JobStatus::ok);
+
+    // A different request for the same target (another budget) calibrates again, from the
+    // runs the first one stored.
+    json wider = request;
+    wider["budget"]["max_runs"] = 20;
+    const auto widerPlan = service::readCalibrationSpec(wider);
+    const auto third = store_->createCalibration(widerPlan.canonical.dump());
+    const auto warm = runCalibration(*broker_, third.id, widerPlan, {});
+    EXPECT_EQ(warm["status"], "infeasible") << warm["explanation"];
+    EXPECT_FALSE(warm.contains("cached_from"));
+    EXPECT_LE(warm["runs_used"].get<int>(), 1);
 }
 
 TEST_F(StudyTest, BadCalibrationRequestsAreRefusedBeforeAnythingRuns) {

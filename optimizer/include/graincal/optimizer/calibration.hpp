@@ -8,53 +8,54 @@
 // algorithm runs against a synthetic micro→macro model in the tests and against DEM in the
 // product, and every DEM run it causes is stored and reused.
 //
-// Method (surrogate-assisted inverse design, verified by DEM):
+// Method (surrogate-assisted inverse design, verified by DEM, with its uncertainty):
 //  1. Data: what the laboratory already knows (known()) — a point it knows on `replicates` seeds
-//     at the reference stress counts as verified, and ends the calibration at once if it meets
-//     every target — plus, when that is too little to fit
-//     (fewer than clamp(d + 2, 3, 5) distinct parameter points inside the bounds for d free
-//     parameters, or no spread in a free parameter), a small maximin Latin hypercube over the
-//     bounds (E_p in log space), one packing seed, at the reference confining stress.
-//  2. Surrogate, one per target, physics-informed so that a handful of runs suffice. Dimensional
-//     analysis of Hertzian contacts says every dimensionless response (friction, ν, E/E_p)
-//     depends on the particle parameters and on σ_c/E_p only; the trend of each target is a
-//     Bayesian (ridge) linear regression in
+//     at the reference stress counts as verified, and ends the calibration at once if it settles
+//     every target (step 4) — plus, when that is too little to fit (fewer than
+//     clamp(d + 2, 3, 5) distinct parameter points inside the bounds for d free parameters, or
+//     no spread in a free parameter), a small maximin Latin hypercube over the bounds (E_p in log
+//     space), one packing seed, at the reference confining stress.
+//  2. Surrogate, one per target, that knows the noise. Dimensional analysis of Hertzian contacts
+//     says every dimensionless response (friction, ν, E/E_p) depends on the particle parameters
+//     and on σ_c/E_p only; the trend of each target is linear in
 //         1,  s = φ_μ/(φ_μ + h),  L = ln(σ_c/E_p),  ν_p − 0.25,  t = μ_r/(μ_r + 0.1)
-//     with priors taken from the study (SPEC §3): peak friction saturates like its eq. 4.17
-//     (h = c/d = 29.07°, gain b/d = 47.3°, i.e. 40.6° at 89°), residual friction like eq. 4.18
-//     (h = 4.27°); the soil modulus is modelled as ln(E/E_p) = … + m L, i.e.
-//     E ∝ E_p^(1−m) σ_c^m, with prior m = 1/3 ± 0.15 (Hertz) that data with spread in E_p
-//     override; ν falls with φ_μ. h is re-fitted (1-D search, log-normal prior) once four
-//     distinct φ_μ have been run. The trend's residuals are then interpolated by a Gaussian
-//     process (squared-exponential kernel, length 1 in units of 30° of φ_μ, a decade of σ_c/E_p,
-//     0.25 of ν_p and 0.1 of μ_r; nugget = the pooled replicate variance), so the surrogate
-//     reproduces what DEM verified wherever it verified it, and the trend extrapolates elsewhere.
+//     with a Gaussian prior on its coefficients from the study (SPEC §3): peak friction
+//     saturates like its eq. 4.17 (h = 29.07°, gain 47.3°), residual friction like eq. 4.18
+//     (h = 4.27°); ln(E/E_p) = … + m L, i.e. E ∝ E_p^(1−m) σ_c^m, with prior m = 1/3 ± 0.15
+//     (Hertz); ν falls with φ_μ. On top, a Gaussian process (squared-exponential kernel in
+//     φ_μ/30°, log10(σ_c/E_p), ν_p/0.25, μ_r/0.1), the trend's coefficients integrated out, fitted
+//     to the replicate means with their own variance — stochastic kriging (Ankenman, Nelson &
+//     Staum 2010): the packings' scatter is heteroscedastic, pooled per point from the replicates
+//     nearby. Its scale, length and h maximise the marginal likelihood. The posterior gives the
+//     mean of each target's expected response and its variance anywhere.
 //  3. Search: the weighted normalised error J = Σ w_t ρ(e_t) (e_t = error / tolerance, for E
 //     ln(E/E_target)/ln(1 + tol); ρ(e) = e², linear beyond three tolerances so that a target out
-//     of reach cannot drag the others far) is minimised over the surrogate with NLopt, DIRECT-L
-//     over the bounds (φ_μ, ln E_p, ν_p, μ_r scaled to [0, 1]) then BOBYQA (Nelder–Mead in 1-D)
-//     from the global best and the best points seen so far. A tiny penalty prefers μ_r small
-//     (rolling resistance only as much as needed) and the centre of the bounds for parameters no
-//     target pins down.
+//     of reach cannot drag the others far) is minimised over the posterior mean with NLopt,
+//     DIRECT-L over the bounds (φ_μ, ln E_p, ν_p, μ_r scaled to [0, 1]) then BOBYQA
+//     (Nelder–Mead in 1-D) from the global best and the best points seen so far. A tiny penalty
+//     prefers μ_r small and the centre of the bounds for parameters no target pins down.
 //  4. Verification: DEM at the answer on `replicates` seeds; the results join the data, the
-//     surrogate is refitted and the search repeated, until every target is within tolerance on
-//     the replicate mean (Converged), the runs or seconds are spent, or the answer stops moving
-//     (the next answer would change no target by more than a quarter of its tolerance from a
-//     point already verified). When it stops on a point whose miss is within two standard
-//     errors of the replicate mean beyond tolerance — possibly noise — that point is first run
-//     on fresh seeds (up to three times `replicates` packings) and judged on the larger mean.
-//  5. Reachability: a target is reachable when its value, widened by its tolerance, lies in the
-//     range the surrogate spans over the bounds (its minimum and maximum, searched like the
-//     answer) joined with the range observed in the data inside the bounds. Targets reachable
-//     one by one conflict when the surrogate's best compromise misses one by more than its
-//     tolerance plus two standard errors of a replicate mean. Then the search gives up the
-//     fewest targets that lets it meet all the others (the least weight first; at equal weight
-//     ν, then E, then residual friction before peak friction): they keep 1 % of their weight,
-//     so the answer meets the rest and takes them as close as that allows, and the loop
-//     converges on the rest. An unreachable target, or a conflict, makes the status Infeasible
-//     when the verified answer is not within tolerance on every target; the explanation says
-//     which targets were kept and which given up, what each alone would need, and what would
-//     reach an unreachable one.
+//     surrogate is refitted and the search repeated. Each target's verified mean is judged by
+//     two one-sided t-tests at 90 % (Settlement): converged when every target is settled
+//     within tolerance. When the answer stops moving (the next would change no target by more
+//     than a quarter of its tolerance from a point already verified) on a point that no target
+//     misses beyond its scatter but some cannot be settled, more packings are run there —
+//     blocks of `replicates` up to three, then as many as would settle it if the budget allows.
+//  5. Conflicts: targets reachable one by one conflict when the surrogate's best compromise
+//     misses one by more than its tolerance plus two standard errors of a replicate mean. Then
+//     the search gives up the fewest targets that lets it meet the others (the least weight
+//     first; at equal weight ν, then E, then residual friction before peak friction): they keep
+//     1 % of their weight, and the other end of the trade-off is verified by DEM before they are
+//     conceded.
+//  6. Verdict and uncertainty: the plausible region (CalibrationUncertainty) of parameters no
+//     target rules out at 90 % on the final posterior, its projection per parameter (the
+//     intervals), its most probable point, and each target's sensitivity to each parameter.
+//     Infeasible only when that region is empty and DEM at the nearest verified candidates
+//     misses some target by more than its scatter allows (the evidence is in the result);
+//     Unsettled when the answer's means may meet every target but the budget cannot settle one
+//     (the result says how many replicates, or grains, would); the explanation is made from
+//     these fields: what was found, what each target alone would need, what would reach an
+//     unreachable one.
 //
 // Units: SI, angles in degrees where the name says Deg.
 
@@ -161,10 +162,41 @@ struct CalibrationRequest {
     CalibrationBudget budget;
 };
 
-enum class CalibrationStatus { Converged, Infeasible, BudgetExhausted, Cancelled };
+/// Converged: every calibrated target settled within tolerance at the answer. Infeasible: no
+/// parameters within the bounds are plausible and DEM at the nearest candidates misses by more
+/// than the scatter allows (the evidence is in the result). Unsettled: the answer's means may
+/// meet the targets, but the packings scatter too much to settle at least one with the budget
+/// (the result says how many replicates, or how many grains, would). BudgetExhausted: stopped
+/// before any of these could be said.
+enum class CalibrationStatus { Converged, Infeasible, Unsettled, BudgetExhausted, Cancelled };
 
-/// "converged", "infeasible", "budget_exhausted", "cancelled".
+/// "converged", "infeasible", "unsettled", "budget_exhausted", "cancelled".
 std::string_view toString(CalibrationStatus status);
+
+/// Whether a verified mean meets its target, by two one-sided t-tests at the result's
+/// verdictLevel (Schuirmann 1987): Within when the mean is inside the tolerance band by more
+/// than t·SE on either side, Outside when it is beyond it by more than t·SE, Unsettled when
+/// neither: the packings scatter too much to tell at this sample size and number of replicates.
+enum class Settlement { Within, Outside, Unsettled };
+
+/// "within", "outside", "unsettled".
+std::string_view toString(Settlement settlement);
+
+/// One target's statistical verdict at a verified point.
+struct TargetVerdict {
+    Settlement settled = Settlement::Unsettled;
+    /// The standard error of the verified mean (relative for E): the scatter at the point,
+    /// pooled with that of verified points nearby, over √(replicates); NaN when not verified.
+    double standardError = 0.0;
+    /// The effective degrees of freedom of that scatter (the t-test's).
+    double degreesOfFreedom = 0.0;
+    /// Replicates in all that would settle the target if its mean and scatter stayed as they
+    /// are (0 when settled; −1 when no number would: the mean sits on the tolerance's edge).
+    int replicatesToSettle = 0;
+    /// Or: the factor on the number of grains per sample that would settle it with the
+    /// replicates run, the packings' scatter falling as 1/√(grains) (NaN when none would).
+    double grainsFactorToSettle = 1.0;
+};
 
 /// One target's outcome: what the surrogate predicted at the answer, what DEM gave (mean over
 /// the replicates) and its scatter (sample standard deviation), and whether it is in tolerance.
@@ -176,11 +208,12 @@ struct TargetOutcome {
     double tolerance = 0.0;  ///< absolute, relative for E
     /// The surrogate's prediction at the answer, made before DEM verified it.
     double predicted = 0.0;
-    double verified = 0.0;  ///< NaN when verifiedRuns == 0
-    double scatter = 0.0;   ///< 0 when verifiedRuns < 2
-    int verifiedRuns = 0;   ///< replicates the verified mean is over
-    double error = 0.0;     ///< verified − target (relative for E); NaN when not verified
-    bool withinTolerance = false;
+    double verified = 0.0;         ///< NaN when verifiedRuns == 0
+    double scatter = 0.0;          ///< 0 when verifiedRuns < 2
+    int verifiedRuns = 0;          ///< replicates the verified mean is over
+    double error = 0.0;            ///< verified − target (relative for E); NaN when not verified
+    bool withinTolerance = false;  ///< the verified mean is (a point estimate; see verdict)
+    TargetVerdict verdict;
     bool reachable = true;  ///< false when no parameters within the bounds can get there
     /// The range the surrogate and the data span over the bounds at the reference stress.
     double reachableMin = 0.0;
@@ -188,6 +221,64 @@ struct TargetOutcome {
     /// Reachable alone but given up because it conflicts with the other targets: the answer
     /// meets those and takes this one only as close as they allow.
     bool relaxed = false;
+};
+
+/// The particle parameters a calibration names, in order, with their JSON names.
+enum class Parameter { Friction, Modulus, Poisson, Rolling };
+/// "friction_deg", "E_MPa", "poisson", "rolling_resistance".
+std::string_view toString(Parameter parameter);
+
+/// One parameter's interval: the projection of the plausible region (see
+/// CalibrationUncertainty) on it.
+struct ParameterInterval {
+    Parameter parameter = Parameter::Friction;
+    bool free = false;   ///< false: fixed by equal bounds; lower = upper = the value
+    double lower = 0.0;  ///< SI (Pa for E_p); NaN when the region is empty
+    double upper = 0.0;
+    /// The region reaches this end of the search bounds: the interval may go on beyond it.
+    bool atLowerBound = false;
+    bool atUpperBound = false;
+    /// The calibrated target that moves most per step of this parameter at the answer (the
+    /// one that pins it); empty for a fixed parameter.
+    std::string pinnedBy;
+};
+
+/// How a target responds to a parameter at the answer, on the surrogate.
+struct Sensitivity {
+    std::string target;  ///< the target's name
+    Parameter parameter = Parameter::Friction;
+    /// d(target)/d(parameter) in SI per SI: deg/deg, Pa/Pa, Pa/deg, deg/Pa, ...
+    double derivative = 0.0;
+    /// Tolerances the target moves per step of the parameter (1° of φ_μ, 10 % of E_p, 0.01 of
+    /// ν_p, 0.01 of μ_r; relative for E): |value| ≥ 1 pins the parameter to within a step.
+    double tolerancesPerStep = 0.0;
+};
+
+/// The answer's uncertainty, from the surrogate's posterior (mean m and variance v of each
+/// target's expected response, the DEM verifications included). A parameter set is plausible at
+/// `level` when no target rules it out: for every target, |m − target| ≤ tolerance + z √v with
+/// z = Φ⁻¹(1 − (1 − level)/T) over the T targets (Bonferroni). So a parameter set whose expected
+/// responses meet every target within tolerance is left out with probability at most
+/// 1 − level; as the data grow, v → 0 and the region shrinks to exactly those parameters.
+struct CalibrationUncertainty {
+    double level = 0.9;
+    std::vector<std::string> targets;  ///< those the region is for (relaxed ones left out)
+    bool regionEmpty = true;
+    std::vector<ParameterInterval> intervals;  ///< φ_μ, E_p, ν_p, μ_r
+    /// The most probable point of the region: the largest Π_t P(|expected − target| ≤ tol).
+    ParticleParameters best;
+    double bestProbability = 0.0;
+    bool answerInside = false;               ///< the verified answer lies in the region
+    std::vector<Sensitivity> sensitivities;  ///< per calibrated target and free parameter
+};
+
+/// The DEM evidence behind a verdict of infeasibility: a verified candidate and, per target,
+/// its mean's verdict.
+struct CandidateEvidence {
+    ParticleParameters parameters;
+    std::vector<double> mean;  ///< per target, in result order
+    std::vector<TargetVerdict> verdicts;
+    int replicates = 0;
 };
 
 struct CalibrationProgress {
@@ -212,8 +303,15 @@ struct CalibrationResult {
     /// m of E ∝ E_p^(1−m) σ_c^m in the final surrogate (fitted, or the prior 1/3 when the data
     /// had no spread in σ_c/E_p); NaN without a modulus target.
     double stiffnessExponent = 0.0;
-    /// Plain words: what was found, what could not be reached and why, what would reach it
-    /// (e.g. rolling resistance for friction above what smooth spheres give), the trade-off.
+    /// The one-sided level of the verdicts' t-tests (see Settlement).
+    double verdictLevel = 0.9;
+    /// Intervals, the best point and the sensitivities.
+    CalibrationUncertainty uncertainty;
+    /// For Infeasible: the nearest verified candidates and their verdicts per target.
+    std::vector<CandidateEvidence> evidence;
+    /// Plain words made from the fields above: what was found, what could not be reached and
+    /// why, what would reach it (e.g. rolling resistance for friction above what smooth spheres
+    /// give), the trade-off, the intervals and what would settle an unsettled target.
     std::string explanation;
     /// The verifying measurements at the answer (all replicates).
     std::vector<Measurement> verification;

@@ -31,6 +31,9 @@ class DemLaboratory : public optimizer::VirtualLaboratory {
     const std::vector<std::int64_t>& runIds() const { return runIds_; }
     /// What measure() returned, in the same order as runIds().
     const std::vector<optimizer::Measurement>& measurements() const { return measurements_; }
+    /// The mean number of grains of the samples measure() ran (0 before any): what a factor on
+    /// the grains per sample multiplies.
+    double meanParticles() const { return particleRuns_ > 0 ? particleSum_ / particleRuns_ : 0.0; }
 
   private:
     /// The spec with what a calibration varies taken out: equal for runs on the same sample.
@@ -43,6 +46,8 @@ class DemLaboratory : public optimizer::VirtualLaboratory {
     RunsFinished runsFinished_;
     std::vector<std::int64_t> runIds_;
     std::vector<optimizer::Measurement> measurements_;
+    double particleSum_ = 0.0;
+    int particleRuns_ = 0;
 };
 
 }  // namespace graincal::server
