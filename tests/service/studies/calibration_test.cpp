@@ -52,7 +52,9 @@ TEST_F(StudyTest, CalibrationRecoversTheInterparticleFrictionOfADemTarget) {
     EXPECT_GT(grains, 100.0);
     for (const char* name : {"friction_deg", "E_MPa"}) {
         const json& verdict = answer["verdicts"][name];
-        if (status == "converged") EXPECT_EQ(verdict["settled"], "within") << name;
+        if (status == "converged") {
+            EXPECT_EQ(verdict["settled"], "within") << name;
+        }
         if (verdict["settled"] != "unsettled") continue;
         EXPECT_GT(verdict["replicates_to_settle"].get<int>(),
                   answer["verification"].size() + 16 - answer["runs_used"].get<int>())
