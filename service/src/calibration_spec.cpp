@@ -186,7 +186,8 @@ json verdictJson(const optimizer::TargetVerdict& v, const std::string& name, dou
             {"grains_factor_to_settle", finiteOrNull(v.grainsFactorToSettle)}};
 }
 
-json uncertaintyJson(const optimizer::CalibrationUncertainty& u) {
+/// Per parameter, the region's projection (in the API's units).
+json intervalsJson(const optimizer::CalibrationUncertainty& u) {
     json intervals = json::object();
     for (const auto& i : u.intervals) {
         const double scale = parameterScale(i.parameter);
@@ -198,6 +199,10 @@ json uncertaintyJson(const optimizer::CalibrationUncertainty& u) {
             {"at_upper_bound", i.atUpperBound},
             {"pinned_by", i.pinnedBy.empty() ? json(nullptr) : json(i.pinnedBy)}};
     }
+    return intervals;
+}
+
+json uncertaintyJson(const optimizer::CalibrationUncertainty& u) {
     json sensitivities = json::object();
     for (const auto& s : u.sensitivities) {
         const std::string parameter(optimizer::toString(s.parameter));
@@ -210,7 +215,6 @@ json uncertaintyJson(const optimizer::CalibrationUncertainty& u) {
     return {{"level", u.level},
             {"targets", u.targets},
             {"region_empty", u.regionEmpty},
-            {"intervals", intervals},
             {"best", u.regionEmpty ? json(nullptr) : parametersJson(u.best)},
             {"best_probability", u.regionEmpty ? json(nullptr) : json(u.bestProbability)},
             {"answer_inside", u.answerInside},
@@ -255,6 +259,8 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
     answer["within_tolerance"] = within;
     answer["reachable"] = reachable;
     answer["verdicts"] = verdicts;
+    // The parameters' 90 % intervals beside them; how they were found in "uncertainty".
+    answer["intervals"] = intervalsJson(result.uncertainty);
     answer["uncertainty"] = uncertaintyJson(result.uncertainty);
     json evidence = json::array();
     for (const auto& candidate : result.evidence) {

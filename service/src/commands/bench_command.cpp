@@ -216,7 +216,7 @@ json calibrationBench(const BenchOptions& options) {
                           {"scatter", answer["scatter"]},
                           {"within_tolerance", answer["within_tolerance"]},
                           {"verdicts", answer["verdicts"]},
-                          {"intervals", answer["uncertainty"]["intervals"]},
+                          {"intervals", answer["intervals"]},
                           {"explanation", answer["explanation"]}};
         }
         out["workers"] = workers;

@@ -102,7 +102,7 @@ json recoverOne(const Truth& truth, bool quiet) {
         row["parameters"] = answer["parameters"];
         row["verified"] = answer["verified"];
         row["verdicts"] = answer["verdicts"];
-        const json& intervals = answer["uncertainty"]["intervals"];
+        const json& intervals = answer["intervals"];
         const json& friction = intervals["friction_deg"];
         const json& modulus = intervals["E_MPa"];
         const bool bounded = friction["lower"].is_number() && modulus["lower"].is_number();

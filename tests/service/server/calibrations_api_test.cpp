@@ -56,7 +56,7 @@ TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
         EXPECT_EQ(answer["verdicts"][target]["settled"], "within") << target;
         EXPECT_EQ(answer["verdicts"][target]["replicates_to_settle"], 0) << target;
     }
-    const json& intervals = answer["uncertainty"]["intervals"];
+    const json& intervals = answer["intervals"];
     EXPECT_LE(intervals["friction_deg"]["lower"].get<double>(), truth.frictionDeg);
     EXPECT_GE(intervals["friction_deg"]["upper"].get<double>(), truth.frictionDeg);
     EXPECT_LE(intervals["E_MPa"]["lower"].get<double>(), truth.youngModulusPa / 1e6);

@@ -62,7 +62,7 @@ TEST_F(StudyTest, CalibrationRecoversTheInterparticleFrictionOfADemTarget) {
         EXPECT_GT(verdict["grains_to_settle"].get<double>(), grains) << name;
     }
     // The parameters that made the target lie inside the answer's 90 % intervals.
-    const json& intervals = answer["uncertainty"]["intervals"];
+    const json& intervals = answer["intervals"];
     EXPECT_LE(intervals["friction_deg"]["lower"].get<double>(), 25.0) << answer["explanation"];
     EXPECT_GE(intervals["friction_deg"]["upper"].get<double>(), 25.0) << answer["explanation"];
     EXPECT_LE(intervals["E_MPa"]["lower"].get<double>(), 1500.0) << answer["explanation"];
