@@ -124,8 +124,8 @@ json calibratedSpec(const json& request, const optimizer::ParticleParameters& pa
 
 std::string unsettledWarning(const std::string& outcome) {
     return "The calibration ended " + outcome +
-           ": not every target was met within tolerance (its explanation says which); this is "
-           "its best answer.";
+           ", not converged: its explanation says which targets are not settled within "
+           "tolerance, and why; this is its best answer.";
 }
 
 detail::CalibratedMaterial readMaterial(std::int64_t calibrationId, const json& request,
