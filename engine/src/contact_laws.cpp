@@ -1,10 +1,12 @@
 #include "graincal/engine/contact_laws/contact.hpp"
+#include "graincal/engine/contact_laws/profiles.hpp"
 #include "graincal/engine/contact_laws/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 namespace graincal {
 
@@ -34,62 +36,145 @@ HertzMindlin::Parameters HertzMindlin::combine(const Material& a, const Material
     const double factor = -2.0 * std::sqrt(5.0 / 6.0);
     const double betaN =
         dampingRatioFromRestitution(std::min(a.restitutionNormal, b.restitutionNormal));
-    const double betaT =
-        dampingRatioFromRestitution(std::min(a.restitutionTangential, b.restitutionTangential));
+    const double betaT = options.tangentialDamping == TangentialDamping::TangentialRestitution
+                             ? dampingRatioFromRestitution(
+                                   std::min(a.restitutionTangential, b.restitutionTangential))
+                             : betaN;
+    // γ_t is stored relative to √(S_n m*): √(S_t/S_n) = √(4G*/E*) turns it into √(S_t m*).
+    const double stiffnessRatio = options.tangentialDamping == TangentialDamping::NormalDashpot
+                                      ? 1.0
+                                      : std::sqrt(4.0 * effectiveShear / effectiveYoung);
     return {effectiveYoung,
             effectiveShear,
             pairFriction(a, b),
             factor * betaN,
-            factor * betaT * std::sqrt(4.0 * effectiveShear / effectiveYoung),
+            factor * betaT * stiffnessRatio,
             options.clipAttractiveNormalForce};
 }
 
 LinearSpringDashpot::Parameters LinearSpringDashpot::combine(const Material& a, const Material& b,
                                                              const LawOptions& options) {
+    const double normalDamping =
+        -2.0 * dampingRatioFromRestitution(std::min(a.restitutionNormal, b.restitutionNormal));
+    const double tangentialDamping =
+        options.tangentialDamping == TangentialDamping::TangentialRestitution
+            ? -2.0 * dampingRatioFromRestitution(
+                         std::min(a.restitutionTangential, b.restitutionTangential))
+            : normalDamping;
     return {a.youngModulus,
             b.youngModulus,
             a.poissonRatio,
             b.poissonRatio,
             pairFriction(a, b),
-            -2.0 * dampingRatioFromRestitution(std::min(a.restitutionNormal, b.restitutionNormal)),
-            -2.0 * dampingRatioFromRestitution(
-                       std::min(a.restitutionTangential, b.restitutionTangential)),
+            normalDamping,
+            tangentialDamping,
+            options.tangentialDamping == TangentialDamping::NormalDashpot,
             options.clipAttractiveNormalForce};
 }
 
 namespace {
-template <std::size_t I = 0>
-ContactLaw lawByIndex(std::string_view name) {
-    if constexpr (I == std::variant_size_v<ContactLaw>) {
+template <class Variant, std::size_t... I>
+std::vector<std::string> namesOf(std::index_sequence<I...>) {
+    return {std::variant_alternative_t<I, Variant>::name...};
+}
+
+template <class Variant>
+std::vector<std::string> namesOf() {
+    return namesOf<Variant>(std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+
+template <class Variant, std::size_t I = 0>
+Variant byName(std::string_view name, const char* field, const char* what) {
+    if constexpr (I == std::variant_size_v<Variant>) {
         std::string known;
-        for (const auto& n : contactLawNames())
+        for (const auto& n : namesOf<Variant>())
             known += (known.empty() ? "" : ", ") + n;
-        throw std::invalid_argument("contact_law = \"" + std::string(name) +
-                                    "\" is not a known law; allowed: " + known);
+        throw std::invalid_argument(std::string(field) + " = \"" + std::string(name) +
+                                    "\" is not a known " + what + "; allowed: " + known);
     } else {
-        using Law = std::variant_alternative_t<I, ContactLaw>;
-        if (name == Law::name) return Law{};
-        return lawByIndex<I + 1>(name);
+        using Alternative = std::variant_alternative_t<I, Variant>;
+        if (name == Alternative::name) return Alternative{};
+        return byName<Variant, I + 1>(name, field, what);
     }
 }
 
-template <std::size_t... I>
-std::vector<std::string> namesOf(std::index_sequence<I...>) {
-    return {std::variant_alternative_t<I, ContactLaw>::name...};
+template <class Variant>
+std::string nameOf(const Variant& v) {
+    return std::visit([](const auto& x) { return std::string(std::decay_t<decltype(x)>::name); },
+                      v);
 }
 }  // namespace
 
 ContactLaw contactLawNamed(std::string_view name) {
-    return lawByIndex(name);
+    return byName<ContactLaw>(name, "contact_law", "law");
 }
 
 std::string contactLawName(const ContactLaw& law) {
-    return std::visit([](const auto& l) { return std::string(std::decay_t<decltype(l)>::name); },
-                      law);
+    return nameOf(law);
 }
 
 std::vector<std::string> contactLawNames() {
-    return namesOf(std::make_index_sequence<std::variant_size_v<ContactLaw>>{});
+    return namesOf<ContactLaw>();
+}
+
+TangentialModel tangentialModelNamed(std::string_view name) {
+    return byName<TangentialModel>(name, "tangential_model", "tangential model");
+}
+
+std::string tangentialModelName(const TangentialModel& model) {
+    return nameOf(model);
+}
+
+std::vector<std::string> tangentialModelNames() {
+    return namesOf<TangentialModel>();
+}
+
+}  // namespace graincal
+
+namespace graincal {
+
+const std::vector<ContactProfile>& contactProfiles() {
+    static const std::vector<ContactProfile> profiles = [] {
+        LawOptions graincal;
+        LawOptions yade;
+        yade.clipAttractiveNormalForce = true;
+        yade.slider = CoulombSlider::SpringOnTotalNormal;
+        yade.wallContact = WallContact::Sphere;
+        LawOptions liggghts;
+        liggghts.tangentialDamping = TangentialDamping::NormalRestitution;
+        liggghts.slider = CoulombSlider::SpringOnTotalNormal;
+        return std::vector<ContactProfile>{
+            {"graincal", TotalDisplacement<false>{}, graincal,
+             "graincal's own law (SPEC 1): LAMMPS' mindlin tangential model "
+             "(src/GRANULAR/gran_sub_mod_tangential.cpp) with the Coulomb limit on the elastic "
+             "normal force"},
+            {"yade", IncrementalForce<false>{}, yade,
+             "Yade 2023.02: Law2_ScGeom_MindlinPhys_Mindlin and Ip2_FrictMat_FrictMat_MindlinPhys "
+             "(pkg/dem/HertzMindlin.cpp), walls by Ig2_Box_Sphere_ScGeom "
+             "(pkg/dem/Ig2_Box_Sphere_ScGeom.cpp)"},
+            {"liggghts", TotalDisplacement<false>{}, liggghts,
+             "LIGGGHTS-PUBLIC: pair gran model hertz tangential history "
+             "(src/normal_model_hertz.h, src/tangential_model_history.h), fix wall/gran"},
+        };
+    }();
+    return profiles;
+}
+
+const ContactProfile& contactProfileNamed(std::string_view name) {
+    for (const ContactProfile& profile : contactProfiles())
+        if (profile.name == name) return profile;
+    std::string known;
+    for (const auto& n : contactProfileNames())
+        known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("profile = \"" + std::string(name) +
+                                "\" is not a known contact-law profile; allowed: " + known);
+}
+
+std::vector<std::string> contactProfileNames() {
+    std::vector<std::string> names;
+    for (const ContactProfile& profile : contactProfiles())
+        names.push_back(profile.name);
+    return names;
 }
 
 }  // namespace graincal

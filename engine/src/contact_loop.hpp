@@ -13,6 +13,7 @@
 #include "graincal/engine/particles.hpp"
 #include "graincal/engine/walls.hpp"
 
+#include <cmath>
 #include <type_traits>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct ContactTables {
     const std::vector<typename Law::Parameters>& law;
     const std::vector<ElasticPlasticRolling::Parameters>& rolling;
     std::size_t materials;
+    CoulombSlider slider;
+    double wallEffectiveRadius;  ///< R* of a wall contact over the grain's radius
 };
 
 /// Per-particle stiffness sums for the time step estimate (see time_step.hpp).
@@ -64,26 +67,38 @@ struct Tangential {
     typename Space<D>::Ang arm;  ///< n × force
 };
 
-template <int D>
+/// a/a_previous = √(δ/δ_previous) while the contact unloads, 1 otherwise (for the rescaled
+/// tangential models).
+inline double unloadingRatio(double previousOverlap, double overlap) {
+    return previousOverlap > overlap ? std::sqrt(overlap / previousOverlap) : 1.0;
+}
+
+template <int D, class Model>
 [[gnu::always_inline]] inline Tangential<D> tangentialForce(
     ContactState<D>& c, const typename Space<D>::Vec& n, const typename Space<D>::Vec& v,
-    const typename Space<D>::Ang& meanSpin, const ContactResponse& r, double friction, double dt) {
+    const typename Space<D>::Ang& meanSpin, const ContactResponse& r, double friction,
+    double overlap, CoulombSlider rule, double dt) {
+    const SliderInput in{r.tangentialStiffness,
+                         r.tangentialDamping,
+                         friction,
+                         r.elasticNormalForce,
+                         r.normalForce,
+                         Model::rescales ? unloadingRatio(c.overlap, overlap) : 1.0,
+                         rule};
     if constexpr (D == 2) {
         const auto t = Space<2>::tangent(n);
-        const double f =
-            TangentialSlider<2>::force(c.shear, v.dot(t), r.tangentialStiffness,
-                                       r.tangentialDamping, friction, r.elasticNormalForce, dt);
+        const double slipSpeed = v.dot(t);
+        const double f = slide<Model>(c.shear, slipSpeed * dt, slipSpeed, in);
         return {f * t, f};
     } else {
-        const auto slip = v - v.dot(n) * n;
-        const auto f =
-            TangentialSlider<3>::force(c.shear, n, slip, meanSpin, r.tangentialStiffness,
-                                       r.tangentialDamping, friction, r.elasticNormalForce, dt);
+        const typename Space<3>::Vec slip = v - v.dot(n) * n;
+        carryWithContactPlane(c.shear, n, meanSpin, dt);
+        const typename Space<3>::Vec f = slide<Model>(c.shear, Space<3>::Vec(slip * dt), slip, in);
         return {f, n.cross(f)};
     }
 }
 
-template <int D, class Law, class Rolling, bool Stiffness>
+template <int D, class Law, class Model, class Rolling, bool Stiffness>
 void particleContacts(Particles<D>& p, std::vector<ContactState<D>>& pairs,
                       const ContactTables<D, Law>& tables, double dt, StiffnessSums<D>* sums) {
     using S = Space<D>;
@@ -111,7 +126,8 @@ void particleContacts(Particles<D>& p, std::vector<ContactState<D>>& pairs,
         const auto& law = tables.law[pairIndex];
         const ContactResponse r = Law::evaluate(law, g);
         const Ang meanSpin = 0.5 * (p.angularVelocity[i] + p.angularVelocity[j]);
-        const Tangential<D> t = tangentialForce<D>(c, n, v, meanSpin, r, law.friction, dt);
+        const Tangential<D> t = tangentialForce<D, Model>(c, n, v, meanSpin, r, law.friction,
+                                                          overlap, tables.slider, dt);
         const Vec f = r.normalForce * n + t.force;
         p.force[j] += f;
         p.force[i] -= f;
@@ -144,7 +160,7 @@ void particleContacts(Particles<D>& p, std::vector<ContactState<D>>& pairs,
     }
 }
 
-template <int D, class Law, class Rolling, bool Stiffness>
+template <int D, class Law, class Model, class Rolling, bool Stiffness>
 void wallContacts(Particles<D>& p, std::vector<Wall<D>>& walls, std::vector<ContactState<D>>& pairs,
                   const ContactTables<D, Law>& tables, double dt, StiffnessSums<D>* sums) {
     using S = Space<D>;
@@ -167,12 +183,13 @@ void wallContacts(Particles<D>& p, std::vector<Wall<D>>& walls, std::vector<Cont
         wallVelocity[wall.axis] = wall.velocity;
         const double li = ri - 0.5 * overlap;
         const Vec v = wallVelocity - p.velocity[i] - S::cross(Ang(li * p.angularVelocity[i]), n);
-        const ContactGeometry g{overlap, -v.dot(n), ri, ri, ri, c.effectiveMass};
+        const double effectiveRadius = tables.wallEffectiveRadius * ri;
+        const ContactGeometry g{overlap, -v.dot(n), ri, ri, effectiveRadius, c.effectiveMass};
         const std::size_t pairIndex = p.material[i] * nm + wall.material;
         const auto& law = tables.law[pairIndex];
         const ContactResponse r = Law::evaluate(law, g);
-        const Tangential<D> t =
-            tangentialForce<D>(c, n, v, Ang(0.5 * p.angularVelocity[i]), r, law.friction, dt);
+        const Tangential<D> t = tangentialForce<D, Model>(
+            c, n, v, Ang(0.5 * p.angularVelocity[i]), r, law.friction, overlap, tables.slider, dt);
         const Vec f = r.normalForce * n + t.force;
         p.force[i] -= f;
         p.torque[i] -= li * t.arm;
@@ -184,10 +201,10 @@ void wallContacts(Particles<D>& p, std::vector<Wall<D>>& walls, std::vector<Cont
             const auto& rolling = tables.rolling[pairIndex];
             const Ang m = Rolling::template torque<D>(
                 c.rollingTorque, n, p.angularVelocity[i], rolling, r.normalStiffness,
-                r.elasticNormalForce, ri, 1.4 * c.effectiveMass * ri * ri, dt);
+                r.elasticNormalForce, effectiveRadius, 1.4 * c.effectiveMass * ri * ri, dt);
             p.torque[i] += m;
             if constexpr (Stiffness) {
-                const double muR = rolling.coefficient * ri;
+                const double muR = rolling.coefficient * effectiveRadius;
                 rollingStiffness = 2.25 * r.normalStiffness * muR * muR;
             }
         }

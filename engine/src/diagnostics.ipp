@@ -141,7 +141,8 @@ double Simulation<D>::elasticEnergy() const {
                 if (!c.touching()) continue;
                 const std::size_t i = c.first;
                 const double r = p.radius[i];
-                const ContactGeometry g{c.overlap, 0.0, r, r, r, p.mass[i]};
+                const ContactGeometry g{
+                    c.overlap, 0.0, r, r, settings_.lawOptions.wallEffectiveRadius(r), p.mass[i]};
                 energy += Law::elasticEnergy(
                     Law::combine(materials_[p.material[i]], materials_[walls_[c.second].material],
                                  settings_.lawOptions),

@@ -360,14 +360,21 @@ void Simulation<D>::step() {
         [&](const auto& law) {
             using Law = std::decay_t<decltype(law)>;
             const auto& table = std::get<std::vector<typename Law::Parameters>>(m.lawTables);
-            const detail::ContactTables<D, Law> tables{table, m.rollingTable, materials_.size()};
+            const detail::ContactTables<D, Law> tables{
+                table, m.rollingTable, materials_.size(), settings_.lawOptions.slider,
+                settings_.lawOptions.wallEffectiveRadius(1.0)};
             auto run = [&](auto rollingTag, auto stiffnessTag) {
                 using Rolling = decltype(rollingTag);
                 constexpr bool stiffness = decltype(stiffnessTag)::value;
-                detail::particleContacts<D, Law, Rolling, stiffness>(p, m.pairs, tables, dt,
-                                                                     &m.sums);
-                detail::wallContacts<D, Law, Rolling, stiffness>(p, walls_, m.wallPairs, tables, dt,
-                                                                 &m.sums);
+                std::visit(
+                    [&](const auto& model) {
+                        using Model = std::decay_t<decltype(model)>;
+                        detail::particleContacts<D, Law, Model, Rolling, stiffness>(
+                            p, m.pairs, tables, dt, &m.sums);
+                        detail::wallContacts<D, Law, Model, Rolling, stiffness>(
+                            p, walls_, m.wallPairs, tables, dt, &m.sums);
+                    },
+                    settings_.tangentialModel);
             };
             if (m.rolling) {
                 estimate ? run(ElasticPlasticRolling{}, std::true_type{})
@@ -395,9 +402,10 @@ void Simulation<D>::step() {
                     critical, detail::impactTimeStep<Law>(table[mat * nm + mat], r, r, 0.5 * r,
                                                           0.5 * mass, 2.0 * speed));
                 for (const auto& w : walls_)
-                    critical = std::min(
-                        critical, detail::impactTimeStep<Law>(table[mat * nm + w.material], r, r, r,
-                                                              mass, speed + wallSpeed));
+                    critical = std::min(critical, detail::impactTimeStep<Law>(
+                                                      table[mat * nm + w.material], r, r,
+                                                      settings_.lawOptions.wallEffectiveRadius(r),
+                                                      mass, speed + wallSpeed));
             }
             if (std::isfinite(critical)) nextDt = settings_.timeStepSafety * critical;
         },

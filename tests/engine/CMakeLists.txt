@@ -7,6 +7,7 @@ add_executable(engine_tests
   validation_test.cpp
   determinism_test.cpp
   packing_test.cpp
+  tangential_models_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE graincal_engine GTest::gtest_main)
 gtest_discover_tests(engine_tests TEST_PREFIX "engine." DISCOVERY_TIMEOUT 60)

@@ -118,7 +118,7 @@ TEST(HertzImpact, RestitutionMatchesTargetAtEveryVelocity) {
         for (const double v : {0.01, 0.03, 0.1, 0.3, 1.0}) {
             const auto r = headOnImpact<3>(e, v);
             const double measured = r.speedAfter / r.speedBefore;
-            EXPECT_NEAR(measured, e, 0.03) << "e = " << e << ", v = " << v;
+            EXPECT_NEAR(measured, e, 0.005) << "e = " << e << ", v = " << v;
             lo = std::min(lo, measured);
             hi = std::max(hi, measured);
         }
@@ -132,6 +132,7 @@ template <int D>
 double wallImpactRestitution(double restitution, double speed, bool gravity, double radius) {
     using Vec = typename Space<D>::Vec;
     SimulationSettings<D> settings;
+    settings.timeStepSafety = 0.05;
     settings.gravity = Vec::Zero();
     if (gravity) settings.gravity[1] = -9.81;
     Simulation<D> sim(settings);
@@ -164,7 +165,7 @@ void checkWallRestitution(bool gravity, double radius, std::initializer_list<dou
         double lo = 1e9, hi = -1e9;
         for (const double v : speeds) {
             const double measured = wallImpactRestitution<D>(e, v, gravity, radius);
-            EXPECT_NEAR(measured, e, 0.03) << "e = " << e << ", v = " << v;
+            EXPECT_NEAR(measured, e, 0.005) << "e = " << e << ", v = " << v;
             lo = std::min(lo, measured);
             hi = std::max(hi, measured);
         }

@@ -78,15 +78,24 @@ void checkOblique(double e) {
     const double vt = 2.0 * threshold * vn;
     const auto steep = impact<D>(vn, vt, frictionDeg, e);
     const double en = steep.normalRestitution;
-    EXPECT_NEAR(en, e, 0.03);
+    EXPECT_NEAR(en, e, 0.005);
     EXPECT_FALSE(steep.stuckDuringImpact);
     EXPECT_NEAR(steep.tangentialVelocity / (vt - mu * (1 + en) * vn), 1.0, 0.02);
     EXPECT_NEAR(steep.spin / (5 * mu * (1 + en) * vn / (2 * radius)), 1.0, 0.02);
 
-    // Shallow: sticks for part of the impact, and spins less than sliding would make it.
-    const auto shallow = impact<D>(vn, 0.5 * threshold * vn, frictionDeg, e);
+    // Shallow: sticks for part of the impact. Rigid-body stick theory: the contact point leaves
+    // at v_c' = −β v_c (β the tangential restitution, |β| ≤ 1; the Mindlin spring rebounds
+    // elastically, β ≠ 0), so ω'R = 5(1 + β) v_t / 7 (equivalently v_t' = v_t − 2/5 ω'R: the
+    // wall's force acts at the contact point, so angular momentum about it is kept, to the
+    // O(δ/R) of the lever arm R − δ/2), and the spin stays below the sliding value.
+    const double vtShallow = 0.5 * threshold * vn;
+    const auto shallow = impact<D>(vn, vtShallow, frictionDeg, e);
     EXPECT_TRUE(shallow.stuckDuringImpact);
-    EXPECT_LT(shallow.spin, 0.95 * 5 * mu * (1 + shallow.normalRestitution) * vn / (2 * radius));
+    const double beta = -(shallow.tangentialVelocity - shallow.spin * radius) / vtShallow;
+    EXPECT_GT(beta, -1.0);
+    EXPECT_LE(beta, 1.0);
+    EXPECT_NEAR(shallow.spin * radius / (5 * (1 + beta) * vtShallow / 7), 1.0, 1e-3);
+    EXPECT_LT(shallow.spin, 5 * mu * (1 + shallow.normalRestitution) * vn / (2 * radius));
 }
 
 TEST(ObliqueImpact, SlidingReboundMatchesImpulseTheoryInPlaneStrain) {

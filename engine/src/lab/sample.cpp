@@ -27,7 +27,10 @@ Sample<D> buildSample(const Packing& packing, const TestConditions& conditions,
                        " but the test is not");
     SimulationSettings<D> settings;
     settings.contactLaw = conditions.contactLaw;
-    settings.lawOptions.clipAttractiveNormalForce = conditions.clipAttractiveNormalForce;
+    settings.tangentialModel = conditions.tangentialModel;
+    settings.lawOptions = conditions.contactOptions;
+    settings.lawOptions.clipAttractiveNormalForce =
+        conditions.contactOptions.clipAttractiveNormalForce || conditions.clipAttractiveNormalForce;
     settings.gravity = gravity;
     settings.cundallDamping = conditions.cundallDamping;
     settings.timeStepSafety = conditions.timeStepSafety;

@@ -35,6 +35,7 @@ struct SimulationSettings {
     using Vec = typename Space<D>::Vec;
 
     ContactLaw contactLaw = HertzMindlin{};
+    TangentialModel tangentialModel = TotalDisplacement<false>{};
     LawOptions lawOptions;
     double rollingViscousDamping = 0.3;  ///< η_r of the rolling dashpot, [0, 1]
     Vec gravity = Vec::Zero();           ///< m/s²

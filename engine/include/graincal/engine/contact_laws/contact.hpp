@@ -12,6 +12,10 @@
 // The tangential Coulomb slider with its history, and rolling resistance, are shared by all laws
 // (tangential_slider.hpp, rolling_resistance.hpp): a law only says how stiff and how damped.
 
+#include "graincal/engine/contact_laws/tangential_slider.hpp"
+
+#include <cstdint>
+
 namespace graincal {
 
 struct ContactGeometry {
@@ -19,7 +23,7 @@ struct ContactGeometry {
     double approachRate;     ///< dδ/dt [m/s], positive while the bodies close in
     double radius1;          ///< [m]
     double radius2;          ///< [m]; for a wall, the sphere's radius again (Yade's convention)
-    double effectiveRadius;  ///< R* = R1R2/(R1+R2), R1 for a wall [m]
+    double effectiveRadius;  ///< R* = R1R2/(R1+R2); for a wall, LawOptions::wallEffectiveRadius [m]
     double effectiveMass;    ///< m* = m1m2/(m1+m2), m1 for a wall [kg]
 };
 
@@ -31,10 +35,37 @@ struct ContactResponse {
     double tangentialDamping;    ///< γ_t [N s/m]
 };
 
+/// Which restitution and which stiffness make the tangential dashpot γ_t.
+enum class TangentialDamping : std::uint8_t {
+    /// β(e_t) with k_t: γ_t = 2√(5/6)|β_t|√(S_t m*) (graincal; Yade's Mindlin given betas).
+    TangentialRestitution,
+    /// β(e_n) with k_t (LIGGGHTS' hertz model: one coefficient of restitution).
+    NormalRestitution,
+    /// γ_t = γ_n, the normal dashpot's coefficient (Yade's Mindlin given only en before 2021).
+    NormalDashpot,
+};
+
+/// What the other body of a grain–wall contact is to the law.
+enum class WallContact : std::uint8_t {
+    /// A plane of infinite radius: R* = r (graincal, LIGGGHTS' fix wall/gran, LAMMPS).
+    Plane,
+    /// A second sphere of the grain's radius: R* = r/2 (Yade's Ig2_Box_Sphere_ScGeom and
+    /// Ig2_Wall_Sphere_ScGeom set radius1 = radius2 = r): Hertz stiffness √2 lower.
+    Sphere,
+};
+
 struct LawOptions {
     /// Keep F_n ≥ 0 (off by default: the slightly attractive tail of a damped impact is what makes
     /// the rebound restitution equal e_n at every velocity, as in LIGGGHTS).
     bool clipAttractiveNormalForce = false;
+    TangentialDamping tangentialDamping = TangentialDamping::TangentialRestitution;
+    CoulombSlider slider = CoulombSlider::DampedOnElasticNormal;
+    WallContact wallContact = WallContact::Plane;
+
+    /// R* of a grain of radius r against a wall.
+    double wallEffectiveRadius(double r) const {
+        return wallContact == WallContact::Plane ? r : 0.5 * r;
+    }
 };
 
 /// β = ln e / √(ln² e + π²), the damping ratio (negative) that gives restitution e to a linear

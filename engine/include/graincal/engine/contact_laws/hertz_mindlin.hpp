@@ -6,7 +6,9 @@
 //   S_n = 2E*√(R*δ),  F_n = 4/3 E*√R* δ^{3/2} − 2√(5/6) β_n √(S_n m*) v_n
 //   S_t = 8G*√(R*δ),  F_t = −S_t ξ − 2√(5/6) β_t √(S_t m*) v_t,   |F_t| ≤ μ F_n,elastic
 // with β = ln e / √(ln² e + π²), v_n the approach rate and ξ the accumulated tangential
-// displacement (Tsuji et al. 1992; Di Renzo & Di Maio 2004; Thornton et al. 2013).
+// displacement (Tsuji et al. 1992; Di Renzo & Di Maio 2004; Thornton et al. 2013). The tangential
+// spring and slider are one of the variants of tangential_slider.hpp; β_t is from e_t, or from
+// e_n as LIGGGHTS has it, or γ_t = γ_n (LawOptions::tangentialDamping).
 
 #include "graincal/engine/contact_laws/contact.hpp"
 #include "graincal/engine/material.hpp"

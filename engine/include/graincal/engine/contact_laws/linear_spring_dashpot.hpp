@@ -19,8 +19,9 @@ struct LinearSpringDashpot {
         double young1, young2;  ///< E of each side
         double poisson1, poisson2;
         double friction;
-        double normalDamping;      ///< −2β_n
-        double tangentialDamping;  ///< −2β_t
+        double normalDamping;        ///< −2β_n
+        double tangentialDamping;    ///< −2β_t (or −2β_n, see TangentialDamping)
+        bool dampTangentLikeNormal;  ///< γ_t = γ_n (TangentialDamping::NormalDashpot)
         bool clipAttractive;
     };
 
@@ -36,8 +37,9 @@ struct LinearSpringDashpot {
         double normalForce =
             elastic + p.normalDamping * std::sqrt(kn * g.effectiveMass) * g.approachRate;
         if (p.clipAttractive && normalForce < 0.0) normalForce = 0.0;
-        return {normalForce, elastic, kn, kt,
-                p.tangentialDamping * std::sqrt(kt * g.effectiveMass)};
+        return {
+            normalForce, elastic, kn, kt,
+            p.tangentialDamping * std::sqrt((p.dampTangentLikeNormal ? kn : kt) * g.effectiveMass)};
     }
 
     static double elasticEnergy(const Parameters& p, const ContactGeometry& g) {

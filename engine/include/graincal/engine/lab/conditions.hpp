@@ -16,6 +16,10 @@ struct TestConditions {
     std::optional<double>
         wallFriction;  ///< rad; the grains' friction when unset (the study's walls)
     ContactLaw contactLaw = HertzMindlin{};
+    /// The contact-law profile's tangential variant and conventions (contact_laws/profiles.hpp).
+    TangentialModel tangentialModel = TotalDisplacement<false>{};
+    LawOptions contactOptions;
+    /// Clips F_n ≥ 0 as well as where contactOptions (a profile) does.
     bool clipAttractiveNormalForce = false;
     double timeStepSafety = 0.5;
     double cundallDamping = 0.0;
