@@ -11,6 +11,7 @@ add_library(graincal_engine STATIC
   src/lab/packing_text.cpp
   src/lab/sample.cpp
   src/lab/shear_test.cpp
+  src/lab/unload_reload_loop.cpp
 )
 target_include_directories(graincal_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -44,6 +44,7 @@ add_library(graincal_optimizer STATIC
   src/rational_saturation.cpp
   src/soft_grains.cpp
   src/spikes.cpp
+  src/unload_reload.cpp
   src/validation.cpp
   src/volumetric_fit.cpp
   src/volumetric_model.cpp

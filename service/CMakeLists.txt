@@ -29,6 +29,7 @@ add_executable(graincal
   src/commands/bench_command.cpp
   src/commands/json_file.cpp
   src/commands/recovery_bench.cpp
+  src/commands/scatter_bench.cpp
   src/commands/run_command.cpp
   src/commands/schema_command.cpp
   src/commands/study_commands.cpp

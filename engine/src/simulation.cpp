@@ -95,6 +95,20 @@ template <int D>
 Simulation<D>::Simulation(Simulation&&) noexcept = default;
 template <int D>
 Simulation<D>& Simulation<D>::operator=(Simulation&&) noexcept = default;
+template <int D>
+Simulation<D>::Simulation(const Simulation& other)
+    : settings_(other.settings_),
+      particles_(other.particles_),
+      walls_(other.walls_),
+      materials_(other.materials_),
+      impl_(std::make_unique<Impl>(*other.impl_)),
+      failure_(other.failure_),
+      time_(other.time_),
+      dt_(other.dt_),
+      previousDt_(other.previousDt_),
+      skin_(other.skin_),
+      maxRadius_(other.maxRadius_),
+      steps_(other.steps_) {}
 
 template <int D>
 int Simulation<D>::addMaterial(const Material& material) {

@@ -1,6 +1,7 @@
 #include "graincal/optimizer/initial_slope.hpp"
 
 #include <Eigen/Dense>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -43,6 +44,18 @@ InitialSlope initialSlope(std::span<const double> x, std::span<const double> y, 
         predicted[k] = c(0) * xs[k] + c(1) * xs[k] * xs[k];
     out.quality = assessFit(ys, predicted, 2);
     return out;
+}
+
+double secantSlope(std::span<const double> x, std::span<const double> y, double at) {
+    if (x.size() != y.size()) throw std::invalid_argument("secantSlope: x and y differ in length");
+    if (!(at > 0)) return std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 1; k < x.size(); ++k) {
+        if (x[k - 1] <= at && at <= x[k] && x[k] > x[k - 1]) {
+            const double w = (at - x[k - 1]) / (x[k] - x[k - 1]);
+            return ((1 - w) * y[k - 1] + w * y[k]) / at;
+        }
+    }
+    return std::numeric_limits<double>::quiet_NaN();
 }
 
 double strainAtFractionOfPeak(std::span<const double> x, std::span<const double> y,

@@ -57,6 +57,50 @@ json volumetricFit(const opt::VolumetricFit& fit, bool planeStrain) {
         {"quality", quality(fit.quality)}};
 }
 
+/// Half the strain window of the measured peak's running mean: the records' spacing.
+constexpr double kMeasuredPeakHalfWindow = 0.0025;
+
+constexpr const char* kDefinitionsNote =
+    "each quantity under each definition a calibration target can name: friction measured_peak "
+    "(largest sigma1/sigma3 of the lightly smoothed records), fitted_peak (of the fitted deviator "
+    "curve), residual (fitted curve at the largest strain); poisson initial (tangent at the "
+    "origin), secant50 (volumetric secant at the strain of half the fitted peak), unload_reload "
+    "(the loop's chord); E initial, E50, E_ur likewise. Plane strain: the soil's nu from "
+    "(1 - 2 nu)/(1 - nu) = d ev / d e1, and the soil's E = slope (1 - nu^2) with the nu of the "
+    "same definition";
+
+json unloadReloadReport(const lab::UnloadReloadLoop& loop, bool planeStrain) {
+    std::vector<double> e1, e3, ev, q;
+    for (const auto& r : loop.curve) {
+        e1.push_back(r.axialStrain);
+        e3.push_back(r.lateralStrain);
+        ev.push_back(r.volumetricStrain);
+        q.push_back(r.deviatorPa / kPa);
+    }
+    json out = {
+        {"status", loop.done ? "ok" : "failed"},
+        {"reason", loop.reason},
+        {"peak_fraction", loop.peakFraction},
+        {"peak_q_kPa", loop.peakDeviatorPa / kPa},
+        {"steps", loop.steps},
+        {"curve",
+         {{"axial_strain", e1}, {"lateral_strain", e3}, {"volumetric_strain", ev}, {"q_kPa", q}}},
+        {"bottom_index", loop.bottom}};
+    if (!loop.done) return out;
+    std::vector<double> qPa(q.size());
+    for (std::size_t k = 0; k < q.size(); ++k)
+        qPa[k] = q[k] * kPa;
+    const auto e = opt::unloadReloadElasticity(e1, ev, qPa, loop.bottom, planeStrain);
+    out["top_q_kPa"] = q.front();
+    out["bottom_q_kPa"] = q[loop.bottom];
+    out["loading_slope_MPa"] = finite(e.loadingSlopePa / MPa);
+    out["volumetric_slope"] = finite(e.volumetricSlope);
+    out["E_ur_MPa"] = e.ok ? finite(e.youngModulusPa / MPa) : json(nullptr);
+    out["poisson_ratio"] = e.ok ? finite(e.poissonRatio) : json(nullptr);
+    if (!e.ok) out["message"] = e.message;
+    return out;
+}
+
 struct StageReading {
     bool ok = false;
     double confiningPa = 0, peakPa = 0, residualPa = 0, initialModulusPa = 0;
@@ -101,15 +145,32 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
           {"unbalanced_force", unb},
           {"inertial_number", inertial}}},
     };
-    // Raw peak, whatever the fits do.
-    std::size_t top = 0;
-    for (std::size_t k = 0; k < q.size(); ++k)
-        if (q[k] > q[top]) top = k;
-    if (!q.empty() && s3[top] > 0 && s1[top] >= s3[top])
-        out["measured_peak"] = {
-            {"q_kPa", q[top]},
-            {"axial_strain", e1[top]},
-            {"friction_angle_deg", opt::mobilisedFrictionAngleDeg(s1[top], s3[top])}};
+    // The measured peak, whatever the fits do: of σ1/σ3 with σ3 as the walls measure it (the
+    // servo holds it within its tolerance, not exactly at σ_c), lightly smoothed.
+    const auto measured = opt::measuredPeakFriction(e1, s1, s3, kMeasuredPeakHalfWindow);
+    if (measured.ok)
+        out["measured_peak"] = {{"q_kPa", q[measured.index]},
+                                {"axial_strain", measured.axialStrain},
+                                {"stress_ratio", measured.stressRatio},
+                                {"friction_angle_deg", measured.frictionDeg},
+                                {"from",
+                                 "largest sigma1/sigma3 of the records, each the mean of the "
+                                 "records within +-0.25 % axial strain"}};
+    json definitions = {
+        {"friction_deg",
+         {{"measured_peak", measured.ok ? json(measured.frictionDeg) : json(nullptr)},
+          {"fitted_peak", nullptr},
+          {"residual", nullptr}}},
+        {"poisson", {{"initial", nullptr}, {"secant50", nullptr}, {"unload_reload", nullptr}}},
+        {"E_MPa", {{"initial", nullptr}, {"E50", nullptr}, {"E_ur", nullptr}}}};
+    if (stage.unloadReload) {
+        const auto loop = unloadReloadReport(*stage.unloadReload, planeStrain);
+        definitions["poisson"]["unload_reload"] = loop.value("poisson_ratio", json());
+        definitions["E_MPa"]["E_ur"] = loop.value("E_ur_MPa", json());
+        out["unload_reload"] = loop;
+    }
+    definitions["note"] = kDefinitionsNote;
+    out["definitions"] = definitions;
     if (stage.curve.size() < 6 || e1.back() <= 0) {
         out["interpretation_note"] = "too few points on the curve to fit the models";
         return out;
@@ -143,6 +204,8 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
          "to 30 % of the peak; the fitted models' own initial tangents are under fits"}};
     if (deviator.quality.ok && f.peakDeviatorPa > 0) {
         const auto friction = opt::mobilisedFriction(f, sigma3);
+        out["definitions"]["friction_deg"]["fitted_peak"] = friction.peakDeg;
+        out["definitions"]["friction_deg"]["residual"] = friction.residualDeg;
         out["peak"] = {{"q_kPa", f.peakDeviatorPa / kPa},
                        {"axial_strain", f.strainAtPeak},
                        {"friction_angle_deg", friction.peakDeg},
@@ -167,6 +230,21 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
     out["dilates"] = volumetric.quality.ok && v.dilates;
     out["dilatancy_angle_deg"] =
         volumetric.quality.ok ? json(v.dilates ? v.dilatancyAngleDeg : 0.0) : json(nullptr);
+    // ν_50: the volumetric secant at the strain of half the (fitted) peak, where E50 is read.
+    if (deviator.quality.ok && f.peakDeviatorPa > 0) {
+        const double slope50 = opt::secantSlope(e1, ev, f.strainAtHalfPeak);
+        const double poisson50 = planeStrain ? opt::poissonRatioFromPlaneStrainSlope(slope50)
+                                             : opt::poissonRatioFromTriaxialSlope(slope50);
+        const bool ok50 = poisson50 > -1 && poisson50 < 0.5;
+        out["definitions"]["poisson"]["secant50"] = ok50 ? json(poisson50) : json(nullptr);
+        out["secant50"] = {{"axial_strain", f.strainAtHalfPeak},
+                           {"volumetric_slope", finite(slope50)},
+                           {"poisson_ratio", ok50 ? json(poisson50) : json(nullptr)}};
+        const double nu = ok50 ? poisson50 : NAN;
+        out["definitions"]["E_MPa"]["E50"] =
+            finite(f.secantModulus50Pa * (planeStrain ? 1 - nu * nu : 1.0) / MPa);
+    }
+    if (initialOk) out["definitions"]["poisson"]["initial"] = finite(poisson);
     if (initialOk) {
         json elasticity;
         if (planeStrain) {
@@ -174,6 +252,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
                 opt::elasticityFromBiaxialSlopes(initialModulus, -poisson / (1 - poisson));
             const double e50 =
                 deviator.quality.ok ? f.secantModulus50Pa * (1 - poisson * poisson) : NAN;
+            out["definitions"]["E_MPa"]["initial"] = finite(soil.youngModulusPa / MPa);
             elasticity = {{"young_modulus_MPa", finite(soil.youngModulusPa / MPa)},
                           {"young_modulus_50_MPa", finite(e50 / MPa)},
                           {"poisson_ratio", finite(soil.poissonRatio)},
@@ -188,6 +267,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
                            "slope (1 - 2 nu)/(1 - nu) of the volumetric curve"}};
             if (!soil.ok) elasticity["message"] = soil.message;
         } else {
+            out["definitions"]["E_MPa"]["initial"] = initialModulus / MPa;
             elasticity = {{"young_modulus_MPa", initialModulus / MPa},
                           {"young_modulus_50_MPa",
                            deviator.quality.ok ? finite(f.secantModulus50Pa / MPa) : json()},

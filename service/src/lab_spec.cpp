@@ -112,6 +112,8 @@ void readShear(const CanonicalSpec& c, const lab::TestConditions& conditions, La
     s.inertialNumberMax = c.number("/inertial_number_max");
     s.gravity = c.at("/gravity").get<bool>();
     s.recordEvery = c.number("/record_every_strain");
+    if (const double loop = c.number("/unload_reload_at_peak_fraction"); loop > 0)
+        s.unloadReloadAtPeakFraction = loop;
     const Range upToTheEnd{0, s.axialStrainMax, true, false};
     if (!upToTheEnd.contains(s.recordEvery))
         throw outOfRange("/record_every_strain", s.recordEvery, upToTheEnd);

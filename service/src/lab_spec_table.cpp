@@ -269,6 +269,13 @@ SpecTable makeLabSpecTable() {
          .range = above(0, 0.6),
          .where = shearTests,
          .doc = "axial strain between records of the curve (at most axial_strain_max)"},
+        {.pointer = "/unload_reload_at_peak_fraction",
+         .fallback = 0.5,
+         .range = fromBelow(0, 1),
+         .where = shearTests,
+         .doc = "top of an unload-reload loop (to half that q and back, for E_ur and nu_ur) as a "
+                "fraction of the peak q, run on a copy of the isotropic state so the monotonic "
+                "curve is unchanged; 0: no loop (saves about a fifth of the shear's time)"},
 
         {.pointer = "/stages_kPa",
          .type = numberList,

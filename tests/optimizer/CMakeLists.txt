@@ -5,6 +5,7 @@ add_executable(optimizer_tests
   calibration_uncertainty_test.cpp
   compression_indices_test.cpp
   correlations_test.cpp
+  definitions_test.cpp
   design_test.cpp
   deviator_fit_test.cpp
   dilatancy_test.cpp

@@ -1,6 +1,7 @@
 #include "graincal/engine/lab/shear_test.hpp"
 
 #include "graincal/engine/lab/sample.hpp"
+#include "unload_reload_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,10 @@ void ShearTestSpec::validate() const {
     for (const double s : snapshotStrains)
         if (!(s >= 0 && s <= axialStrainMax))
             throw InvalidParameter("snapshots_at_strain", "[0, axial_strain_max]", s);
+    if (unloadReloadAtPeakFraction &&
+        !(*unloadReloadAtPeakFraction > 0 && *unloadReloadAtPeakFraction < 1))
+        throw InvalidParameter("unload_reload_at_peak_fraction", "(0, 1)",
+                               *unloadReloadAtPeakFraction);
 }
 
 namespace {
@@ -80,6 +85,8 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     const auto isotropic = sim.summary();
     stage.isotropicPorosity = sim.porosity();
     stage.isotropicCoordinationNumber = isotropic.coordinationNumber;
+    std::optional<Sample<D>> loopStart;
+    if (spec.unloadReloadAtPeakFraction) loopStart.emplace(sample);
 
     // 2. Shear at a constant axial strain rate.
     const double rate =
@@ -190,6 +197,20 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     }
     stage.shearSteps = sim.steps() - shearStart;
     stage.timeStep = sim.timeStep();
+    if (loopStart && !sim.failed()) {
+        double peak = 0.0;
+        for (const auto& r : stage.curve)
+            peak = std::max(peak, r.deviatorPa);
+        std::ostringstream loopPhase;
+        loopPhase << "unload-reload " << kPa << " kPa";
+        control.report({loopPhase.str(), startFraction + fractionSpan});
+        stage.unloadReload =
+            runUnloadReloadLoop(std::move(*loopStart),
+                                {*spec.unloadReloadAtPeakFraction, peak, rate, spec.axialStrainMax,
+                                 spec.gravity, meanDiameter, density},
+                                control);
+        if (control.stopRequested()) sim.fail(FailureKind::Cancelled, "cancelled on request");
+    }
     if (sim.failed()) {
         stage.ok = false;
         std::ostringstream out;

@@ -10,6 +10,8 @@
 //    with a cold cache (a new store), then again with the warm one.
 //  - --recovery: calibrations to targets made by one DEM test at known parameters
 //    (recovery_bench.cpp).
+//  - --scatter: each target quantity's scatter between packings under each definition
+//    (scatter_bench.cpp).
 // It prints figures and asserts nothing about speed.
 #include "commands.hpp"
 #include "graincal/db/store.hpp"
@@ -22,6 +24,7 @@
 #include "packing_source.hpp"
 #include "progress_printer.hpp"
 #include "recovery_bench.hpp"
+#include "scatter_bench.hpp"
 
 #include <sys/resource.h>
 
@@ -46,6 +49,10 @@ struct BenchOptions {
     bool quasiStatic = false;
     bool calibration = false;
     bool recovery = false;
+    bool scatter = false;
+    int seeds = 4;
+    std::string points = "30/800,45/800,60/3000";
+    int workers = 1;
     std::int64_t steps = 20000;
     std::int64_t warmup = 2000;
     std::string only;
@@ -257,6 +264,10 @@ int bench(const BenchOptions& options) {
         out["calibration"] = calibrationBench(options);
     } else if (options.recovery) {
         out["recovery"] = recoveryBench(options.json);
+    } else if (options.scatter) {
+        out["scatter"] = scatterBench(
+            {options.seeds, parseScatterPoints(options.points), options.workers, options.json},
+            store.get());
     } else if (options.quasiStatic) {
         for (const double inertial : {1e-3, 1e-4}) {
             const json spec = {{"test", "biaxial"},
@@ -312,6 +323,17 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--recovery", options->recovery,
                       "Calibrate from cold stores to targets made by one DEM test at six known "
                       "(phi_mu, E_p); is each truth inside its 90 % interval?");
+    command->add_flag("--scatter", options->scatter,
+                      "Scatter between packings (seeds) of each target quantity under each "
+                      "definition, at study size");
+    command->add_option("--seeds", options->seeds, "--scatter: packings per point")
+        ->check(CLI::Range(2, 100))
+        ->capture_default_str();
+    command->add_option("--points", options->points, "--scatter: phi_deg/E_MPa, comma separated")
+        ->capture_default_str();
+    command->add_option("--workers", options->workers, "--scatter: runs at a time")
+        ->check(CLI::Range(1, 64))
+        ->capture_default_str();
     command->add_option("--steps", options->steps, "Timed steps")->capture_default_str();
     command->add_option("--warmup", options->warmup, "Steps before timing")->capture_default_str();
     command->add_option("--only", options->only, "plane_strain or 3d")

@@ -75,6 +75,37 @@ TEST(Biaxial, DenseSampleDilatesAndStiffnessGrowsWithConfiningStress) {
     EXPECT_GT(r["janbu"]["n"].get<double>(), 0.0);
 }
 
+TEST(Biaxial, AnUnloadReloadLoopIsStifferThanTheSecantAndLeavesTheMonotonicCurveAsItWas) {
+    json spec = {{"test", "biaxial"},
+                 {"material", {{"friction_deg", 30}}},
+                 {"sample", smallSample()},
+                 {"confining_kPa", {100}},
+                 {"axial_strain_max", 0.05}};
+    const json looped = runLab(canonicalLabSpec(spec), cachedPackings());
+    spec["unload_reload_at_peak_fraction"] = 0;
+    const json plain = runLab(canonicalLabSpec(spec), cachedPackings());
+    ASSERT_EQ(looped["status"], "ok") << looped["reason"];
+    ASSERT_EQ(plain["status"], "ok") << plain["reason"];
+    const auto& stage = looped["stages"][0];
+    // A branch from the isotropic state: the monotonic curve is the same, record for record.
+    EXPECT_EQ(stage["curve"], plain["stages"][0]["curve"]);
+    EXPECT_FALSE(plain["stages"][0].contains("unload_reload"));
+    const auto& loop = stage["unload_reload"];
+    ASSERT_EQ(loop["status"], "ok") << loop["reason"];
+    // Its top at half the peak (caught within a few steps), its bottom at half the top.
+    const double peak = loop["peak_q_kPa"], top = loop["top_q_kPa"], bottom = loop["bottom_q_kPa"];
+    EXPECT_GE(top, 0.5 * peak);
+    EXPECT_LT(top, 0.6 * peak);
+    EXPECT_LE(bottom, 0.5 * top);
+    EXPECT_GT(bottom, 0.3 * top);
+    // Unloading is nearly elastic; the secant to half the peak holds the plastic strain too.
+    const auto& d = stage["definitions"];
+    EXPECT_GT(d["E_MPa"]["E_ur"].get<double>(), 1.2 * d["E_MPa"]["E50"].get<double>());
+    const double nuUr = d["poisson"]["unload_reload"];
+    EXPECT_GT(nuUr, 0.0);
+    EXPECT_LT(nuUr, 0.5);
+}
+
 TEST(Biaxial, NoGrainEscapesAt500kPa) {
     const auto r = biaxial(30, {500}, 0.05);
     EXPECT_EQ(r["stages"][0]["status"], "ok") << r["stages"][0]["reason"];

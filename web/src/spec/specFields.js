@@ -309,6 +309,7 @@ export const LEFT_TO_THE_SERVER = Object.freeze([
   "/numerics/max_steps_per_stage",
   "/numerics/servo_inertial_number",
   "/record_every_strain",
+  "/unload_reload_at_peak_fraction",
 ]);
 
 /** Grading cells are named like the spec's array elements, so error pointers reach them. */

@@ -92,6 +92,9 @@ class Simulation {
     ~Simulation();
     Simulation(Simulation&&) noexcept;
     Simulation& operator=(Simulation&&) noexcept;
+    /// A deep copy: the same state, contacts and history, so that a test can branch from a
+    /// state (e.g. an unload–reload loop from the isotropic state) and run on independently.
+    Simulation(const Simulation& other);
 
     // --- set-up --------------------------------------------------------------------------
     /// Validates the material; returns its id.

@@ -18,6 +18,7 @@
 //   oedometer.hpp                              all of an oedometer record: indices, σ_p, E_oed,
 //       Janbu on E_oed, K0, soft-grain flags (soft_grains.hpp).
 //   plane_strain_elasticity.hpp                  E, ν from E_biax, dε_x/dε_y and E_oed.
+//   unload_reload.hpp                            E_ur, ν_ur from an unload–reload loop's chord.
 //   fit_quality.hpp, linear_regression.hpp       R², the parsimony rule, straight lines.
 //
 // Units: SI throughout — stresses and moduli in Pa, strains dimensionless (0.01 = 1 %). Angles
@@ -56,5 +57,6 @@
 #include "graincal/optimizer/pacheco_silva.hpp"
 #include "graincal/optimizer/plane_strain_elasticity.hpp"
 #include "graincal/optimizer/soft_grains.hpp"
+#include "graincal/optimizer/unload_reload.hpp"
 #include "graincal/optimizer/volumetric_fit.hpp"
 #include "graincal/optimizer/volumetric_model.hpp"

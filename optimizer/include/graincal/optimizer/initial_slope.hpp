@@ -23,6 +23,11 @@ struct InitialSlope {
 /// exactly); with one, the secant. Throws std::invalid_argument when the arrays differ in length.
 InitialSlope initialSlope(std::span<const double> x, std::span<const double> y, double xMax);
 
+/// The secant y(at) / at, y interpolated linearly between the points around `at` (x increasing
+/// there): e.g. ε_v/ε_1 at the strain of half the peak, whence the secant ν_50. NaN when `at` ≤ 0
+/// or outside the points. Throws std::invalid_argument when the arrays differ in length.
+double secantSlope(std::span<const double> x, std::span<const double> y, double at);
+
 /// The x up to which a rising curve stays within `fraction` of its largest y (before that peak).
 double strainAtFractionOfPeak(std::span<const double> x, std::span<const double> y,
                               double fraction);

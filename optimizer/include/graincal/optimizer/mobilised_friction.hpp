@@ -7,6 +7,9 @@
 
 #include "graincal/optimizer/deviator_fit.hpp"
 
+#include <cstddef>
+#include <span>
+
 namespace graincal::optimizer {
 
 /// φ_mob in degrees. Throws std::invalid_argument unless σ3 > 0 and σ1 ≥ σ3.
@@ -21,6 +24,23 @@ struct MobilisedFriction {
     /// From the fitted curve's deviator at the largest tested strain.
     double residualDeg = 0.0;
 };
+
+/// The measured peak: the largest σ1/σ3 of the recorded curve, σ1 and σ3 as measured on the walls,
+/// lightly smoothed — each record's ratio replaced by the mean of the ratios of the records
+/// within ±halfWindow of its axial strain (a centred running mean, so that one record caught in
+/// a stick–slip jump does not make the peak).
+struct MeasuredPeak {
+    bool ok = false;           ///< some record had σ3 > 0 and σ1 ≥ σ3
+    double frictionDeg = 0.0;  ///< asin((R − 1)/(R + 1)) of the smoothed ratio R
+    double stressRatio = 0.0;  ///< R, smoothed
+    double axialStrain = 0.0;
+    std::size_t index = 0;  ///< of the record
+};
+
+/// Throws std::invalid_argument when the arrays differ in length or halfWindow < 0.
+MeasuredPeak measuredPeakFriction(std::span<const double> axialStrain,
+                                  std::span<const double> sigma1Pa,
+                                  std::span<const double> sigma3Pa, double halfWindow);
 
 /// Peak and residual mobilised friction of one test at confining stress σ3 = `confiningPa`.
 MobilisedFriction mobilisedFriction(const DeviatorCurveFeatures& features, double confiningPa);

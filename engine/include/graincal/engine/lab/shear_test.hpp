@@ -12,6 +12,11 @@
 // axial strain: the initial modulus is read in the first strains, where at the full rate the
 // first stress wave would not yet have crossed the sample. Each confining stress starts from the
 // same packing.
+// 3. Unload–reload loop (when unloadReloadAtPeakFraction is set; PLAXIS's Hardening Soil E_ur and
+//    ν_ur): from a copy of the isotropic state, sheared again at the same rate until q reaches
+//    that fraction of the monotonic curve's largest q (A), unloaded at a tenth of the rate to half
+//    that q (B) and reloaded to it (C). A branch, so the monotonic curve is the same with or
+//    without it; its strains are from the same isotropic state.
 // Strains are compression positive: axial ε1 = 1 − H/H0, lateral ε3 = 1 − W/W0 (3D: mean of
 // both lateral axes), volumetric εv = 1 − V/V0 (areas in plane strain).
 
@@ -36,6 +41,8 @@ struct ShearTestSpec {
     bool gravity = true;
     double recordEvery = 0.0025;          ///< axial strain between two records
     std::vector<double> snapshotStrains;  ///< axial strains at which to take snapshots
+    /// The loop's top as a fraction of the peak q, in (0, 1); unset: no loop.
+    std::optional<double> unloadReloadAtPeakFraction;
 
     void validate() const;
 };
@@ -54,6 +61,18 @@ struct ShearRecord {
     double kineticElasticRatio = 0.0;
 };
 
+/// The unload–reload loop of a shear stage: curve.front() is its top A (unloading starts),
+/// curve[bottom] its bottom B (reloading starts), curve.back() the reload's return to q_A (C).
+struct UnloadReloadLoop {
+    bool done = false;
+    std::string reason;  ///< why not done
+    double peakFraction = 0.0;
+    double peakDeviatorPa = 0.0;  ///< the monotonic curve's largest recorded q
+    std::vector<ShearRecord> curve;
+    std::size_t bottom = 0;
+    std::int64_t steps = 0;  ///< all of the branch's, its reloading to A included
+};
+
 struct ShearStage {
     double confiningPa = 0.0;
     bool ok = true;
@@ -67,6 +86,7 @@ struct ShearStage {
     std::int64_t shearSteps = 0;
     double timeStep = 0.0;  ///< at the end of the shear
     std::vector<ShearRecord> curve;
+    std::optional<UnloadReloadLoop> unloadReload;
 };
 
 struct ShearTestResult {

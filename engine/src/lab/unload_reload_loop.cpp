@@ -1,0 +1,130 @@
+#include "unload_reload_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace graincal::lab {
+
+template <int D>
+UnloadReloadLoop runUnloadReloadLoop(Sample<D> sample, const UnloadReloadPlan& plan,
+                                     const RunControl& control) {
+    using Vec = typename Space<D>::Vec;
+    constexpr int axial = D - 1;
+    auto& sim = sample.sim;
+    UnloadReloadLoop loop;
+    loop.peakFraction = plan.peakFraction;
+    loop.peakDeviatorPa = plan.peakDeviatorPa;
+    const double top = plan.peakFraction * plan.peakDeviatorPa, bottom = 0.5 * top;
+    const double height0 = sim.extent(axial);
+    std::array<double, D> extent0{};
+    for (int a = 0; a < D; ++a)
+        extent0[a] = sim.extent(a);
+    auto volume = [&] {
+        double v = 1.0;
+        for (int a = 0; a < D; ++a)
+            v *= sim.extent(a);
+        return v;
+    };
+    const double volume0 = volume();
+    if (plan.gravity) {
+        Vec g = Vec::Zero();
+        g[axial] = -9.81;
+        sim.setGravity(g);
+    }
+    auto strain = [&] { return 1.0 - sim.extent(axial) / height0; };
+    auto sigma3 = [&] {
+        double s = 0.0;
+        for (int a = 0; a < axial; ++a)
+            s += sample.stress(a);
+        return s / axial;
+    };
+    auto deviator = [&] { return sample.stress(axial) - sigma3(); };
+    // rate > 0 compresses. The monotonic shear's ramp up to A, so that A is reached as there;
+    // the loop itself at a tenth of the rate: a reversal at full speed sends a stress wave
+    // through the sample, and the loop's strains are a few hundredths of a percent.
+    auto drive = [&](double rate) {
+        sim.setWallVelocity(sample.lower[axial], 0.5 * rate * height0);
+        sim.setWallVelocity(sample.upper[axial], -0.5 * rate * height0);
+    };
+    const double slow = 0.1 * plan.strainRate;
+    auto record = [&](double rate) {
+        const auto state = sim.summary();
+        ShearRecord r;
+        r.axialStrain = strain();
+        double lateral = 0.0;
+        for (int a = 0; a < axial; ++a)
+            lateral += 1.0 - sim.extent(a) / extent0[a];
+        r.lateralStrain = lateral / axial;
+        r.sigma3Pa = sigma3();
+        r.sigma1Pa = sample.stress(axial);
+        r.deviatorPa = r.sigma1Pa - r.sigma3Pa;
+        r.volumetricStrain = 1.0 - volume() / volume0;
+        r.porosity = sim.porosity();
+        r.coordinationNumber = state.coordinationNumber;
+        r.unbalancedForce = state.unbalancedForce;
+        const double mean = (r.sigma1Pa + (D - 1) * r.sigma3Pa) / D;
+        r.inertialNumber =
+            std::abs(rate) * plan.meanDiameter * std::sqrt(plan.density / std::max(mean, 1e-9));
+        const double elastic = sim.elasticEnergy();
+        r.kineticElasticRatio = elastic > 0 ? state.kineticEnergy / elastic : 0.0;
+        loop.curve.push_back(r);
+    };
+    const std::int64_t start = sim.steps();
+    auto stopped = [&] { return sim.failed() || cancelIfRequested(sim, control); };
+    // Short chunks: q must be caught near its goal, and the loop is a few thousand steps.
+    constexpr std::int64_t chunk = 50;
+    constexpr int recordEvery = 4;  // chunks
+
+    // 1. To A, as the monotonic shear went.
+    while (deviator() < top && !stopped()) {
+        if (strain() >= plan.axialStrainMax) {
+            std::ostringstream out;
+            out << "q did not reach " << top * 1e-3 << " kPa before axial strain "
+                << plan.axialStrainMax << " on the loop's branch";
+            loop.reason = out.str();
+            break;
+        }
+        drive(plan.strainRate * std::clamp(strain() / 0.01, 0.1, 1.0));
+        sim.run(chunk);
+    }
+    // 2. Down to B, 3. back up to A. Each branch must end within 1 % axial strain: an elastic
+    // branch takes a few hundredths of a percent.
+    auto branch = [&](double rate, auto arrived) {
+        const double from = strain();
+        for (int k = 0; !arrived() && !stopped(); ++k) {
+            if (std::abs(strain() - from) > 0.01) {
+                loop.reason = rate < 0 ? "the loop did not unload to half its top within 1 % "
+                                         "axial strain"
+                                       : "the loop did not reload to its top within 1 % "
+                                         "axial strain";
+                return false;
+            }
+            if (k % recordEvery == 0 && k > 0) record(rate);
+            drive(rate);
+            sim.run(chunk);
+        }
+        return !sim.failed();
+    };
+    if (loop.reason.empty() && !sim.failed()) {
+        record(slow);
+        if (branch(-slow, [&] { return deviator() <= bottom; })) {
+            loop.bottom = loop.curve.size();
+            record(-slow);
+            if (branch(slow, [&] { return deviator() >= top; })) {
+                record(slow);
+                loop.done = true;
+            }
+        }
+    }
+    if (sim.failed()) loop.reason = "the loop's branch failed: " + sim.failure()->message;
+    loop.steps = sim.steps() - start;
+    return loop;
+}
+
+template UnloadReloadLoop runUnloadReloadLoop<2>(Sample<2>, const UnloadReloadPlan&,
+                                                 const RunControl&);
+template UnloadReloadLoop runUnloadReloadLoop<3>(Sample<3>, const UnloadReloadPlan&,
+                                                 const RunControl&);
+
+}  // namespace graincal::lab

@@ -1,0 +1,34 @@
+#pragma once
+// graincal bench --scatter (scatter_bench.cpp): the scatter between packings of each quantity a
+// calibration can target, under each of its definitions.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace graincal::db {
+class Store;
+}
+
+namespace graincal::cli {
+
+struct ScatterPoint {
+    double frictionDeg;
+    double modulusMPa;
+};
+
+struct ScatterOptions {
+    int seeds = 4;
+    std::vector<ScatterPoint> points{{30, 800}, {45, 800}, {60, 3000}};
+    int workers = 1;
+    bool quiet = false;
+};
+
+/// "30/800,45/800" → the points; throws std::invalid_argument on anything else.
+std::vector<ScatterPoint> parseScatterPoints(const std::string& text);
+
+/// Runs every point on seeds 1..N (packings cached in `store` when there is one).
+nlohmann::json scatterBench(const ScatterOptions& options, db::Store* store);
+
+}  // namespace graincal::cli
