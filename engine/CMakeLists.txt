@@ -16,4 +16,3 @@ add_library(graincal_engine STATIC
 target_include_directories(graincal_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(graincal_engine PUBLIC Eigen3::Eigen)
-target_compile_definitions(graincal_engine PUBLIC GRAINCAL_ENGINE_VERSION="${PROJECT_VERSION}")

@@ -6,15 +6,16 @@
 namespace graincal::db {
 namespace {
 
-// The most recent run with exactly this spec, engine version and kind among those the
-// condition admits; the hash only selects the candidates through the index.
+// The most recent run with exactly this spec, both versions and kind among those the condition
+// admits; the hash only selects the candidates through the index.
 std::optional<RunRecord> findMatchingRun(sqlite::Connection& connection, const RunRequest& request,
                                          std::string_view specHash, const std::string& sql) {
     sqlite::Statement statement(connection, sql);
     statement.bindText(1, specHash)
         .bindText(2, request.engineVersion)
         .bindText(3, request.kind)
-        .bindText(4, request.specJson);
+        .bindText(4, request.specJson)
+        .bindText(5, request.interpretationVersion);
     if (!statement.step()) return std::nullopt;
     return readRun(statement);
 }
@@ -24,7 +25,8 @@ std::optional<RunRecord> findActiveRun(sqlite::Connection& connection, const Run
     // A run whose cancellation was requested is about to stop; a new request does not join it.
     static const std::string sql = selectRuns(
         "WHERE spec_hash = ?1 AND engine_version = ?2 AND kind = ?3 AND spec_json = ?4 "
-        "AND status IN ('queued', 'running') AND cancel_requested = 0 "
+        "AND interpretation_version = ?5 AND status IN ('queued', 'running') AND cancel_requested "
+        "= 0 "
         "ORDER BY id DESC LIMIT 1");
     return findMatchingRun(connection, request, specHash, sql);
 }
@@ -32,15 +34,16 @@ std::optional<RunRecord> findActiveRun(sqlite::Connection& connection, const Run
 RunRecord insertQueuedRun(sqlite::Connection& connection, const RunRequest& request,
                           std::string_view specHash) {
     static const std::string sql =
-        "INSERT INTO runs (spec_json, spec_hash, engine_version, kind, status, created_at) "
-        "VALUES (?1, ?2, ?3, ?4, 'queued', ?5) RETURNING " +
+        "INSERT INTO runs (spec_json, spec_hash, engine_version, kind, status, created_at, "
+        "interpretation_version) VALUES (?1, ?2, ?3, ?4, 'queued', ?5, ?6) RETURNING " +
         std::string(kRunColumns);
     sqlite::Statement statement(connection, sql);
     statement.bindText(1, request.specJson)
         .bindText(2, specHash)
         .bindText(3, request.engineVersion)
         .bindText(4, request.kind)
-        .bindInteger(5, nowMs());
+        .bindInteger(5, nowMs())
+        .bindText(6, request.interpretationVersion);
     if (!statement.step()) connection.fail("inserting a run");
     RunRecord run = readRun(statement);
     statement.run();
@@ -71,6 +74,7 @@ RunRecord readRun(const sqlite::Statement& statement) {
     run.wallSeconds = statement.optionalReal(13);
     run.resultJson = statement.optionalText(14);
     run.failureReason = statement.optionalText(15);
+    run.interpretationVersion = statement.text(16);
     return run;
 }
 
@@ -78,7 +82,7 @@ std::optional<RunRecord> findFinishedRun(sqlite::Connection& connection, const R
                                          std::string_view specHash) {
     static const std::string sql = selectRuns(
         "WHERE spec_hash = ?1 AND engine_version = ?2 AND kind = ?3 AND spec_json = ?4 "
-        "AND status = 'ok' ORDER BY id DESC LIMIT 1");
+        "AND interpretation_version = ?5 AND status = 'ok' ORDER BY id DESC LIMIT 1");
     return findMatchingRun(connection, request, specHash, sql);
 }
 

@@ -15,7 +15,8 @@ namespace graincal::db {
 // The columns readRun() reads, in order; for SELECT and RETURNING clauses.
 inline constexpr std::string_view kRunColumns =
     "id, spec_json, spec_hash, engine_version, kind, status, progress, phase, cancel_requested, "
-    "attempts, created_at, started_at, finished_at, wall_seconds, result_json, failure_reason";
+    "attempts, created_at, started_at, finished_at, wall_seconds, result_json, failure_reason, "
+    "interpretation_version";
 
 // "SELECT <run columns> FROM runs " followed by tail.
 std::string selectRuns(std::string_view tail);

@@ -116,9 +116,20 @@ CREATE TABLE calibrations (
 CREATE INDEX calibrations_by_status ON calibrations (status, id);
 )sql";
 
+// A run records the interpretation's version beside the engine's; the cache matches both. The
+// runs stored before have none: '0', which no interpretation has, so they stay in the store,
+// listed as stale, and are never served from the cache.
+constexpr const char* kInterpretationVersion = R"sql(
+ALTER TABLE runs ADD COLUMN interpretation_version TEXT NOT NULL DEFAULT '0'
+    CHECK (length(interpretation_version) > 0);
+DROP INDEX runs_by_spec;
+CREATE INDEX runs_by_spec ON runs (spec_hash, engine_version, interpretation_version);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "initial schema: packings, runs, curves, sweeps, correlations, calibrations",
      kInitialSchema},
+    {2, "runs record the interpretation version", kInterpretationVersion},
 };
 
 }  // namespace

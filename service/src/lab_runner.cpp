@@ -1,6 +1,8 @@
 #include "graincal/service/lab_runner.hpp"
 
 #include "graincal/db/store.hpp"
+#include "graincal/engine/version.hpp"
+#include "graincal/optimizer/interpretation_version.hpp"
 #include "lab_report.hpp"
 #include "lab_spec.hpp"
 #include "packing_source.hpp"
@@ -13,7 +15,11 @@ namespace graincal::service {
 using nlohmann::json;
 
 std::string engineVersion() {
-    return GRAINCAL_ENGINE_VERSION;
+    return kEngineVersion;
+}
+
+std::string interpretationVersion() {
+    return optimizer::kInterpretationVersion;
 }
 
 json canonicalLabSpec(const json& spec) {
@@ -65,6 +71,7 @@ json runLab(const json& spec, const LabHooks& hooks) {
     const ProgressReporter reporter(hooks, start);
     json result = {{"test", plan.test},
                    {"engine_version", engineVersion()},
+                   {"interpretation_version", interpretationVersion()},
                    {"spec", plan.canonical},
                    {"status", "ok"},
                    {"reason", ""}};

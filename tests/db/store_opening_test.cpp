@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "migrations.hpp"
 #include "store_test_support.hpp"
 
 namespace graincal::db::testing {
@@ -17,7 +18,7 @@ TEST_F(StoreOpening, FreshFileIsCreatedWithItsDirectoriesAndMigratedToTheLatestS
     Store store(path);
 
     EXPECT_TRUE(std::filesystem::exists(path));
-    EXPECT_EQ(store.diagnostics().schemaVersion, 1);
+    EXPECT_EQ(store.diagnostics().schemaVersion, static_cast<int>(schemaMigrations().size()));
     for (const std::string table : {"packings", "runs", "run_curves", "sweeps", "sweep_runs",
                                     "correlations", "calibrations"}) {
         EXPECT_EQ(querySqlite(path,
@@ -37,7 +38,7 @@ TEST_F(StoreOpening, ReopeningAnExistingFileKeepsItsDataAndVersion) {
     }
     Store reopened = openStore();
 
-    EXPECT_EQ(reopened.diagnostics().schemaVersion, 1);
+    EXPECT_EQ(reopened.diagnostics().schemaVersion, static_cast<int>(schemaMigrations().size()));
     const auto run = reopened.getRun(runId);
     ASSERT_TRUE(run);
     EXPECT_EQ(run->status, JobStatus::ok);

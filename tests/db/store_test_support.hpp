@@ -69,10 +69,11 @@ inline std::string querySqlite(const std::filesystem::path& path, const std::str
     return value;
 }
 
-inline RunRequest triaxialRun(int confiningPressureKpa, std::string engineVersion = "1.0.0") {
+inline RunRequest triaxialRun(int confiningPressureKpa, std::string engineVersion = "1.0.0",
+                              std::string interpretationVersion = "1") {
     return {R"({"confining_pressure_kPa":)" + std::to_string(confiningPressureKpa) +
                 R"(,"test":"triaxial"})",
-            std::move(engineVersion), "triaxial"};
+            std::move(engineVersion), "triaxial", std::move(interpretationVersion)};
 }
 
 inline RunOutcome okOutcome(std::string resultJson = R"({"peak_friction_angle_deg":34.5})") {

@@ -13,7 +13,7 @@ const std::string kInjection = "'; DROP TABLE runs; --";
 TEST_F(VerbatimText, SqlLookingRunFieldsRoundTripAndExecuteNothing) {
     Store store = openStore();
     const RunRequest request{R"({"name":"'; DROP TABLE runs; --","note":"\"quoted\" π ≈ 3.14"})",
-                             kInjection, kInjection};
+                             kInjection, kInjection, kInjection};
     const auto run = store.submitRun(request).run;
     store.claimNextRun();
     store.updateRunProgress(run.id, 5, kInjection);
@@ -27,6 +27,7 @@ TEST_F(VerbatimText, SqlLookingRunFieldsRoundTripAndExecuteNothing) {
     EXPECT_EQ(stored->specJson, request.specJson);
     EXPECT_EQ(stored->engineVersion, kInjection);
     EXPECT_EQ(stored->kind, kInjection);
+    EXPECT_EQ(stored->interpretationVersion, kInjection);
     EXPECT_EQ(stored->phase, kInjection);
     EXPECT_EQ(stored->failureReason, failure.failureReason);
     EXPECT_EQ(store.listRuns({std::nullopt, kInjection, {}}).total, 1);

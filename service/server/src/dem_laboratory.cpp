@@ -73,6 +73,10 @@ std::vector<optimizer::Measurement> DemLaboratory::known() {
     for (filter.paging.offset = 0;; filter.paging.offset += filter.paging.limit) {
         const auto page = store.listRuns(filter);
         for (const auto& listed : page.items) {
+            // Only what the current engine and interpretation would measure is known.
+            if (listed.engineVersion != broker_.laboratory().engineVersion ||
+                listed.interpretationVersion != broker_.laboratory().interpretationVersion)
+                continue;
             if (sampleKey(json::parse(listed.specJson)) != baseKey_) continue;
             const auto run = listed.resultJson ? listed : store.getRun(listed.id).value_or(listed);
             if (!run.resultJson) continue;

@@ -7,6 +7,7 @@ Laboratory serviceLaboratory() {
         .canonicalSpec = service::canonicalLabSpec,
         .testKind = service::testKind,
         .engineVersion = service::engineVersion(),
+        .interpretationVersion = service::interpretationVersion(),
         .run = [](const nlohmann::json& canonicalSpec,
                   const service::LabHooks& hooks) { return service::runLab(canonicalSpec, hooks); },
     };

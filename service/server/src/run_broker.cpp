@@ -36,8 +36,9 @@ std::vector<BrokeredRun> RunBroker::runAll(
     std::vector<bool> cached;
     for (const auto& spec : specs) {
         const auto canonical = laboratory_.canonicalSpec(spec);
-        const auto submission = store_.submitRun(
-            {canonical.dump(), laboratory_.engineVersion, laboratory_.testKind(canonical)});
+        const auto submission =
+            store_.submitRun({canonical.dump(), laboratory_.engineVersion,
+                              laboratory_.testKind(canonical), laboratory_.interpretationVersion});
         ids.push_back(submission.run.id);
         cached.push_back(submission.origin == db::RunOrigin::cached);
         if (submission.origin == db::RunOrigin::created) wake_();

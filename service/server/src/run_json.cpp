@@ -28,7 +28,7 @@ std::string formatTimestamp(std::int64_t unixMilliseconds) {
     return text;
 }
 
-nlohmann::json runToJson(const db::RunRecord& run, RunView view) {
+nlohmann::json runToJson(const db::RunRecord& run, RunView view, const Laboratory& current) {
     nlohmann::json json = {
         {"id", run.id},
         {"kind", run.kind},
@@ -38,6 +38,9 @@ nlohmann::json runToJson(const db::RunRecord& run, RunView view) {
         {"cancel_requested", run.cancelRequested},
         {"attempts", run.attempts},
         {"engine_version", run.engineVersion},
+        {"interpretation_version", run.interpretationVersion},
+        {"stale", run.engineVersion != current.engineVersion ||
+                      run.interpretationVersion != current.interpretationVersion},
         {"created_at", formatTimestamp(run.createdAtMs)},
         {"started_at", optionalTimestamp(run.startedAtMs)},
         {"finished_at", optionalTimestamp(run.finishedAtMs)},

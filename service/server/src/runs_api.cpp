@@ -22,7 +22,8 @@ db::RunRequest toRunRequest(const Laboratory& laboratory, const nlohmann::json& 
         const nlohmann::json canonical = laboratory.canonicalSpec(spec);
         return {.specJson = canonical.dump(),
                 .engineVersion = laboratory.engineVersion,
-                .kind = laboratory.testKind(canonical)};
+                .kind = laboratory.testKind(canonical),
+                .interpretationVersion = laboratory.interpretationVersion};
     } catch (const service::SpecError& error) {
         throw ApiError(400, error.what(), error.field());
     } catch (const nlohmann::json::exception& error) {
@@ -55,6 +56,10 @@ void RunsApi::addRoutes(Router& router) {
                [this](const auto&, auto& response, const PathParameters& parameters) {
                    show(response, parseId(parameters[0], "run"));
                });
+    router.add("POST", "/api/runs/{id}/rerun",
+               [this](const auto& request, auto& response, const PathParameters& parameters) {
+                   rerun(request, response, parseId(parameters[0], "run"));
+               });
     router.add("DELETE", "/api/runs/{id}",
                [this](const auto&, auto& response, const PathParameters& parameters) {
                    cancel(response, parseId(parameters[0], "run"));
@@ -65,16 +70,28 @@ void RunsApi::submit(const httplib::Request& request, httplib::Response& respons
     // The body first: a form-encoded one would otherwise reach us as query parameters.
     const nlohmann::json spec = parseJsonObjectBody(request);
     checkQueryParameters(request, {});
-    const db::RunRequest runRequest = toRunRequest(laboratory_, spec);
+    answer(response, toRunRequest(laboratory_, spec));
+}
+
+// The stored spec, made canonical again by the current laboratory: what it would run today.
+void RunsApi::rerun(const httplib::Request& request, httplib::Response& response,
+                    std::int64_t runId) {
+    checkQueryParameters(request, {});
+    const std::optional<db::RunRecord> run = store_.getRun(runId);
+    if (!run) throw ApiError(404, "no run " + std::to_string(runId));
+    answer(response, toRunRequest(laboratory_, nlohmann::json::parse(run->specJson)));
+}
+
+void RunsApi::answer(httplib::Response& response, const db::RunRequest& runRequest) {
     // A cached run is answered even when the queue is full: it costs nothing to run.
     if (std::optional<db::RunRecord> cached = store_.findCachedRun(runRequest)) {
-        sendJson(response, 200, runToJson(*cached, RunView::full));
+        sendJson(response, 200, runToJson(*cached, RunView::full, laboratory_));
         return;
     }
     const db::RunSubmission submission =
         admission_.admit([&] { return store_.submitRun(runRequest); });
     if (submission.origin == db::RunOrigin::cached) {
-        sendJson(response, 200, runToJson(submission.run, RunView::full));
+        sendJson(response, 200, runToJson(submission.run, RunView::full, laboratory_));
         return;
     }
     if (submission.origin == db::RunOrigin::created) workers_.wake();
@@ -85,7 +102,7 @@ void RunsApi::submit(const httplib::Request& request, httplib::Response& respons
 void RunsApi::show(httplib::Response& response, std::int64_t runId) {
     const std::optional<db::RunRecord> run = store_.getRun(runId);
     if (!run) throw ApiError(404, "no run " + std::to_string(runId));
-    sendJson(response, 200, runToJson(*run, RunView::full));
+    sendJson(response, 200, runToJson(*run, RunView::full, laboratory_));
 }
 
 void RunsApi::list(const httplib::Request& request, httplib::Response& response) {
@@ -108,7 +125,7 @@ void RunsApi::list(const httplib::Request& request, httplib::Response& response)
     const db::Page<db::RunRecord> page = store_.listRuns(filter);
     nlohmann::json items = nlohmann::json::array();
     for (const db::RunRecord& run : page.items)
-        items.push_back(runToJson(run, RunView::summary));
+        items.push_back(runToJson(run, RunView::summary, laboratory_));
     sendJson(response, 200,
              {{"items", std::move(items)},
               {"total", page.total},

@@ -1,6 +1,7 @@
 #pragma once
 // /api/runs: submit a lab spec (answered from the cache when it has run before), follow a run,
-// list runs, cancel one. Submissions are admitted under the queue limit (run_admission.hpp).
+// list runs, cancel one, run again a stale one (made by an older engine or interpretation) under
+// the current versions. Submissions are admitted under the queue limit (run_admission.hpp).
 
 #include <cstdint>
 
@@ -20,6 +21,8 @@ class RunsApi {
 
   private:
     void submit(const httplib::Request& request, httplib::Response& response);
+    void rerun(const httplib::Request& request, httplib::Response& response, std::int64_t runId);
+    void answer(httplib::Response& response, const db::RunRequest& runRequest);
     void show(httplib::Response& response, std::int64_t runId);
     void list(const httplib::Request& request, httplib::Response& response);
     void cancel(httplib::Response& response, std::int64_t runId);

@@ -20,9 +20,9 @@ std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan) {
     request.specJson = plan.canonical.dump();
     for (const auto& r : plan.requests) {
         const auto spec = service::sweepRunSpec(plan, r);
-        request.points.push_back(
-            {{spec.dump(), laboratory.engineVersion, laboratory.testKind(spec)},
-             service::requestParameters(r).dump()});
+        request.points.push_back({{spec.dump(), laboratory.engineVersion, laboratory.testKind(spec),
+                                   laboratory.interpretationVersion},
+                                  service::requestParameters(r).dump()});
     }
     const auto detail = broker.store().createSweep(request);
     broker.wake();
@@ -120,18 +120,19 @@ json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& ho
 namespace {
 
 // An identical request (the canonical one: targets, tolerances, sample, bounds, budget) that
-// an earlier calibration of this engine answered as converged or infeasible gets that answer
-// again without a run: the DEM behind it is what this request would run. One that ran out of
-// budget, or could not settle a target with it (unsettled), is calibrated again: with the
+// an earlier calibration of this engine and interpretation answered as converged or infeasible gets
+// that answer again without a run: the DEM behind it is what this request would run. One that ran
+// out of budget, or could not settle a target with it (unsettled), is calibrated again: with the
 // earlier runs in the store it starts where that one stopped, with a budget of its own for
 // more replicates.
-std::optional<json> earlierAnswer(db::Store& store, const std::string& engineVersion,
+std::optional<json> earlierAnswer(db::Store& store, const Laboratory& laboratory,
                                   std::int64_t calibrationId,
                                   const service::CalibrationPlan& plan) {
     const auto earlier = store.findAnsweredCalibration(plan.canonical.dump(), calibrationId);
     if (!earlier || !earlier->answerJson) return std::nullopt;
     json answer = json::parse(*earlier->answerJson, nullptr, false);
-    if (!answer.is_object() || answer.value("engine_version", "") != engineVersion)
+    if (!answer.is_object() || answer.value("engine_version", "") != laboratory.engineVersion ||
+        answer.value("interpretation_version", "") != laboratory.interpretationVersion)
         return std::nullopt;
     const std::string status = answer.value("status", "");
     if (status != "converged" && status != "infeasible") return std::nullopt;
@@ -165,8 +166,7 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
     auto& store = broker.store();
     const auto start = std::chrono::steady_clock::now();
     try {
-        if (auto answer =
-                earlierAnswer(store, broker.laboratory().engineVersion, calibrationId, plan)) {
+        if (auto answer = earlierAnswer(store, broker.laboratory(), calibrationId, plan)) {
             (*answer)["wall_seconds"] =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             json progress = {{"phase", "done"},
@@ -215,6 +215,7 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                     : json();
         }
         answer["engine_version"] = broker.laboratory().engineVersion;
+        answer["interpretation_version"] = broker.laboratory().interpretationVersion;
         answer["best_error"] =
             std::isfinite(result.weightedError) ? json(result.weightedError) : json();
         const auto status = result.status == optimizer::CalibrationStatus::Cancelled

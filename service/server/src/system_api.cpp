@@ -59,7 +59,8 @@ void SystemApi::health(httplib::Response& response) {
               {"queue_length", countRuns(store_, db::JobStatus::queued)},
               {"running", countRuns(store_, db::JobStatus::running)},
               {"workers", workers_.size()},
-              {"engine_version", laboratory_.engineVersion}});
+              {"engine_version", laboratory_.engineVersion},
+              {"interpretation_version", laboratory_.interpretationVersion}});
 }
 
 }  // namespace graincal::server

@@ -288,6 +288,7 @@ int bench(const BenchOptions& options) {
         if (options.only.empty() || options.only == "3d") out["3d"] = threeDBench(options);
     }
     out["engine_version"] = service::engineVersion();
+    out["interpretation_version"] = service::interpretationVersion();
     if (options.json) {
         std::cout << out.dump(2) << "\n";
         return 0;

@@ -24,6 +24,7 @@ add_executable(server_tests
   access_test.cpp
   calibration_progress_test.cpp
   calibrations_api_test.cpp
+  dem_laboratory_test.cpp
   hostile_requests_test.cpp
   job_queue_test.cpp
   load_test.cpp

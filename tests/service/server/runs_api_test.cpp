@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "graincal/db/store.hpp"
 #include "server_test_support.hpp"
 
 namespace graincal::server::testing {
@@ -48,6 +49,8 @@ TEST_F(RunsApi, SubmittedRunFinishesOkWithItsFields) {
     EXPECT_EQ(run["progress_percent"], 100.0);
     EXPECT_EQ(run["attempts"], 1);
     EXPECT_EQ(run["engine_version"], kTestEngineVersion);
+    EXPECT_EQ(run["interpretation_version"], kTestInterpretationVersion);
+    EXPECT_EQ(run["stale"], false);
     EXPECT_EQ(run["reason"], nullptr);
     EXPECT_EQ(run["spec"], json::parse(R"({"label": "dense", "outcome": "ok", "packing_key": "",
                                           "step_ms": 1, "steps": 3, "test": "triaxial"})"));
@@ -172,6 +175,7 @@ TEST_F(RunsApi, HealthReportsTheDatabaseQueueAndWorkers) {
     EXPECT_EQ(idle["running"], 0);
     EXPECT_EQ(idle["workers"], 1);
     EXPECT_EQ(idle["engine_version"], kTestEngineVersion);
+    EXPECT_EQ(idle["interpretation_version"], kTestInterpretationVersion);
 
     const std::int64_t blocker = occupyWorker();
     submit({{"test", "triaxial"}, {"label", "a"}});
@@ -192,6 +196,7 @@ TEST_F(RunsApi, OpenApiDocumentDescribesEveryRoute) {
     const std::map<std::string, std::vector<std::string>> routes = {
         {"/api/runs", {"get", "post"}},
         {"/api/runs/{id}", {"get", "delete"}},
+        {"/api/runs/{id}/rerun", {"post"}},
         {"/api/sweeps", {"get", "post"}},
         {"/api/sweeps/{id}", {"get"}},
         {"/api/sweeps/{id}/measurements", {"get"}},
@@ -209,6 +214,83 @@ TEST_F(RunsApi, OpenApiDocumentDescribesEveryRoute) {
         for (const std::string& method : methods)
             EXPECT_TRUE(document["paths"][path].contains(method)) << method << " " << path;
     }
+}
+
+// A result of an older engine or interpretation, in the store before the server starts.
+std::int64_t storeFinishedRun(const std::filesystem::path& database, const json& spec,
+                              const std::string& engineVersion,
+                              const std::string& interpretationVersion) {
+    const json canonical = testLaboratory().canonicalSpec(spec);
+    db::Store store(database);
+    const db::RunSubmission submission = store.submitRun(
+        {canonical.dump(), engineVersion, canonical["test"], interpretationVersion});
+    store.claimNextRun();
+    db::RunOutcome outcome;
+    outcome.resultJson = R"({"status": "ok", "label": "older"})";
+    store.finishRun(submission.run.id, outcome);
+    return submission.run.id;
+}
+
+TEST(RunsApiVersions, AnOlderInterpretationsResultIsListedAsStaleAndRunAgain) {
+    const TemporaryDirectory directory;
+    const ServerOptions options = testServerOptions(directory.path());
+    const json spec = {{"test", "oedometer"}, {"steps", 2}};
+    const std::int64_t older =
+        storeFinishedRun(options.databasePath, spec, kTestEngineVersion, "test-interpretation-0");
+    ServerUnderTest server(options);
+
+    const Reply again = postJson(server.port(), "/api/runs", spec.dump());
+    ASSERT_EQ(again.status, 202) << again.body;
+    const std::int64_t fresh = again.json()["id"];
+    EXPECT_NE(fresh, older);
+    const json current = waitForRunStatus(server.port(), fresh, {"ok"});
+    EXPECT_EQ(current["stale"], false);
+    EXPECT_EQ(current["interpretation_version"], kTestInterpretationVersion);
+    EXPECT_EQ(current["result"]["label"], "");
+    EXPECT_EQ(server.calls().runs, 1);
+
+    const json kept = get(server.port(), "/api/runs/" + std::to_string(older)).json();
+    EXPECT_EQ(kept["stale"], true);
+    EXPECT_EQ(kept["engine_version"], kTestEngineVersion);
+    EXPECT_EQ(kept["interpretation_version"], "test-interpretation-0");
+    EXPECT_EQ(kept["result"]["label"], "older");
+    const json listing = get(server.port(), "/api/runs").json();
+    ASSERT_EQ(listing["total"], 2);
+    EXPECT_EQ(listing["items"][0]["id"], fresh);
+    EXPECT_EQ(listing["items"][0]["stale"], false);
+    EXPECT_EQ(listing["items"][1]["id"], older);
+    EXPECT_EQ(listing["items"][1]["stale"], true);
+
+    // Now the current result exists, the same spec is served from it.
+    const Reply cached = postJson(server.port(), "/api/runs", spec.dump());
+    ASSERT_EQ(cached.status, 200) << cached.body;
+    EXPECT_EQ(cached.json()["id"], fresh);
+}
+
+TEST(RunsApiVersions, ARerunOfAnOlderEnginesRunRunsItsSpecUnderTheCurrentVersions) {
+    const TemporaryDirectory directory;
+    const ServerOptions options = testServerOptions(directory.path());
+    const json spec = {{"test", "triaxial"}, {"steps", 2}, {"label", "dense"}};
+    const std::int64_t older =
+        storeFinishedRun(options.databasePath, spec, "test-lab-0", kTestInterpretationVersion);
+    ServerUnderTest server(options);
+
+    const Reply rerun =
+        postJson(server.port(), "/api/runs/" + std::to_string(older) + "/rerun", "{}");
+    ASSERT_EQ(rerun.status, 202) << rerun.body;
+    const json current = waitForRunStatus(server.port(), rerun.json()["id"], {"ok"});
+    EXPECT_NE(current["id"], older);
+    EXPECT_EQ(current["spec"],
+              get(server.port(), "/api/runs/" + std::to_string(older)).json()["spec"]);
+    EXPECT_EQ(current["engine_version"], kTestEngineVersion);
+    EXPECT_EQ(current["result"]["label"], "dense");
+    // A second request for the rerun is answered by it.
+    const Reply again =
+        postJson(server.port(), "/api/runs/" + std::to_string(older) + "/rerun", "{}");
+    ASSERT_EQ(again.status, 200) << again.body;
+    EXPECT_EQ(again.json()["id"], current["id"]);
+    EXPECT_EQ(postJson(server.port(), "/api/runs/999/rerun", "{}").status, 404);
+    EXPECT_EQ(server.calls().runs, 1);
 }
 
 }  // namespace

@@ -70,6 +70,7 @@ Laboratory syntheticLaboratory(std::shared_ptr<SyntheticLabControl> control) {
         .canonicalSpec = service::canonicalLabSpec,
         .testKind = service::testKind,
         .engineVersion = kSyntheticEngineVersion,
+        .interpretationVersion = kSyntheticInterpretationVersion,
         .run =
             [control](const json& spec, const service::LabHooks& hooks) {
                 ++control->runs;

@@ -22,6 +22,7 @@
 namespace graincal::server::testing {
 
 inline constexpr const char* kSyntheticEngineVersion = "synthetic-lab-1";
+inline constexpr const char* kSyntheticInterpretationVersion = "synthetic-interpretation-1";
 
 /// Shared by copies of the laboratory and the test.
 struct SyntheticLabControl {

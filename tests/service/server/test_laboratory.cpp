@@ -104,6 +104,7 @@ Laboratory testLaboratory(std::shared_ptr<LabCalls> calls) {
         .canonicalSpec = canonicalTestSpec,
         .testKind = [](const json& canonical) { return canonical.at("test").get<std::string>(); },
         .engineVersion = kTestEngineVersion,
+        .interpretationVersion = kTestInterpretationVersion,
         .run =
             [calls](const json& spec, const service::LabHooks& hooks) {
                 ++calls->runs;

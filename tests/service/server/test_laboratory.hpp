@@ -21,6 +21,7 @@
 namespace graincal::server::testing {
 
 inline constexpr const char* kTestEngineVersion = "test-lab-1";
+inline constexpr const char* kTestInterpretationVersion = "test-interpretation-1";
 
 /// How many times the lab's runner was called (shared by copies of the laboratory).
 struct LabCalls {

@@ -73,11 +73,14 @@ struct Curve {
 };
 
 // What makes a run; specJson must already be canonical (sorted keys, defaults filled in, units
-// normalised) because the cache matches it character for character.
+// normalised) because the cache matches it character for character. A finished run is served
+// from the cache only under both versions it was made with: the engine's (the curves) and the
+// interpretation's (what is read from them).
 struct RunRequest {
     std::string specJson;
     std::string engineVersion;
     std::string kind;  // the virtual test: "packing", "oedometer", "biaxial", "triaxial", ...
+    std::string interpretationVersion;
 };
 
 struct RunRecord {
@@ -85,6 +88,7 @@ struct RunRecord {
     std::string specJson;
     std::string specHash;
     std::string engineVersion;
+    std::string interpretationVersion;  // "0" for runs stored before results recorded one
     std::string kind;
     JobStatus status = JobStatus::queued;
     double progress = 0;  // percent, 0-100

@@ -26,8 +26,11 @@ class SpecError : public std::invalid_argument {
     std::string field_;
 };
 
-/// The version of the physics: a cached result is reused only under the same one.
+/// The version of the physics (graincal/engine/version.hpp) and of the interpretation of its
+/// curves (graincal/optimizer/interpretation_version.hpp): a stored result is served from the
+/// cache only when both are the current ones.
 std::string engineVersion();
+std::string interpretationVersion();
 
 /// Validates a lab spec and returns its canonical form: every default filled in, unknown fields
 /// refused, keys sorted (nlohmann::json objects are), numbers in the API's units. Two specs that

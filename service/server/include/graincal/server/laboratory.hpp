@@ -23,12 +23,14 @@ struct Laboratory {
     std::function<nlohmann::json(const nlohmann::json& spec)> canonicalSpec;
     /// The virtual test a canonical spec runs ("triaxial", ...), stored as the run's kind.
     std::function<std::string(const nlohmann::json& canonicalSpec)> testKind;
-    /// Cached results are reused only under the same engine version.
+    /// Cached results are reused only under the same engine and interpretation versions.
     std::string engineVersion;
+    std::string interpretationVersion;
     LabRunner run;
 };
 
-/// The service's laboratory: canonicalLabSpec, testKind, engineVersion() and runLab.
+/// The service's laboratory: canonicalLabSpec, testKind, engineVersion(),
+/// interpretationVersion() and runLab.
 Laboratory serviceLaboratory();
 
 }  // namespace graincal::server
