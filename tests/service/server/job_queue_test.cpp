@@ -55,19 +55,20 @@ TEST(JobQueue, FailedRunKeepsTheReasonAndWhatItReached) {
 
 TEST(JobQueue, ProgressReachesTheStoreWhileTheRunGoes) {
     TemporaryDirectory directory;
+    const RunHold hold(directory.path());
     ServerUnderTest server(testServerOptions(directory.path()));
-    const std::int64_t id =
-        submit(server.port(), {{"test", "triaxial"}, {"steps", 100}, {"step_ms", 10}});
+    // Held before its second step: the store sees 50 % and the run stays running.
+    const std::int64_t id = submit(
+        server.port(), {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}});
     json run;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (std::chrono::steady_clock::now() < deadline) {
         run = get(server.port(), "/api/runs/" + std::to_string(id)).json();
         if (run["progress_percent"].get<double>() > 0) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     EXPECT_EQ(run["status"], "running");
-    EXPECT_GT(run["progress_percent"].get<double>(), 0.0);
-    EXPECT_LT(run["progress_percent"].get<double>(), 100.0);
+    EXPECT_EQ(run["progress_percent"].get<double>(), 50.0);
     EXPECT_TRUE(run["phase"].get<std::string>().starts_with("step ")) << run["phase"];
     EXPECT_TRUE(run["started_at"].is_string());
     deleteRequest(server.port(), "/api/runs/" + std::to_string(id));
@@ -91,13 +92,14 @@ TEST(JobQueue, RunsShareAPackingThroughTheStore) {
 
 TEST(JobQueue, FullQueueAnswers429AndStillServesTheCache) {
     TemporaryDirectory directory;
+    const RunHold hold(directory.path());
     ServerOptions options = testServerOptions(directory.path());
     options.queueLimit = 2;
     ServerUnderTest server(options);
     const json cachedSpec = {{"test", "packing"}};
     waitForRunStatus(server.port(), submit(server.port(), cachedSpec), {"ok"});
-    const std::int64_t blocker =
-        submit(server.port(), {{"test", "biaxial"}, {"steps", 2000}, {"step_ms", 5}});
+    const std::int64_t blocker = submit(
+        server.port(), {{"test", "biaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}});
     waitForRunStatus(server.port(), blocker, {"running"});
     const std::int64_t queued = submit(server.port(), {{"test", "triaxial"}, {"label", "1"}});
     submit(server.port(), {{"test", "triaxial"}, {"label", "2"}});
@@ -120,14 +122,15 @@ TEST(JobQueue, FullQueueAnswers429AndStillServesTheCache) {
 
 TEST(JobQueue, WorkersRunSeveralRunsAtOnce) {
     TemporaryDirectory directory;
+    const RunHold hold(directory.path());
     ServerOptions options = testServerOptions(directory.path());
     options.workers = 3;
     ServerUnderTest server(options);
     std::vector<std::int64_t> ids;
     for (int index = 0; index < 3; ++index) {
         ids.push_back(submit(server.port(), {{"test", "triaxial"},
-                                             {"steps", 1000},
-                                             {"step_ms", 5},
+                                             {"steps", 2},
+                                             {"hold_until_file", hold.path()},
                                              {"label", std::to_string(index)}}));
     }
     for (std::int64_t id : ids)
@@ -153,9 +156,12 @@ TEST(JobQueue, StopLetsARunFinishWithinTheGrace) {
 
 TEST(JobQueue, RunsOutlivingTheGraceGoBackToTheQueueAndFinishAfterRestart) {
     TemporaryDirectory directory;
+    const RunHold hold(directory.path());
     ServerOptions options = testServerOptions(directory.path());
     options.shutdownGrace = std::chrono::milliseconds(100);
-    const json longRun = {{"test", "triaxial"}, {"steps", 2000}, {"step_ms", 5}};
+    // Never released: it ends only by being interrupted, so stop() returning at all shows that
+    // the drain interrupted it.
+    const json longRun = {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}};
     std::int64_t interrupted = 0;
     std::int64_t waiting = 0;
     {
@@ -163,9 +169,7 @@ TEST(JobQueue, RunsOutlivingTheGraceGoBackToTheQueueAndFinishAfterRestart) {
         interrupted = submit(server.port(), longRun);
         waiting = submit(server.port(), {{"test", "packing"}});
         waitForRunStatus(server.port(), interrupted, {"running"});
-        const auto stopStarted = std::chrono::steady_clock::now();
         server.server().stop();
-        EXPECT_LT(std::chrono::steady_clock::now() - stopStarted, std::chrono::seconds(2));
         EXPECT_EQ(statusInDatabase(options.databasePath, interrupted), "queued/1");
         EXPECT_EQ(statusInDatabase(options.databasePath, waiting), "queued/0");
     }

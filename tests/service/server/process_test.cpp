@@ -121,6 +121,21 @@ std::string integrity(const std::filesystem::path& database) {
     return queryRows(database, "PRAGMA integrity_check").at(0);
 }
 
+std::string statusOf(const std::filesystem::path& database, std::int64_t runId) {
+    return queryRows(database, "SELECT status FROM runs WHERE id = " + std::to_string(runId)).at(0);
+}
+
+// Polls until the server no longer accepts connections (it has taken the signal and closed its
+// listener), or the timeout, which only bounds a broken server.
+bool waitUntilRefused(int port, milliseconds timeout = seconds(10)) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (get(port, "/api/health").status == 0) return true;
+        std::this_thread::sleep_for(milliseconds(5));
+    }
+    return false;
+}
+
 TEST(ServeProcess, PrintsWhereItServes) {
     TemporaryDirectory directory;
     ServeProcess serve(serveOptions(directory.path() / "graincal.sqlite", 1));
@@ -142,6 +157,7 @@ TEST(ServeProcess, RefusesToServeBeyondLoopbackWithoutAToken) {
 TEST(ServeProcess, KillDuringARunLeavesASoundDatabaseAndTheRunFinishesAfterRestart) {
     TemporaryDirectory directory;
     const std::filesystem::path database = directory.path() / "graincal.sqlite";
+    const RunHold hold(directory.path());
     std::int64_t interrupted = 0;
     std::vector<std::int64_t> waiting;
     std::vector<std::string> finishedBefore;
@@ -150,10 +166,12 @@ TEST(ServeProcess, KillDuringARunLeavesASoundDatabaseAndTheRunFinishesAfterResta
         const int port = serve.port();
         for (const char* test : {"packing", "oedometer"})
             waitForRunStatus(port, submit(port, {{"test", test}}), {"ok"});
-        interrupted = submit(port, {{"test", "triaxial"}, {"steps", 300}, {"step_ms", 5}});
+        interrupted = submit(
+            port,
+            {{"test", "triaxial"}, {"steps", 3}, {"step_ms", 5}, {"hold_until_file", hold.path()}});
         for (const char* label : {"a", "b"})
             waiting.push_back(submit(port, {{"test", "biaxial"}, {"label", label}}));
-        const auto deadline = std::chrono::steady_clock::now() + seconds(5);
+        const auto deadline = std::chrono::steady_clock::now() + seconds(10);
         while (get(port, "/api/runs/" + std::to_string(interrupted)).json()["progress_percent"] ==
                    0.0 &&
                std::chrono::steady_clock::now() < deadline)
@@ -169,6 +187,7 @@ TEST(ServeProcess, KillDuringARunLeavesASoundDatabaseAndTheRunFinishesAfterResta
         queryRows(database, "SELECT status FROM runs WHERE id = " + std::to_string(interrupted)),
         std::vector<std::string>{"running"});
 
+    hold.release();
     ServeProcess restarted(serveOptions(database, 2));
     const int port = restarted.port();
     const json run = waitForRunStatus(port, interrupted, {"ok"});
@@ -184,6 +203,7 @@ TEST(ServeProcess, KillDuringARunLeavesASoundDatabaseAndTheRunFinishesAfterResta
 TEST(ServeProcess, KillDuringAStreamOfRunsLosesNoFinishedRun) {
     TemporaryDirectory directory;
     const std::filesystem::path database = directory.path() / "graincal.sqlite";
+    const RunHold hold(directory.path());
     std::vector<std::int64_t> ids;
     std::vector<std::string> finishedBefore;
     {
@@ -195,8 +215,14 @@ TEST(ServeProcess, KillDuringAStreamOfRunsLosesNoFinishedRun) {
                                         {"step_ms", 5},
                                         {"label", std::to_string(index)}}));
         }
+        // One held run per worker after them: however fast the 40 go, some run is unfinished at
+        // the kill.
+        for (const char* label : {"held a", "held b"}) {
+            ids.push_back(submit(
+                port, {{"test", "triaxial"}, {"label", label}, {"hold_until_file", hold.path()}}));
+        }
         // Kill once some have finished and others are being written.
-        const auto deadline = std::chrono::steady_clock::now() + seconds(5);
+        const auto deadline = std::chrono::steady_clock::now() + seconds(60);
         while (get(port, "/api/runs?status=ok&limit=0").json()["total"] < 10 &&
                std::chrono::steady_clock::now() < deadline)
             std::this_thread::sleep_for(milliseconds(5));
@@ -210,6 +236,7 @@ TEST(ServeProcess, KillDuringAStreamOfRunsLosesNoFinishedRun) {
     for (const std::string& row : finishedBefore)
         EXPECT_EQ(row.find("|NULL|"), std::string::npos) << row;
 
+    hold.release();
     ServeProcess restarted(serveOptions(database, 2));
     const int port = restarted.port();
     for (std::int64_t id : ids)
@@ -222,13 +249,18 @@ TEST(ServeProcess, KillDuringAStreamOfRunsLosesNoFinishedRun) {
 TEST(ServeProcess, SigtermStopsAcceptingLetsTheRunningRunFinishAndExitsZero) {
     TemporaryDirectory directory;
     const std::filesystem::path database = directory.path() / "graincal.sqlite";
+    const RunHold hold(directory.path());
     ServeProcess serve(serveOptions(database, 1));
     const int port = serve.port();
-    const std::int64_t id = submit(port, {{"test", "triaxial"}, {"steps", 100}, {"step_ms", 10}});
+    const std::int64_t id =
+        submit(port, {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}});
     waitForRunStatus(port, id, {"running"});
     serve.signal(SIGTERM);
-    std::this_thread::sleep_for(milliseconds(100));
-    EXPECT_EQ(get(port, "/api/health").status, 0) << "still accepting while draining";
+    EXPECT_TRUE(waitUntilRefused(port)) << "still accepting while draining";
+    // Held, the run cannot have finished: the listener closed while it was still going.
+    EXPECT_EQ(statusOf(database, id), "running");
+    EXPECT_EQ(serve.waitForExit(milliseconds(300)), -1) << "exited before its run finished";
+    hold.release();
     EXPECT_EQ(serve.waitForExit(seconds(10)), 0);
     EXPECT_EQ(queryRows(database, "SELECT status FROM runs WHERE id = " + std::to_string(id)),
               std::vector<std::string>{"ok"});
@@ -238,14 +270,16 @@ TEST(ServeProcess, SigtermStopsAcceptingLetsTheRunningRunFinishAndExitsZero) {
 TEST(ServeProcess, SecondSignalExitsAtOnceAndTheRunIsRequeuedAtTheNextStart) {
     TemporaryDirectory directory;
     const std::filesystem::path database = directory.path() / "graincal.sqlite";
+    const RunHold hold(directory.path());
     std::int64_t id = 0;
     {
         ServeProcess serve(serveOptions(database, 1));
         const int port = serve.port();
-        id = submit(port, {{"test", "triaxial"}, {"steps", 2000}, {"step_ms", 5}});
+        id = submit(port, {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}});
         waitForRunStatus(port, id, {"running"});
         serve.signal(SIGINT);
-        std::this_thread::sleep_for(milliseconds(100));
+        // Two pending SIGINTs would be one: the second goes once the first has been taken.
+        EXPECT_TRUE(waitUntilRefused(port));
         serve.signal(SIGINT);
         EXPECT_EQ(serve.waitForExit(seconds(5)), 1);
     }
@@ -259,9 +293,11 @@ TEST(ServeProcess, SecondSignalExitsAtOnceAndTheRunIsRequeuedAtTheNextStart) {
 TEST(ServeProcess, SigtermAfterTheGraceRequeuesTheRunAndExitsZero) {
     TemporaryDirectory directory;
     const std::filesystem::path database = directory.path() / "graincal.sqlite";
+    const RunHold hold(directory.path());
     ServeProcess serve(serveOptions(database, 1, {"--grace-seconds", "0.2"}));
     const int port = serve.port();
-    const std::int64_t id = submit(port, {{"test", "triaxial"}, {"steps", 2000}, {"step_ms", 5}});
+    const std::int64_t id =
+        submit(port, {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}});
     waitForRunStatus(port, id, {"running"});
     serve.signal(SIGTERM);
     EXPECT_EQ(serve.waitForExit(seconds(5)), 0);

@@ -151,6 +151,11 @@ std::filesystem::path makeWebRoot(const std::filesystem::path& directory) {
     return root;
 }
 
+void RunHold::release() const {
+    std::ofstream file(path_);
+    if (!file) throw std::runtime_error("cannot create " + path_.string());
+}
+
 ServerOptions testServerOptions(const std::filesystem::path& directory) {
     ServerOptions options;
     options.host = "127.0.0.1";

@@ -32,6 +32,18 @@ class TemporaryDirectory {
     std::filesystem::path path_;
 };
 
+/// The file that test runs given {"hold_until_file": path()} wait for before their last step:
+/// they stay running until release() creates it, whichever process runs them.
+class RunHold {
+  public:
+    explicit RunHold(const std::filesystem::path& directory) : path_(directory / "release") {}
+    std::string path() const { return path_.string(); }
+    void release() const;
+
+  private:
+    std::filesystem::path path_;
+};
+
 struct Reply {
     int status = 0;                              ///< 0 when no answer came
     std::map<std::string, std::string> headers;  ///< names in lower case

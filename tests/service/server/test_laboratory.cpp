@@ -1,6 +1,7 @@
 #include "test_laboratory.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -35,7 +36,7 @@ json canonicalTestSpec(const json& spec) {
     if (!spec.is_object()) throw service::SpecError("", "a lab spec is a JSON object");
     for (const auto& [name, value] : spec.items()) {
         if (name != "test" && name != "steps" && name != "step_ms" && name != "outcome" &&
-            name != "label" && name != "packing_key") {
+            name != "label" && name != "packing_key" && name != "hold_until_file") {
             throw service::SpecError("/" + name, "unknown field");
         }
     }
@@ -48,12 +49,29 @@ json canonicalTestSpec(const json& spec) {
     if (outcome != "ok" && outcome != "fail" && outcome != "throw") {
         throw service::SpecError("/outcome", "must be ok, fail or throw");
     }
-    return {{"test", test},
-            {"steps", integerField(spec, "steps", 5, 1, 10000)},
-            {"step_ms", integerField(spec, "step_ms", 1, 0, 60000)},
-            {"outcome", outcome},
-            {"label", textField(spec, "label", "")},
-            {"packing_key", textField(spec, "packing_key", "")}};
+    json canonical = {{"test", test},
+                      {"steps", integerField(spec, "steps", 5, 1, 10000)},
+                      {"step_ms", integerField(spec, "step_ms", 1, 0, 60000)},
+                      {"outcome", outcome},
+                      {"label", textField(spec, "label", "")},
+                      {"packing_key", textField(spec, "packing_key", "")}};
+    if (spec.contains("hold_until_file")) {
+        const std::string path = textField(spec, "hold_until_file", "");
+        if (path.empty()) throw service::SpecError("/hold_until_file", "must not be empty");
+        canonical["hold_until_file"] = path;
+    }
+    return canonical;
+}
+
+// False when the run was cancelled while it waited.
+bool holdUntilFileExists(const json& spec, const service::LabHooks& hooks) {
+    if (!spec.contains("hold_until_file")) return true;
+    const std::filesystem::path path = spec.at("hold_until_file").get<std::string>();
+    while (!std::filesystem::exists(path)) {
+        if (hooks.cancelled && hooks.cancelled()) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return true;
 }
 
 // "cache" when the hooks had the packing, "generated" when it was made (and stored) here.
@@ -74,7 +92,8 @@ json runTestSpec(const json& spec, const service::LabHooks& hooks) {
     const std::int64_t steps = spec.at("steps").get<std::int64_t>();
     const auto stepTime = std::chrono::milliseconds(spec.at("step_ms").get<std::int64_t>());
     for (std::int64_t step = 1; step <= steps; ++step) {
-        if (hooks.cancelled && hooks.cancelled()) {
+        if ((hooks.cancelled && hooks.cancelled()) ||
+            (step == steps && !holdUntilFileExists(spec, hooks))) {
             return {{"status", "failed"}, {"reason", "cancelled"}, {"steps_done", step - 1}};
         }
         std::this_thread::sleep_for(stepTime);
