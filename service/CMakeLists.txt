@@ -28,6 +28,7 @@ add_executable(graincal
   src/main.cpp
   src/commands/bench_command.cpp
   src/commands/json_file.cpp
+  src/commands/quasi_static_bench.cpp
   src/commands/recovery_bench.cpp
   src/commands/scatter_bench.cpp
   src/commands/run_command.cpp

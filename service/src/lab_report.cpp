@@ -107,7 +107,7 @@ struct StageReading {
 };
 
 json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& reading) {
-    std::vector<double> e1, e3, ev, s1, s3, q, n, z, unb, inertial;
+    std::vector<double> e1, e3, ev, s1, s3, q, n, z, unb, inertial, rate, kinetic, agitation;
     for (const auto& r : stage.curve) {
         e1.push_back(r.axialStrain);
         e3.push_back(r.lateralStrain);
@@ -119,12 +119,17 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
         z.push_back(r.coordinationNumber);
         unb.push_back(r.unbalancedForce);
         inertial.push_back(r.inertialNumber);
+        rate.push_back(r.strainRate);
+        kinetic.push_back(r.kineticElasticRatio);
+        agitation.push_back(r.nonAffineKineticElasticRatio);
     }
     json out = {
         {"confining_kPa", stage.confiningPa / kPa},
         {"status", stage.ok ? "ok" : "failed"},
         {"reason", stage.reason},
         {"strain_rate_per_s", stage.strainRate},
+        {"min_strain_rate_per_s", stage.minStrainRate},
+        {"rate_slowdowns", stage.slowdowns},
         {"max_inertial_number", stage.maxInertialNumber},
         {"max_kinetic_elastic_ratio", stage.maxKineticElasticRatio},
         {"isotropic",
@@ -143,7 +148,10 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
           {"porosity", n},
           {"coordination_number", z},
           {"unbalanced_force", unb},
-          {"inertial_number", inertial}}},
+          {"inertial_number", inertial},
+          {"strain_rate_per_s", rate},
+          {"kinetic_elastic_ratio", kinetic},
+          {"non_affine_kinetic_elastic_ratio", agitation}}},
     };
     // The measured peak, whatever the fits do: of σ1/σ3 with σ3 as the walls measure it (the
     // servo holds it within its tolerance, not exactly at σ_c), lightly smoothed.

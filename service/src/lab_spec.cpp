@@ -110,6 +110,9 @@ void readShear(const CanonicalSpec& c, const lab::TestConditions& conditions, La
     s.axialStrainMax = c.number("/axial_strain_max");
     s.strainRate = c.optionalNumber("/strain_rate_per_s");
     s.inertialNumberMax = c.number("/inertial_number_max");
+    s.kineticElasticMax = c.optionalNumber("/kinetic_elastic_max");
+    s.stressDropMax = c.optionalNumber("/stress_drop_max");
+    s.slowestRateFraction = c.number("/slowest_rate_fraction");
     s.gravity = c.at("/gravity").get<bool>();
     s.recordEvery = c.number("/record_every_strain");
     if (const double loop = c.number("/unload_reload_at_peak_fraction"); loop > 0)

@@ -258,7 +258,30 @@ SpecTable makeLabSpecTable() {
          .fallback = 0.001,
          .range = above(0, 0.1),
          .where = shearTests,
-         .doc = "inertial number I the shear rate is set from"},
+         .doc =
+             "inertial number I the shear rate is set from (a ceiling: see kinetic_elastic_max)"},
+        {.pointer = "/kinetic_elastic_max",
+         .fallback = nullptr,
+         .range = above(0, 10),
+         .where = shearTests,
+         .nullable = true,
+         .doc = "the shear's rate halves while the grains' kinetic energy apart from the "
+                "homogeneous deformation exceeds this fraction of the contacts' elastic energy, "
+                "and climbs back to its ceiling once they are calm; null: not watched (with "
+                "stress_drop_max null too, the rate stays fixed)"},
+        {.pointer = "/stress_drop_max",
+         .fallback = nullptr,
+         .range = above(0, 10),
+         .where = shearTests,
+         .nullable = true,
+         .doc = "the rate also halves while q falls by more than this fraction of sigma_3 "
+                "between two checks (half a rearrangement time d sqrt(rho/sigma_3) apart); "
+                "null: not watched"},
+        {.pointer = "/slowest_rate_fraction",
+         .fallback = 0.0625,
+         .range = above(0, 1),
+         .where = shearTests,
+         .doc = "the slowest the rate control goes, as a fraction of the ceiling"},
         {.pointer = "/gravity",
          .type = boolean,
          .fallback = true,

@@ -76,10 +76,19 @@ std::vector<fs::path> writeCurvesCsv(const json& result, const fs::path& directo
         written.push_back(directory / "oedometer.csv");
         writeColumns(written.back(), columns, order);
     } else {
-        const std::vector<std::string> order = {
-            "axial_strain",     "lateral_strain", "volumetric_strain", "sigma1_kPa",
-            "sigma3_kPa",       "q_kPa",          "porosity",          "coordination_number",
-            "unbalanced_force", "inertial_number"};
+        const std::vector<std::string> order = {"axial_strain",
+                                                "lateral_strain",
+                                                "volumetric_strain",
+                                                "sigma1_kPa",
+                                                "sigma3_kPa",
+                                                "q_kPa",
+                                                "porosity",
+                                                "coordination_number",
+                                                "unbalanced_force",
+                                                "inertial_number",
+                                                "strain_rate_per_s",
+                                                "kinetic_elastic_ratio",
+                                                "non_affine_kinetic_elastic_ratio"};
         for (const auto& stage : result["stages"]) {
             written.push_back(directory /
                               (test + "_" + stressTag(stage["confining_kPa"]) + "kPa.csv"));

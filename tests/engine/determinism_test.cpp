@@ -1,5 +1,6 @@
 // The same input gives the same bytes: two runs of a dense, frictional, rolling packing (where
 // any dependence on memory layout or uninitialised state would show) end bit-identical.
+#include "graincal/engine/lab/shear_test.hpp"
 #include "graincal/engine/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -45,6 +46,36 @@ TEST(Determinism, SameInputGivesIdenticalBytes) {
     EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)), 0);
     const auto other = finalState(12);
     EXPECT_NE(std::memcmp(first.data(), other.data(), first.size() * sizeof(double)), 0);
+}
+
+// The adaptive shear rate decides from the grains' energies and q: the same packing sheared
+// twice slows at the same steps and gives the same bytes.
+std::vector<double> shearCurve(const lab::Packing& packing) {
+    lab::ShearTestSpec spec;
+    spec.conditions.material.frictionAngle = radians(89);
+    spec.axialStrainMax = 0.01;
+    spec.kineticElasticMax = 1e-4;  // low enough that the rate control acts within 1 % strain
+    const auto result = lab::runShearTest(packing, spec);
+    EXPECT_TRUE(result.ok) << result.reason;
+    const auto& stage = result.stages.at(0);
+    EXPECT_GT(stage.slowdowns, 0);
+    std::vector<double> curve;
+    for (const auto& r : stage.curve)
+        curve.insert(curve.end(), {r.axialStrain, r.deviatorPa, r.volumetricStrain, r.strainRate,
+                                   r.nonAffineKineticElasticRatio});
+    curve.push_back(double(stage.shearSteps));
+    return curve;
+}
+
+TEST(Determinism, TheAdaptiveShearRepeatsItselfBitForBit) {
+    lab::PackingSpec spec;
+    spec.width = 0.01;
+    spec.height = 0.02;
+    spec.porosity = 0.18;
+    const auto packing = lab::generatePacking(spec);
+    const auto first = shearCurve(packing), second = shearCurve(packing);
+    ASSERT_EQ(first.size(), second.size());
+    EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)), 0);
 }
 
 }  // namespace

@@ -43,6 +43,8 @@ describe("the spec builder", () => {
       axial_strain_max: 0.25,
       inertial_number_max: 0.001,
       strain_rate_per_s: null,
+      kinetic_elastic_max: null,
+      stress_drop_max: null,
       gravity: true,
       numerics: {
         contact_law: "hertz_mindlin",

@@ -21,6 +21,12 @@ void ShearTestSpec::validate() const {
         throw InvalidParameter("strain_rate_per_s", "(0, inf) 1/s", *strainRate);
     if (!(inertialNumberMax > 0 && inertialNumberMax <= 0.1))
         throw InvalidParameter("inertial_number_max", "(0, 0.1]", inertialNumberMax);
+    if (kineticElasticMax && !(*kineticElasticMax > 0 && std::isfinite(*kineticElasticMax)))
+        throw InvalidParameter("kinetic_elastic_max", "(0, inf)", *kineticElasticMax);
+    if (stressDropMax && !(*stressDropMax > 0 && std::isfinite(*stressDropMax)))
+        throw InvalidParameter("stress_drop_max", "(0, inf)", *stressDropMax);
+    if (!(slowestRateFraction > 0 && slowestRateFraction <= 1))
+        throw InvalidParameter("slowest_rate_fraction", "(0, 1]", slowestRateFraction);
     if (!(recordEvery > 0 && recordEvery <= axialStrainMax))
         throw InvalidParameter("record_every_strain", "(0, axial_strain_max]", recordEvery);
     for (const double s : snapshotStrains)
@@ -41,6 +47,90 @@ double volume(const Simulation<D>& sim) {
         v *= sim.extent(a);
     return v;
 }
+
+/// Kinetic energy of the grains less that of the mass-weighted least-squares affine velocity
+/// field v ≈ c + L (x − x̄): the motion the walls impose carries kinetic energy that grows with
+/// the sample's size at a given rate and says nothing about equilibrium; what is left (rotations
+/// included) is the grains' own agitation.
+template <int D>
+double nonAffineKineticEnergy(const Simulation<D>& sim) {
+    using Vec = typename Space<D>::Vec;
+    using Matrix = Eigen::Matrix<double, D, D>;
+    const auto& p = sim.particles();
+    double mass = 0.0;
+    Vec centre = Vec::Zero(), momentum = Vec::Zero();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        mass += p.mass[i];
+        centre += p.mass[i] * p.position[i];
+        momentum += p.mass[i] * p.velocity[i];
+    }
+    if (!(mass > 0)) return 0.0;
+    centre /= mass;
+    Matrix spread = Matrix::Zero(), moment = Matrix::Zero();  // Σ m r rᵀ, Σ m v rᵀ
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec r = p.position[i] - centre;
+        spread += p.mass[i] * r * r.transpose();
+        moment += p.mass[i] * p.velocity[i] * r.transpose();
+    }
+    // Least squares: L spread = moment; the fitted field's energy is ½(|P|²/M + tr(L spread Lᵀ)),
+    // and by orthogonality the rest of the kinetic energy is the residual's.
+    const Matrix gradient = spread.ldlt().solve(moment.transpose()).transpose();
+    const double affine =
+        0.5 * (momentum.squaredNorm() / mass + (gradient * spread * gradient.transpose()).trace());
+    return std::max(0.0, sim.kineticEnergy() - affine);
+}
+
+/// The rate control's factor on the ceiling. A check that finds the grains agitated (or q
+/// dropping) halves it, down to the floor, then waits two checks for the halving to show before
+/// it may halve again; checks that find them calm (the ratio below half its limit, q not
+/// dropping) for four checks in a row raise it by √2, up to 1. Halving fast and climbing slowly
+/// keeps the rate from oscillating about the limit.
+class Pace {
+  public:
+    explicit Pace(const ShearTestSpec& spec)
+        : kineticElasticMax_(spec.kineticElasticMax),
+          stressDropMax_(spec.stressDropMax),
+          floor_(spec.slowestRateFraction) {}
+
+    bool watching() const { return kineticElasticMax_ || stressDropMax_; }
+    double fraction() const { return fraction_; }
+    int slowdowns() const { return slowdowns_; }
+
+    /// One check; true when the factor changed.
+    bool check(double kineticElasticRatio, double deviatorPa, double confiningPa) {
+        const bool agitated = kineticElasticMax_ && kineticElasticRatio > *kineticElasticMax_;
+        const bool slipping = stressDropMax_ && previousDeviator_ &&
+                              *previousDeviator_ - deviatorPa > *stressDropMax_ * confiningPa;
+        previousDeviator_ = deviatorPa;
+        if (agitated || slipping) {
+            calm_ = 0;
+            if (wait_ > 0) {
+                --wait_;
+                return false;
+            }
+            if (fraction_ <= floor_) return false;
+            fraction_ = std::max(floor_, 0.5 * fraction_);
+            ++slowdowns_;
+            wait_ = 2;
+            return true;
+        }
+        wait_ = std::max(0, wait_ - 1);
+        const bool calm = !kineticElasticMax_ || kineticElasticRatio < 0.5 * *kineticElasticMax_;
+        calm_ = calm ? calm_ + 1 : 0;
+        if (calm_ < calmChecks || fraction_ >= 1.0) return false;
+        calm_ = 0;
+        fraction_ = std::min(1.0, fraction_ * std::sqrt(2.0));
+        return true;
+    }
+
+  private:
+    static constexpr int calmChecks = 4;
+    std::optional<double> kineticElasticMax_, stressDropMax_;
+    double floor_;
+    double fraction_ = 1.0;
+    std::optional<double> previousDeviator_;
+    int calm_ = 0, wait_ = 0, slowdowns_ = 0;
+};
 
 template <int D>
 ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confining,
@@ -88,7 +178,7 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     std::optional<Sample<D>> loopStart;
     if (spec.unloadReloadAtPeakFraction) loopStart.emplace(sample);
 
-    // 2. Shear at a constant axial strain rate.
+    // 2. Shear, the axial strain rate at most the ceiling.
     const double rate =
         spec.strainRate ? *spec.strainRate
                         : spec.inertialNumberMax / (meanDiameter * std::sqrt(density / confining));
@@ -98,9 +188,14 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     for (int a = 0; a < D; ++a)
         extent0[a] = sim.extent(a);
     const double volume0 = volume(sim);
+    // The rate control's factor on the ceiling (see the header).
+    Pace pace(spec);
     // The first strains are where the initial modulus is read, and at the full rate a stress
     // wave would still be crossing the sample: start at a tenth of the rate and reach it at 1 %.
-    auto rateAt = [&](double strain) { return rate * std::clamp(strain / 0.01, 0.1, 1.0); };
+    auto rateAt = [&](double strain) {
+        return rate * pace.fraction() * std::clamp(strain / 0.01, 0.1, 1.0);
+    };
+    stage.minStrainRate = rate;
     auto driveWalls = [&](double strain) {
         sim.setWallVelocity(sample.lower[axial], 0.5 * rateAt(strain) * height0);
         sim.setWallVelocity(sample.upper[axial], -0.5 * rateAt(strain) * height0);
@@ -112,6 +207,7 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         sim.setGravity(g);
     }
     const std::int64_t shearStart = sim.steps();
+    double lastRecordStrain = 0.0, lastRecordTime = sim.time();
     auto record = [&](double strain) {
         const auto state = sim.summary();
         ShearRecord r;
@@ -129,11 +225,16 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         r.porosity = sim.porosity();
         r.coordinationNumber = state.coordinationNumber;
         r.unbalancedForce = state.unbalancedForce;
+        // The mean rate since the last record: the walls move at the rate, so Δε/Δt is it.
+        const double elapsed = sim.time() - lastRecordTime;
+        r.strainRate = elapsed > 0 ? (strain - lastRecordStrain) / elapsed : rateAt(strain);
+        lastRecordStrain = strain;
+        lastRecordTime = sim.time();
         const double mean = (r.sigma1Pa + (D - 1) * r.sigma3Pa) / D;
-        r.inertialNumber =
-            rateAt(strain) * meanDiameter * std::sqrt(density / std::max(mean, 1e-9));
+        r.inertialNumber = r.strainRate * meanDiameter * std::sqrt(density / std::max(mean, 1e-9));
         const double elastic = sim.elasticEnergy();
         r.kineticElasticRatio = elastic > 0 ? state.kineticEnergy / elastic : 0.0;
+        r.nonAffineKineticElasticRatio = elastic > 0 ? nonAffineKineticEnergy(sim) / elastic : 0.0;
         stage.maxInertialNumber = std::max(stage.maxInertialNumber, r.inertialNumber);
         stage.maxKineticElasticRatio =
             std::max(stage.maxKineticElasticRatio, r.kineticElasticRatio);
@@ -172,6 +273,9 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         return sample.stress(axial) - sigma3 / axial;
     };
     double highestDeviator = 0.0;
+    // The rate control checks every half grain-rearrangement time t = d √(ρ/σ_c) (I = ε̇ t).
+    const double rearrangementTime = meanDiameter * std::sqrt(density / confining);
+    double lastCheck = sim.time();
     for (;;) {
         const double strain = 1.0 - sim.extent(axial) / height0;
         const double q = deviator();
@@ -189,12 +293,20 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         takeDueSnapshots(strain);
         if (strain >= spec.axialStrainMax || sim.failed()) break;
         if (cancelIfRequested(sim, control)) break;
+        if (pace.watching() && sim.time() - lastCheck >= 0.5 * rearrangementTime) {
+            lastCheck = sim.time();
+            const double elastic = sim.elasticEnergy();
+            const double ratio = elastic > 0 ? nonAffineKineticEnergy(sim) / elastic : 0.0;
+            if (pace.check(ratio, q, confining))
+                stage.minStrainRate = std::min(stage.minStrainRate, rate * pace.fraction());
+        }
         // Steps to the next strain record, in chunks short enough to see q move.
         driveWalls(strain);
         const double toNext = std::max(0.0, std::min(nextRecord, spec.axialStrainMax) - strain);
         const auto steps = std::int64_t(std::ceil(toNext / (rateAt(strain) * sim.timeStep())));
         sim.run(std::clamp<std::int64_t>(steps, 1, 500));
     }
+    stage.slowdowns = pace.slowdowns();
     stage.shearSteps = sim.steps() - shearStart;
     stage.timeStep = sim.timeStep();
     if (loopStart && !sim.failed()) {

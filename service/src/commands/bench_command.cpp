@@ -4,8 +4,8 @@
 //    time); a fixed number of steps after a warm-up, on one thread.
 //  - --lab: the study-sized biaxial test (phi 30 deg, 100 kPa, 25 % strain, I <= 1e-3) and the
 //    oedometer to 32768 kPa, timed, with the friction angle and moduli they give.
-//  - --quasi-static: the same biaxial test at I = 1e-3 and at I = 1e-4, to show that the peak
-//    friction does not depend on the rate below the ceiling.
+//  - --quasi-static: the adaptive shear's peak against a run four times slower at φ_μ 30°, 60°,
+//    89° over packings (quasi_static_bench.cpp).
 //  - --calibration: calibrate study-sized samples to phi 32 deg, E50 20 MPa at 100 kPa, nu 0.3
 //    with a cold cache (a new store), then again with the warm one.
 //  - --recovery: calibrations to targets made by one DEM test at known parameters
@@ -23,6 +23,7 @@
 #include "lab_spec.hpp"
 #include "packing_source.hpp"
 #include "progress_printer.hpp"
+#include "quasi_static_bench.hpp"
 #include "recovery_bench.hpp"
 #include "scatter_bench.hpp"
 
@@ -53,6 +54,8 @@ struct BenchOptions {
     int seeds = 4;
     std::string points = "30/800,45/800,60/3000";
     int workers = 1;
+    QuasiStaticBenchOptions quasiStaticRuns;
+    std::string frictions = "30,60,89";
     std::int64_t steps = 20000;
     std::int64_t warmup = 2000;
     std::string only;
@@ -269,19 +272,10 @@ int bench(const BenchOptions& options) {
             {options.seeds, parseScatterPoints(options.points), options.workers, options.json},
             store.get());
     } else if (options.quasiStatic) {
-        for (const double inertial : {1e-3, 1e-4}) {
-            const json spec = {{"test", "biaxial"},
-                               {"material", {{"friction_deg", 30}}},
-                               {"confining_kPa", {100}},
-                               {"inertial_number_max", inertial}};
-            std::ostringstream key;
-            key << "I_" << inertial;
-            out[key.str()] = biaxialSummary(labRun(spec, store.get(), quiet));
-        }
-        const auto a = out["I_0.001"]["peak_friction_deg"],
-                   b = out["I_0.0001"]["peak_friction_deg"];
-        if (a.is_number() && b.is_number())
-            out["peak_friction_difference_deg"] = a.get<double>() - b.get<double>();
+        auto qs = options.quasiStaticRuns;
+        qs.frictionsDeg = parseFrictions(options.frictions);
+        qs.quiet = quiet;
+        out["quasi_static"] = quasiStaticBench(qs, store.get());
     } else {
         if (options.only.empty() || options.only == "plane_strain")
             out["plane_strain"] = planeStrainBench(options, store.get());
@@ -317,7 +311,24 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--lab", options->lab,
                       "Time the study-sized biaxial test and the oedometer instead");
     command->add_flag("--quasi-static", options->quasiStatic,
-                      "Compare the peak friction of the biaxial test at I = 1e-3 and 1e-4");
+                      "The adaptive shear's peak friction against a run four times slower, per "
+                      "phi_mu, over packings");
+    command->add_option("--frictions", options->frictions, "--quasi-static: phi_mu, deg")
+        ->capture_default_str();
+    command
+        ->add_option("--packings", options->quasiStaticRuns.packings,
+                     "--quasi-static: packings (seeds 1..N) per phi_mu")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    command->add_option("--width-mm", options->quasiStaticRuns.widthMm, "--quasi-static: sample")
+        ->capture_default_str();
+    command->add_option("--height-mm", options->quasiStaticRuns.heightMm, "--quasi-static: sample")
+        ->capture_default_str();
+    command
+        ->add_option("--strain", options->quasiStaticRuns.axialStrainMax,
+                     "--quasi-static: axial strain to shear to")
+        ->check(CLI::Range(0.01, 0.6))
+        ->capture_default_str();
     command->add_flag("--calibration", options->calibration,
                       "Calibrate study-sized samples to phi 32, E50 20 MPa, nu 0.3: cold, then "
                       "warm cache");

@@ -106,6 +106,61 @@ TEST(Biaxial, AnUnloadReloadLoopIsStifferThanTheSecantAndLeavesTheMonotonicCurve
     EXPECT_LT(nuUr, 0.5);
 }
 
+json roughShear(const json& rate) {
+    json spec = {{"test", "biaxial"},
+                 {"material", {{"friction_deg", 89}}},
+                 {"sample", smallSample()},
+                 {"confining_kPa", {100}},
+                 {"axial_strain_max", 0.03}};
+    spec.update(rate);
+    const json result = runLab(canonicalLabSpec(spec), cachedPackings());
+    EXPECT_EQ(result["status"], "ok") << result["reason"];
+    return result;
+}
+
+// Rough grains' force chains buckle in bursts, and the grains stir. With the rate control on, the
+// shear slows where their agitation rises above its limit; every record says the rate it ran at.
+TEST(Biaxial, RoughGrainsSlowTheShearWhereTheyStir) {
+    const auto adaptiveRun =
+        roughShear({{"kinetic_elastic_max", 0.002}, {"stress_drop_max", 0.05}});
+    const auto fixed = roughShear(json::object())["stages"][0];
+    const auto& adaptive = adaptiveRun["stages"][0];
+
+    const double ceiling = adaptive["strain_rate_per_s"];
+    const auto& curve = adaptive["curve"];
+    const auto& rate = curve["strain_rate_per_s"];
+    const auto& stir = curve["non_affine_kinetic_elastic_ratio"];
+    const auto& strain = curve["axial_strain"];
+    ASSERT_EQ(rate.size(), strain.size());
+    ASSERT_EQ(stir.size(), strain.size());
+    EXPECT_GT(adaptive["rate_slowdowns"].get<int>(), 0);
+    EXPECT_LT(adaptive["min_strain_rate_per_s"].get<double>(), 0.5 * ceiling);
+    // The first record whose agitation is over the limit: the rate is lower within the next
+    // records than the ceiling it would otherwise run at.
+    const double limit = adaptiveRun["spec"]["kinetic_elastic_max"];
+    std::size_t first = 0;
+    for (std::size_t k = 0; k < strain.size() && !first; ++k)
+        if (stir[k].get<double>() > limit) first = k;
+    ASSERT_GT(first, 0u) << "the agitation never rose above the limit";
+    double lowest = ceiling;
+    for (std::size_t k = first; k < std::min(first + 4, rate.size()); ++k)
+        lowest = std::min(lowest, rate[k].get<double>());
+    EXPECT_LT(lowest, 0.75 * ceiling);
+    for (const auto& r : rate)
+        EXPECT_LE(r.get<double>(), ceiling * (1 + 1e-9));
+    // By default the rate is fixed: the ceiling after the 1 % ramp, recorded as such.
+    const double fixedCeiling = fixed["strain_rate_per_s"];
+    EXPECT_EQ(fixed["rate_slowdowns"], 0);
+    EXPECT_EQ(fixed["min_strain_rate_per_s"], fixedCeiling);
+    const auto& fixedCurve = fixed["curve"];
+    for (std::size_t k = 0; k < fixedCurve["axial_strain"].size(); ++k) {
+        if (fixedCurve["axial_strain"][k].get<double>() > 0.015) {
+            EXPECT_NEAR(fixedCurve["strain_rate_per_s"][k].get<double>(), fixedCeiling,
+                        1e-6 * fixedCeiling);
+        }
+    }
+}
+
 TEST(Biaxial, NoGrainEscapesAt500kPa) {
     const auto r = biaxial(30, {500}, 0.05);
     EXPECT_EQ(r["stages"][0]["status"], "ok") << r["stages"][0]["reason"];

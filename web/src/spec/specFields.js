@@ -219,6 +219,24 @@ export const SPEC_FIELDS = [
     hint: "blank: from the inertial number",
   },
   {
+    pointer: "/kinetic_elastic_max",
+    group: "shear",
+    label: "Max kinetic/elastic energy ratio",
+    unit: "–",
+    kind: "number",
+    optional: true,
+    hint: "the rate slows while the grains' agitation is above it; blank: not watched",
+  },
+  {
+    pointer: "/stress_drop_max",
+    group: "shear",
+    label: "Max drop of q between checks",
+    unit: "fraction of σ₃",
+    kind: "number",
+    optional: true,
+    hint: "the rate slows while q falls faster; blank: not watched",
+  },
+  {
     pointer: "/gravity",
     group: "shear",
     label: "Gravity",
@@ -310,6 +328,7 @@ export const LEFT_TO_THE_SERVER = Object.freeze([
   "/numerics/servo_inertial_number",
   "/record_every_strain",
   "/unload_reload_at_peak_fraction",
+  "/slowest_rate_fraction",
 ]);
 
 /** Grading cells are named like the spec's array elements, so error pointers reach them. */

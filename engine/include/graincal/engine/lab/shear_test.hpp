@@ -17,6 +17,13 @@
 //    that fraction of the monotonic curve's largest q (A), unloaded at a tenth of the rate to half
 //    that q (B) and reloaded to it (C). A branch, so the monotonic curve is the same with or
 //    without it; its strains are from the same isotropic state.
+//
+// The rate is a ceiling, not a constant: a fixed I that is quasi-static for smooth grains is not
+// for rough ones, whose force chains buckle in bursts (SPEC §2). While the grains are out of
+// equilibrium - the kinetic energy of their motion apart from the homogeneous deformation above
+// a fraction of the elastic energy in the contacts, or q falling by more than a fraction of σ_c
+// between two checks (a slip) - the rate halves, down to a floor; once they have been calm for a
+// while it climbs back by steps of √2 to the ceiling. Each record says the rate it ran at.
 // Strains are compression positive: axial ε1 = 1 − H/H0, lateral ε3 = 1 − W/W0 (3D: mean of
 // both lateral axes), volumetric εv = 1 − V/V0 (areas in plane strain).
 
@@ -38,6 +45,13 @@ struct ShearTestSpec {
     double axialStrainMax = 0.25;
     std::optional<double> strainRate;  ///< 1/s; chosen from inertialNumberMax when unset
     double inertialNumberMax = 1e-3;
+    /// The rate halves while the non-affine kinetic / elastic energy ratio is above this
+    /// (nullopt: not watched; with stressDropMax also nullopt the rate stays fixed).
+    std::optional<double> kineticElasticMax;
+    /// ... or while q falls by more than this fraction of σ_c between two checks (nullopt: not
+    /// watched).
+    std::optional<double> stressDropMax;
+    double slowestRateFraction = 1.0 / 16;  ///< the floor, as a fraction of the ceiling
     bool gravity = true;
     double recordEvery = 0.0025;          ///< axial strain between two records
     std::vector<double> snapshotStrains;  ///< axial strains at which to take snapshots
@@ -59,6 +73,10 @@ struct ShearRecord {
     double unbalancedForce = 0.0;
     double inertialNumber = 0.0;
     double kineticElasticRatio = 0.0;
+    /// Kinetic energy of the grains' motion apart from the best-fitting homogeneous (affine)
+    /// velocity field, over the elastic energy: what the rate control watches.
+    double nonAffineKineticElasticRatio = 0.0;
+    double strainRate = 0.0;  ///< 1/s, the axial rate the strain since the last record ran at
 };
 
 /// The unload–reload loop of a shear stage: curve.front() is its top A (unloading starts),
@@ -77,7 +95,9 @@ struct ShearStage {
     double confiningPa = 0.0;
     bool ok = true;
     std::string reason;
-    double strainRate = 0.0;  ///< 1/s
+    double strainRate = 0.0;     ///< 1/s, the ceiling
+    double minStrainRate = 0.0;  ///< 1/s, the lowest ceiling the rate control set
+    int slowdowns = 0;           ///< how many times the rate control halved the rate
     double maxInertialNumber = 0.0;
     double maxKineticElasticRatio = 0.0;
     double isotropicPorosity = 0.0;
