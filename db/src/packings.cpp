@@ -64,4 +64,41 @@ std::optional<PackingRecord> Store::getPacking(std::string_view key) {
         });
 }
 
+void Store::addPackingTrials(const std::vector<PackingTrial>& trials) {
+    if (trials.empty()) return;
+    impl_->pool.write("adding packing trials", [&](sqlite::Connection& connection) {
+        sqlite::Statement insert(
+            connection,
+            "INSERT INTO packing_trials (relation_key, seed, target_porosity, "
+            "generation_friction_deg, porosity, created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+        const std::int64_t now = nowMs();
+        for (const auto& t : trials) {
+            insert.reset();
+            insert.bindText(1, t.relationKey)
+                .bindInteger(2, t.seed)
+                .bindReal(3, t.targetPorosity)
+                .bindReal(4, t.generationFrictionDeg)
+                .bindReal(5, t.porosity)
+                .bindInteger(6, now);
+            insert.run();
+        }
+        return true;
+    });
+}
+
+std::vector<PackingTrial> Store::packingTrials(std::string_view relationKey, std::int64_t limit) {
+    return impl_->pool.read("reading packing trials", [&](sqlite::Connection& connection) {
+        sqlite::Statement statement(
+            connection,
+            "SELECT relation_key, seed, target_porosity, generation_friction_deg, porosity "
+            "FROM packing_trials WHERE relation_key = ?1 ORDER BY id DESC LIMIT ?2");
+        statement.bindText(1, relationKey).bindInteger(2, limit);
+        std::vector<PackingTrial> trials;
+        while (statement.step())
+            trials.push_back({statement.text(0), statement.integer(1), statement.real(2),
+                              statement.real(3), statement.real(4)});
+        return trials;
+    });
+}
+
 }  // namespace graincal::db

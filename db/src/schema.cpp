@@ -126,10 +126,28 @@ DROP INDEX runs_by_spec;
 CREATE INDEX runs_by_spec ON runs (spec_hash, engine_version, interpretation_version);
 )sql";
 
+// What the generation friction search learns: the porosity each trial packing reached at its
+// friction, per grading and sample (relation_key: the hash of what makes a packing but its seed,
+// target and tolerance, engine version included), so that the next search starts near its answer.
+constexpr const char* kPackingTrials = R"sql(
+CREATE TABLE packing_trials (
+    id                      INTEGER PRIMARY KEY,
+    relation_key            TEXT    NOT NULL CHECK (length(relation_key) > 0),
+    seed                    INTEGER NOT NULL,
+    target_porosity         REAL    NOT NULL CHECK (target_porosity > 0 AND target_porosity < 1),
+    generation_friction_deg REAL    NOT NULL
+                            CHECK (generation_friction_deg >= 0 AND generation_friction_deg < 90),
+    porosity                REAL    NOT NULL CHECK (porosity >= 0 AND porosity < 1),
+    created_at              INTEGER NOT NULL
+) STRICT;
+CREATE INDEX packing_trials_by_relation ON packing_trials (relation_key, id);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "initial schema: packings, runs, curves, sweeps, correlations, calibrations",
      kInitialSchema},
     {2, "runs record the interpretation version", kInterpretationVersion},
+    {3, "packing_trials: what the generation friction search learns", kPackingTrials},
 };
 
 }  // namespace

@@ -308,8 +308,17 @@ json packingReport(const lab::Packing& packing, const std::string& source) {
     json box = json::array();
     for (int a = 0; a < dim; ++a)
         box.push_back(packing.box.extent(a) * 1e3);
+    json trials = json::array();
+    for (const auto& t : packing.trials)
+        trials.push_back(
+            {{"generation_friction_deg", degrees(t.friction)}, {"porosity", t.porosity}});
     return {{"particles", packing.size()},
             {"porosity", packing.porosity},
+            {"target_porosity", finite(packing.targetPorosity)},
+            {"porosity_tolerance", finite(packing.porosityTolerance)},
+            {"generation_friction_deg", finite(degrees(packing.generationFriction))},
+            {"generation_friction_searched", packing.frictionSearched},
+            {"generation_trials", trials},
             {"coordination_number", finite(packing.coordinationNumber)},
             {"stress_kPa", packing.stressPa / kPa},
             {"mean_diameter_mm", packing.meanDiameter() * 1e3},

@@ -104,6 +104,12 @@ json runLab(const json& spec, const LabHooks& hooks) {
                 result["reason"] = r.reason;
             }
         }
+    } catch (const lab::PorosityOutOfRange& e) {
+        result["status"] = "failed";
+        result["reason"] = e.what();
+        result["reason_code"] = lab::PorosityOutOfRange::code;
+        result["porosity_range"] = {
+            {"target", e.target}, {"densest", e.densest}, {"loosest", e.loosest}};
     } catch (const lab::LabError& e) {
         result["status"] = hooks.cancelled && hooks.cancelled() ? "cancelled" : "failed";
         result["reason"] = e.what();

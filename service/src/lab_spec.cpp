@@ -81,7 +81,9 @@ void readPacking(const CanonicalSpec& c, bool threeD, LabPlan& plan) {
     const json& file = c.at("/sample/packing_file");
     if (!file.is_null()) plan.packingFile = file.get<std::string>();
     if (!threeD) p.thickness = c.optionalNumber("/sample/thickness_mm").value_or(0.0) * mm;
-    p.generationFriction = radians(c.number("/sample/generation_friction_deg"));
+    if (const auto friction = c.optionalNumber("/sample/generation_friction_deg"))
+        p.generationFriction = radians(*friction);
+    p.porosityTolerance = c.number("/sample/porosity_tolerance");
     p.generationStress = c.number("/sample/generation_stress_kPa") * kPa;
 }
 
@@ -201,6 +203,10 @@ LabPlan readLabSpec(const json& spec) {
                        {"density_kg_m3", plan.canonical["material"]["density_kg_m3"]},
                        {"walls_stiffness_factor", plan.packing.wallStiffnessFactor},
                        {"engine_version", engineVersion()}};
+    plan.relationKey = plan.packingKey;
+    for (const char* varies :
+         {"seed", "porosity", "porosity_tolerance", "generation_friction_deg", "packing_file"})
+        plan.relationKey["sample"].erase(varies);
     return plan;
 }
 

@@ -26,6 +26,9 @@ struct LabPlan {
     /// What made the packing (mode, sample, grain elasticity, walls, engine version): its cache
     /// key.
     nlohmann::json packingKey;
+    /// The packing key without what differs between packings of one grading and sample (seed,
+    /// target porosity, tolerance, generation friction): what the friction search learns under.
+    nlohmann::json relationKey;
 };
 
 /// The lab spec's fields (lab_spec_table.cpp): what validation, canonicalisation, the OpenAPI

@@ -188,11 +188,19 @@ SpecTable makeLabSpecTable() {
          .nullable = true,
          .doc = "out-of-plane thickness of the disks' slab; null: 1.01 times the largest diameter",
          .elsewhere = "is for plane strain samples; 3D has depth_mm"},
+        {.pointer = "/sample/porosity_tolerance",
+         .fallback = 0.003,
+         .range = above(0, 0.1),
+         .doc = "a generated packing is ok only this close to the target porosity (what it reached "
+                "is reported)"},
         {.pointer = "/sample/generation_friction_deg",
          .unit = "deg",
-         .fallback = 0.0,
+         .fallback = nullptr,
          .range = fromBelow(0, 90),
-         .doc = "interparticle friction while the packing is made (0: densest)"},
+         .nullable = true,
+         .doc = "interparticle friction while the packing is made; null: searched so that the "
+                "packing meets the target porosity (0 gives the densest state; a number fixes it, "
+                "and a packing it leaves outside the tolerance fails)"},
         {.pointer = "/sample/generation_stress_kPa",
          .unit = "kPa",
          .fallback = 1.0,

@@ -25,7 +25,22 @@ lab::Packing obtainPacking(const LabPlan& plan, const LabHooks& hooks,
             return lab::readPackingText(in, plan.mode);
         }
     }
-    auto packing = lab::generatePacking(plan.packing, generation);
+    lab::PackingSpec spec = plan.packing;
+    const std::string relation = db::hashSpec(plan.relationKey.dump());
+    if (!spec.generationFriction && hooks.loadGenerationTrials)
+        spec.learned = hooks.loadGenerationTrials(relation);
+    auto learn = [&](const std::vector<lab::GenerationTrial>& trials) {
+        if (hooks.storeGenerationTrials)
+            hooks.storeGenerationTrials(relation, spec.seed, spec.porosity, trials);
+    };
+    lab::Packing packing;
+    try {
+        packing = lab::generatePacking(spec, generation);
+    } catch (const lab::PorosityOutOfRange& refused) {
+        learn(refused.trials);  // where this grading's range lies is worth knowing too
+        throw;
+    }
+    learn(packing.trials);
     source = "generated " + key;
     if (hooks.storePacking) {
         std::ostringstream out;

@@ -24,6 +24,28 @@ void usePackingStore(LabHooks& hooks, db::Store& store, const std::string& versi
             log("packing " + p.key + " not kept: " + error.what());
         }
     };
+    hooks.loadGenerationTrials = [&store, log](const std::string& relation) {
+        std::vector<lab::GenerationTrial> learned;
+        try {
+            for (const auto& t : store.packingTrials(relation))
+                learned.push_back({radians(t.generationFrictionDeg), t.porosity});
+        } catch (const std::exception& error) {
+            log("packing trials " + relation + " not read: " + error.what());
+        }
+        return learned;
+    };
+    hooks.storeGenerationTrials = [&store, log](const std::string& relation, std::uint64_t seed,
+                                                double target,
+                                                const std::vector<lab::GenerationTrial>& trials) {
+        std::vector<db::PackingTrial> rows;
+        for (const auto& t : trials)
+            rows.push_back({relation, std::int64_t(seed), target, degrees(t.friction), t.porosity});
+        try {
+            store.addPackingTrials(rows);
+        } catch (const std::exception& error) {
+            log("packing trials " + relation + " not kept: " + error.what());
+        }
+    };
 }
 
 }  // namespace graincal::service

@@ -162,5 +162,34 @@ TEST_F(Packings, DifferentSpecUnderAnExistingKeyIsRefused) {
     EXPECT_EQ(store.getPacking(collision.key)->packing.specJson, densePacking("").specJson);
 }
 
+using PackingTrials = StoreTest;
+
+TEST_F(PackingTrials, ReadBackNewestFirstUnderTheirRelationOnly) {
+    Store store = openStore();
+    store.addPackingTrials(
+        {{"grading A", 1, 0.19, 0.0, 0.182}, {"grading A", 1, 0.19, 6.0, 0.191}});
+    store.addPackingTrials({{"grading B", 1, 0.19, 3.0, 0.2}});
+    store.addPackingTrials({{"grading A", 2, 0.2, 9.5, 0.201}});
+
+    const auto a = store.packingTrials("grading A");
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_EQ(a[0].seed, 2);
+    EXPECT_DOUBLE_EQ(a[0].generationFrictionDeg, 9.5);
+    EXPECT_DOUBLE_EQ(a[0].porosity, 0.201);
+    EXPECT_DOUBLE_EQ(a[0].targetPorosity, 0.2);
+    EXPECT_DOUBLE_EQ(a[2].generationFrictionDeg, 0.0);
+    EXPECT_EQ(store.packingTrials("grading A", 2).size(), 2u);
+    EXPECT_EQ(store.packingTrials("grading B").size(), 1u);
+    EXPECT_TRUE(store.packingTrials("grading C").empty());
+}
+
+TEST_F(PackingTrials, ABatchWithAnImpossibleTrialAddsNothing) {
+    Store store = openStore();
+    EXPECT_THROW(store.addPackingTrials(
+                     {{"grading A", 1, 0.19, 5.0, 0.19}, {"grading A", 1, 0.19, 95.0, 0.19}}),
+                 StoreError);
+    EXPECT_TRUE(store.packingTrials("grading A").empty());
+}
+
 }  // namespace
 }  // namespace graincal::db::testing

@@ -50,7 +50,7 @@ const FIRST_SERIES_RGB = [0x1f, 0x77, 0xb4];
 const SMALL_SAMPLE = {
   "/sample/width_mm": "15",
   "/sample/height_mm": "30",
-  "/sample/porosity": "0.18",
+  "/sample/porosity": "0.185",
   "/axial_strain_max": "0.05",
 };
 

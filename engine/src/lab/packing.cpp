@@ -15,6 +15,15 @@ namespace {
 constexpr double placementScale = 0.6;
 constexpr std::int64_t growthSteps = 20000;
 constexpr int growthChunk = 100;
+constexpr double growthShare = 0.15;  ///< of the packing's progress
+// Looser than any jammed random state of disks (spheres): the gas the grains grow into, so that
+// what they jam at depends on the generation friction and not on the target.
+constexpr double startPorosity2D = 0.30, startPorosity3D = 0.50;
+// Rougher than this, grains jam no looser (measured on the study grading; see the README).
+constexpr double loosestFrictionDeg = 60.0;
+// Porosity per radian of generation friction where nothing is known yet: the first step only.
+constexpr double defaultSlope = 0.1;
+constexpr int maxTrials = 12;
 
 void require(bool ok, const std::string& field, const std::string& allowed, double value) {
     if (!ok || std::isnan(value)) throw InvalidParameter(field, allowed, value);
@@ -91,9 +100,19 @@ std::vector<typename Space<D>::Vec> placeAtRandom(const std::vector<double>& rad
     return placed;
 }
 
+/// The grains grown to their size in a loose gas: what every trial of the search starts from.
 template <int D>
-Packing generate(const PackingSpec& spec, const RunControl& control) {
+struct Gas {
+    std::vector<typename Space<D>::Vec> positions;
+    std::vector<double> radii;
     std::array<double, D> size{};
+    double thickness = 0.0;
+};
+
+template <int D>
+Gas<D> growGas(const PackingSpec& spec, const RunControl& control) {
+    Gas<D> gas;
+    auto& size = gas.size;
     size[0] = spec.width;
     if constexpr (D == 2) {
         size[1] = spec.height;
@@ -107,7 +126,7 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
 
     // 1. The grains that fill the box at the target porosity.
     GradingSampler sampler(spec.grading, spec.seed);
-    std::vector<double> radii;
+    auto& radii = gas.radii;
     double solid = 0.0;
     const double wanted = (1.0 - spec.porosity) * boxMeasure;
     while (solid < wanted) {
@@ -122,8 +141,15 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
                        " grains: make it larger than a few grain diameters");
     std::sort(radii.begin(), radii.end(), std::greater<>());
     // The last grain overshoots the target: the box grows by that much in height (a fraction of a
-    // grain), so the grains keep their sieve sizes and the porosity is the target exactly.
+    // grain), so the grains keep their sieve sizes and the box at the target porosity is the one
+    // asked for.
     size[D - 1] *= solid / wanted;
+    // The gas is the same box stretched alike on every axis: isotropic compression brings a packing
+    // at the target back to the proportions asked.
+    const double start = D == 2 ? startPorosity2D : startPorosity3D;
+    const double stretch = std::pow((1.0 - spec.porosity) / (1.0 - start), 1.0 / D);
+    for (auto& s : size)
+        s *= stretch;
 
     // 2. Random placement at reduced size.
     std::vector<double> small(radii);
@@ -134,19 +160,18 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
     // 3. Frictionless growth in the fixed box.
     SimulationSettings<D> settings;
     settings.cundallDamping = 0.3;
-    settings.thickness = spec.thickness > 0 ? spec.thickness : 1.01 * 2.0 * radii.front();
+    gas.thickness = spec.thickness > 0 ? spec.thickness : 1.01 * 2.0 * radii.front();
+    settings.thickness = gas.thickness;
     Simulation<D> sim(settings);
     Material grains = spec.material;
     grains.frictionAngle = 0.0;
     const int grainMaterial = sim.addMaterial(grains);
-    Material wall = wallMaterialFor(grains, spec.wallStiffnessFactor);
-    const int wallMaterial = sim.addMaterial(wall);
+    const int wallMaterial = sim.addMaterial(wallMaterialFor(grains, spec.wallStiffnessFactor));
     for (std::size_t i = 0; i < radii.size(); ++i)
         sim.addParticle(positions[i], small[i], grainMaterial);
-    std::array<int, 2 * D> walls{};
     for (int a = 0; a < D; ++a) {
-        walls[2 * a] = sim.addWall(a, WallSide::Lower, 0.0, wallMaterial);
-        walls[2 * a + 1] = sim.addWall(a, WallSide::Upper, size[a], wallMaterial);
+        sim.addWall(a, WallSide::Lower, 0.0, wallMaterial);
+        sim.addWall(a, WallSide::Upper, size[a], wallMaterial);
     }
     const double perChunk = std::pow(1.0 / placementScale, double(growthChunk) / growthSteps);
     double scale = placementScale;
@@ -155,22 +180,43 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
         sim.scaleRadii(factor);
         scale *= factor;
         sim.run(growthChunk);
-        control.report(
-            {"packing: growing grains", 0.3 * (scale - placementScale) / (1.0 - placementScale)});
+        control.report({"packing: growing grains",
+                        growthShare * (scale - placementScale) / (1.0 - placementScale)});
         if (control.stopRequested()) throw LabError("cancelled on request");
     }
     if (sim.failed()) throw LabError("packing failed while growing: " + sim.failure()->message);
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        gas.positions.push_back(p.position[i]);
+        radii[i] = p.radius[i];
+    }
+    return gas;
+}
 
-    // 4. Relax under the generation stress with the generation friction.
-    grains.frictionAngle = spec.generationFriction;
-    sim.setMaterial(grainMaterial, grains);
-    Material relaxedWall = wallMaterialFor(grains, spec.wallStiffnessFactor);
-    relaxedWall.frictionAngle = 0.0;
-    sim.setMaterial(wallMaterial, relaxedWall);
+/// 4. One trial: the gas compressed under the generation stress with the given friction, from
+/// rest, so that a trial depends on its friction alone.
+template <int D>
+Packing compress(const Gas<D>& gas, const PackingSpec& spec, double friction,
+                 const RunControl& control, const std::string& phase, double from, double to) {
+    SimulationSettings<D> settings;
+    settings.cundallDamping = 0.3;
+    settings.thickness = gas.thickness;
+    Simulation<D> sim(settings);
+    Material grains = spec.material;
+    grains.frictionAngle = friction;
+    const int grainMaterial = sim.addMaterial(grains);
+    Material wall = wallMaterialFor(grains, spec.wallStiffnessFactor);
+    wall.frictionAngle = 0.0;
+    const int wallMaterial = sim.addMaterial(wall);
+    for (std::size_t i = 0; i < gas.radii.size(); ++i)
+        sim.addParticle(gas.positions[i], gas.radii[i], grainMaterial);
+    std::array<int, 2 * D> walls{};
     for (int a = 0; a < D; ++a) {
+        walls[2 * a] = sim.addWall(a, WallSide::Lower, 0.0, wallMaterial);
+        walls[2 * a + 1] = sim.addWall(a, WallSide::Upper, gas.size[a], wallMaterial);
         for (int side = 0; side < 2; ++side) {
             StressServo servo;
-            servo.maxSpeed = 1.0 * size[a];  // a strain rate of 1/s
+            servo.maxSpeed = 1.0 * gas.size[a];  // a strain rate of 1/s
             sim.setWallStressGoal(walls[2 * a + side], spec.generationStress, servo);
         }
     }
@@ -190,9 +236,9 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
         const double porosity = sim.porosity();
         const bool settled = std::abs(porosity - previousPorosity) < 2e-5;
         previousPorosity = porosity;
-        control.report({"packing: relaxing", 0.3 + 0.7 * std::min(1.0, double(relaxed) / 2e5)});
+        control.report({phase, from + (to - from) * std::min(1.0, double(relaxed) / 2e5)});
         if (sim.failed())
-            throw LabError("packing failed while relaxing: " + sim.failure()->message);
+            throw LabError("packing failed while compressing: " + sim.failure()->message);
         if (control.stopRequested()) throw LabError("cancelled on request");
         if ((error <= 0.02 && settled && state.unbalancedForce <= 0.05) ||
             relaxed >= spec.maxRelaxationSteps)
@@ -219,26 +265,210 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
         packing.centres.push_back(c);
         packing.radii.push_back(p.radius[i]);
     }
-
-    constexpr double porosityTolerance = 0.01;
-    if (packing.porosity > spec.porosity + porosityTolerance) {
-        std::ostringstream out;
-        out << "the packing relaxed to porosity " << packing.porosity << ", above the target "
-            << spec.porosity << ": the target is denser than this grading packs (its densest "
-            << "random state is near " << packing.porosity << "); ask for a higher porosity";
-        throw LabError(out.str());
-    }
-    if (packing.porosity < spec.porosity - porosityTolerance) {
-        std::ostringstream out;
-        out << "the packing collapsed to porosity " << packing.porosity << ", below the target "
-            << spec.porosity << ": generation friction " << degrees(spec.generationFriction)
-            << " deg cannot hold so loose a structure; raise generation_friction_deg";
-        throw LabError(out.str());
-    }
+    packing.targetPorosity = spec.porosity;
+    packing.porosityTolerance = spec.porosityTolerance;
+    packing.generationFriction = friction;
     return packing;
 }
 
+std::string formatNumber(double value, int precision) {
+    std::ostringstream out;
+    out.setf(std::ios::fixed);
+    out.precision(precision);
+    out << value;
+    return out.str();
+}
+
+std::string describe(const GenerationTrial& t) {
+    return formatNumber(t.porosity, 4) + " at " + formatNumber(degrees(t.friction), 1) + " deg";
+}
+
+/// What earlier packings of this grading and size say: porosity against friction, made
+/// non-decreasing (pool-adjacent-violators) since rougher grains never jam denser on average.
+struct Relation {
+    std::vector<GenerationTrial> points;  ///< by friction, porosity non-decreasing
+
+    explicit Relation(std::vector<GenerationTrial> learned) {
+        std::sort(learned.begin(), learned.end(), [](const auto& a, const auto& b) {
+            return a.friction < b.friction || (a.friction == b.friction && a.porosity < b.porosity);
+        });
+        std::vector<double> weight;
+        for (const auto& t : learned) {
+            if (!std::isfinite(t.friction) || !std::isfinite(t.porosity)) continue;
+            points.push_back(t);
+            weight.push_back(1.0);
+            while (points.size() >= 2 &&
+                   points[points.size() - 2].porosity > points.back().porosity) {
+                auto& a = points[points.size() - 2];
+                const auto& b = points.back();
+                const double wa = weight[weight.size() - 2], wb = weight.back();
+                a.friction = (wa * a.friction + wb * b.friction) / (wa + wb);
+                a.porosity = (wa * a.porosity + wb * b.porosity) / (wa + wb);
+                weight[weight.size() - 2] = wa + wb;
+                points.pop_back();
+                weight.pop_back();
+            }
+        }
+    }
+
+    /// The friction it says reaches `porosity`; empty when it cannot tell (fewer than two
+    /// distinct points or a flat relation). Beyond its ends, the end.
+    std::optional<double> frictionFor(double porosity) const {
+        if (points.size() < 2 || !(points.back().porosity > points.front().porosity))
+            return std::nullopt;
+        if (porosity <= points.front().porosity) return points.front().friction;
+        if (porosity >= points.back().porosity) return points.back().friction;
+        for (std::size_t k = 1; k < points.size(); ++k) {
+            const auto& a = points[k - 1];
+            const auto& b = points[k];
+            if (porosity <= b.porosity)
+                return a.friction + (porosity - a.porosity) / (b.porosity - a.porosity) *
+                                        (b.friction - a.friction);
+        }
+        return points.back().friction;
+    }
+
+    /// d porosity / d friction near `friction`; empty when it cannot tell.
+    std::optional<double> slopeAt(double friction) const {
+        if (points.size() < 2) return std::nullopt;
+        std::size_t k = 1;
+        while (k + 1 < points.size() && points[k].friction < friction)
+            ++k;
+        const double s = (points[k].porosity - points[k - 1].porosity) /
+                         (points[k].friction - points[k - 1].friction);
+        return s > 0 && std::isfinite(s) ? std::optional<double>(s) : std::nullopt;
+    }
+};
+
+/// Where the next trial goes, from this seed's trials (none within tolerance yet) and what
+/// earlier packings taught. Empty: the target is outside the range (both ends tried, or the
+/// end the target lies beyond tried).
+std::optional<double> nextFriction(double target, const std::vector<GenerationTrial>& trials,
+                                   const Relation& relation) {
+    const double top = radians(loosestFrictionDeg);
+    if (trials.empty()) return relation.frictionFor(target).value_or(0.0);
+    const GenerationTrial* denser = nullptr;  // the closest below the target
+    const GenerationTrial* looser = nullptr;  // the closest above it
+    for (const auto& t : trials) {
+        if (t.porosity < target && (!denser || t.porosity > denser->porosity)) denser = &t;
+        if (t.porosity > target && (!looser || t.porosity < looser->porosity)) looser = &t;
+    }
+    auto tried = [&](double friction) {
+        return std::ranges::any_of(
+            trials, [&](const auto& t) { return std::abs(t.friction - friction) < 1e-9; });
+    };
+    if (denser && looser) {
+        // A secant step between them; halfway when it would land next to either (a porosity that
+        // is not monotone in the friction at this resolution stalls a plain secant).
+        const double lo = std::min(denser->friction, looser->friction);
+        const double hi = std::max(denser->friction, looser->friction);
+        const double x = denser->friction + (target - denser->porosity) *
+                                                (looser->friction - denser->friction) /
+                                                (looser->porosity - denser->porosity);
+        const double margin = 0.1 * (hi - lo);
+        if (hi - lo < radians(0.01)) return std::nullopt;  // no friction between them reaches it
+        return x > lo + margin && x < hi - margin ? x : 0.5 * (lo + hi);
+    }
+    // Every trial on one side: step towards the target by the slope known so far, overshooting a
+    // little so that the next trial brackets it; the ends bound the search.
+    const GenerationTrial& closest = denser ? *denser : *looser;
+    if (denser && tried(top)) return std::nullopt;
+    if (looser && tried(0.0)) return std::nullopt;
+    if (!denser && !tried(0.0) && trials.size() >= 2) return 0.0;
+    if (!looser && !tried(top) && trials.size() >= 2) return top;
+    double slope = relation.slopeAt(closest.friction).value_or(defaultSlope);
+    if (trials.size() >= 2) {
+        const auto& a = trials[trials.size() - 2];
+        const auto& b = trials.back();
+        if (std::abs(b.friction - a.friction) > 1e-6) {
+            const double s = (b.porosity - a.porosity) / (b.friction - a.friction);
+            if (s > 0) slope = s;
+        }
+    }
+    const double x =
+        std::clamp(closest.friction + 1.3 * (target - closest.porosity) / slope, 0.0, top);
+    if (tried(x)) return denser ? top : 0.0;
+    return x;
+}
+
+template <int D>
+Packing generate(const PackingSpec& spec, const RunControl& control) {
+    const Gas<D> gas = growGas<D>(spec, control);
+    const double target = spec.porosity, tolerance = spec.porosityTolerance;
+    auto within = [&](const Packing& p) { return std::abs(p.porosity - target) <= tolerance; };
+    const std::string aim =
+        "the target " + formatNumber(target, 4) + " +- " + formatNumber(tolerance, 4);
+
+    if (spec.generationFriction) {
+        Packing packing = compress<D>(gas, spec, *spec.generationFriction, control,
+                                      "packing: compressing", growthShare, 1.0);
+        packing.trials.push_back({*spec.generationFriction, packing.porosity});
+        if (!within(packing)) {
+            throw LabError("the packing reached porosity " + formatNumber(packing.porosity, 4) +
+                           " with the generation friction fixed at " +
+                           formatNumber(degrees(*spec.generationFriction), 1) + " deg, outside " +
+                           aim + "; leave generation_friction_deg out (null) to have it searched");
+        }
+        return packing;
+    }
+
+    const Relation relation(spec.learned);
+    std::vector<GenerationTrial> trials;
+    auto measured = [&](double friction) -> std::optional<double> {
+        for (const auto& t : trials)
+            if (std::abs(t.friction - friction) < 1e-9) return t.porosity;
+        return std::nullopt;
+    };
+    for (int k = 0; k < maxTrials; ++k) {
+        const auto friction = nextFriction(target, trials, relation);
+        if (!friction) break;
+        const double from = growthShare + (1.0 - growthShare) * std::min(1.0, k / 6.0);
+        const double to = growthShare + (1.0 - growthShare) * std::min(1.0, (k + 1) / 6.0);
+        Packing packing =
+            compress<D>(gas, spec, *friction, control,
+                        "packing: trial " + std::to_string(k + 1) + ", generation friction " +
+                            formatNumber(degrees(*friction), 1) + " deg",
+                        from, to);
+        trials.push_back({*friction, packing.porosity});
+        if (within(packing)) {
+            packing.frictionSearched = true;
+            packing.trials = trials;
+            return packing;
+        }
+    }
+
+    // The ends of the range on this seed, measured if the search had no need of them yet.
+    const double top = radians(loosestFrictionDeg);
+    for (const double end : {0.0, top})
+        if (!measured(end))
+            trials.push_back({end, compress<D>(gas, spec, end, control,
+                                               "packing: measuring the range", growthShare, 1.0)
+                                       .porosity});
+    const auto [densest, loosest] = std::ranges::minmax_element(
+        trials, [](const auto& a, const auto& b) { return a.porosity < b.porosity; });
+    std::string tried;
+    for (const auto& t : trials)
+        tried += (tried.empty() ? "" : ", ") + describe(t);
+    if (target < densest->porosity - tolerance || target > loosest->porosity + tolerance) {
+        std::ostringstream out;
+        out << "porosity_out_of_range: " << aim << " is "
+            << (target < densest->porosity ? "denser" : "looser")
+            << " than this grading packs in this sample: on seed " << spec.seed
+            << " its packings ranged from porosity " << formatNumber(densest->porosity, 4) << " to "
+            << formatNumber(loosest->porosity, 4) << " (porosity at generation friction: " << tried
+            << ")";
+        throw PorosityOutOfRange(out.str(), target, densest->porosity, loosest->porosity, trials);
+    }
+    throw LabError("the generation friction search did not reach " + aim + " in " +
+                   std::to_string(trials.size()) + " trials (porosity at generation friction: " +
+                   tried + "); widen porosity_tolerance or give generation_friction_deg");
+}
+
 }  // namespace
+
+double loosestFriction() {
+    return radians(loosestFrictionDeg);
+}
 
 double Packing::meanDiameter() const {
     double sum = 0;
@@ -269,8 +499,11 @@ void PackingSpec::validate() const {
                 "[0.33, 0.48] (random packings of spheres)", porosity);
     grading.validate();
     material.validate("material");
-    require(generationFriction >= 0 && generationFriction < std::numbers::pi / 2,
-            "sample.generation_friction_deg", "[0, 90)", degrees(generationFriction));
+    if (generationFriction)
+        require(*generationFriction >= 0 && *generationFriction < std::numbers::pi / 2,
+                "sample.generation_friction_deg", "[0, 90)", degrees(*generationFriction));
+    require(porosityTolerance > 0 && porosityTolerance <= 0.1, "sample.porosity_tolerance",
+            "(0, 0.1]", porosityTolerance);
     require(generationStress > 0 && std::isfinite(generationStress), "sample.generation_stress_kPa",
             "(0, inf) kPa", generationStress * 1e-3);
     require(wallStiffnessFactor > 0 && std::isfinite(wallStiffnessFactor), "walls.stiffness_factor",

@@ -16,6 +16,7 @@ Packing readPackingText(std::istream& in, Mode mode) {
     std::vector<std::array<double, 4>> rows;
     std::optional<Box> storedBox;  // graincal's own files say where their walls stood
     double coordination = 0.0, stress = 0.0;
+    Packing generation;  // how graincal made it, when its own file says
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         if (line.rfind("# box lower ", 0) == 0) {
@@ -31,6 +32,27 @@ Packing readPackingText(std::istream& in, Mode mode) {
             std::istringstream words(line.substr(21));
             std::string stressWord;
             words >> coordination >> stressWord >> stress;
+        }
+        if (line.rfind("# generation target ", 0) == 0) {
+            std::istringstream words(line.substr(20));
+            std::string toleranceWord, frictionWord, searchedWord;
+            double target, tolerance, friction;
+            int searched;
+            if (words >> target >> toleranceWord >> tolerance >> frictionWord >> friction >>
+                    searchedWord >> searched &&
+                toleranceWord == "tolerance" && frictionWord == "friction_deg" &&
+                searchedWord == "searched") {
+                generation.targetPorosity = target;
+                generation.porosityTolerance = tolerance;
+                generation.generationFriction = friction * std::numbers::pi / 180;
+                generation.frictionSearched = searched != 0;
+            }
+        }
+        if (line.rfind("# generation trials", 0) == 0 && line.find(')') != std::string::npos) {
+            std::istringstream words(line.substr(line.find(')') + 1));
+            double friction, porosity;
+            while (words >> friction >> porosity)
+                generation.trials.push_back({friction * std::numbers::pi / 180, porosity});
         }
         const auto hash = line.find('#');
         if (hash != std::string::npos) line.erase(hash);
@@ -95,6 +117,11 @@ Packing readPackingText(std::istream& in, Mode mode) {
     if (storedBox && axes == std::array<int, 3>{0, 1, 2}) packing.box = *storedBox;
     packing.coordinationNumber = coordination;
     packing.stressPa = stress;
+    packing.targetPorosity = generation.targetPorosity;
+    packing.porosityTolerance = generation.porosityTolerance;
+    packing.generationFriction = generation.generationFriction;
+    packing.frictionSearched = generation.frictionSearched;
+    packing.trials = std::move(generation.trials);
     double solid = 0, box = 1;
     for (const double r : packing.radii)
         solid += dim == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -114,6 +141,16 @@ void writePackingText(std::ostream& out, const Packing& packing) {
         << " " << packing.box.upper[2] << "\n";
     out << "# state coordination " << packing.coordinationNumber << " stress_Pa "
         << packing.stressPa << "\n";
+    if (std::isfinite(packing.targetPorosity)) {
+        out << "# generation target " << packing.targetPorosity << " tolerance "
+            << packing.porosityTolerance << " friction_deg "
+            << packing.generationFriction * 180 / std::numbers::pi << " searched "
+            << (packing.frictionSearched ? 1 : 0) << "\n";
+        out << "# generation trials (friction_deg porosity)";
+        for (const auto& t : packing.trials)
+            out << " " << t.friction * 180 / std::numbers::pi << " " << t.porosity;
+        out << "\n";
+    }
     out << "# x y z r (m)\n";
     for (std::size_t i = 0; i < packing.size(); ++i)
         out << packing.centres[i][0] << " " << packing.centres[i][1] << " " << packing.centres[i][2]

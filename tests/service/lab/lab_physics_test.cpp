@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -31,7 +32,7 @@ LabHooks cachedPackings() {
 }
 
 json smallSample() {
-    return {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.18}};
+    return {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.185}};
 }
 
 json biaxial(double frictionDeg, json confining, double strain = 0.1) {
@@ -43,6 +44,74 @@ json biaxial(double frictionDeg, json confining, double strain = 0.1) {
     const json result = runLab(canonicalLabSpec(spec), cachedPackings());
     EXPECT_EQ(result["status"], "ok") << result["reason"];
     return result;
+}
+
+/// The friction search's memory, as the store keeps it, by relation key.
+struct LearnedTrials {
+    std::map<std::string, std::vector<lab::GenerationTrial>> byRelation;
+    void attach(LabHooks& hooks) {
+        hooks.loadGenerationTrials = [this](const std::string& key) { return byRelation[key]; };
+        hooks.storeGenerationTrials = [this](const std::string& key, std::uint64_t, double,
+                                             const std::vector<lab::GenerationTrial>& trials) {
+            auto& kept = byRelation[key];
+            kept.insert(kept.end(), trials.begin(), trials.end());
+        };
+    }
+};
+
+json tinyPacking(double porosity, int seed, double widthMm = 10) {
+    return canonicalLabSpec(
+        {{"test", "packing"},
+         {"sample",
+          {{"width_mm", widthMm}, {"height_mm", 20}, {"porosity", porosity}, {"seed", seed}}}});
+}
+
+TEST(Packing, ASecondPackingOfTheSameGradingAndSizeStartsFromWhatTheFirstLearned) {
+    LearnedTrials learned;
+    LabHooks hooks;
+    learned.attach(hooks);
+    const json first = runLab(tinyPacking(0.205, 1), hooks);
+    ASSERT_EQ(first["status"], "ok") << first["reason"];
+    ASSERT_EQ(learned.byRelation.size(), 1u);
+    const json second = runLab(tinyPacking(0.205, 2), hooks);
+    ASSERT_EQ(second["status"], "ok") << second["reason"];
+    EXPECT_EQ(learned.byRelation.size(), 1u) << "another seed is the same grading and size";
+    for (const json& r : {first, second}) {
+        const json& p = r["packing"];
+        EXPECT_LE(std::abs(p["porosity"].get<double>() - 0.205), 0.003) << p;
+        EXPECT_EQ(p["target_porosity"], 0.205);
+        EXPECT_EQ(p["porosity_tolerance"], 0.003);
+        EXPECT_TRUE(p["generation_friction_searched"].get<bool>());
+        EXPECT_EQ(p["generation_trials"].back()["generation_friction_deg"],
+                  p["generation_friction_deg"]);
+    }
+    // Cold, the search starts at the densest state; warm, where the first packing's trials say
+    // 0.205 lies.
+    EXPECT_EQ(first["packing"]["generation_trials"][0]["generation_friction_deg"], 0.0);
+    EXPECT_GT(second["packing"]["generation_trials"][0]["generation_friction_deg"].get<double>(),
+              0.0);
+    EXPECT_EQ(learned.byRelation.begin()->second.size(),
+              first["packing"]["generation_trials"].size() +
+                  second["packing"]["generation_trials"].size());
+    runLab(tinyPacking(0.205, 1, 11), hooks);
+    EXPECT_EQ(learned.byRelation.size(), 2u) << "another size is another relation";
+}
+
+TEST(Packing, ATargetOutsideTheRangeIsRefusedWithItsCodeAndTheRangeMeasured) {
+    LearnedTrials learned;
+    LabHooks hooks;
+    learned.attach(hooks);
+    const json refused = runLab(tinyPacking(0.28, 1), hooks);
+    EXPECT_EQ(refused["status"], "failed");
+    EXPECT_EQ(refused["reason_code"], "porosity_out_of_range");
+    const json& range = refused["porosity_range"];
+    EXPECT_EQ(range["target"], 0.28);
+    EXPECT_LT(range["densest"].get<double>() + 0.01, range["loosest"].get<double>());
+    EXPECT_LT(range["loosest"].get<double>() + 0.003, 0.28);
+    EXPECT_NE(refused["reason"].get<std::string>().find("looser"), std::string::npos);
+    // Both ends were measured, and kept for the next search.
+    ASSERT_EQ(learned.byRelation.size(), 1u);
+    EXPECT_GE(learned.byRelation.begin()->second.size(), 2u);
 }
 
 TEST(Biaxial, InterparticleFrictionRaisesThePeakFrictionAngleByMoreThanTenDegrees) {

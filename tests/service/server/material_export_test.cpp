@@ -21,7 +21,7 @@ using nlohmann::json;
 
 json request() {
     return {{"targets", {{"friction_deg", 28}, {"E_MPa", 25}, {"reference_confining_kPa", 200}}},
-            {"sample", {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.18}}},
+            {"sample", {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.185}}},
             {"walls", {{"stiffness_factor", 4}}},
             {"material", {{"restitution_normal", 0.4}}}};
 }

@@ -33,7 +33,7 @@ class StudyTest : public ::testing::Test {
 
     /// A few hundred grains: each biaxial test takes a second or two.
     static nlohmann::json smallSample() {
-        return {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.18}};
+        return {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.185}};
     }
 
     Laboratory laboratory_ = serviceLaboratory();

@@ -221,6 +221,15 @@ struct PackingRecord {
     std::int64_t createdAtMs = 0;
 };
 
+// One trial packing of the generation friction search (see packing_trials in schema.cpp).
+struct PackingTrial {
+    std::string relationKey;
+    std::int64_t seed = 0;
+    double targetPorosity = 0;
+    double generationFrictionDeg = 0;
+    double porosity = 0;
+};
+
 struct StoreDiagnostics {
     std::string journalMode;
     bool foreignKeys = false;
@@ -280,6 +289,10 @@ class Store {
     // Packings: returns false when the key already holds this packing (the first one is kept).
     bool putPacking(const Packing& packing);
     std::optional<PackingRecord> getPacking(std::string_view key);
+    // The generation friction search's trials: all or none are added; read newest first, at
+    // most `limit`.
+    void addPackingTrials(const std::vector<PackingTrial>& trials);
+    std::vector<PackingTrial> packingTrials(std::string_view relationKey, std::int64_t limit = 200);
 
     // True when both PRAGMA integrity_check and PRAGMA foreign_key_check are clean.
     bool integrityCheck();

@@ -3,6 +3,7 @@
 // units: kPa, MPa, mm, degrees) is validated and made canonical, then run. Everything the HTTP
 // API, the job queue, the command line and the calibration need from the lab goes through here.
 
+#include "graincal/engine/lab/packing.hpp"
 #include "graincal/engine/lab/snapshot.hpp"
 
 #include <nlohmann/json.hpp>
@@ -65,6 +66,13 @@ struct LabHooks {
     /// loadPacking returns the stored text, or "" when there is none.
     std::function<std::string(const std::string& key)> loadPacking;
     std::function<void(const StoredPacking&)> storePacking;
+    /// What the generation friction search learned for one grading and sample (the key names
+    /// them, any seed or target), and where to keep what it learns (both may be empty).
+    std::function<std::vector<lab::GenerationTrial>(const std::string& relationKey)>
+        loadGenerationTrials;
+    std::function<void(const std::string& relationKey, std::uint64_t seed, double targetPorosity,
+                       const std::vector<lab::GenerationTrial>& trials)>
+        storeGenerationTrials;
     /// Grain snapshots (VTK output): every oedometer stage, and the shear tests at these axial
     /// strains. Outputs only: they do not change the result, so they are not part of the spec.
     lab::SnapshotSink snapshot;
