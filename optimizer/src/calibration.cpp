@@ -56,6 +56,38 @@ std::string_view toString(Parameter parameter) {
     return "unknown";
 }
 
+std::string_view toString(BoundsRemedy::End end) {
+    switch (end) {
+        case BoundsRemedy::End::Lower:
+            return "lower";
+        case BoundsRemedy::End::Upper:
+            return "upper";
+        case BoundsRemedy::End::Either:
+            return "either";
+    }
+    return "unknown";
+}
+
+std::string_view toString(StopReason reason) {
+    switch (reason) {
+        case StopReason::Converged:
+            return "converged";
+        case StopReason::RunBudget:
+            return "run_budget";
+        case StopReason::TimeBudget:
+            return "time_budget";
+        case StopReason::Settled:
+            return "settled";
+        case StopReason::IterationLimit:
+            return "iteration_limit";
+        case StopReason::Cancelled:
+            return "cancelled";
+        case StopReason::LaboratoryFailed:
+            return "laboratory_failed";
+    }
+    return "unknown";
+}
+
 namespace detail {
 
 Campaign::Campaign(const CalibrationRequest& request, VirtualLaboratory& laboratory,
@@ -230,6 +262,38 @@ bool Campaign::meetsTheRest(const SurrogateAnswer& answer, const std::vector<boo
 }
 
 void Campaign::relaxConflictingTargets(const Surrogate& surrogate, SurrogateAnswer& answer) {
+    // A target beyond the reach of the bounds by more than kFarOutOfReach tolerances sits on the
+    // linear tail of ρ, whose constant pull still drags the reachable targets out of tolerance
+    // wherever it shares a parameter with them (E50 rises with φ_μ as peak friction does). It is
+    // given up, so that the answer meets the others and takes it only as close as they allow.
+    // Targets nearer their reach keep their weight: the surrogate may yet be wrong about them.
+    const std::vector<TargetRange> ranges = reachableRanges(surrogate);
+    std::vector<bool> farOut(targets_.size(), false);
+    bool anyFarOut = false;
+    bool anyReachable = false;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(targets_[t])) continue;
+        const TargetSpec& spec = targets_[t];
+        const double nearest = spec.value > ranges[t].max ? ranges[t].max : ranges[t].min;
+        farOut[t] = !(spec.value >= ranges[t].min && spec.value <= ranges[t].max) &&
+                    std::abs(normalisedError(spec, nearest)) > kFarOutOfReach;
+        anyFarOut = anyFarOut || farOut[t];
+        anyReachable = anyReachable || !farOut[t];
+    }
+    if (anyFarOut && anyReachable) {
+        std::vector<double> weights = weights_;
+        for (std::size_t t = 0; t < targets_.size(); ++t) {
+            if (farOut[t]) weights[t] *= kRelaxedWeight;
+        }
+        SurrogateAnswer candidate =
+            searchAnswer(surrogate, targets_, weights, space_, reference(), searchStarts());
+        if (meetsTheRest(candidate, farOut)) {
+            setRelaxed(farOut);
+            answer = std::move(candidate);
+            return;
+        }
+    }
+
     std::vector<std::size_t> candidates;
     bool conflict = false;
     for (std::size_t t = 0; t < targets_.size(); ++t) {

@@ -47,6 +47,9 @@ constexpr std::size_t kEvidenceCandidates = 2;
 // When the targets conflict, the ones given up keep this fraction of their weight in the
 // search: enough to take them as close as the others allow, too little to trade the others.
 constexpr double kRelaxedWeight = 0.01;
+// A target whose nearest reachable value misses it by more than this many tolerances is out of
+// reach for the search too: where ρ turns linear (calibration_search.cpp).
+constexpr double kFarOutOfReach = 3.0;
 
 class Campaign {
   public:
@@ -93,7 +96,9 @@ class Campaign {
     /// as a conflict rather than noise (in tolerances): two standard errors of a replicate mean,
     /// the scatter pooled from the replicates nearby (a typical one without any).
     double conflictMargin(std::size_t target, const ParticleParameters& at) const;
-    /// When the surrogate's best compromise misses a target by more than its conflict margin,
+    /// Gives up the targets out of reach by more than kFarOutOfReach tolerances when the rest
+    /// can be met without them. Otherwise, when the surrogate's best compromise misses a target
+    /// by more than its conflict margin,
     /// gives up the fewest targets that lets it meet the rest (the least weight first, then ν,
     /// E, residual friction before peak friction), searches again and replaces `answer`;
     /// otherwise relaxes nothing.

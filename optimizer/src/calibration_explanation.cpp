@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 namespace graincal::optimizer::detail {
@@ -16,6 +17,8 @@ constexpr double kOnBound = 1e-3;
 constexpr double kMatters = 0.25;
 // The study's ceiling for smooth spheres in plane strain (SPEC §3), quoted, not used to decide.
 constexpr double kSmoothSphereCeilingDeg = 42.0;
+// The default upper end of bounds.friction_deg (ParameterBounds): as rough as grains get.
+constexpr double kMaxFrictionDeg = 89.0;
 
 std::string modulusText(double pa) {
     return describeModulus(pa);
@@ -103,32 +106,72 @@ std::string outcomeSentence(const TargetSpec& t, const TargetOutcome& o) {
     return text;
 }
 
-std::string frictionRemedy(const ExplanationInput& in, std::size_t i, bool tooHigh) {
+constexpr double kNotEstimated = std::numeric_limits<double>::quiet_NaN();
+
+std::optional<BoundsRemedy> frictionRemedy(const ExplanationInput& in, std::size_t i,
+                                           bool tooHigh) {
     const TargetSpec& t = in.targets[i];
     const TargetRange& range = in.ranges[i];
     const SearchSpace& space = *in.space;
+    using End = BoundsRemedy::End;
     if (!tooHigh) {
-        if (space.lower(kFriction) > 0.0) {
-            return " Lowering the lower end of bounds.friction_deg (now " +
-                   format("%.3g°", space.lower(kFriction)) + ") would lower it.";
-        }
-        if (space.lower(kRolling) > 0.0) {
-            return " Lowering the lower end of bounds.rolling_resistance (now " +
-                   format("%.3g", space.lower(kRolling)) + ") would lower it.";
-        }
-        return " Even frictionless spheres give about " + describeValue(t, range.min) +
-               " here: a lower friction is outside this model.";
+        if (space.lower(kFriction) > 0.0)
+            return BoundsRemedy{boundsName(kFriction), End::Lower, kNotEstimated, kNotEstimated};
+        if (space.lower(kRolling) > 0.0)
+            return BoundsRemedy{boundsName(kRolling), End::Lower, kNotEstimated, kNotEstimated};
+        return std::nullopt;  // frictionless spheres already: outside the model
     }
-    if (space.upper(kFriction) < 89.0) {
+    if (space.upper(kFriction) < kMaxFrictionDeg) {
         ParticleParameters relaxed = range.argMax;
-        relaxed.frictionDeg = 89.0;
+        relaxed.frictionDeg = kMaxFrictionDeg;
         const double reach =
             in.surrogate->target(i).predict(relaxed, in.request->targets.referenceConfiningPa);
-        if (reach + t.tolerance >= t.value) {
-            return " Raising the upper end of bounds.friction_deg to 89° would reach it (the "
-                   "surrogate predicts " +
-                   describeValue(t, reach) + ").";
-        }
+        if (reach + t.tolerance >= t.value)
+            return BoundsRemedy{boundsName(kFriction), End::Upper, kMaxFrictionDeg, reach};
+    }
+    // Smooth spheres in plane strain saturate: only rolling resistance lifts friction further.
+    return BoundsRemedy{boundsName(kRolling), End::Upper, kNotEstimated, kNotEstimated};
+}
+
+std::optional<BoundsRemedy> modulusRemedy(const ExplanationInput& in, std::size_t i, bool tooHigh) {
+    const TargetSpec& t = in.targets[i];
+    const TargetRange& range = in.ranges[i];
+    const double m = in.surrogate->target(i).stressExponent();
+    const double extreme = tooHigh ? range.max : range.min;
+    const ParticleParameters& at = tooHigh ? range.argMax : range.argMin;
+    if (!(m < 1.0)) return std::nullopt;
+    // E ∝ E_p^(1−m) at fixed φ_μ: the E_p that scales the extreme onto the target.
+    const double needed = at.youngModulusPa * std::pow(t.value / extreme, 1.0 / (1.0 - m));
+    return BoundsRemedy{boundsName(kLogModulus),
+                        tooHigh ? BoundsRemedy::End::Upper : BoundsRemedy::End::Lower, needed,
+                        kNotEstimated};
+}
+
+std::optional<BoundsRemedy> poissonRemedy(const ExplanationInput& in) {
+    // ν barely depends on ν_p in the study, so neither bound is sure to reach it: widen one.
+    const int dimension = in.space->isFree(kPoisson) ? kFriction : kPoisson;
+    return BoundsRemedy{boundsName(dimension), BoundsRemedy::End::Either, kNotEstimated,
+                        kNotEstimated};
+}
+
+std::string frictionRemedySentence(const ExplanationInput& in, std::size_t i,
+                                   const std::optional<BoundsRemedy>& remedy) {
+    const TargetSpec& t = in.targets[i];
+    const SearchSpace& space = *in.space;
+    if (!remedy) {
+        return " Even frictionless spheres give about " + describeValue(t, in.ranges[i].min) +
+               " here: a lower friction is outside this model.";
+    }
+    const bool rolling = remedy->field == boundsName(kRolling);
+    const int dimension = rolling ? kRolling : kFriction;
+    if (remedy->end == BoundsRemedy::End::Lower) {
+        return " Lowering the lower end of " + remedy->field + " (now " +
+               format(rolling ? "%.3g" : "%.3g°", space.lower(dimension)) + ") would lower it.";
+    }
+    if (!rolling) {
+        return " Raising the upper end of bounds.friction_deg to " +
+               format("%.3g°", remedy->value) + " would reach it (the surrogate predicts " +
+               describeValue(t, remedy->predicted) + ").";
     }
     if (space.upper(kRolling) <= 0.0) {
         return " Allow rolling resistance (bounds.rolling_resistance), which the study names as "
@@ -141,24 +184,19 @@ std::string frictionRemedy(const ExplanationInput& in, std::size_t i, bool tooHi
            format("%.3g", space.upper(kRolling)) + ") would lift it further.";
 }
 
-std::string modulusRemedy(const ExplanationInput& in, std::size_t i, bool tooHigh) {
-    const TargetSpec& t = in.targets[i];
-    const TargetRange& range = in.ranges[i];
-    const double m = in.surrogate->target(i).stressExponent();
-    const double extreme = tooHigh ? range.max : range.min;
-    const ParticleParameters& at = tooHigh ? range.argMax : range.argMin;
-    if (!(m < 1.0)) return "";
-    const double needed = at.youngModulusPa * std::pow(t.value / extreme, 1.0 / (1.0 - m));
-    return " The soil's modulus scales like E_p^(1−m) with m = " + format("%.2f", m) +
-           ": widening bounds.E_MPa to about " + modulusText(needed) + " would reach it.";
+std::string modulusRemedySentence(const ExplanationInput& in, std::size_t i,
+                                  const std::optional<BoundsRemedy>& remedy) {
+    if (!remedy) return "";
+    return " The soil's modulus scales like E_p^(1−m) with m = " +
+           format("%.2f", in.surrogate->target(i).stressExponent()) + ": widening " +
+           remedy->field + " to about " + modulusText(remedy->value) + " would reach it.";
 }
 
-std::string poissonRemedy(const ExplanationInput& in) {
-    const SearchSpace& space = *in.space;
+std::string poissonRemedySentence(const std::optional<BoundsRemedy>& remedy) {
     std::string text =
         " In the study ν fell with φ_μ and σ_c (0.12–0.68 over its tests) and barely depended on "
         "ν_p;";
-    if (!space.isFree(kPoisson)) {
+    if (remedy && remedy->field == boundsName(kPoisson)) {
         text +=
             " freeing the particle's Poisson's ratio (bounds.poisson) or widening "
             "bounds.friction_deg may widen the range, or the target may be outside what "
@@ -175,6 +213,7 @@ std::string unreachableSentence(const ExplanationInput& in, std::size_t i) {
     const TargetSpec& t = in.targets[i];
     const TargetRange& range = in.ranges[i];
     const bool tooHigh = t.value > range.max;
+    const std::optional<BoundsRemedy>& remedy = in.result->targets[i].remedy;
     std::string text = describeTarget(t) + " " + describeValue(t, t.value) +
                        " is out of reach within the bounds: the model spans " +
                        describeValue(t, range.min) + " to " + describeValue(t, range.max);
@@ -184,11 +223,11 @@ std::string unreachableSentence(const ExplanationInput& in, std::size_t i) {
     switch (t.kind) {
         case TargetKind::PeakFriction:
         case TargetKind::ResidualFriction:
-            return text + frictionRemedy(in, i, tooHigh);
+            return text + frictionRemedySentence(in, i, remedy);
         case TargetKind::Modulus:
-            return text + modulusRemedy(in, i, tooHigh);
+            return text + modulusRemedySentence(in, i, remedy);
         case TargetKind::Poisson:
-            return text + poissonRemedy(in);
+            return text + poissonRemedySentence(remedy);
     }
     return text;
 }
@@ -280,37 +319,9 @@ bool adaptsWithout(const ExplanationInput& in, std::size_t target, int dimension
 }
 
 std::string conflictSentence(const ExplanationInput& in) {
-    const SearchSpace& space = *in.space;
-    // The parameter that the targets pinning it down disagree on most.
-    int dimension = -1;
-    double widest = 0.0;
-    std::vector<std::size_t> contenders;
-    for (std::size_t k = 0; k < space.size(); ++k) {
-        std::vector<std::size_t> pinning;
-        double low = 1e300;
-        double high = -1e300;
-        for (std::size_t i = 0; i < in.alone.size(); ++i) {
-            if (!calibrated(in.targets[i]) || !sensitive(in, i, k, in.alone[i].parameters))
-                continue;
-            // Pinned only if the target cannot be met at another target's choice of it.
-            bool adapts = true;
-            for (std::size_t j = 0; j < in.alone.size() && adapts; ++j) {
-                if (j != i && calibrated(in.targets[j]))
-                    adapts = adaptsWithout(in, i, space.free()[k], in.alone[j].parameters);
-            }
-            if (adapts) continue;
-            pinning.push_back(i);
-            const double u = space.unit(in.alone[i].parameters)[k];
-            low = std::min(low, u);
-            high = std::max(high, u);
-        }
-        if (pinning.size() >= 2 && high - low > widest) {
-            widest = high - low;
-            dimension = space.free()[k];
-            contenders = pinning;
-        }
-    }
-    if (dimension < 0) {
+    const std::optional<ConflictAccount>& account = in.result->conflict;
+    if (!account) return "";
+    if (!account->parameter) {
         std::vector<std::string> relaxed;
         std::vector<std::string> parameters;
         for (std::size_t i = 0; i < in.targets.size(); ++i) {
@@ -318,7 +329,7 @@ std::string conflictSentence(const ExplanationInput& in) {
                 relaxed.push_back(describeTarget(in.targets[i]));
         }
         static const char* const kNames[] = {"φ_μ", "E_p", "ν_p", "μ_r"};
-        for (const int d : space.free())
+        for (const int d : in.space->free())
             parameters.push_back(kNames[d]);
         if (relaxed.empty() || parameters.empty())
             return "The answer is the compromise that minimises the weighted error.";
@@ -331,12 +342,18 @@ std::string conflictSentence(const ExplanationInput& in) {
                " would need; give a relaxed target more weight than the others to keep it "
                "instead.";
     }
+    const int dimension = static_cast<int>(*account->parameter);  // Dimension's order
     std::string text = "They pull apart: ";
-    for (std::size_t n = 0; n < contenders.size(); ++n) {
-        const std::size_t i = contenders[n];
-        if (n > 0) text += ", ";
+    bool first = true;
+    for (std::size_t i = 0; i < in.targets.size(); ++i) {
+        const TargetOutcome& o = in.result->targets[i];
+        if (!o.alone || std::find(account->targets.begin(), account->targets.end(), o.name) ==
+                            account->targets.end())
+            continue;
+        if (!first) text += ", ";
+        first = false;
         text += describeTarget(in.targets[i]) + " alone would need " +
-                dimensionValue(dimension, in.alone[i].parameters);
+                dimensionValue(dimension, *o.alone);
     }
     std::vector<std::string> weights;
     for (const TargetSpec& t : in.targets) {
@@ -353,7 +370,7 @@ std::string conflictSentence(const ExplanationInput& in) {
 
 std::string stopSentence(const ExplanationInput& in) {
     const CalibrationRequest& r = *in.request;
-    switch (in.stop) {
+    switch (in.result->stop) {
         case StopReason::RunBudget:
             return "the budget of " + plural(r.budget.maxRuns, "new DEM run", "new DEM runs") +
                    " was spent";
@@ -388,6 +405,55 @@ std::string plural(int n, const char* one, const char* many) {
 std::string describeParameters(const ParticleParameters& p) {
     return dimensionValue(kFriction, p) + ", " + dimensionValue(kLogModulus, p) + ", " +
            dimensionValue(kPoisson, p) + ", " + dimensionValue(kRolling, p);
+}
+
+std::optional<BoundsRemedy> remedyFor(const ExplanationInput& in, std::size_t i) {
+    const bool tooHigh = in.targets[i].value > in.ranges[i].max;
+    switch (in.targets[i].kind) {
+        case TargetKind::PeakFriction:
+        case TargetKind::ResidualFriction:
+            return frictionRemedy(in, i, tooHigh);
+        case TargetKind::Modulus:
+            return modulusRemedy(in, i, tooHigh);
+        case TargetKind::Poisson:
+            return poissonRemedy(in);
+    }
+    return std::nullopt;
+}
+
+ConflictAccount conflictAccount(const ExplanationInput& in) {
+    const SearchSpace& space = *in.space;
+    ConflictAccount account;
+    // The parameter that the targets pinning it down disagree on most.
+    double widest = 0.0;
+    for (std::size_t k = 0; k < space.size(); ++k) {
+        std::vector<std::size_t> pinning;
+        double low = 1e300;
+        double high = -1e300;
+        for (std::size_t i = 0; i < in.alone.size(); ++i) {
+            if (!calibrated(in.targets[i]) || !sensitive(in, i, k, in.alone[i].parameters))
+                continue;
+            // Pinned only if the target cannot be met at another target's choice of it.
+            bool adapts = true;
+            for (std::size_t j = 0; j < in.alone.size() && adapts; ++j) {
+                if (j != i && calibrated(in.targets[j]))
+                    adapts = adaptsWithout(in, i, space.free()[k], in.alone[j].parameters);
+            }
+            if (adapts) continue;
+            pinning.push_back(i);
+            const double u = space.unit(in.alone[i].parameters)[k];
+            low = std::min(low, u);
+            high = std::max(high, u);
+        }
+        if (pinning.size() >= 2 && high - low > widest) {
+            widest = high - low;
+            account.parameter = static_cast<Parameter>(space.free()[k]);  // the same order
+            account.targets.clear();
+            for (const std::size_t i : pinning)
+                account.targets.push_back(in.targets[i].name);
+        }
+    }
+    return account;
 }
 
 std::string explainCalibration(const ExplanationInput& in) {
@@ -460,7 +526,7 @@ std::string explainCalibration(const ExplanationInput& in) {
         text += ' ';
         text += tradeOffSentence(in);
     }
-    if (in.conflict && !in.alone.empty()) {
+    if (in.conflict && result.conflict) {
         text += ' ';
         text += conflictSentence(in);
     }

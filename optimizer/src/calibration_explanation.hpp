@@ -4,6 +4,7 @@
 // replicate packings, and — where a target is out of reach — that plainly, with the nearest
 // reachable answer and what would reach it).
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,30 +17,27 @@
 
 namespace graincal::optimizer::detail {
 
-enum class StopReason {
-    Converged,
-    RunBudget,
-    TimeBudget,
-    Settled,
-    IterationLimit,
-    Cancelled,
-    LaboratoryFailed
-};
-
 struct ExplanationInput {
     const CalibrationRequest* request = nullptr;
     std::span<const TargetSpec> targets;
     const SearchSpace* space = nullptr;
-    const Surrogate* surrogate = nullptr;       ///< fitted to every measurement
-    const CalibrationResult* result = nullptr;  ///< status, parameters and outcomes filled in
-    std::span<const TargetRange> ranges;        ///< per target, surrogate and data joined
+    const Surrogate* surrogate = nullptr;  ///< fitted to every measurement
+    /// Status, stop, parameters and outcomes filled in (remedies and conflict before the
+    /// explanation is made: remedyFor and conflictAccount).
+    const CalibrationResult* result = nullptr;
+    std::span<const TargetRange> ranges;  ///< per target, surrogate and data joined
     /// Per target, what it alone would need (the search with only its weight); filled when the
     /// targets conflict.
     std::span<const SurrogateAnswer> alone;
-    bool conflict = false;  ///< every target reachable alone, not all together
-    StopReason stop = StopReason::Converged;
+    bool conflict = false;          ///< every target reachable alone, not all together
     std::string laboratoryFailure;  ///< the laboratory's reason, for LaboratoryFailed
 };
+
+/// What would take target `target`, out of reach, toward its value (none when no bound would).
+std::optional<BoundsRemedy> remedyFor(const ExplanationInput& input, std::size_t target);
+/// With conflicting targets (input.alone filled): the parameter they pull apart on, and which
+/// targets pin it.
+ConflictAccount conflictAccount(const ExplanationInput& input);
 
 std::string explainCalibration(const ExplanationInput& input);
 

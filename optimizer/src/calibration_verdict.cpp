@@ -161,6 +161,7 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
         o.reachableMin = ranges[t].min;
         o.reachableMax = ranges[t].max;
         o.relaxed = allReachable && givenUp[t];
+        o.calibrated = calibrated(targets_[t]);
         result.targets.push_back(o);
     }
 
@@ -225,7 +226,7 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
             alone.push_back(searchAnswer(surrogate, targets_, w, space_, reference(), {}));
         }
     }
-    result.wallSeconds = seconds();
+    result.stop = stop;
     ExplanationInput in;
     in.request = &request_;
     in.targets = targets_;
@@ -235,9 +236,15 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
     in.ranges = ranges;
     in.alone = alone;
     in.conflict = conflict && result.status == CalibrationStatus::Infeasible;
-    in.stop = stop;
     if (stop == StopReason::LaboratoryFailed && !verifications_.empty())
         in.laboratoryFailure = verifications_.back().failure;
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        TargetOutcome& o = result.targets[t];
+        if (!o.reachable && o.calibrated) o.remedy = remedyFor(in, t);
+        if (!alone.empty() && o.calibrated) o.alone = alone[t].parameters;
+    }
+    if (in.conflict && !alone.empty()) result.conflict = conflictAccount(in);
+    result.wallSeconds = seconds();
     result.explanation = explainCalibration(in);
     return result;
 }

@@ -252,6 +252,40 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
         verdicts[target.name] = verdictJson(target.verdict, target.name, target.target);
         if (target.relaxed) relaxed.push_back(target.name);
     }
+    answer["stop_reason"] = std::string(optimizer::toString(result.stop));
+    json monitored = json::array(), ranges = json::object(), remedies = json::object(),
+         alone = json::object();
+    for (const auto& target : result.targets) {
+        const double scale = targetScale(target.name);
+        if (!target.calibrated) monitored.push_back(target.name);
+        ranges[target.name] = {{"min", finiteOrNull(target.reachableMin * scale)},
+                               {"max", finiteOrNull(target.reachableMax * scale)}};
+        if (target.remedy) {
+            const auto& r = *target.remedy;
+            remedies[target.name] = {
+                {"field", r.field},
+                {"end", std::string(optimizer::toString(r.end))},
+                {"value", finiteOrNull(r.value * (r.field == "bounds.E_MPa" ? 1e-6 : 1.0))},
+                {"predicted", finiteOrNull(r.predicted * scale)}};
+        }
+        if (target.alone) alone[target.name] = parametersJson(*target.alone);
+    }
+    // Weight 0: verified and reported, not calibrated.
+    answer["monitored"] = monitored;
+    // What the surrogate and the data span over the bounds at the reference stress.
+    answer["reachable_range"] = ranges;
+    // For a target out of reach: the bound that would take it there.
+    answer["remedies"] = remedies;
+    // For conflicting targets: what each alone would need, and the parameter they pull apart on.
+    answer["alone"] = alone;
+    answer["conflict"] =
+        result.conflict
+            ? json{{"parameter",
+                    result.conflict->parameter
+                        ? json(std::string(optimizer::toString(*result.conflict->parameter)))
+                        : json(nullptr)},
+                   {"targets", result.conflict->targets}}
+            : json(nullptr);
     answer["predicted"] = predicted;
     answer["verified"] = verified;
     answer["scatter"] = scatter;

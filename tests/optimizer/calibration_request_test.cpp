@@ -112,6 +112,10 @@ TEST(CalibrationRequest, StatusHasItsJsonName) {
     EXPECT_EQ(toString(CalibrationStatus::Infeasible), "infeasible");
     EXPECT_EQ(toString(CalibrationStatus::BudgetExhausted), "budget_exhausted");
     EXPECT_EQ(toString(CalibrationStatus::Cancelled), "cancelled");
+    EXPECT_EQ(toString(StopReason::RunBudget), "run_budget");
+    EXPECT_EQ(toString(StopReason::TimeBudget), "time_budget");
+    EXPECT_EQ(toString(StopReason::LaboratoryFailed), "laboratory_failed");
+    EXPECT_EQ(toString(BoundsRemedy::End::Either), "either");
 }
 
 }  // namespace

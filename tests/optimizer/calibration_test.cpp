@@ -1,5 +1,9 @@
+// Calibration against SyntheticModel, whose laws have the study's forms but not the surrogate's
+// prior constants (synthetic_laboratory.hpp): the figures the tests expect are the closed form's,
+// inverted by hand; the claims are checked on the result's numbers and codes, never its words.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -37,6 +41,24 @@ const TargetOutcome& outcome(const CalibrationResult& result, const std::string&
     throw std::runtime_error("no target " + name);
 }
 
+const ParameterInterval& interval(const CalibrationResult& result, Parameter p) {
+    for (const ParameterInterval& i : result.uncertainty.intervals) {
+        if (i.parameter == p) return i;
+    }
+    throw std::runtime_error("no interval");
+}
+
+/// The parameters that made the targets lie in the answer's 90 % intervals.
+void expectInsideIntervals(const CalibrationResult& result, const ParticleParameters& truth) {
+    const ParameterInterval& f = interval(result, Parameter::Friction);
+    const ParameterInterval& e = interval(result, Parameter::Modulus);
+    EXPECT_FALSE(result.uncertainty.regionEmpty);
+    EXPECT_LE(f.lower, truth.frictionDeg) << result.explanation;
+    EXPECT_GE(f.upper, truth.frictionDeg) << result.explanation;
+    EXPECT_LE(e.lower, truth.youngModulusPa) << result.explanation;
+    EXPECT_GE(e.upper, truth.youngModulusPa) << result.explanation;
+}
+
 void expectAllWithinTolerance(const CalibrationResult& result) {
     for (const TargetOutcome& o : result.targets) {
         EXPECT_TRUE(o.withinTolerance)
@@ -65,17 +87,21 @@ TEST(Calibration, RecoversKnownParametersOfSyntheticModelInFewRuns) {
     request.tolerances.poisson = 0.02;
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
-    EXPECT_NEAR(result.parameters.frictionDeg, 35.0, 1.5);
-    EXPECT_NEAR(result.parameters.youngModulusPa / 2e9, 1.0, 0.10);
+    EXPECT_EQ(result.stop, StopReason::Converged);
+    // dφ_peak/dφ_μ = b c/(c + φ_μ)² = 0.256 at 35°: 0.5° of tolerance leaves ±1.95° of φ_μ. E50 ∝
+    // E_p^0.6 and ∂ln E50/∂φ_μ = 0.0063/°: 5 % of E50 and those 1.95° leave ±11 % of E_p.
+    EXPECT_NEAR(result.parameters.frictionDeg, 35.0, 1.95);
+    EXPECT_NEAR(result.parameters.youngModulusPa / 2e9, 1.0, 0.11);
     expectAllWithinTolerance(result);
+    expectInsideIntervals(result, truth());
     EXPECT_LE(result.runsUsed, 20);
     EXPECT_EQ(result.runsUsed, lab.newRuns());
     EXPECT_EQ(result.verification.size(), 3u);
-    EXPECT_NEAR(result.stiffnessExponent, 1.0 / 3.0, 0.05);
+    // m = 0.4, not the prior's 1/3: the data span E_p, so σ_c/E_p, and the fit finds it.
+    EXPECT_NEAR(result.stiffnessExponent, 0.4, 0.05);
     // The surrogate's prediction stands next to the DEM mean, and is close to it.
     EXPECT_NEAR(outcome(result, "friction_deg").predicted, outcome(result, "friction_deg").verified,
                 0.5);
-    EXPECT_NE(result.explanation.find("Converged"), std::string::npos);
     std::printf("[ runs     ] exact targets: %d new runs, %d verifications\n", result.runsUsed,
                 result.iterations);
 }
@@ -91,8 +117,15 @@ TEST(Calibration, ConvergesWithinToleranceOnNoisyReplicates) {
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
     expectAllWithinTolerance(result);
-    EXPECT_NEAR(result.parameters.frictionDeg, 35.0, 4.0);
-    EXPECT_NEAR(result.parameters.youngModulusPa / 2e9, 1.0, 0.25);
+    // Converged says the expected responses (the noise-free law) at the answer meet the targets.
+    const SyntheticModel exact;
+    EXPECT_LE(std::abs(exact.peakFriction(result.parameters) - *request.targets.peakFrictionDeg),
+              request.tolerances.frictionDeg);
+    EXPECT_LE(std::abs(exact.secantModulus(result.parameters, kReferencePa) /
+                           *request.targets.youngModulusPa -
+                       1.0),
+              request.tolerances.modulusRelative);
+    expectInsideIntervals(result, truth());
     EXPECT_LE(result.runsUsed, 25);
     // Replicates scatter, and the scatter is reported.
     EXPECT_GT(outcome(result, "friction_deg").scatter, 0.0);
@@ -155,19 +188,24 @@ TEST(Calibration, FrictionAboveSmoothSpheresIsInfeasibleWithoutRollingResistance
     const SyntheticModel model;
     SyntheticLaboratory lab(model);
     CalibrationRequest request;
-    request.targets.peakFrictionDeg = 46.0;  // the model gives at most 40.6° (φ_μ = 89°)
+    request.targets.peakFrictionDeg = 46.0;  // 9 + 40 · 89/107 = 42.3° at most (φ_μ = 89°)
     request.targets.youngModulusPa = 60e6;
     request.budget.maxRuns = 30;
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
-    EXPECT_FALSE(outcome(result, "friction_deg").reachable);
+    const TargetOutcome& friction = outcome(result, "friction_deg");
+    EXPECT_FALSE(friction.reachable);
     EXPECT_TRUE(outcome(result, "E_MPa").reachable);
     EXPECT_TRUE(outcome(result, "E_MPa").withinTolerance) << result.explanation;
     // The nearest reachable answer: as much friction as the bounds give.
     EXPECT_GT(result.parameters.frictionDeg, 85.0);
-    EXPECT_NEAR(outcome(result, "friction_deg").reachableMax, 40.6, 0.5);
-    EXPECT_NE(result.explanation.find("rolling resistance"), std::string::npos);
-    EXPECT_NE(result.explanation.find("bounds.rolling_resistance"), std::string::npos);
+    EXPECT_NEAR(friction.reachableMax, 9.0 + 40.0 * 89.0 / 107.0, 0.5);
+    // What would reach it: allowing rolling resistance (φ_μ is at its bound already).
+    ASSERT_TRUE(friction.remedy.has_value()) << result.explanation;
+    EXPECT_EQ(friction.remedy->field, "bounds.rolling_resistance");
+    EXPECT_EQ(friction.remedy->end, BoundsRemedy::End::Upper);
+    EXPECT_FALSE(outcome(result, "E_MPa").remedy.has_value());
+    EXPECT_FALSE(result.conflict.has_value());
     EXPECT_LE(result.runsUsed, 30);
     std::printf("[ runs     ] infeasible friction: %d new runs\n", result.runsUsed);
 }
@@ -192,14 +230,18 @@ TEST(Calibration, PoissonRatioNoParametersGiveIsInfeasible) {
     const SyntheticModel model;
     SyntheticLaboratory lab(model);
     CalibrationRequest request = requestFor(model, truth());
-    request.targets.poissonRatio = 0.15;  // the model spans 0.27–0.42
+    request.targets.poissonRatio = 0.15;  // the model spans 0.284 (φ_μ = 89°) to 0.44
     request.tolerances.poisson = 0.02;
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
-    EXPECT_FALSE(outcome(result, "poisson").reachable);
+    const TargetOutcome& nu = outcome(result, "poisson");
+    EXPECT_FALSE(nu.reachable);
     EXPECT_TRUE(outcome(result, "friction_deg").reachable);
-    EXPECT_NE(result.explanation.find("Poisson's ratio 0.150 is out of reach"), std::string::npos)
-        << result.explanation;
+    EXPECT_NEAR(nu.reachableMin, 0.44 - 0.2 * 89.0 / 114.0, 0.02);
+    // ν_p is fixed: freeing it is the first thing to try.
+    ASSERT_TRUE(nu.remedy.has_value());
+    EXPECT_EQ(nu.remedy->field, "bounds.poisson");
+    EXPECT_EQ(nu.remedy->end, BoundsRemedy::End::Either);
     EXPECT_LE(result.runsUsed, 20);
 }
 
@@ -215,16 +257,31 @@ TEST(Calibration, AModulusOutOfReachLeavesTheOtherTargetsMet) {
     EXPECT_TRUE(outcome(result, "friction_deg").withinTolerance) << result.explanation;
     EXPECT_TRUE(outcome(result, "poisson").withinTolerance) << result.explanation;
     EXPECT_EQ(result.parameters.youngModulusPa, 10e9);
-    EXPECT_NE(result.explanation.find("widening bounds.E_MPa to about"), std::string::npos)
-        << result.explanation;
+    // What would reach it: E_p up to where the law gives 1 GPa at the stiffest corner (φ_μ = 89°,
+    // where E50 is largest): (1 GPa / E50(89°, 10 GPa))^(1/0.6) · 10 GPa ≈ 1.1 TPa. The remedy
+    // extrapolates with the fitted m, so it is good to the m it found.
+    const TargetOutcome& modulus = outcome(result, "E_MPa");
+    ASSERT_TRUE(modulus.remedy.has_value()) << result.explanation;
+    EXPECT_EQ(modulus.remedy->field, "bounds.E_MPa");
+    EXPECT_EQ(modulus.remedy->end, BoundsRemedy::End::Upper);
+    ParticleParameters corner = result.parameters;
+    corner.frictionDeg = 89.0;
+    corner.youngModulusPa = modulus.remedy->value;
+    EXPECT_NEAR(std::log(model.secantModulus(corner, kReferencePa) / 1e9), 0.0, std::log(1.3))
+        << modulus.remedy->value;
 }
 
+// The closed form inverted: peak friction 24 ± 1° needs φ_μ in [9.7°, 12.0°] (10.8° on the
+// target), ν 0.34 ± 0.01 needs φ_μ in [20.5°, 30.6°] (25° on the target).
+constexpr double kFrictionAloneDeg[] = {9.69, 12.0};
+constexpr double kPoissonAloneDeg[] = {20.45, 30.56};
+
 CalibrationRequest conflictingFrictionAndPoisson() {
-    // Friction and ν both follow φ_μ alone here: 24° asks for φ_μ ≈ 19°, ν = 0.30 for
-    // φ_μ ≈ 40° (ν_p fixed at its default).
+    // Friction and ν both follow φ_μ alone here (ν_p fixed at its default), at values no φ_μ
+    // gives together.
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 24.0;
-    request.targets.poissonRatio = 0.30;
+    request.targets.poissonRatio = 0.34;
     request.tolerances.poisson = 0.01;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 800e6;
     return request;
@@ -241,13 +298,12 @@ TEST(Calibration, ConflictingTargetsKeepTheWeightierAndGiveUpPoissonsRatio) {
     EXPECT_TRUE(outcome(result, "friction_deg").withinTolerance) << result.explanation;
     EXPECT_FALSE(outcome(result, "friction_deg").relaxed);
     EXPECT_TRUE(outcome(result, "poisson").relaxed);
-    // The closed form inverted: 24° = 4.97 + 47.27 φ/(29.07 + φ) at φ_μ = 19.1°.
-    EXPECT_NEAR(result.parameters.frictionDeg, 19.1, 1.5);
+    EXPECT_GE(result.parameters.frictionDeg, kFrictionAloneDeg[0]);
+    EXPECT_LE(result.parameters.frictionDeg, kFrictionAloneDeg[1]);
     EXPECT_NEAR(outcome(result, "poisson").verified, model.poisson(result.parameters), 1e-9);
-    EXPECT_NE(result.explanation.find("cannot all be met together"), std::string::npos)
-        << result.explanation;
-    EXPECT_NE(result.explanation.find("gave up Poisson's ratio"), std::string::npos)
-        << result.explanation;
+    // Reachable one by one, not together: the account of the conflict.
+    ASSERT_TRUE(result.conflict.has_value()) << result.explanation;
+    EXPECT_EQ(result.conflict->parameter, Parameter::Friction);
 }
 
 TEST(Calibration, TheTradeOffNamesOnlyTheTargetsThatPinAParameter) {
@@ -262,10 +318,18 @@ TEST(Calibration, TheTradeOffNamesOnlyTheTargetsThatPinAParameter) {
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
     EXPECT_TRUE(outcome(result, "E_MPa").withinTolerance) << result.explanation;
-    const std::string& text = result.explanation;
-    EXPECT_NE(text.find("peak friction alone would need φ_μ"), std::string::npos) << text;
-    EXPECT_NE(text.find("Poisson's ratio alone would need φ_μ"), std::string::npos) << text;
-    EXPECT_EQ(text.find("E50 alone would need"), std::string::npos) << text;
+    // They pull apart on φ_μ, which friction and ν pin; E50 follows E_p at any φ_μ.
+    ASSERT_TRUE(result.conflict.has_value()) << result.explanation;
+    EXPECT_EQ(result.conflict->parameter, Parameter::Friction);
+    EXPECT_EQ(result.conflict->targets, (std::vector<std::string>{"friction_deg", "poisson"}));
+    // What each alone would need: the closed form's φ_μ.
+    const TargetOutcome& friction = outcome(result, "friction_deg");
+    const TargetOutcome& nu = outcome(result, "poisson");
+    ASSERT_TRUE(friction.alone && nu.alone && outcome(result, "E_MPa").alone);
+    EXPECT_GE(friction.alone->frictionDeg, kFrictionAloneDeg[0]);
+    EXPECT_LE(friction.alone->frictionDeg, kFrictionAloneDeg[1]);
+    EXPECT_GE(nu.alone->frictionDeg, kPoissonAloneDeg[0]);
+    EXPECT_LE(nu.alone->frictionDeg, kPoissonAloneDeg[1]);
 }
 
 TEST(Calibration, ConflictingTargetsGiveUpTheLighterOne) {
@@ -278,10 +342,9 @@ TEST(Calibration, ConflictingTargetsGiveUpTheLighterOne) {
     EXPECT_TRUE(outcome(result, "poisson").withinTolerance) << result.explanation;
     EXPECT_TRUE(outcome(result, "friction_deg").relaxed);
     EXPECT_FALSE(outcome(result, "poisson").relaxed);
-    // 0.30 = 0.42 − 0.18 φ/(20 + φ) at φ_μ = 40°.
-    EXPECT_NEAR(result.parameters.frictionDeg, 40.0, 3.0);
-    EXPECT_NE(result.explanation.find("gave up peak friction"), std::string::npos)
-        << result.explanation;
+    EXPECT_GE(result.parameters.frictionDeg, kPoissonAloneDeg[0]);
+    EXPECT_LE(result.parameters.frictionDeg, kPoissonAloneDeg[1]);
+    ASSERT_TRUE(result.conflict.has_value());
 }
 
 TEST(Calibration, AWeightOfZeroReportsATargetWithoutCalibratingIt) {
@@ -296,8 +359,14 @@ TEST(Calibration, AWeightOfZeroReportsATargetWithoutCalibratingIt) {
     EXPECT_TRUE(outcome(result, "E_MPa").withinTolerance);
     EXPECT_FALSE(outcome(result, "poisson").withinTolerance);
     EXPECT_EQ(outcome(result, "poisson").verifiedRuns, 3);
-    EXPECT_NEAR(result.parameters.frictionDeg, 35.0, 2.0);
-    EXPECT_NE(result.explanation.find("weight 0: reported, not calibrated"), std::string::npos);
+    EXPECT_FALSE(outcome(result, "poisson").calibrated);
+    EXPECT_TRUE(outcome(result, "friction_deg").calibrated);
+    // Out of reach, but only monitored: nothing to remedy, and no interval is for it.
+    EXPECT_FALSE(outcome(result, "poisson").remedy.has_value());
+    EXPECT_EQ(result.uncertainty.targets, (std::vector<std::string>{"friction_deg", "E_MPa"}));
+    // 1° of friction tolerance at 0.256 per degree of φ_μ.
+    EXPECT_NEAR(result.parameters.frictionDeg, 35.0, 3.9);
+    expectInsideIntervals(result, truth());
 }
 
 TEST(Calibration, NeverRunsMoreThanItsBudget) {
@@ -327,7 +396,8 @@ TEST(Calibration, RunOutOfBudgetReportsItAndTheBestVerifiedAnswer) {
     EXPECT_EQ(result.status, CalibrationStatus::BudgetExhausted) << result.explanation;
     EXPECT_FALSE(result.verification.empty());
     EXPECT_TRUE(std::isfinite(result.weightedError));
-    EXPECT_NE(result.explanation.find("Stopped before every target was met"), std::string::npos);
+    EXPECT_EQ(result.stop, StopReason::RunBudget);
+    EXPECT_EQ(result.runsUsed, 8);
 }
 
 TEST(Calibration, TimeBudgetIsHonouredBetweenSteps) {
@@ -339,7 +409,7 @@ TEST(Calibration, TimeBudgetIsHonouredBetweenSteps) {
     EXPECT_TRUE(result.verification.empty());
     EXPECT_TRUE(std::isnan(outcome(result, "friction_deg").verified));
     EXPECT_EQ(outcome(result, "friction_deg").verifiedRuns, 0);
-    EXPECT_NE(result.explanation.find("time budget"), std::string::npos) << result.explanation;
+    EXPECT_EQ(result.stop, StopReason::TimeBudget);
 }
 
 TEST(Calibration, CancellationIsHonouredBetweenSteps) {
@@ -347,6 +417,7 @@ TEST(Calibration, CancellationIsHonouredBetweenSteps) {
     const CalibrationRequest request = requestFor(lab.model(), truth());
     const CalibrationResult before = calibrate(request, lab, {}, [] { return true; });
     EXPECT_EQ(before.status, CalibrationStatus::Cancelled);
+    EXPECT_EQ(before.stop, StopReason::Cancelled);
     EXPECT_EQ(lab.newRuns(), 0);
 
     SyntheticLaboratory second;
@@ -363,7 +434,7 @@ TEST(Calibration, CancellationIsHonouredBetweenSteps) {
         [&] { return cancel; });
     EXPECT_EQ(during.status, CalibrationStatus::Cancelled);
     EXPECT_EQ(second.newRuns(), runsWhenCancelled);
-    EXPECT_NE(during.explanation.find("Cancelled"), std::string::npos);
+    EXPECT_EQ(during.stop, StopReason::Cancelled);
 }
 
 TEST(Calibration, ReportsProgressThroughItsPhases) {

@@ -60,7 +60,8 @@ TEST(RationalSaturation, RecoversTheStudysPeakAndResidualFrictionLaws) {
 }
 
 TEST(Correlations, PeakFrictionFromMeasurementsStatesItsDomain) {
-    const std::vector<Measurement> sweep = studySweep(SyntheticModel{}, {50e3, 100e3, 200e3});
+    const std::vector<Measurement> sweep =
+        studySweep(SyntheticModel::study(), {50e3, 100e3, 200e3});
     const Correlation c = correlatePeakFriction(sweep);
     ASSERT_TRUE(c.quality.ok) << c.quality.message;
     EXPECT_NEAR(c.parameter("a"), 4.97, 1e-3);
@@ -77,7 +78,7 @@ TEST(Correlations, PeakFrictionFromMeasurementsStatesItsDomain) {
 }
 
 TEST(Correlations, NoisyFrictionStillGivesTheLaw) {
-    SyntheticModel noisy;
+    SyntheticModel noisy = SyntheticModel::study();
     noisy.frictionNoiseDeg = 0.3;
     std::vector<Measurement> sweep;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -91,7 +92,7 @@ TEST(Correlations, NoisyFrictionStillGivesTheLaw) {
     ASSERT_TRUE(c.quality.ok);
     EXPECT_GT(c.quality.rSquared, 0.98);
     const double at30 = c.parameter("a") + c.parameter("b") * 30.0 / (c.parameter("c") + 30.0);
-    EXPECT_NEAR(at30, SyntheticModel{}.residualFriction({30.0, 800e6, 0.25, 0.0}), 0.5);
+    EXPECT_NEAR(at30, SyntheticModel::study().residualFriction({30.0, 800e6, 0.25, 0.0}), 0.5);
 }
 
 TEST(Correlations, JanbuLawAndItsDependenceOnParticleFriction) {
@@ -145,7 +146,7 @@ TEST(Correlations, PoissonRatioAgainstFrictionAndConfiningStress) {
 }
 
 TEST(Correlations, StiffnessScalingIsFittedAndCheckedOnAHeldOutParticleModulus) {
-    const SyntheticModel model;  // E50 ∝ E_p^(2/3) σ_c^(1/3)
+    const SyntheticModel model = SyntheticModel::study();  // E50 ∝ E_p^(2/3) σ_c^(1/3)
     std::vector<Measurement> data;
     for (double f : {20.0, 40.0}) {
         for (double e : {300e6, 1e9, 3e9, 10e9}) {
@@ -164,7 +165,7 @@ TEST(Correlations, StiffnessScalingIsFittedAndCheckedOnAHeldOutParticleModulus) 
     EXPECT_NE(c.checks.front().description.find("left out"), std::string::npos);
 
     // With noise the held-out predictions are as good as the noise.
-    SyntheticModel noisy;
+    SyntheticModel noisy = SyntheticModel::study();
     noisy.modulusNoise = 0.03;
     for (Measurement& m : data)
         m.response = noisy.respond(m.request);
@@ -176,7 +177,7 @@ TEST(Correlations, StiffnessScalingIsFittedAndCheckedOnAHeldOutParticleModulus) 
 
 TEST(Correlations, TooLittleDataIsSaidNotThrown) {
     std::vector<Measurement> one = {measurement(30.0, 800e6, 100e3, 1, {})};
-    one[0].response = SyntheticModel{}.respond(one[0].request);
+    one[0].response = SyntheticModel::study().respond(one[0].request);
     const Correlation c = correlatePeakFriction(one);
     EXPECT_FALSE(c.quality.ok);
     EXPECT_FALSE(c.quality.message.empty());
@@ -185,10 +186,10 @@ TEST(Correlations, TooLittleDataIsSaidNotThrown) {
 }
 
 TEST(Correlations, FitCorrelationsGivesEverythingTheSweepSupports) {
-    std::vector<Measurement> data = studySweep(SyntheticModel{}, {50e3, 100e3, 200e3});
+    std::vector<Measurement> data = studySweep(SyntheticModel::study(), {50e3, 100e3, 200e3});
     for (double f : {15.0, 45.0}) {
         Measurement m = measurement(f, 5e9, 100e3, 1, {});
-        m.response = SyntheticModel{}.respond(m.request);
+        m.response = SyntheticModel::study().respond(m.request);
         data.push_back(m);
     }
     Measurement failed = measurement(60.0, 800e6, 100e3, 2, {});

@@ -3,13 +3,16 @@
 // and the laboratory that answers with them (a cache: a repeated request is answered fromCache;
 // it counts new runs and calls).
 //
-// SyntheticModel resembles the study (SPEC §3) — and is the calibration surrogate's prior:
-//     φ_peak = a + b φ_μ/(c + φ_μ) + G (1 − exp(−μ_r/0.08))
-//              (the study's eq. 4.17 by default: a = 4.97, b = 17.49/0.37, c = 10.756/0.37)
-//     φ_res  = 5.00 + 270.4 φ_μ/(91.5 + 21.41 φ_μ) + 0.6 G (1 − exp(−μ_r/0.08))  (eq. 4.18 +
-//     rolling) E50    = C E_p^(1−m) σ_c^m (0.2 + 0.8 φ_μ/(15 + φ_μ)),  m = 1/3,  E_i = 1.8 E50 ν =
-//     0.42 − 0.18 φ_μ/(20 + φ_μ) + 0.1 (ν_p − 0.25)
+// SyntheticModel has the study's functional forms (SPEC §3) with other constants, so that a
+// calibration against it does not recover the surrogate's prior means (calibration_surrogate.cpp:
+// the study's eq. 4.17 and 4.18, m = 1/3, ν falling with φ_μ/(φ_μ + 29°)):
+//     φ_peak = a + b φ_μ/(c + φ_μ) + G (1 − exp(−μ_r/0.08))   (a = 9, b = 40, c = 18; the study's
+//              eq. 4.17 has 4.97, 47.3, 29.07)
+//     φ_res  = 7 + 11 φ_μ/(8 + φ_μ) + 0.6 G (1 − exp(−μ_r/0.08))   (eq. 4.18: 5, 12.6, 4.27)
+//     E50    = C E_p^(1−m) σ_c^m (0.2 + 0.8 φ_μ/(15 + φ_μ)),  m = 0.4 (Hertz: 1/3),  E_i = 1.8 E50
+//     ν      = 0.44 − 0.2 φ_μ/(25 + φ_μ) + 0.1 (ν_p − 0.25)
 // with optional noise that depends on the seed (the packing) and the parameters.
+// SyntheticModel::study() is the study's own laws, for the correlation tests that fit them.
 //
 // CoupledModel is not the surrogate's prior in any term, so that a calibration against it tests
 // the method, not its priors: other functional forms (tanh, power, exponential saturation),
@@ -58,15 +61,37 @@ struct PackingNoise {
 };
 
 struct SyntheticModel {
-    double frictionBaseDeg = 4.97;
-    double frictionGainDeg = 17.49 / 0.37;
-    double frictionSaturationDeg = 10.756 / 0.37;
+    double frictionBaseDeg = 9.0;
+    double frictionGainDeg = 40.0;
+    double frictionSaturationDeg = 18.0;
     double rollingGainDeg = 14.0;
-    double stiffnessExponent = 1.0 / 3.0;
+    double residualBaseDeg = 7.0;
+    double residualGainDeg = 11.0;
+    double residualSaturationDeg = 8.0;
+    double stiffnessExponent = 0.4;
     double modulusConstant = 0.68;
+    double poissonBase = 0.44;
+    double poissonDrop = 0.2;
+    double poissonSaturationDeg = 25.0;
     double frictionNoiseDeg = 0.0;
     double modulusNoise = 0.0;  ///< relative (log-normal)
     double poissonNoise = 0.0;
+
+    /// The study's laws (eq. 4.17 and 4.18, m = 1/3): the surrogate's prior means.
+    static SyntheticModel study() {
+        SyntheticModel m;
+        m.frictionBaseDeg = 4.97;
+        m.frictionGainDeg = 17.49 / 0.37;
+        m.frictionSaturationDeg = 10.756 / 0.37;
+        m.residualBaseDeg = 5.00;
+        m.residualGainDeg = 270.404 / 21.41;
+        m.residualSaturationDeg = 91.5 / 21.41;
+        m.stiffnessExponent = 1.0 / 3.0;
+        m.poissonBase = 0.42;
+        m.poissonDrop = 0.18;
+        m.poissonSaturationDeg = 20.0;
+        return m;
+    }
 
     double peakFriction(const ParticleParameters& p) const {
         return frictionBaseDeg +
@@ -74,7 +99,9 @@ struct SyntheticModel {
                rolling(p);
     }
     double residualFriction(const ParticleParameters& p) const {
-        return 5.00 + 270.404 * p.frictionDeg / (91.5 + 21.41 * p.frictionDeg) + 0.6 * rolling(p);
+        return residualBaseDeg +
+               residualGainDeg * p.frictionDeg / (residualSaturationDeg + p.frictionDeg) +
+               0.6 * rolling(p);
     }
     double secantModulus(const ParticleParameters& p, double confiningPa) const {
         const double m = stiffnessExponent;
@@ -82,7 +109,8 @@ struct SyntheticModel {
                (0.2 + 0.8 * p.frictionDeg / (15.0 + p.frictionDeg));
     }
     double poisson(const ParticleParameters& p) const {
-        return 0.42 - 0.18 * p.frictionDeg / (20.0 + p.frictionDeg) + 0.1 * (p.poissonRatio - 0.25);
+        return poissonBase - poissonDrop * p.frictionDeg / (poissonSaturationDeg + p.frictionDeg) +
+               0.1 * (p.poissonRatio - 0.25);
     }
 
     MacroResponse respond(const MeasurementRequest& r) const {

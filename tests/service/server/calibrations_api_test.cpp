@@ -72,6 +72,19 @@ TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
                     answer["parameters"]["E_MPa"].get<double>(),
                 0.2 * slope["derivative"].get<double>());
     EXPECT_EQ(answer["evidence"], json::array());
+    // Why it stopped, and the fields of a miss, empty for an answer that meets every target.
+    EXPECT_EQ(answer["stop_reason"], "converged");
+    EXPECT_EQ(answer["monitored"], json::array());
+    EXPECT_EQ(answer["remedies"], json::object());
+    EXPECT_EQ(answer["alone"], json::object());
+    EXPECT_EQ(answer["conflict"], nullptr);
+    for (const char* target : {"friction_deg", "E_MPa", "poisson"}) {
+        const json& range = answer["reachable_range"][target];
+        EXPECT_LE(range["min"].get<double>(),
+                  calibrationRequest()["targets"][target].get<double>());
+        EXPECT_GE(range["max"].get<double>(),
+                  calibrationRequest()["targets"][target].get<double>());
+    }
 
     // Every field of the answer is documented in the OpenAPI document.
     const json document = get(port(), "/api/openapi.json").json();

@@ -83,8 +83,11 @@ TEST_F(StudyTest, FrictionBeyondSmoothSpheresIsReportedUnreachable) {
     const auto answer = runCalibration(*broker_, record.id, plan, {});
     EXPECT_EQ(answer["status"], "infeasible") << answer["explanation"];
     EXPECT_FALSE(answer["reachable"]["friction_deg"].get<bool>());
-    EXPECT_NE(answer["explanation"].get<std::string>().find("rolling"), std::string::npos)
+    EXPECT_LT(answer["reachable_range"]["friction_deg"]["max"].get<double>(), 60.0 - 1.0);
+    // What would reach it: rolling resistance, which the request left out.
+    EXPECT_EQ(answer["remedies"]["friction_deg"]["field"], "bounds.rolling_resistance")
         << answer["explanation"];
+    EXPECT_EQ(answer["remedies"]["friction_deg"]["end"], "upper");
     EXPECT_LT(answer["verified"]["friction_deg"].get<double>(), 55.0);
     // The DEM evidence: the nearest candidates miss by more than their scatter allows.
     ASSERT_FALSE(answer["evidence"].empty());
@@ -100,8 +103,7 @@ TEST_F(StudyTest, FrictionBeyondSmoothSpheresIsReportedUnreachable) {
     EXPECT_EQ(repeated["cached_from"]["calibration_id"].get<std::int64_t>(), record.id);
     EXPECT_EQ(repeated["calibration_id"].get<std::int64_t>(), again.id);
     EXPECT_EQ(repeated["parameters"], answer["parameters"]);
-    EXPECT_EQ(repeated["explanation"].get<std::string>().rfind("Answered from calibration", 0), 0u)
-        << repeated["explanation"];
+    EXPECT_EQ(repeated["remedies"], answer["remedies"]);
     EXPECT_EQ(store_->getCalibration(again.id)->status, db::JobStatus::ok);
 
     // A different request for the same target (another budget) calibrates again, from the

@@ -46,7 +46,8 @@
 //     the search gives up the fewest targets that lets it meet the others (the least weight
 //     first; at equal weight ν, then E, then residual friction before peak friction): they keep
 //     1 % of their weight, and the other end of the trade-off is verified by DEM before they are
-//     conceded.
+//     conceded. A target out of reach by more than three tolerances (where ρ turns linear) is
+//     given up the same way, so that its pull does not take the reachable ones out of tolerance.
 //  6. Verdict and uncertainty: the plausible region (CalibrationUncertainty) of parameters no
 //     target rules out at 90 % on the final posterior, its projection per parameter (the
 //     intervals), its most probable point, and each target's sensitivity to each parameter.
@@ -198,6 +199,23 @@ struct TargetVerdict {
     double grainsFactorToSettle = 1.0;
 };
 
+/// For a target out of reach within the bounds: the bound whose change would take it toward its
+/// target (the explanation's "what would reach it", as data).
+struct BoundsRemedy {
+    /// "bounds.friction_deg", "bounds.E_MPa", "bounds.poisson" or "bounds.rolling_resistance".
+    std::string field;
+    /// Which end of it to move; Either: widen it (the direction is not known).
+    enum class End { Lower, Upper, Either };
+    End end = End::Upper;
+    /// The end's value that would reach the target, SI (Pa for E_p); NaN when not estimated.
+    double value = 0.0;
+    /// The target's value the surrogate predicts there; NaN when not estimated.
+    double predicted = 0.0;
+};
+
+/// "lower", "upper", "either".
+std::string_view toString(BoundsRemedy::End end);
+
 /// One target's outcome: what the surrogate predicted at the answer, what DEM gave (mean over
 /// the replicates) and its scatter (sample standard deviation), and whether it is in tolerance.
 /// Values are in SI like every struct here (Pa for E, even though `name` is the service's JSON
@@ -221,6 +239,14 @@ struct TargetOutcome {
     /// Reachable alone but given up because it conflicts with the other targets: the answer
     /// meets those and takes this one only as close as they allow.
     bool relaxed = false;
+    /// Weight > 0; false: monitored (verified and reported, not searched for nor required).
+    bool calibrated = true;
+    /// When out of reach: what would reach it (none when no bound would, e.g. friction below
+    /// what frictionless spheres give).
+    std::optional<BoundsRemedy> remedy;
+    /// When the targets conflict (reachable one by one, not together): the parameters this
+    /// target alone would need, on the final surrogate.
+    std::optional<ParticleParameters> alone;
 };
 
 /// The particle parameters a calibration names, in order, with their JSON names.
@@ -281,6 +307,29 @@ struct CandidateEvidence {
     int replicates = 0;
 };
 
+/// Targets reachable one by one but not together: the parameter whose values they alone would
+/// need lie furthest apart, and the targets that pin it (each cannot be met at the others'
+/// value of it). No parameter when none separates them: they conflict through all of them.
+struct ConflictAccount {
+    std::optional<Parameter> parameter;
+    std::vector<std::string> targets;
+};
+
+/// Why the calibration loop ended.
+enum class StopReason {
+    Converged,         ///< every target kept (not given up) settled within tolerance
+    RunBudget,         ///< budget.maxRuns spent
+    TimeBudget,        ///< budget.maxSeconds spent
+    Settled,           ///< the answer stopped moving (see the method, step 4)
+    IterationLimit,    ///< the verification loop ran its most steps
+    Cancelled,         ///< the caller cancelled
+    LaboratoryFailed,  ///< the laboratory could not run the answer
+};
+
+/// "converged", "run_budget", "time_budget", "settled", "iteration_limit", "cancelled",
+/// "laboratory_failed".
+std::string_view toString(StopReason reason);
+
 struct CalibrationProgress {
     std::string phase;  ///< "initial design", "surrogate search", "verification", "done"
     int runsDone = 0;   ///< new DEM runs so far
@@ -309,6 +358,10 @@ struct CalibrationResult {
     CalibrationUncertainty uncertainty;
     /// For Infeasible: the nearest verified candidates and their verdicts per target.
     std::vector<CandidateEvidence> evidence;
+    /// Why the loop ended (the status says what that means for the answer).
+    StopReason stop = StopReason::Converged;
+    /// For Infeasible with every target reachable alone: how they conflict.
+    std::optional<ConflictAccount> conflict;
     /// Plain words made from the fields above: what was found, what could not be reached and
     /// why, what would reach it (e.g. rolling resistance for friction above what smooth spheres
     /// give), the trade-off, the intervals and what would settle an unsettled target.
