@@ -71,7 +71,7 @@ TEST(Determinism, TheAdaptiveShearRepeatsItselfBitForBit) {
     lab::PackingSpec spec;
     spec.width = 0.01;
     spec.height = 0.02;
-    spec.porosity = 0.18;
+    spec.porosity = 0.20;  // inside what this grading packs to at 10 × 20 mm (0.19–0.22)
     const auto packing = lab::generatePacking(spec);
     const auto first = shearCurve(packing), second = shearCurve(packing);
     ASSERT_EQ(first.size(), second.size());

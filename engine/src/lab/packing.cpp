@@ -347,27 +347,49 @@ std::optional<double> nextFriction(double target, const std::vector<GenerationTr
                                    const Relation& relation) {
     const double top = radians(loosestFrictionDeg);
     if (trials.empty()) return relation.frictionFor(target).value_or(0.0);
-    const GenerationTrial* denser = nullptr;  // the closest below the target
-    const GenerationTrial* looser = nullptr;  // the closest above it
-    for (const auto& t : trials) {
-        if (t.porosity < target && (!denser || t.porosity > denser->porosity)) denser = &t;
-        if (t.porosity > target && (!looser || t.porosity < looser->porosity)) looser = &t;
-    }
     auto tried = [&](double friction) {
         return std::ranges::any_of(
             trials, [&](const auto& t) { return std::abs(t.friction - friction) < 1e-9; });
     };
-    if (denser && looser) {
-        // A secant step between them; halfway when it would land next to either (a porosity that
-        // is not monotone in the friction at this resolution stalls a plain secant).
-        const double lo = std::min(denser->friction, looser->friction);
-        const double hi = std::max(denser->friction, looser->friction);
-        const double x = denser->friction + (target - denser->porosity) *
-                                                (looser->friction - denser->friction) /
-                                                (looser->porosity - denser->porosity);
+    // Brackets in friction (a denser and a looser trial), tightest first, so that every trial
+    // made inside one narrows it. On a small sample the porosity is not monotone at fine
+    // resolution (a tenth of a degree can move it by 0.01): a bracket that closes without
+    // reaching the target gives way to the next wider one, whose step lands elsewhere.
+    struct Bracket {
+        const GenerationTrial* denser;
+        const GenerationTrial* looser;
+        double width;
+    };
+    std::vector<Bracket> brackets;
+    for (const auto& d : trials)
+        for (const auto& l : trials)
+            if (d.porosity < target && l.porosity > target)
+                brackets.push_back({&d, &l, std::abs(l.friction - d.friction)});
+    std::ranges::stable_sort(brackets, {}, &Bracket::width);
+    for (const auto& b : brackets) {
+        const double lo = std::min(b.denser->friction, b.looser->friction);
+        const double hi = std::max(b.denser->friction, b.looser->friction);
+        if (hi - lo < radians(0.01)) continue;
+        // A secant step; halfway when it would land next to either end.
+        const double x = b.denser->friction + (target - b.denser->porosity) *
+                                                  (b.looser->friction - b.denser->friction) /
+                                                  (b.looser->porosity - b.denser->porosity);
         const double margin = 0.1 * (hi - lo);
-        if (hi - lo < radians(0.01)) return std::nullopt;  // no friction between them reaches it
-        return x > lo + margin && x < hi - margin ? x : 0.5 * (lo + hi);
+        const double step = x > lo + margin && x < hi - margin ? x : 0.5 * (lo + hi);
+        if (!tried(step)) return step;
+        if (!tried(0.5 * (lo + hi))) return 0.5 * (lo + hi);
+    }
+    if (!brackets.empty()) {
+        // Every bracket closed: the ends make wide ones; with both tried, none reaches it.
+        if (!tried(0.0)) return 0.0;
+        if (!tried(top)) return top;
+        return std::nullopt;
+    }
+    const GenerationTrial* denser = nullptr;
+    const GenerationTrial* looser = nullptr;
+    for (const auto& t : trials) {
+        if (t.porosity < target && (!denser || t.porosity > denser->porosity)) denser = &t;
+        if (t.porosity > target && (!looser || t.porosity < looser->porosity)) looser = &t;
     }
     // Every trial on one side: step towards the target by the slope known so far, overshooting a
     // little so that the next trial brackets it; the ends bound the search.

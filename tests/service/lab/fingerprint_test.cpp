@@ -101,7 +101,7 @@ json engineOutput(const json& result) {
 
 TEST(Fingerprint, TheEnginesCurvesChangeOnlyWithTheEngineVersion) {
     const json spec = {{"test", "biaxial"},
-                       {"sample", {{"width_mm", 10}, {"height_mm", 20}, {"porosity", 0.18}}},
+                       {"sample", {{"width_mm", 10}, {"height_mm", 20}, {"porosity", 0.21}}},
                        {"confining_kPa", {100}},
                        {"axial_strain_max", 0.01}};
     const json result = runLab(canonicalLabSpec(spec));

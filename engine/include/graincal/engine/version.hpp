@@ -7,6 +7,6 @@
 
 namespace graincal {
 
-inline constexpr const char* kEngineVersion = "1";
+inline constexpr const char* kEngineVersion = "2";
 
 }  // namespace graincal

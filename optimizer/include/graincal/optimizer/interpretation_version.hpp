@@ -8,6 +8,6 @@
 
 namespace graincal::optimizer {
 
-inline constexpr const char* kInterpretationVersion = "1";
+inline constexpr const char* kInterpretationVersion = "2";
 
 }  // namespace graincal::optimizer
