@@ -31,7 +31,6 @@ describe("the spec builder", () => {
         height_mm: 100,
         porosity: 0.16,
         seed: 1,
-        generation_friction_deg: 0,
         generation_stress_kPa: 1,
         grading: {
           diameters_mm: [0.6, 0.9, 1.2, 1.5, 1.8, 2.1, 2.4],

@@ -327,6 +327,7 @@ export const LEFT_TO_THE_SERVER = Object.freeze([
   "/numerics/max_steps_per_stage",
   "/numerics/servo_inertial_number",
   "/record_every_strain",
+  "/sample/porosity_tolerance",
   "/unload_reload_at_peak_fraction",
   "/slowest_rate_fraction",
 ]);
