@@ -11,6 +11,7 @@ add_library(graincal_service STATIC
   src/measurements.cpp
   src/outputs.cpp
   src/packing_source.cpp
+  src/result_fields.cpp
   src/spec_fields.cpp
   src/spec_schema.cpp
   src/spec_table.cpp

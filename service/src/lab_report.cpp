@@ -1,6 +1,7 @@
 #include "lab_report.hpp"
 
 #include "graincal/optimizer/curve_interpretation.hpp"
+#include "graincal/service/result_fields.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -9,6 +10,7 @@ namespace graincal::service::detail {
 
 namespace opt = graincal::optimizer;
 using nlohmann::json;
+using namespace graincal::service::result;
 
 namespace {
 
@@ -124,16 +126,16 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
         agitation.push_back(r.nonAffineKineticElasticRatio);
     }
     json out = {
-        {"confining_kPa", stage.confiningPa / kPa},
-        {"status", stage.ok ? "ok" : "failed"},
-        {"reason", stage.reason},
+        {kConfiningKPa, stage.confiningPa / kPa},
+        {kStatus, stage.ok ? "ok" : "failed"},
+        {kReason, stage.reason},
         {"strain_rate_per_s", stage.strainRate},
         {"min_strain_rate_per_s", stage.minStrainRate},
         {"rate_slowdowns", stage.slowdowns},
         {"max_inertial_number", stage.maxInertialNumber},
         {"max_kinetic_elastic_ratio", stage.maxKineticElasticRatio},
-        {"isotropic",
-         {{"porosity", stage.isotropicPorosity},
+        {kIsotropic,
+         {{kPorosity, stage.isotropicPorosity},
           {"coordination_number", stage.isotropicCoordinationNumber},
           {"steps", stage.isotropicSteps}}},
         {"shear_steps", stage.shearSteps},
@@ -156,14 +158,15 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
     // The measured peak, whatever the fits do: of σ1/σ3 with σ3 as the walls measure it (the
     // servo holds it within its tolerance, not exactly at σ_c), lightly smoothed.
     const auto measured = opt::measuredPeakFriction(e1, s1, s3, kMeasuredPeakHalfWindow);
+    out[kMeasuredPeak] = nullptr;
     if (measured.ok)
-        out["measured_peak"] = {{"q_kPa", q[measured.index]},
-                                {"axial_strain", measured.axialStrain},
-                                {"stress_ratio", measured.stressRatio},
-                                {"friction_angle_deg", measured.frictionDeg},
-                                {"from",
-                                 "largest sigma1/sigma3 of the records, each the mean of the "
-                                 "records within +-0.25 % axial strain"}};
+        out[kMeasuredPeak] = {{"q_kPa", q[measured.index]},
+                              {"axial_strain", measured.axialStrain},
+                              {"stress_ratio", measured.stressRatio},
+                              {kFrictionAngleDeg, measured.frictionDeg},
+                              {"from",
+                               "largest sigma1/sigma3 of the records, each the mean of the "
+                               "records within +-0.25 % axial strain"}};
     json definitions = {
         {"friction_deg",
          {{"measured_peak", measured.ok ? json(measured.frictionDeg) : json(nullptr)},
@@ -179,6 +182,10 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
     }
     definitions["note"] = kDefinitionsNote;
     out["definitions"] = definitions;
+    // What the readers read (result_fields.hpp) is always written: null until the curve gives it.
+    for (const char* key :
+         {kPeak, kResidual, kElasticity, kInitialModulusMPa, kSecantModulus50MPa, kPoissonRatio})
+        out[key] = nullptr;
     if (stage.curve.size() < 6 || e1.back() <= 0) {
         out["interpretation_note"] = "too few points on the curve to fit the models";
         return out;
@@ -214,27 +221,22 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
         const auto friction = opt::mobilisedFriction(f, sigma3);
         out["definitions"]["friction_deg"]["fitted_peak"] = friction.peakDeg;
         out["definitions"]["friction_deg"]["residual"] = friction.residualDeg;
-        out["peak"] = {{"q_kPa", f.peakDeviatorPa / kPa},
-                       {"axial_strain", f.strainAtPeak},
-                       {"friction_angle_deg", friction.peakDeg},
-                       {"from", "fitted deviator curve"}};
-        out["residual"] = {{"q_kPa", f.residualDeviatorPa / kPa},
-                           {"axial_strain", e1.back()},
-                           {"asymptote_q_kPa", f.asymptoticResidualPa / kPa},
-                           {"friction_angle_deg", friction.residualDeg},
-                           {"from", "fitted deviator curve at the largest strain"}};
-        out["E_initial_MPa"] = initialOk ? json(initialModulus / MPa) : json(nullptr);
-        out["E50_MPa"] = f.secantModulus50Pa / MPa;
+        out[kPeak] = {{"q_kPa", f.peakDeviatorPa / kPa},
+                      {"axial_strain", f.strainAtPeak},
+                      {kFrictionAngleDeg, friction.peakDeg},
+                      {"from", "fitted deviator curve"}};
+        out[kResidual] = {{"q_kPa", f.residualDeviatorPa / kPa},
+                          {"axial_strain", e1.back()},
+                          {"asymptote_q_kPa", f.asymptoticResidualPa / kPa},
+                          {kFrictionAngleDeg, friction.residualDeg},
+                          {"from", "fitted deviator curve at the largest strain"}};
+        out[kInitialModulusMPa] = initialOk ? json(initialModulus / MPa) : json(nullptr);
+        out[kSecantModulus50MPa] = f.secantModulus50Pa / MPa;
         reading = {true, sigma3, f.peakDeviatorPa, f.residualDeviatorPa,
                    initialOk ? initialModulus : f.initialTangentModulusPa};
-    } else {
-        out["peak"] = nullptr;
-        out["residual"] = nullptr;
-        out["E_initial_MPa"] = nullptr;
-        out["E50_MPa"] = nullptr;
     }
     const auto& v = volumetric.features;
-    out["poisson_ratio"] = initialOk ? finite(poisson) : json(nullptr);
+    out[kPoissonRatio] = initialOk ? finite(poisson) : json(nullptr);
     out["dilates"] = volumetric.quality.ok && v.dilates;
     out["dilatancy_angle_deg"] =
         volumetric.quality.ok ? json(v.dilates ? v.dilatancyAngleDeg : 0.0) : json(nullptr);
@@ -261,9 +263,9 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
             const double e50 =
                 deviator.quality.ok ? f.secantModulus50Pa * (1 - poisson * poisson) : NAN;
             out["definitions"]["E_MPa"]["initial"] = finite(soil.youngModulusPa / MPa);
-            elasticity = {{"young_modulus_MPa", finite(soil.youngModulusPa / MPa)},
-                          {"young_modulus_50_MPa", finite(e50 / MPa)},
-                          {"poisson_ratio", finite(soil.poissonRatio)},
+            elasticity = {{kYoungModulusMPa, finite(soil.youngModulusPa / MPa)},
+                          {kYoungModulus50MPa, finite(e50 / MPa)},
+                          {kPoissonRatio, finite(soil.poissonRatio)},
                           {"plane_strain_modulus_MPa", initialModulus / MPa},
                           {"oedometric_modulus_MPa", finite(soil.oedometricModulusPa / MPa)},
                           {"ok", soil.ok},
@@ -276,15 +278,15 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
             if (!soil.ok) elasticity["message"] = soil.message;
         } else {
             out["definitions"]["E_MPa"]["initial"] = initialModulus / MPa;
-            elasticity = {{"young_modulus_MPa", initialModulus / MPa},
-                          {"young_modulus_50_MPa",
+            elasticity = {{kYoungModulusMPa, initialModulus / MPa},
+                          {kYoungModulus50MPa,
                            deviator.quality.ok ? finite(f.secantModulus50Pa / MPa) : json()},
-                          {"poisson_ratio", finite(poisson)},
+                          {kPoissonRatio, finite(poisson)},
                           {"note",
                            "triaxial: E is the initial slope dq/de1, nu from the initial "
                            "slope 1 - 2 nu of the volumetric curve"}};
         }
-        out["elasticity"] = elasticity;
+        out[kElasticity] = elasticity;
     }
     return out;
 }
@@ -292,7 +294,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
 json envelope(const std::vector<double>& sigma3, const std::vector<double>& sigma1) {
     if (sigma3.empty()) return nullptr;
     const auto e = opt::fitMohrCoulomb(sigma3, sigma1);
-    return {{"friction_angle_deg", finite(e.frictionAngleDeg)},
+    return {{kFrictionAngleDeg, finite(e.frictionAngleDeg)},
             {"cohesion_kPa", finite(e.cohesionPa / kPa)},
             {"r2", finite(e.quality.rSquared)},
             {"tests", sigma3.size()},
@@ -336,7 +338,7 @@ json oedometerReport(const lab::OedometerResult& result) {
         stages.push_back({{"stress_kPa", s.verticalStressPa / kPa},
                           {"goal_kPa", s.goalStressPa / kPa},
                           {"strain", s.strain},
-                          {"void_ratio", s.voidRatio},
+                          {kVoidRatio, s.voidRatio},
                           {"void_ratio_from_strain", s.voidRatioFromStrain},
                           {"lateral_stress_kPa", s.lateralStressPa / kPa},
                           {"K0", s.lateralStressPa / s.verticalStressPa},
@@ -361,7 +363,9 @@ json oedometerReport(const lab::OedometerResult& result) {
         lateral.push_back(s.lateralStressPa);
         overlap.push_back(s.meanOverlapRatio);
     }
-    json out = {{"stages", stages}};
+    json out = {{kStages, stages}};
+    for (const char* key : {kKappa, kLambda, kPreconsolidationKPa, kPreconsolidationFromStrainKPa})
+        out[key] = nullptr;
     // Every stage flagged where the void ratio is ≤ 0 or the overlap beyond 1 % of the radius.
     std::vector<double> allStress, allVoid, allOverlap;
     for (const auto& s : result.stages) {
@@ -372,7 +376,7 @@ json oedometerReport(const lab::OedometerResult& result) {
     json warnings = json::array();
     if (!allStress.empty()) {
         for (const auto& flag : opt::flagSoftGrains(allStress, allVoid, allOverlap)) {
-            out["stages"][flag.stage]["soft_grains"] = true;
+            out[kStages][flag.stage]["soft_grains"] = true;
             warnings.push_back(flag.message);
         }
     }
@@ -388,18 +392,18 @@ json oedometerReport(const lab::OedometerResult& result) {
     }
     const auto r = opt::interpretOedometer({stress, strain, voidRatio, lateral, overlap});
     auto index = [](double v) { return finite(v); };
-    out["kappa"] = index(r.voidRatioIndices.recompressionIndex);
-    out["lambda"] = index(r.voidRatioIndices.virginCompressionIndex);
+    out[kKappa] = index(r.voidRatioIndices.recompressionIndex);
+    out[kLambda] = index(r.voidRatioIndices.virginCompressionIndex);
     out["kappa_strain"] = index(r.strainIndices.recompressionIndex);
     out["lambda_strain"] = index(r.strainIndices.virginCompressionIndex);
     out["indices_note"] =
         "kappa and lambda per log10 of stress, from the nominal void ratio while it is positive; "
         "the _strain indices from the vertical strain (reliable with soft grains)";
-    out["preconsolidation_kPa"] =
+    out[kPreconsolidationKPa] =
         r.preconsolidationFromVoidRatio.ok
             ? finite(r.preconsolidationFromVoidRatio.preconsolidationStressPa / kPa)
             : json(nullptr);
-    out["preconsolidation_from_strain_kPa"] =
+    out[kPreconsolidationFromStrainKPa] =
         r.preconsolidationFromStrain.ok
             ? finite(r.preconsolidationFromStrain.preconsolidationStressPa / kPa)
             : json(nullptr);
@@ -448,7 +452,7 @@ json shearReport(const lab::ShearTestResult& result, bool planeStrain) {
         moduli.push_back(reading.initialModulusPa);
     }
     json out = {
-        {"stages", stages},
+        {kStages, stages},
         {"envelope",
          {{"peak", envelope(peakS3, peakS1)}, {"residual", envelope(residualS3, residualS1)}}}};
     if (stresses.size() >= 2) {

@@ -1,5 +1,7 @@
 #include "graincal/service/measurements.hpp"
 
+#include "graincal/service/result_fields.hpp"
+
 #include <cmath>
 
 namespace graincal::service {
@@ -28,20 +30,26 @@ json withParticleParameters(json spec, const optimizer::ParticleParameters& p, s
 }
 
 namespace {
-double number(const json& object, const char* key) {
-    const auto it = object.find(key);
-    return it != object.end() && it->is_number() ? it->get<double>() : NAN;
+
+double orNaN(std::optional<double> value) {
+    return value ? *value : NAN;
 }
+
 }  // namespace
 
 std::vector<optimizer::Measurement> measurementsOf(const json& result) {
+    namespace field = result::stage;
     std::vector<optimizer::Measurement> out;
-    if (!result.contains("spec")) return out;
-    const auto& spec = result["spec"];
+    if (!result.contains(result::kSpec)) return out;
+    const auto& spec = result[result::kSpec];
     const auto parameters = particleParametersOf(spec);
     const auto seed = spec["sample"]["seed"].get<std::uint64_t>();
-    const bool runOk = result.value("status", "") == "ok";
-    const auto stages = result.value("stages", json::array());
+    const bool runOk = result::readText(result, result::Field{result::kStatus}) == "ok";
+    // A failed run may have stopped before its first stage; an ok one has them all.
+    const json noStages = json::array();
+    const json& stages = runOk || result.contains(result::kStages)
+                             ? result::read(result, result::Field{result::kStages})
+                             : noStages;
     const auto confining = spec.value("confining_kPa", json::array());
     for (std::size_t k = 0; k < confining.size(); ++k) {
         optimizer::Measurement m;
@@ -50,32 +58,31 @@ std::vector<optimizer::Measurement> measurementsOf(const json& result) {
         m.request.confiningPa = confining[k].get<double>() * 1e3;
         auto& r = m.response;
         if (k >= stages.size()) {
-            r.reason = runOk ? "no result for this stage" : result.value("reason", "failed");
+            r.reason = runOk ? "no result for this stage"
+                             : result::readText(result, result::Field{result::kReason});
             out.push_back(m);
             continue;
         }
         const auto& stage = stages[k];
-        const auto& peak = stage.value("peak", json());
-        const auto& residual = stage.value("residual", json());
-        const auto& elasticity = stage.value("elasticity", json());
-        r.peakFrictionDeg = peak.is_object() ? number(peak, "friction_angle_deg") : NAN;
-        r.residualFrictionDeg = residual.is_object() ? number(residual, "friction_angle_deg") : NAN;
-        r.initialModulusPa =
-            elasticity.is_object() ? number(elasticity, "young_modulus_MPa") * 1e6 : NAN;
+        const std::string where = "/stages/" + std::to_string(k);
+        r.peakFrictionDeg = orNaN(result::readNumber(stage, field::peakFrictionDeg, where));
+        r.residualFrictionDeg = orNaN(result::readNumber(stage, field::residualFrictionDeg, where));
+        r.initialModulusPa = orNaN(result::readNumber(stage, field::youngModulusMPa, where)) * 1e6;
         r.secantModulus50Pa =
-            elasticity.is_object() ? number(elasticity, "young_modulus_50_MPa") * 1e6 : NAN;
-        r.poissonRatio = number(stage, "poisson_ratio");
-        r.porosity = stage.contains("isotropic") ? number(stage["isotropic"], "porosity") : NAN;
-        // A field the curve does not give (no clear peak, a volumetric curve without a linear
-        // start) stays NaN and is skipped for its own target only: the run still tells the
-        // calibration what it measured.
+            orNaN(result::readNumber(stage, field::youngModulus50MPa, where)) * 1e6;
+        r.poissonRatio = orNaN(result::readNumber(stage, field::poissonRatio, where));
+        r.porosity = orNaN(result::readNumber(stage, field::isotropicPorosity, where));
+        // A field the curve does not give (null: no clear peak, a volumetric curve without a
+        // linear start) is skipped for its own target only: the run still tells the
+        // calibration what it measured. A missing one is an error (result_fields.hpp).
         const bool anything = std::isfinite(r.peakFrictionDeg) ||
                               std::isfinite(r.secantModulus50Pa) ||
                               std::isfinite(r.initialModulusPa) || std::isfinite(r.poissonRatio);
-        r.ok = stage.value("status", "") == "ok" && anything;
+        const bool stageOk = result::readText(stage, field::status, where) == "ok";
+        r.ok = stageOk && anything;
         if (!r.ok)
-            r.reason = stage.value("status", "") != "ok" ? stage.value("reason", "stage failed")
-                                                         : "the curve could not be interpreted";
+            r.reason = !stageOk ? result::readText(stage, field::reason, where)
+                                : "the curve could not be interpreted";
         out.push_back(m);
     }
     return out;

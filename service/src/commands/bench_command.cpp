@@ -19,6 +19,7 @@
 #include "graincal/server/laboratory.hpp"
 #include "graincal/server/studies.hpp"
 #include "graincal/service/lab_runner.hpp"
+#include "graincal/service/result_fields.hpp"
 #include "graincal/service/stored_packings.hpp"
 #include "lab_spec.hpp"
 #include "packing_source.hpp"
@@ -172,16 +173,19 @@ json labRun(const json& spec, db::Store* store, bool quiet) {
 }
 
 json biaxialSummary(const json& result) {
-    const auto& stage = result["stages"][0];
+    namespace field = service::result::stage;
+    const auto& stage = service::result::read(result, {service::result::kStages}).at(0);
+    auto read = [&](const service::result::Field& f) {
+        return service::result::read(stage, f, "/stages/0");
+    };
     return {{"status", result["status"]},
             {"wall_seconds", result["wall_seconds"]},
             {"particles", result["packing"]["particles"]},
-            {"peak_friction_deg",
-             stage.value("peak", json::object()).value("friction_angle_deg", json())},
-            {"measured_peak_friction_deg", stage["measured_peak"]["friction_angle_deg"]},
-            {"E_initial_MPa", stage.value("E_initial_MPa", json())},
-            {"E50_MPa", stage.value("E50_MPa", json())},
-            {"poisson_ratio", stage.value("poisson_ratio", json())},
+            {"peak_friction_deg", read(field::peakFrictionDeg)},
+            {"measured_peak_friction_deg", read(field::measuredPeakFrictionDeg)},
+            {"E_initial_MPa", read(field::initialModulusMPa)},
+            {"E50_MPa", read(field::secantModulus50MPa)},
+            {"poisson_ratio", read(field::poissonRatio)},
             {"max_inertial_number", stage["max_inertial_number"]},
             {"strain_rate_per_s", stage["strain_rate_per_s"]},
             {"steps", stage["shear_steps"].get<std::int64_t>() +
@@ -250,19 +254,21 @@ int bench(const BenchOptions& options) {
             "phi_peak ~ 29 deg at phi_micro 30 deg (eq. 4.17); E_i 18.5 MPa "
             "at 100 kPa (Table 4.5)";
         const auto o = labRun(oedometer, store.get(), quiet);
-        out["oedometer"] = {{"status", o["status"]},
-                            {"reason", o["reason"]},
-                            {"wall_seconds", o["wall_seconds"]},
-                            {"stages", o["stages"].size()},
-                            {"kappa", o.value("kappa", json())},
-                            {"lambda", o.value("lambda", json())},
-                            {"preconsolidation_kPa", o.value("preconsolidation_kPa", json())},
-                            {"preconsolidation_from_strain_kPa",
-                             o.value("preconsolidation_from_strain_kPa", json())},
-                            {"void_ratio_1kPa", o["stages"][0]["void_ratio"]},
-                            {"study",
-                             "kappa 0.0006-0.0022, lambda 0.02-0.08, sigma_p 2.6-7.1 MPa; "
-                             "Yade e = 0.193 at 1 kPa, 0.067 at 4 MPa, -0.007 at 8 MPa"}};
+        namespace measured = service::result::oedometer;
+        out["oedometer"] = {
+            {"status", o["status"]},
+            {"reason", o["reason"]},
+            {"wall_seconds", o["wall_seconds"]},
+            {"stages", o["stages"].size()},
+            {"kappa", service::result::read(o, measured::kappa)},
+            {"lambda", service::result::read(o, measured::lambda)},
+            {"preconsolidation_kPa", service::result::read(o, measured::preconsolidationKPa)},
+            {"preconsolidation_from_strain_kPa",
+             service::result::read(o, measured::preconsolidationFromStrainKPa)},
+            {"void_ratio_1kPa", o["stages"][0]["void_ratio"]},
+            {"study",
+             "kappa 0.0006-0.0022, lambda 0.02-0.08, sigma_p 2.6-7.1 MPa; "
+             "Yade e = 0.193 at 1 kPa, 0.067 at 4 MPa, -0.007 at 8 MPa"}};
     } else if (options.calibration) {
         out["calibration"] = calibrationBench(options);
     } else if (options.recovery) {

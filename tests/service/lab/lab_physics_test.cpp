@@ -1,6 +1,7 @@
 // The virtual laboratory on small samples (a few hundred grains): the mechanics a soil engineer
 // expects of a dense sand, through the public JSON contract.
 #include "graincal/service/lab_runner.hpp"
+#include "graincal/service/result_fields.hpp"
 
 #include <gtest/gtest.h>
 
@@ -264,7 +265,14 @@ TEST(LabRun, AFailedRunSaysWhyAndKeepsWhatItHad) {
     EXPECT_EQ(r["status"], "failed");
     EXPECT_NE(r["reason"].get<std::string>().find("no equilibrium"), std::string::npos)
         << r["reason"];
-    EXPECT_LT(r["stages"].size(), 3u);
+    // What it had: the stages that reached equilibrium before the one that did not.
+    ASSERT_TRUE(r.contains(result::kStages)) << "a failed run keeps its stages";
+    const auto& stages = r[result::kStages];
+    ASSERT_TRUE(stages.is_array());
+    EXPECT_LT(stages.size(), 3u);
+    for (const auto& stage : stages)
+        EXPECT_NEAR(stage["stress_kPa"].get<double>(), stage["goal_kPa"].get<double>(),
+                    0.011 * stage["goal_kPa"].get<double>());
 }
 
 TEST(LabRun, CancellationStopsTheRunAndSaysSo) {

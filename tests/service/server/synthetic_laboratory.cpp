@@ -6,6 +6,7 @@
 
 #include "graincal/service/lab_runner.hpp"
 #include "graincal/service/measurements.hpp"
+#include "graincal/service/result_fields.hpp"
 
 namespace graincal::server::testing {
 namespace {
@@ -18,14 +19,16 @@ double residualFrictionDeg(const optimizer::ParticleParameters& p) {
 
 json stage(const optimizer::ParticleParameters& particles, double confiningKPa) {
     const double secant = syntheticSecantModulusPa(particles, confiningKPa * 1e3);
-    return {{"confining_kPa", confiningKPa},
-            {"status", "ok"},
-            {"isotropic", {{"porosity", 0.16}}},
-            {"peak", {{"friction_angle_deg", syntheticPeakFrictionDeg(particles)}}},
-            {"residual", {{"friction_angle_deg", residualFrictionDeg(particles)}}},
-            {"elasticity",
-             {{"young_modulus_MPa", 1.8 * secant / 1e6}, {"young_modulus_50_MPa", secant / 1e6}}},
-            {"poisson_ratio", syntheticPoissonRatio(particles)}};
+    using namespace service::result;
+    return {
+        {kConfiningKPa, confiningKPa},
+        {kStatus, "ok"},
+        {kReason, ""},
+        {kIsotropic, {{kPorosity, 0.16}}},
+        {kPeak, {{kFrictionAngleDeg, syntheticPeakFrictionDeg(particles)}}},
+        {kResidual, {{kFrictionAngleDeg, residualFrictionDeg(particles)}}},
+        {kElasticity, {{kYoungModulusMPa, 1.8 * secant / 1e6}, {kYoungModulus50MPa, secant / 1e6}}},
+        {kPoissonRatio, syntheticPoissonRatio(particles)}};
 }
 
 // Lasts `milliseconds`, reporting progress; false when cancelled on the way.

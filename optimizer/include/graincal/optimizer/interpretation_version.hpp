@@ -8,6 +8,6 @@
 
 namespace graincal::optimizer {
 
-inline constexpr const char* kInterpretationVersion = "2";
+inline constexpr const char* kInterpretationVersion = "3";
 
 }  // namespace graincal::optimizer
