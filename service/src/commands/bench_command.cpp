@@ -335,6 +335,16 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                      "--quasi-static: axial strain to shear to")
         ->check(CLI::Range(0.01, 0.6))
         ->capture_default_str();
+    command->add_option("--porosity", options->quasiStaticRuns.porosity, "--quasi-static: sample")
+        ->capture_default_str();
+    command
+        ->add_option("--kinetic-elastic-max", options->quasiStaticRuns.kineticElasticMax,
+                     "--quasi-static: the adaptive runs' kinetic_elastic_max (0: null)")
+        ->capture_default_str();
+    command
+        ->add_option("--stress-drop-max", options->quasiStaticRuns.stressDropMax,
+                     "--quasi-static: the adaptive runs' stress_drop_max (0: null)")
+        ->capture_default_str();
     command->add_flag("--calibration", options->calibration,
                       "Calibrate study-sized samples to phi 32, E50 20 MPa, nu 0.3: cold, then "
                       "warm cache");

@@ -14,7 +14,7 @@ namespace graincal::cli {
 struct QuasiStaticBenchOptions {
     std::vector<double> frictionsDeg{30, 60, 89};
     int packings = 3;  ///< seeds 1..packings
-    double widthMm = 50, heightMm = 100;
+    double widthMm = 50, heightMm = 100, porosity = 0.16;
     double axialStrainMax = 0.1;
     /// The adaptive runs' limits (kinetic_elastic_max, stress_drop_max; 0: not watched).
     double kineticElasticMax = 0.002, stressDropMax = 0.05;
