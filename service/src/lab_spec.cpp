@@ -1,5 +1,6 @@
 #include "lab_spec.hpp"
 
+#include "graincal/engine/contact_laws/profiles.hpp"
 #include "graincal/engine/contact_laws/registry.hpp"
 #include "graincal/service/lab_runner.hpp"
 
@@ -94,6 +95,10 @@ lab::TestConditions readConditions(const CanonicalSpec& c, const LabPlan& plan) 
     if (const auto wallFriction = c.optionalNumber("/walls/friction_deg"))
         t.wallFriction = radians(*wallFriction);
     t.contactLaw = contactLawNamed(c.at("/numerics/contact_law").get<std::string>());
+    const ContactProfile& profile =
+        contactProfileNamed(c.at("/numerics/profile").get<std::string>());
+    t.tangentialModel = profile.tangentialModel;
+    t.contactOptions = profile.options;
     t.clipAttractiveNormalForce = c.at("/numerics/clip_attractive_normal_force").get<bool>();
     t.timeStepSafety = c.number("/numerics/time_step_safety");
     t.cundallDamping = c.number("/numerics/cundall_damping");

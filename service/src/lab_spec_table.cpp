@@ -4,6 +4,7 @@
 
 #include "lab_spec.hpp"
 
+#include "graincal/engine/contact_laws/profiles.hpp"
 #include "graincal/engine/contact_laws/registry.hpp"
 
 #include <cmath>
@@ -213,6 +214,17 @@ SpecTable makeLabSpecTable() {
          .fallback = "hertz_mindlin",
          .choices = contactLawNames(),
          .doc = "the contact law"},
+        {.pointer = "/numerics/profile",
+         .type = choice,
+         .fallback = "graincal",
+         .choices = contactProfileNames(),
+         .doc = "contact-law profile: the tangential spring, Coulomb slider, wall contact and "
+                "damping conventions of a DEM code, so that the parameters carry over to it "
+                "(graincal: total tangential displacement, limit on the elastic normal force, "
+                "walls R* = r; yade: Yade 2023's Law2_ScGeom_MindlinPhys_Mindlin - incremental "
+                "tangential force, limit on the total normal force, walls R* = r/2, no pull; "
+                "liggghts: LIGGGHTS' hertz tangential_history - total displacement, limit on "
+                "the total normal force, one restitution for both dashpots)"},
         {.pointer = "/numerics/clip_attractive_normal_force",
          .type = boolean,
          .fallback = false,

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "graincal/engine/contact_laws/profiles.hpp"
 #include "graincal/service/calibration_spec.hpp"
 #include "graincal/service/measurements.hpp"
 #include "material_text.hpp"
@@ -22,15 +23,15 @@ struct FormatEntry {
     std::string_view extension;
 };
 
-// The one place that says which profile each code is: when graincal offers more profiles
-// (numerics.profile), a calibration under "yade" exports to Yade without a warning.
+// The one place that says which profile each code is (numerics.profile): a calibration under
+// "yade" exports to Yade without a profile warning.
 constexpr FormatEntry kFormats[] = {
     {MaterialFormat::graincal, "graincal", "graincal", "application/json", "json"},
     {MaterialFormat::yade, "yade", "yade", "text/x-python", "py"},
     {MaterialFormat::liggghts, "liggghts", "liggghts", "text/plain", "liggghts"},
 };
 
-constexpr std::string_view kDefaultProfile = "graincal";
+constexpr std::string_view kStoredBeforeProfiles = "graincal";
 
 const FormatEntry& entryOf(MaterialFormat format) {
     for (const FormatEntry& entry : kFormats) {
@@ -46,21 +47,19 @@ std::string otherProfileWarning(std::string_view profile, MaterialFormat format)
     switch (format) {
         case MaterialFormat::yade:
             return calibrated +
-                   "; Yade's Law2_ScGeom_MindlinPhys_Mindlin increments the tangential force "
-                   "(dF_t = -k_t dxi) where graincal keeps the tangential displacement "
-                   "(F_t = -k_t xi), so the soil's stiffness and dilation in Yade differ (on the "
-                   "same 3D grains graincal's E50 is 2.5 times Yade's while their peak friction "
-                   "agrees within 0.3 degrees). Check it with one Yade test, or calibrate under "
-                   "the \"yade\" profile where graincal offers it.";
+                   ", not Yade's: Yade's Law2_ScGeom_MindlinPhys_Mindlin increments the "
+                   "tangential force (dF_t = -k_t dxi), caps it against the total normal force "
+                   "and takes a wall as a sphere of the grain's radius (R* = r/2), so the soil's "
+                   "stiffness in Yade differs. Calibrate under numerics.profile \"yade\" for "
+                   "parameters that carry over to Yade.";
         case MaterialFormat::liggghts:
             return calibrated +
-                   "; LIGGGHTS' hertz model with tangential history keeps the tangential "
-                   "displacement as graincal does, but its wall contacts, Coulomb limit and "
-                   "integration are its own, so its macroscopic response is not guaranteed to "
-                   "match. Check it with one LIGGGHTS test, or calibrate under the \"liggghts\" "
-                   "profile where graincal offers it.";
+                   ", not LIGGGHTS': its hertz model with tangential history keeps the tangential "
+                   "displacement, caps the spring against the total normal force and damps both "
+                   "directions with one restitution, so its response differs. Calibrate under "
+                   "numerics.profile \"liggghts\" for parameters that carry over to LIGGGHTS.";
         case MaterialFormat::graincal:
-            return calibrated + "; this graincal spec runs graincal's own law.";
+            return calibrated + "; this graincal spec runs it under that profile.";
     }
     return calibrated;
 }
@@ -158,7 +157,8 @@ detail::CalibratedMaterial readMaterial(std::int64_t calibrationId, const json& 
         walls["friction_deg"].is_number() ? walls["friction_deg"].get<double>() : m.frictionDeg;
     m.planeStrain = spec.value("mode", std::string("plane_strain")) == "plane_strain";
     m.gravity = spec.value("gravity", true);
-    m.clipAttractiveNormalForce = spec["numerics"].value("clip_attractive_normal_force", false);
+    m.clipAttractiveNormalForce = spec["numerics"].value("clip_attractive_normal_force", false) ||
+                                  contactProfileNamed(m.profile).options.clipAttractiveNormalForce;
     m.cundallDamping = spec["numerics"].value("cundall_damping", 0.0);
     m.timeStepSafety = spec["numerics"].value("time_step_safety", 0.5);
     m.referenceConfiningPa = reference;
@@ -212,7 +212,8 @@ std::string calibrationProfile(const json& request) {
     const json::json_pointer pointer("/numerics/profile");
     if (request.contains(pointer) && request[pointer].is_string())
         return request[pointer].get<std::string>();
-    return std::string(kDefaultProfile);
+    // A request stored before profiles existed ran graincal's own law.
+    return std::string(kStoredBeforeProfiles);
 }
 
 MaterialExport exportMaterial(std::int64_t calibrationId, const json& request, const json& answer,

@@ -93,10 +93,19 @@ std::string yadeText(const CalibratedMaterial& m, const std::vector<std::string>
         out << "# " << line << "\n";
     for (const std::string& warning : warnings)
         out << "# WARNING: " << warning << "\n";
-    out << "# Yade script lines (Yade 2023.02), SI units. graincal's walls are planes of infinite\n"
-           "# radius (R* = r); Yade takes a sphere-box or sphere-facet contact as two spheres of\n"
-           "# the grain's radius (R* = r/2), so its wall contacts are softer whatever the walls' "
-           "E.\n";
+    if (m.profile == "yade")
+        out << "# Yade script lines (Yade 2023.02), SI units. Calibrated under graincal's "
+               "\"yade\"\n"
+               "# profile: Yade's incremental tangential force, its Coulomb limit and its wall\n"
+               "# contacts (a sphere-box contact as two spheres of the grain's radius, R* = "
+               "r/2).\n";
+    else
+        out << "# Yade script lines (Yade 2023.02), SI units. graincal's walls are planes of "
+               "infinite\n"
+               "# radius (R* = r); Yade takes a sphere-box or sphere-facet contact as two spheres "
+               "of\n"
+               "# the grain's radius (R* = r/2), so its wall contacts are softer whatever the "
+               "walls' E.\n";
     if (m.planeStrain)
         out << "# Plane strain, as graincal's biaxial test: sphere centres in the x-y plane; give\n"
                "# each sphere blockedDOFs='zXY' (no z motion, rotation about z only).\n";

@@ -4,6 +4,7 @@ add_executable(lab_service_tests
   lab_physics_test.cpp
   lab_spec_test.cpp
   result_fields_test.cpp
+  profile_test.cpp
 )
 target_link_libraries(lab_service_tests PRIVATE graincal_service GTest::gtest_main)
 # The result's writer (service/src/lab_report.hpp) is tested directly on synthetic curves, and the

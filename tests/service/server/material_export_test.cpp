@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -164,6 +165,33 @@ TEST(MaterialExport, TheProfileComesFromTheRequest) {
         EXPECT_EQ(nativeProfile(format), formatName(format));
     }
     EXPECT_EQ(parseMaterialFormat("abaqus"), std::nullopt);
+}
+
+TEST(MaterialExport, AYadeProfileCalibrationCarriesOverToYadeAndSaysSoElsewhere) {
+    json calibrated = request();
+    calibrated["numerics"] = {{"profile", "yade"}};
+    calibrated = service::readCalibrationSpec(calibrated).canonical;
+    const MaterialExport yade = exportMaterial(7, calibrated, answer(), MaterialFormat::yade);
+    EXPECT_EQ(yade.profile, "yade");
+    EXPECT_TRUE(yade.warnings.empty()) << yade.warnings.front();
+    EXPECT_NE(yade.text.find("contact-law profile \"yade\""), std::string::npos) << yade.text;
+    // The yade profile clips the attractive normal force as Yade does, so Yade's betan is
+    // graincal's dashpot as it is: -sqrt(5/6) ln e / sqrt(ln^2 e + pi^2), e = 0.4.
+    const double logE = std::log(0.4);
+    char betan[64];
+    std::snprintf(betan, sizeof betan, "betan=%.10g,",
+                  -std::sqrt(5.0 / 6.0) * logE /
+                      std::sqrt(logE * logE + std::numbers::pi * std::numbers::pi));
+    EXPECT_NE(yade.text.find(betan), std::string::npos) << betan << "\n" << yade.text;
+
+    const MaterialExport liggghts =
+        exportMaterial(7, calibrated, answer(), MaterialFormat::liggghts);
+    ASSERT_FALSE(liggghts.warnings.empty());
+    EXPECT_NE(liggghts.warnings[0].find("\"yade\" contact-law profile"), std::string::npos);
+    EXPECT_NE(liggghts.warnings[0].find("numerics.profile \"liggghts\""), std::string::npos);
+    const MaterialExport graincal =
+        exportMaterial(7, calibrated, answer(), MaterialFormat::graincal);
+    EXPECT_EQ(json::parse(graincal.text)["numerics"]["profile"], "yade");
 }
 
 TEST(MaterialExport, RefusesWhatItCannotExport) {

@@ -6,10 +6,11 @@
 // atom type 1, the grains, and 2, the walls, and the pair style).
 //
 // Contact-law profiles. DEM codes differ in the tangential law, the wall contacts and the
-// damping (SPEC §4), so a calibration holds for the profile it was made under: its request's
-// numerics.profile, "graincal" (today's engine) when it names none. Each format is native to one
-// profile; exporting to a code of another profile keeps the parameters and says, in a warning
-// and in the text, that the code's response will differ and how to calibrate for it.
+// damping (engine/include/graincal/engine/contact_laws/profiles.hpp), so a calibration holds for
+// the profile it was made under: its request's numerics.profile ("graincal" for a request stored
+// before profiles existed). Each format is native to one profile; exporting to a code of another
+// profile keeps the parameters and says, in a warning and in the text, that the code's response
+// will differ and how to calibrate for it.
 
 #include <nlohmann/json.hpp>
 
