@@ -91,9 +91,18 @@ def stress(a):
     return 0.5 * (low + high) / area
 
 
+history = []
+
+
 def isotropicReached():
+    # graincal's criteria; and, since a jammed 3D packing can sit still at an unbalanced force a
+    # little above 0.01 by Yade's count, also a state that has stopped changing (the same
+    # unbalanced force to 1e-4 over ten checks) with every wall at its goal.
     axes = [0, 1] if plane else [0, 1, 2]
-    return unbalancedForce() < 0.01 and all(abs(stress(a) - sigma) < 0.01 * sigma for a in axes)
+    stressed = all(abs(stress(a) - sigma) < 0.01 * sigma for a in axes)
+    history.append(unbalancedForce())
+    still = len(history) > 10 and abs(history[-1] - history[-11]) < 1e-4 * history[-1]
+    return stressed and (history[-1] < 0.01 or still)
 
 
 O.step()
@@ -156,5 +165,5 @@ while strainNow() < config["strain_max"]:
         print("shear", O.iter, records[-1], flush=True)
         nextRecord += config["record_every"]
 record()
-json.dump({"isotropic_steps": isotropicSteps, "shear_steps": O.iter, "grains": len(centres),
+json.dump({"isotropic_steps": isotropicSteps, "isotropic_unbalanced": history[-1], "shear_steps": O.iter, "grains": len(centres),
            "time_step": O.dt, "curve": records}, open(config["out"], "w"))
