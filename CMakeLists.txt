@@ -29,6 +29,17 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+# Sweeps, calibrations and serve's workers over MPI ranks (Open MPI's C API); without it
+# everything builds and runs on threads as before.
+# MPI_CXX without its C++ bindings is the C API, compiled as C++.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+option(GRAINCAL_MPI "Run studies and serve's workers over MPI ranks (on when MPI is found)"
+       ${MPI_CXX_FOUND})
+if(GRAINCAL_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
 enable_testing()
 
 add_subdirectory(engine)

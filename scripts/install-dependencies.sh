@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libnlopt-cxx-dev libcpp-httplib-dev nlohmann-json3-dev libsqlite3-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev sqlite3 libboost-dev
+  libopenmpi-dev openmpi-bin
 )
 # The web page is built with npm; a machine that has Node.js from elsewhere keeps it.
 if [[ "${GRAINCAL_WITH_WEB:-1}" == 1 ]] && ! command -v npm > /dev/null; then

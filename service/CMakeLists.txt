@@ -25,16 +25,24 @@ target_link_libraries(graincal_service PUBLIC graincal_engine graincal_optimizer
 
 add_subdirectory(server)
 
+# sweep and calibrate, apart so that tests can run them with a laboratory of their own.
+add_library(graincal_study_commands STATIC
+  src/commands/json_file.cpp
+  src/commands/study_commands.cpp
+)
+target_include_directories(graincal_study_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/commands)
+target_link_libraries(graincal_study_commands PUBLIC graincal_server CLI11::CLI11)
+
 add_executable(graincal
   src/main.cpp
   src/commands/bench_command.cpp
-  src/commands/json_file.cpp
   src/commands/quasi_static_bench.cpp
   src/commands/recovery_bench.cpp
   src/commands/scatter_bench.cpp
   src/commands/run_command.cpp
+  src/commands/scheduling_bench.cpp
   src/commands/schema_command.cpp
-  src/commands/study_commands.cpp
 )
 target_include_directories(graincal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal PRIVATE graincal_service graincal_server CLI11::CLI11)
+target_link_libraries(graincal PRIVATE graincal_study_commands graincal_service graincal_server
+                                       CLI11::CLI11)

@@ -18,6 +18,7 @@ add_library(graincal_server STATIC
   src/access_control.cpp
   src/calibration_candidates_json.cpp
   src/calibrations_api.cpp
+  src/cluster.cpp
   src/correlations_api.cpp
   src/json_response.cpp
   src/laboratory.cpp
@@ -53,3 +54,9 @@ target_include_directories(graincal_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(graincal_server
   PUBLIC graincal_service graincal_db nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::CPP_HTTPLIB CLI11::CLI11)
+if(GRAINCAL_MPI)
+  target_sources(graincal_server PRIVATE src/mpi_session.cpp src/rank_coordinator.cpp
+                                         src/rank_worker.cpp)
+  target_compile_definitions(graincal_server PRIVATE GRAINCAL_MPI=1)
+  target_link_libraries(graincal_server PRIVATE MPI::MPI_CXX)
+endif()

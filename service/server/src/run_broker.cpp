@@ -15,10 +15,11 @@ RunBroker::RunBroker(db::Store& store, const Laboratory& laboratory, std::functi
     : store_(store), laboratory_(laboratory), wake_(std::move(wake)) {}
 
 std::unique_ptr<RunBroker> RunBroker::withOwnWorkers(db::Store& store, const Laboratory& laboratory,
-                                                     int workers) {
+                                                     int workers, RemoteWorkers remote) {
     auto own = std::make_unique<OwnWorkers>();
     own->pool = std::make_unique<WorkerPool>(store, laboratory, std::chrono::milliseconds(500));
     own->pool->start(std::max(1, workers));
+    if (remote.count > 0) own->pool->addWorkers(remote.count, std::move(remote.run));
     auto* pool = own->pool.get();
     auto broker = std::make_unique<RunBroker>(store, laboratory, [pool] { pool->wake(); });
     broker->own_ = std::move(own);

@@ -2,12 +2,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <thread>
 
+#include "graincal/server/cluster.hpp"
 #include "graincal/server/server.hpp"
 #include "server_log.hpp"
 
@@ -50,8 +53,28 @@ class ShutdownSignals {
     sigset_t previous_{};
 };
 
-void serve(ServerOptions options, const Laboratory& laboratory) {
+// Under mpirun every rank but 0 only runs what rank 0 hands out; rank 0 serves, with the other
+// ranks' slots in its pool. The signals are blocked first, so that MPI's own threads inherit the
+// mask and a SIGTERM reaches the drain instead of ending the process.
+void serve(ServerOptions options, const Laboratory& laboratory,
+           std::chrono::milliseconds runTimeout) {
     const ShutdownSignals signals;
+    std::unique_ptr<Cluster> cluster;
+    try {
+        cluster = Cluster::joinIfLaunched();
+    } catch (const ClusterError& error) {
+        std::cerr << "graincal serve: " << error.what() << "\n";
+        throw CLI::RuntimeError(1);
+    }
+    if (cluster && cluster->rank() != 0) {
+        cluster->serveRuns(laboratory.run,
+                           options.workers > 0
+                               ? options.workers
+                               : int(std::max(1u, std::thread::hardware_concurrency())));
+        return;
+    }
+    if (cluster) options.remoteWorkers = cluster->remoteWorkers(runTimeout, laboratory.run);
+    const int remoteSlots = options.remoteWorkers.count;
     Server server(std::move(options), laboratory);
     try {
         server.start();
@@ -61,12 +84,18 @@ void serve(ServerOptions options, const Laboratory& laboratory) {
     }
     std::cout << "graincal serving on " << server.url() << " (database "
               << server.options().databasePath.string() << ", " << server.workerCount()
-              << (server.workerCount() == 1 ? " worker)" : " workers)") << std::endl;
+              << (server.workerCount() == 1 ? " worker" : " workers");
+    if (cluster) {
+        std::cout << " and " << remoteSlots << " on " << cluster->size() - 1
+                  << (cluster->size() == 2 ? " other rank" : " other ranks");
+    }
+    std::cout << ")" << std::endl;
     const int received = signals.wait();
     logLine(std::string(received == SIGINT ? "SIGINT" : "SIGTERM") +
             ": finishing running runs (a second signal exits at once)");
     signals.exitOnSecondSignal();
     server.stop();
+    if (cluster) cluster->finish(0);
     logLine("stopped");
 }
 
@@ -78,6 +107,7 @@ void addServeCommand(CLI::App& app, Laboratory laboratory) {
     auto options = std::make_shared<ServerOptions>();
     auto token = std::make_shared<std::string>();
     auto graceSeconds = std::make_shared<double>(30.0);
+    auto runTimeoutSeconds = std::make_shared<double>(60.0);
     auto webRoot = std::make_shared<std::string>();
     options->databasePath = "./" + std::string(db::kDefaultDatabasePath);
 
@@ -102,8 +132,15 @@ void addServeCommand(CLI::App& app, Laboratory laboratory) {
                      "On SIGTERM, how long running runs may finish before going back to the queue")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    command
+        ->add_option("--run-timeout", *runTimeoutSeconds,
+                     "Under mpirun: a rank silent this long with a run is given up and its run "
+                     "handed out again (seconds)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
 
-    command->callback([options, token, graceSeconds, webRoot, laboratory = std::move(laboratory)] {
+    command->callback([options, token, graceSeconds, runTimeoutSeconds, webRoot,
+                       laboratory = std::move(laboratory)] {
         ServerOptions chosen = *options;
         if (!token->empty()) chosen.token = *token;
         chosen.shutdownGrace =
@@ -113,7 +150,8 @@ void addServeCommand(CLI::App& app, Laboratory laboratory) {
         } else if (std::filesystem::is_directory("./web/dist")) {
             chosen.webRoot = "./web/dist";
         }
-        serve(std::move(chosen), laboratory);
+        serve(std::move(chosen), laboratory,
+              std::chrono::milliseconds(static_cast<long long>(*runTimeoutSeconds * 1000)));
     });
 }
 

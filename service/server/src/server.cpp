@@ -214,6 +214,9 @@ int Server::start() {
     impl.bind();
     impl.started = true;
     impl.pool->start(impl.workers);
+    if (impl.options.remoteWorkers.count > 0) {
+        impl.pool->addWorkers(impl.options.remoteWorkers.count, impl.options.remoteWorkers.run);
+    }
     impl.studies->start();
     impl.listen();
     return impl.port;

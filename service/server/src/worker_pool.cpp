@@ -20,7 +20,16 @@ WorkerPool::WorkerPool(db::Store& store, const Laboratory& laboratory,
 
 void WorkerPool::start(int workers) {
     for (int index = 0; index < workers; ++index)
-        threads_.emplace_back([this] { work(); });
+        threads_.emplace_back([this] { work(laboratory_); });
+}
+
+void WorkerPool::addWorkers(int workers, LabRunner runner) {
+    auto laboratory = std::make_unique<Laboratory>(laboratory_);
+    laboratory->run = std::move(runner);
+    const Laboratory* shared = laboratory.get();
+    runners_.push_back(std::move(laboratory));
+    for (int index = 0; index < workers; ++index)
+        threads_.emplace_back([this, shared] { work(*shared); });
 }
 
 WorkerPool::~WorkerPool() {
@@ -65,7 +74,7 @@ bool WorkerPool::waitForWork(std::uint64_t submissionsSeen, std::chrono::millise
     return !stopping_;
 }
 
-void WorkerPool::work() {
+void WorkerPool::work(const Laboratory& laboratory) {
     while (true) {
         std::uint64_t submissionsSeen = 0;
         {
@@ -85,13 +94,16 @@ void WorkerPool::work() {
             if (!waitForWork(submissionsSeen, kIdleLook)) return;
             continue;
         }
+        // There may be more where this came from (a sweep queues all its runs at once and wakes
+        // one worker): the next idle worker looks too, and so on until one finds none.
+        wake();
         auto signals = std::make_shared<RunSignals>();
         {
             std::lock_guard lock(mutex_);
             signals->interrupted = interrupting_;
             active_[run->id] = signals;
         }
-        executeRun(store_, laboratory_, *run, *signals, progressInterval_);
+        executeRun(store_, laboratory, *run, *signals, progressInterval_);
         {
             std::lock_guard lock(mutex_);
             active_.erase(run->id);

@@ -12,6 +12,8 @@
 //    (recovery_bench.cpp).
 //  - --scatter: each target quantity's scatter between packings under each definition
 //    (scatter_bench.cpp).
+//  - --scheduling: what the worker pool costs per run, on threads or under mpirun on ranks
+//    (scheduling_bench.cpp).
 // It prints figures and asserts nothing about speed.
 #include "commands.hpp"
 #include "graincal/db/store.hpp"
@@ -27,6 +29,7 @@
 #include "quasi_static_bench.hpp"
 #include "recovery_bench.hpp"
 #include "scatter_bench.hpp"
+#include "scheduling_bench.hpp"
 
 #include <sys/resource.h>
 
@@ -57,6 +60,8 @@ struct BenchOptions {
     int workers = 1;
     QuasiStaticBenchOptions quasiStaticRuns;
     std::string frictions = "30,60,89";
+    bool scheduling = false;
+    int runs = 500;
     std::int64_t steps = 20000;
     std::int64_t warmup = 2000;
     std::string only;
@@ -240,6 +245,11 @@ json calibrationBench(const BenchOptions& options) {
 }
 
 int bench(const BenchOptions& options) {
+    if (options.scheduling) {
+        const auto figures = schedulingBench(options.runs, options.workers);
+        if (figures) std::cout << (options.json ? figures->dump(2) : figures->dump()) << "\n";
+        return 0;
+    }
     std::unique_ptr<db::Store> store;
     if (!options.database.empty()) store = std::make_unique<db::Store>(options.database);
     json out = json::object();
@@ -351,6 +361,12 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--recovery", options->recovery,
                       "Calibrate from cold stores to targets made by one DEM test at six known "
                       "(phi_mu, E_p); is each truth inside its 90 % interval?");
+    command->add_flag("--scheduling", options->scheduling,
+                      "The worker pool's cost per run, with runs that do nothing (under mpirun: "
+                      "on the ranks)");
+    command->add_option("--runs", options->runs, "--scheduling: how many runs")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     command->add_flag("--scatter", options->scatter,
                       "Scatter between packings (seeds) of each target quantity under each "
                       "definition, at study size");
@@ -359,7 +375,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     command->add_option("--points", options->points, "--scatter: phi_deg/E_MPa, comma separated")
         ->capture_default_str();
-    command->add_option("--workers", options->workers, "--scatter: runs at a time")
+    command
+        ->add_option("--workers", options->workers,
+                     "--scatter: runs at a time; --scheduling: workers per rank")
         ->check(CLI::Range(1, 64))
         ->capture_default_str();
     command->add_option("--steps", options->steps, "Timed steps")->capture_default_str();

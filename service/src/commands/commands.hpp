@@ -3,16 +3,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include "graincal/server/laboratory.hpp"
+
 namespace graincal::cli {
 
 /// graincal run SPEC.json [--out RESULT.json] [--csv DIR] [--vtk DIR] ...
 void addRunCommand(CLI::App& app, int& exitCode);
 /// graincal bench [--json] [--lab] [--quasi-static] ...
 void addBenchCommand(CLI::App& app, int& exitCode);
-/// graincal sweep SWEEP.json [--out RESULT.json] [--db PATH] [--workers N]
-void addSweepCommand(CLI::App& app, int& exitCode);
-/// graincal calibrate TARGETS.json [--out RESULT.json] [--db PATH] [--workers N]
-void addCalibrateCommand(CLI::App& app, int& exitCode);
+/// graincal sweep SWEEP.json [--out RESULT.json] [--db PATH] [--workers N] [--run-timeout S]
+void addSweepCommand(CLI::App& app, int& exitCode,
+                     server::Laboratory laboratory = server::serviceLaboratory());
+/// graincal calibrate TARGETS.json [--out RESULT.json] [--db PATH] [--workers N] [--run-timeout S]
+void addCalibrateCommand(CLI::App& app, int& exitCode,
+                         server::Laboratory laboratory = server::serviceLaboratory());
 /// graincal schema [--markdown] [--openapi FILE] [--readme FILE]
 void addSchemaCommand(CLI::App& app, int& exitCode);
 

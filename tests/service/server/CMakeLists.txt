@@ -4,18 +4,19 @@
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(server_test_laboratory STATIC test_laboratory.cpp)
+add_library(server_test_laboratory STATIC synthetic_laboratory.cpp test_laboratory.cpp)
 target_link_libraries(server_test_laboratory PUBLIC graincal_server)
 
-# The serve command with the test laboratory, for the tests that kill and restart a process.
+# serve, sweep and calibrate with the test laboratories, for the tests that kill and restart a
+# process or run it under mpirun.
 add_executable(server_test_main server_test_main.cpp)
-target_link_libraries(server_test_main PRIVATE server_test_laboratory CLI11::CLI11)
+target_link_libraries(server_test_main PRIVATE server_test_laboratory graincal_study_commands
+                                               CLI11::CLI11)
 
 add_library(server_test_support STATIC
   load_generator.cpp
   server_test_support.cpp
   study_test_support.cpp
-  synthetic_laboratory.cpp
 )
 target_link_libraries(server_test_support PUBLIC server_test_laboratory GTest::gtest
                                           PRIVATE SQLite::SQLite3)
@@ -46,3 +47,15 @@ gtest_discover_tests(server_tests TEST_PREFIX "server.")
 # Latency under load (p50, p99); built, never run by the suite.
 add_executable(server_bench server_bench.cpp)
 target_link_libraries(server_bench PRIVATE server_test_support CLI11::CLI11)
+
+# The commands under mpirun -np 3 --oversubscribe (CI runs as root, hence
+# --allow-run-as-root); only where graincal is built with MPI.
+if(GRAINCAL_MPI)
+  add_executable(cluster_tests cluster_test.cpp)
+  target_link_libraries(cluster_tests PRIVATE server_test_support GTest::gtest_main)
+  target_compile_definitions(cluster_tests PRIVATE
+    GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>"
+    GRAINCAL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(cluster_tests server_test_main)
+  gtest_discover_tests(cluster_tests TEST_PREFIX "cluster.")
+endif()

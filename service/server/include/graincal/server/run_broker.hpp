@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "graincal/db/store.hpp"
+#include "graincal/server/cluster.hpp"
 #include "graincal/server/laboratory.hpp"
 
 namespace graincal::server {
@@ -27,9 +28,10 @@ class RunBroker {
   public:
     /// Sharing a server's workers: `wake` tells them a run was queued.
     RunBroker(db::Store& store, const Laboratory& laboratory, std::function<void()> wake);
-    /// With workers of its own (the command line); they drain when the broker goes.
+    /// With workers of its own (the command line): `workers` threads, and one more per remote
+    /// slot; they drain when the broker goes.
     static std::unique_ptr<RunBroker> withOwnWorkers(db::Store& store, const Laboratory& laboratory,
-                                                     int workers);
+                                                     int workers, RemoteWorkers remote = {});
     ~RunBroker();
     RunBroker(const RunBroker&) = delete;
     RunBroker& operator=(const RunBroker&) = delete;

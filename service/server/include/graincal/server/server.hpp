@@ -21,6 +21,7 @@
 #include <string>
 
 #include "graincal/db/store.hpp"
+#include "graincal/server/cluster.hpp"
 #include "graincal/server/laboratory.hpp"
 
 namespace graincal::server {
@@ -48,6 +49,8 @@ struct ServerOptions {
     /// connection holds one while it idles (2 s at most); more threads than cores only add
     /// contention to the latency tail.
     int httpThreads = 0;
+    /// Under mpirun on rank 0: the other ranks' slots, workers of the pool beside its own.
+    RemoteWorkers remoteWorkers;
 };
 
 class Server {

@@ -1,0 +1,378 @@
+// The commands under mpirun (-np 3 --oversubscribe, one worker per rank): server_test_main's
+// sweep with the synthetic laboratory and serve with the test laboratory, as graincal runs them.
+// A sweep on three ranks stores what one process stores; a rank killed or hung in the middle of
+// a run loses only that run, which another rank runs; a job killed whole resumes with the same
+// command, keeping what finished and running nothing twice; serve answers the API and its runs
+// execute on the ranks. Each run writes "RANK PID SPEC-HASH" to a log as it starts, which is how
+// the tests see where runs went.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "server_test_support.hpp"
+
+namespace graincal::server::testing {
+namespace {
+
+using nlohmann::json;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+
+// A command in a process group of its own (so the whole job can be killed at once), its stdout
+// and stderr in a file.
+class Job {
+  public:
+    Job(std::vector<std::string> arguments, const std::map<std::string, std::string>& environment,
+        const std::filesystem::path& output) {
+        pid_ = fork();
+        if (pid_ == 0) {
+            setpgid(0, 0);
+            const int file = open(output.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+            dup2(file, STDOUT_FILENO);
+            dup2(file, STDERR_FILENO);
+            close(file);
+            for (const auto& [name, value] : environment)
+                setenv(name.c_str(), value.c_str(), 1);
+            std::vector<char*> argv;
+            for (std::string& argument : arguments)
+                argv.push_back(argument.data());
+            argv.push_back(nullptr);
+            execv(argv[0], argv.data());
+            _exit(127);
+        }
+        setpgid(pid_, pid_);
+    }
+    ~Job() {
+        if (!exited_) killAll();
+    }
+    Job(const Job&) = delete;
+    Job& operator=(const Job&) = delete;
+
+    // The exit code, 128 + signal when killed, or -1 when still running after the timeout.
+    int wait(milliseconds timeout) {
+        const auto deadline = std::chrono::steady_clock::now() + timeout;
+        while (std::chrono::steady_clock::now() < deadline) {
+            int status = 0;
+            if (waitpid(pid_, &status, WNOHANG) == pid_) {
+                exited_ = true;
+                return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+            }
+            std::this_thread::sleep_for(milliseconds(10));
+        }
+        return -1;
+    }
+
+    void signal(int number) const { kill(pid_, number); }
+
+    void killAll() {
+        kill(-pid_, SIGKILL);
+        waitpid(pid_, nullptr, 0);
+        exited_ = true;
+    }
+
+  private:
+    pid_t pid_ = -1;
+    bool exited_ = false;
+};
+
+struct LoggedRun {
+    int rank = 0;
+    pid_t pid = 0;
+    std::string spec;  // a hash of the canonical spec
+};
+
+std::vector<LoggedRun> readRunLog(const std::filesystem::path& log) {
+    std::vector<LoggedRun> runs;
+    std::ifstream file(log);
+    LoggedRun run;
+    while (file >> run.rank >> run.pid >> run.spec)
+        runs.push_back(run);
+    return runs;
+}
+
+// Polls the log until `accept` holds for it; the timeout only bounds a broken job.
+std::vector<LoggedRun> waitForLog(const std::filesystem::path& log,
+                                  const std::function<bool(const std::vector<LoggedRun>&)>& accept,
+                                  milliseconds timeout = seconds(60)) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::vector<LoggedRun> runs = readRunLog(log);
+    while (!accept(runs) && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(milliseconds(5));
+        runs = readRunLog(log);
+    }
+    return runs;
+}
+
+std::string fileText(const std::filesystem::path& path) {
+    std::ifstream file(path);
+    std::stringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+// Twelve single-stress biaxial runs of the synthetic laboratory.
+const json kSweep = {
+    {"test", "biaxial"},
+    {"confining_kPa", {100}},
+    {"design",
+     {{"kind", "grid"}, {"friction_deg", {10, 20, 30, 40}}, {"E_MPa", {800, 3200, 12800}}}}};
+constexpr std::size_t kSweepRuns = 12;
+
+class ClusterTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        request_ = directory_.path() / "sweep.json";
+        std::ofstream(request_) << kSweep.dump();
+    }
+
+    std::vector<std::string> sweepCommand(const std::filesystem::path& database, int ranks,
+                                          std::vector<std::string> mpirunOptions = {}) const {
+        std::vector<std::string> command;
+        if (ranks > 0) {
+            command = {GRAINCAL_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np",
+                       std::to_string(ranks)};
+            command.insert(command.end(), mpirunOptions.begin(), mpirunOptions.end());
+        }
+        const std::vector<std::string> sweep = {GRAINCAL_SERVER_TEST_MAIN,
+                                                "sweep",
+                                                request_.string(),
+                                                "--db",
+                                                database.string(),
+                                                "--workers",
+                                                "1",
+                                                "--run-timeout",
+                                                "3",
+                                                "--out",
+                                                database.string() + ".out.json"};
+        command.insert(command.end(), sweep.begin(), sweep.end());
+        return command;
+    }
+
+    std::map<std::string, std::string> environment(int runMilliseconds) const {
+        return {{"GRAINCAL_TEST_RUN_MS", std::to_string(runMilliseconds)},
+                {"GRAINCAL_TEST_RUN_LOG", log_.string()}};
+    }
+
+    // The sweep in one plain process, as the reference.
+    std::filesystem::path referenceSweep() {
+        const auto database = directory_.path() / "reference.sqlite";
+        Job job(sweepCommand(database, 0), {{"GRAINCAL_TEST_RUN_MS", "0"}},
+                directory_.path() / "reference.log");
+        EXPECT_EQ(job.wait(seconds(60)), 0) << fileText(directory_.path() / "reference.log");
+        return database;
+    }
+
+    static std::vector<std::string> storedRuns(const std::filesystem::path& database) {
+        return queryRows(database,
+                         "SELECT spec_json, status, result_json FROM runs ORDER BY spec_json");
+    }
+    static std::vector<std::string> storedCorrelations(const std::filesystem::path& database) {
+        return queryRows(database,
+                         "SELECT name, form, parameters_json, r_squared, valid_range_json "
+                         "FROM correlations ORDER BY name");
+    }
+    static std::vector<std::string> duplicates(const std::filesystem::path& database) {
+        return queryRows(database,
+                         "SELECT spec_hash, COUNT(*) FROM runs GROUP BY spec_hash "
+                         "HAVING COUNT(*) > 1");
+    }
+
+    TemporaryDirectory directory_;
+    std::filesystem::path request_;
+    std::filesystem::path log_ = directory_.path() / "runs.log";
+};
+
+std::set<pid_t> processes(const std::vector<LoggedRun>& runs) {
+    std::set<pid_t> pids;
+    for (const LoggedRun& run : runs)
+        pids.insert(run.pid);
+    return pids;
+}
+
+TEST_F(ClusterTest, SweepOnThreeRanksStoresWhatOneProcessStores) {
+    const auto reference = referenceSweep();
+    const auto database = directory_.path() / "ranks.sqlite";
+    Job job(sweepCommand(database, 3), environment(50), directory_.path() / "job.log");
+    ASSERT_EQ(job.wait(seconds(60)), 0) << fileText(directory_.path() / "job.log");
+
+    EXPECT_EQ(storedRuns(database).size(), kSweepRuns);
+    EXPECT_EQ(storedRuns(database), storedRuns(reference));
+    EXPECT_FALSE(storedCorrelations(database).empty());
+    EXPECT_EQ(storedCorrelations(database), storedCorrelations(reference));
+    const auto runs = readRunLog(log_);
+    EXPECT_EQ(runs.size(), kSweepRuns);
+    std::set<int> ranks;
+    for (const LoggedRun& run : runs)
+        ranks.insert(run.rank);
+    EXPECT_EQ(ranks, (std::set<int>{0, 1, 2})) << "runs went to every rank";
+}
+
+// The rank's run, lost with it, must have run again elsewhere and been stored once.
+void expectLostRunRanAgain(const std::vector<LoggedRun>& runs, pid_t lostPid) {
+    std::string lostSpec;
+    for (const LoggedRun& run : runs)
+        if (run.pid == lostPid) lostSpec = run.spec;
+    int elsewhere = 0;
+    for (const LoggedRun& run : runs)
+        if (run.spec == lostSpec && run.pid != lostPid) ++elsewhere;
+    EXPECT_EQ(elsewhere, 1) << "the lost rank's last run, handed out again once";
+}
+
+TEST_F(ClusterTest, AKilledRankLosesOnlyItsRunAndTheSweepFinishes) {
+    const auto reference = referenceSweep();
+    const auto database = directory_.path() / "ranks.sqlite";
+    Job job(sweepCommand(database, 3, {"--enable-recovery"}), environment(400),
+            directory_.path() / "job.log");
+    const auto started = waitForLog(log_, [](const std::vector<LoggedRun>& runs) {
+        return std::ranges::any_of(runs, [](const LoggedRun& run) { return run.rank == 1; });
+    });
+    pid_t killed = 0;
+    for (const LoggedRun& run : started)
+        if (run.rank == 1) killed = run.pid;
+    ASSERT_NE(killed, 0);
+    ASSERT_LT(started.size(), kSweepRuns - 3) << "the kill should come early in the sweep";
+    kill(killed, SIGKILL);
+    EXPECT_NE(job.wait(seconds(60)), -1) << fileText(directory_.path() / "job.log");
+
+    EXPECT_EQ(storedRuns(database), storedRuns(reference))
+        << fileText(directory_.path() / "job.log");
+    EXPECT_EQ(duplicates(database), std::vector<std::string>{});
+    EXPECT_EQ(storedCorrelations(database), storedCorrelations(reference));
+    expectLostRunRanAgain(readRunLog(log_), killed);
+}
+
+TEST_F(ClusterTest, AHungRankLosesOnlyItsRunAndTheSweepFinishes) {
+    const auto reference = referenceSweep();
+    const auto database = directory_.path() / "ranks.sqlite";
+    Job job(sweepCommand(database, 3), environment(400), directory_.path() / "job.log");
+    const auto started = waitForLog(log_, [](const std::vector<LoggedRun>& runs) {
+        return std::ranges::any_of(runs, [](const LoggedRun& run) { return run.rank == 2; });
+    });
+    pid_t stopped = 0;
+    for (const LoggedRun& run : started)
+        if (run.rank == 2) stopped = run.pid;
+    ASSERT_NE(stopped, 0);
+    ASSERT_LT(started.size(), kSweepRuns - 3) << "the stop should come early in the sweep";
+    kill(stopped, SIGSTOP);
+    // The hung rank never finishes; rank 0 ends the job once the sweep is stored.
+    EXPECT_NE(job.wait(seconds(60)), -1) << fileText(directory_.path() / "job.log");
+    kill(stopped, SIGKILL);
+
+    EXPECT_EQ(storedRuns(database), storedRuns(reference))
+        << fileText(directory_.path() / "job.log");
+    EXPECT_EQ(duplicates(database), std::vector<std::string>{});
+    EXPECT_EQ(storedCorrelations(database), storedCorrelations(reference));
+    expectLostRunRanAgain(readRunLog(log_), stopped);
+}
+
+TEST_F(ClusterTest, AKilledJobResumesWithTheSameCommandRunningNothingTwice) {
+    const auto reference = referenceSweep();
+    const auto database = directory_.path() / "ranks.sqlite";
+    std::vector<std::string> finishedBefore;
+    {
+        Job job(sweepCommand(database, 3), environment(300), directory_.path() / "job.log");
+        // Killed with runs finished and others going, as a lost node or a wall-time limit would.
+        waitForLog(log_, [](const std::vector<LoggedRun>& runs) { return runs.size() >= 6; });
+        job.killAll();
+        finishedBefore = queryRows(database, "SELECT spec_hash FROM runs WHERE status = 'ok'");
+    }
+    const std::size_t runsBefore = readRunLog(log_).size();
+    ASSERT_LT(finishedBefore.size(), kSweepRuns);
+
+    Job again(sweepCommand(database, 3), environment(0), directory_.path() / "again.log");
+    ASSERT_EQ(again.wait(seconds(60)), 0) << fileText(directory_.path() / "again.log");
+    EXPECT_EQ(storedRuns(database), storedRuns(reference));
+    EXPECT_EQ(duplicates(database), std::vector<std::string>{});
+    EXPECT_EQ(storedCorrelations(database), storedCorrelations(reference));
+    EXPECT_EQ(queryRows(database, "SELECT COUNT(*), status FROM sweeps"),
+              std::vector<std::string>{"1|ok"})
+        << "the same sweep taken up again";
+    // What had finished was not run again: the second job ran exactly the rest.
+    const auto runs = readRunLog(log_);
+    EXPECT_EQ(runs.size() - runsBefore, kSweepRuns - finishedBefore.size());
+}
+
+TEST_F(ClusterTest, ServeUnderMpirunAnswersTheApiAndRunsOnTheRanks) {
+    const auto database = directory_.path() / "serve.sqlite";
+    const RunHold hold(directory_.path());
+    const auto output = directory_.path() / "serve.log";
+    Job job({GRAINCAL_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
+             GRAINCAL_SERVER_TEST_MAIN, "serve", "--port", "0", "--db", database.string(),
+             "--workers", "1"},
+            {{"GRAINCAL_TEST_RUN_LOG", log_.string()}}, output);
+    int port = 0;
+    const auto deadline = std::chrono::steady_clock::now() + seconds(30);
+    constexpr std::string_view prefix = "graincal serving on http://127.0.0.1:";
+    while (port == 0 && std::chrono::steady_clock::now() < deadline) {
+        const std::string text = fileText(output);
+        if (const auto at = text.find(prefix); at != std::string::npos)
+            port = std::atoi(text.c_str() + at + prefix.size());
+        std::this_thread::sleep_for(milliseconds(10));
+    }
+    ASSERT_NE(port, 0) << fileText(output);
+    EXPECT_NE(fileText(output).find("1 worker and 2 on 2 other ranks"), std::string::npos)
+        << fileText(output);
+    EXPECT_EQ(get(port, "/api/health").status, 200);
+
+    // Three held runs on one worker per rank run at once only if every rank has one. They share
+    // a packing that one of them made: the two on other ranks read it from rank 0's store.
+    const json made = waitForRunStatus(
+        port,
+        postJson(port, "/api/runs", json{{"test", "packing"}, {"packing_key", "shared"}}.dump())
+            .json()["id"]
+            .get<std::int64_t>(),
+        {"ok"});
+    EXPECT_EQ(made["result"]["packing_source"], "generated");
+    std::vector<std::int64_t> ids;
+    for (const char* label : {"a", "b", "c"}) {
+        const Reply reply = postJson(port, "/api/runs",
+                                     json{{"test", "triaxial"},
+                                          {"steps", 2},
+                                          {"label", label},
+                                          {"packing_key", "shared"},
+                                          {"hold_until_file", hold.path()}}
+                                         .dump());
+        ASSERT_EQ(reply.status, 202) << reply.body;
+        ids.push_back(reply.json()["id"].get<std::int64_t>());
+    }
+    for (std::int64_t id : ids)
+        waitForRunStatus(port, id, {"running"});
+    const auto runs =
+        waitForLog(log_, [](const std::vector<LoggedRun>& logged) { return logged.size() >= 4; });
+    EXPECT_EQ(processes({runs.begin() + 1, runs.end()}).size(), 3u)
+        << "each held run on a process of its own";
+    hold.release();
+    for (std::int64_t id : ids) {
+        const json run = waitForRunStatus(port, id, {"ok"});
+        EXPECT_EQ(run["result"]["steps_done"], 2);
+        EXPECT_EQ(run["result"]["packing_source"], "cache");
+    }
+    // The cache answers on rank 0, with no rank asked.
+    const Reply cached = postJson(port, "/api/runs",
+                                  json{{"test", "triaxial"},
+                                       {"steps", 2},
+                                       {"label", "a"},
+                                       {"packing_key", "shared"},
+                                       {"hold_until_file", hold.path()}}
+                                      .dump());
+    EXPECT_EQ(cached.status, 200) << cached.body;
+    EXPECT_EQ(readRunLog(log_).size(), 4u);
+
+    job.signal(SIGTERM);
+    EXPECT_NE(job.wait(seconds(20)), -1) << fileText(output);
+    EXPECT_EQ(queryRows(database, "SELECT COUNT(*) FROM runs WHERE status = 'ok'"),
+              std::vector<std::string>{"4"});
+}
+
+}  // namespace
+}  // namespace graincal::server::testing
