@@ -25,6 +25,7 @@ server::Laboratory instantLaboratory() {
         .canonicalSpec = [](const json& spec) { return spec; },
         .testKind = [](const json&) { return std::string("packing"); },
         .engineVersion = "scheduling-bench",
+        .interpretationVersion = "scheduling-bench",
         .run = [](const json& spec, const service::LabHooks&) -> json {
             return {{"status", "ok"}, {"index", spec.at("index")}};
         },
