@@ -47,6 +47,7 @@ describe("the spec builder", () => {
       gravity: true,
       numerics: {
         contact_law: "hertz_mindlin",
+        profile: "graincal",
         time_step_safety: 0.5,
         unbalanced_force_max: 0.01,
         stress_tolerance: 0.01,

@@ -286,6 +286,17 @@ export const SPEC_FIELDS = [
     },
   },
   {
+    pointer: "/numerics/profile",
+    group: "numerics",
+    label: "Contact-law profile (the DEM code whose conventions to follow)",
+    kind: "choice",
+    labels: {
+      graincal: "graincal",
+      yade: "Yade",
+      liggghts: "LIGGGHTS",
+    },
+  },
+  {
     pointer: "/numerics/time_step_safety",
     group: "numerics",
     label: "Time step safety factor",
