@@ -3,28 +3,49 @@
 #include <cmath>
 #include <cstdio>
 
+namespace graincal::optimizer {
+
+double modulusOf(const MacroResponse& response, ModulusDefinition definition) {
+    switch (definition) {
+        case ModulusDefinition::Initial:
+            return response.initialModulusPa;
+        case ModulusDefinition::Secant50:
+            return response.secantModulus50Pa;
+        case ModulusDefinition::UnloadReload:
+            return response.unloadReloadModulusPa;
+    }
+    return kNotMeasured;
+}
+
+}  // namespace graincal::optimizer
+
 namespace graincal::optimizer::detail {
 
 std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request) {
     const CalibrationTargets& t = request.targets;
     const CalibrationTolerances& tol = request.tolerances;
     std::vector<TargetSpec> specs;
+    auto add = [&](TargetKind kind, const char* name, double value, double tolerance,
+                   double weight) {
+        specs.push_back({kind, name, value, tolerance, weight, t.modulusDefinition,
+                         t.frictionDefinition, t.poissonDefinition});
+    };
+    // friction_deg under the residual definition is the residual friction, under its own name.
     if (t.peakFrictionDeg) {
-        specs.push_back({TargetKind::PeakFriction, "friction_deg", *t.peakFrictionDeg,
-                         tol.frictionDeg, tol.frictionWeight, t.modulusDefinition});
+        add(t.frictionDefinition == FrictionDefinition::Residual ? TargetKind::ResidualFriction
+                                                                 : TargetKind::PeakFriction,
+            "friction_deg", *t.peakFrictionDeg, tol.frictionDeg, tol.frictionWeight);
     }
     if (t.residualFrictionDeg) {
-        specs.push_back({TargetKind::ResidualFriction, "residual_friction_deg",
-                         *t.residualFrictionDeg, tol.frictionDeg, tol.frictionWeight,
-                         t.modulusDefinition});
+        add(TargetKind::ResidualFriction, "residual_friction_deg", *t.residualFrictionDeg,
+            tol.frictionDeg, tol.frictionWeight);
     }
     if (t.youngModulusPa) {
-        specs.push_back({TargetKind::Modulus, "E_MPa", *t.youngModulusPa, tol.modulusRelative,
-                         tol.modulusWeight, t.modulusDefinition});
+        add(TargetKind::Modulus, "E_MPa", *t.youngModulusPa, tol.modulusRelative,
+            tol.modulusWeight);
     }
     if (t.poissonRatio) {
-        specs.push_back({TargetKind::Poisson, "poisson", *t.poissonRatio, tol.poisson,
-                         tol.poissonWeight, t.modulusDefinition});
+        add(TargetKind::Poisson, "poisson", *t.poissonRatio, tol.poisson, tol.poissonWeight);
     }
     return specs;
 }
@@ -34,18 +55,29 @@ std::optional<double> observedValue(const TargetSpec& target, const MacroRespons
     double value = 0.0;
     switch (target.kind) {
         case TargetKind::PeakFriction:
-            value = response.peakFrictionDeg;
+            value = target.friction == FrictionDefinition::MeasuredPeak
+                        ? response.measuredPeakFrictionDeg
+                        : response.peakFrictionDeg;
             break;
         case TargetKind::ResidualFriction:
             value = response.residualFrictionDeg;
             break;
         case TargetKind::Modulus:
-            value = target.modulus == ModulusDefinition::Initial ? response.initialModulusPa
-                                                                 : response.secantModulus50Pa;
+            value = modulusOf(response, target.modulus);
             if (!(value > 0.0)) return std::nullopt;
             break;
         case TargetKind::Poisson:
-            value = response.poissonRatio;
+            switch (target.poisson) {
+                case PoissonDefinition::Initial:
+                    value = response.poissonRatio;
+                    break;
+                case PoissonDefinition::Secant50:
+                    value = response.poissonSecant50;
+                    break;
+                case PoissonDefinition::UnloadReload:
+                    value = response.poissonUnloadReload;
+                    break;
+            }
             break;
     }
     if (!std::isfinite(value)) return std::nullopt;
@@ -137,12 +169,29 @@ std::string describeDifference(const TargetSpec& target, double difference) {
 std::string describeTarget(const TargetSpec& target) {
     switch (target.kind) {
         case TargetKind::PeakFriction:
-            return "peak friction";
+            return target.friction == FrictionDefinition::MeasuredPeak ? "measured peak friction"
+                                                                       : "peak friction";
         case TargetKind::ResidualFriction:
             return "residual friction";
         case TargetKind::Modulus:
-            return target.modulus == ModulusDefinition::Initial ? "E_initial" : "E50";
+            switch (target.modulus) {
+                case ModulusDefinition::Initial:
+                    return "E_initial";
+                case ModulusDefinition::Secant50:
+                    return "E50";
+                case ModulusDefinition::UnloadReload:
+                    return "E_ur";
+            }
+            return "E";
         case TargetKind::Poisson:
+            switch (target.poisson) {
+                case PoissonDefinition::Initial:
+                    return "Poisson's ratio";
+                case PoissonDefinition::Secant50:
+                    return "Poisson's ratio ν50";
+                case PoissonDefinition::UnloadReload:
+                    return "Poisson's ratio ν_ur";
+            }
             return "Poisson's ratio";
     }
     return "target";

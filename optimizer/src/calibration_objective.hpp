@@ -25,6 +25,8 @@ struct TargetSpec {
     double tolerance = 0.0;
     double weight = 1.0;
     ModulusDefinition modulus = ModulusDefinition::Secant50;
+    FrictionDefinition friction = FrictionDefinition::FittedPeak;
+    PoissonDefinition poisson = PoissonDefinition::Initial;
 };
 
 /// A target with weight 0 is monitored: reported and verified, but neither searched for nor
@@ -57,7 +59,8 @@ std::string describeModulus(double pa);
 /// A difference or tolerance in the target's units, three significant digits: "0.05°", "1.2 %"
 /// (relative for E), "0.001".
 std::string describeDifference(const TargetSpec& target, double difference);
-/// "peak friction", "residual friction", "E50", "E_initial", "Poisson's ratio".
+/// "peak friction", "measured peak friction", "residual friction", "E50", "E_initial", "E_ur",
+/// "Poisson's ratio", "ν50", "ν_ur".
 std::string describeTarget(const TargetSpec& target);
 
 }  // namespace graincal::optimizer::detail

@@ -52,6 +52,11 @@ void validateTargets(const CalibrationTargets& t) {
     if (t.peakFrictionDeg) requireFrictionAngle("targets.friction_deg", *t.peakFrictionDeg);
     if (t.residualFrictionDeg)
         requireFrictionAngle("targets.residual_friction_deg", *t.residualFrictionDeg);
+    if (t.peakFrictionDeg && t.residualFrictionDeg &&
+        t.frictionDefinition == FrictionDefinition::Residual)
+        refuse("targets.residual_friction_deg",
+               "friction_deg under friction_definition residual is already the residual "
+               "friction: give one of them");
     if (t.youngModulusPa) requirePositive("targets.E_MPa", *t.youngModulusPa, "Young's modulus");
     if (t.poissonRatio) requirePoisson("targets.poisson", *t.poissonRatio);
     requirePositive("targets.reference_confining_kPa", t.referenceConfiningPa, "confining stress");

@@ -131,10 +131,6 @@ ParameterKey keyOf(const ParticleParameters& p) {
     return {p.frictionDeg, p.youngModulusPa, p.poissonRatio, p.rollingResistance};
 }
 
-double modulusOf(const MacroResponse& r, ModulusDefinition d) {
-    return d == ModulusDefinition::Initial ? r.initialModulusPa : r.secantModulus50Pa;
-}
-
 std::string particleText(const ParticleParameters& p) {
     return "φ_μ = " + format("%.4g°", p.frictionDeg) +
            ", E_p = " + format("%.4g MPa", p.youngModulusPa / 1e6) +

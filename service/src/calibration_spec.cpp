@@ -14,6 +14,11 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// The defaults scatter least between packings (graincal bench --scatter, README): ν_ur far less
+// than the initial ν, the fitted peak no more than the measured one.
+constexpr const char* kDefaultFrictionDefinition = "fitted_peak";
+constexpr const char* kDefaultPoissonDefinition = "unload_reload";
+
 /// A [lower, upper] pair inside `range`, lower ≤ upper.
 void readBounds(detail::Fields& f, const std::string& key, const std::vector<double>& fallback,
                 const detail::Range& range, const std::string& unit, double (&out)[2]) {
@@ -47,10 +52,30 @@ CalibrationPlan readCalibrationSpec(const json& spec) {
         targets.optionalNumber("residual_friction_deg", {0, 90, false, true}, "deg");
     const auto modulus = targets.optionalNumber("E_MPa", {0, 1e6, true}, "MPa");
     if (modulus) t.youngModulusPa = *modulus * 1e6;
-    t.modulusDefinition = targets.choice("E_definition", "E50", {"E50", "initial"}) == "E50"
-                              ? optimizer::ModulusDefinition::Secant50
-                              : optimizer::ModulusDefinition::Initial;
+    const auto modulusDefinition =
+        targets.choice("E_definition", "E50", {"E50", "initial", "E_ur"});
+    t.modulusDefinition = modulusDefinition == "E50" ? optimizer::ModulusDefinition::Secant50
+                          : modulusDefinition == "initial"
+                              ? optimizer::ModulusDefinition::Initial
+                              : optimizer::ModulusDefinition::UnloadReload;
+    const auto frictionDefinition =
+        targets.choice("friction_definition", kDefaultFrictionDefinition,
+                       {"measured_peak", "fitted_peak", "residual"});
+    t.frictionDefinition =
+        frictionDefinition == "measured_peak" ? optimizer::FrictionDefinition::MeasuredPeak
+        : frictionDefinition == "fitted_peak" ? optimizer::FrictionDefinition::FittedPeak
+                                              : optimizer::FrictionDefinition::Residual;
     t.poissonRatio = targets.optionalNumber("poisson", {-1, 0.5, true, true});
+    const auto poissonDefinition = targets.choice("poisson_definition", kDefaultPoissonDefinition,
+                                                  {"initial", "secant50", "unload_reload"});
+    t.poissonDefinition = poissonDefinition == "initial" ? optimizer::PoissonDefinition::Initial
+                          : poissonDefinition == "secant50"
+                              ? optimizer::PoissonDefinition::Secant50
+                              : optimizer::PoissonDefinition::UnloadReload;
+    if (t.residualFrictionDeg && t.peakFrictionDeg && frictionDefinition == "residual")
+        throw SpecError("/targets/residual_friction_deg",
+                        "friction_deg under friction_definition residual is already the "
+                        "residual friction: give one of them");
     const double reference = targets.number("reference_confining_kPa", 100, {0, 1e5, true}, "kPa");
     t.referenceConfiningPa = reference * 1e3;
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio)
@@ -313,19 +338,45 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
     answer["evidence"] = evidence;
     // The targets given up because they conflict with the others (see the explanation).
     answer["relaxed"] = relaxed;
+    // Each replicate's values under the request's definitions (friction_deg, E_MPa, poisson),
+    // and under every definition beside them.
+    const auto& targets = plan.request.targets;
     json verification = json::array();
     for (const auto& m : result.verification) {
         const auto& r = m.response;
-        verification.push_back({{"seed", m.request.seed},
-                                {"confining_kPa", m.request.confiningPa / 1e3},
-                                {"ok", r.ok},
-                                {"reason", r.reason},
-                                {"friction_deg", finiteOrNull(r.peakFrictionDeg)},
-                                {"residual_friction_deg", finiteOrNull(r.residualFrictionDeg)},
-                                {"E50_MPa", finiteOrNull(r.secantModulus50Pa / 1e6)},
-                                {"E_initial_MPa", finiteOrNull(r.initialModulusPa / 1e6)},
-                                {"poisson", finiteOrNull(r.poissonRatio)},
-                                {"from_cache", m.fromCache}});
+        const double friction =
+            targets.frictionDefinition == optimizer::FrictionDefinition::MeasuredPeak
+                ? r.measuredPeakFrictionDeg
+            : targets.frictionDefinition == optimizer::FrictionDefinition::Residual
+                ? r.residualFrictionDeg
+                : r.peakFrictionDeg;
+        const double poisson =
+            targets.poissonDefinition == optimizer::PoissonDefinition::Secant50 ? r.poissonSecant50
+            : targets.poissonDefinition == optimizer::PoissonDefinition::UnloadReload
+                ? r.poissonUnloadReload
+                : r.poissonRatio;
+        verification.push_back(
+            {{"seed", m.request.seed},
+             {"confining_kPa", m.request.confiningPa / 1e3},
+             {"ok", r.ok},
+             {"reason", r.reason},
+             {"friction_deg", finiteOrNull(friction)},
+             {"residual_friction_deg", finiteOrNull(r.residualFrictionDeg)},
+             {"E_MPa", finiteOrNull(optimizer::modulusOf(r, targets.modulusDefinition) / 1e6)},
+             {"E50_MPa", finiteOrNull(r.secantModulus50Pa / 1e6)},
+             {"E_initial_MPa", finiteOrNull(r.initialModulusPa / 1e6)},
+             {"E_ur_MPa", finiteOrNull(r.unloadReloadModulusPa / 1e6)},
+             {"poisson", finiteOrNull(poisson)},
+             {"definitions",
+              {{"friction_deg",
+                {{"measured_peak", finiteOrNull(r.measuredPeakFrictionDeg)},
+                 {"fitted_peak", finiteOrNull(r.peakFrictionDeg)},
+                 {"residual", finiteOrNull(r.residualFrictionDeg)}}},
+               {"poisson",
+                {{"initial", finiteOrNull(r.poissonRatio)},
+                 {"secant50", finiteOrNull(r.poissonSecant50)},
+                 {"unload_reload", finiteOrNull(r.poissonUnloadReload)}}}}},
+             {"from_cache", m.fromCache}});
     }
     answer["verification"] = verification;
     return answer;

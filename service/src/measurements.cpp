@@ -72,12 +72,28 @@ std::vector<optimizer::Measurement> measurementsOf(const json& result) {
             orNaN(result::readNumber(stage, field::youngModulus50MPa, where)) * 1e6;
         r.poissonRatio = orNaN(result::readNumber(stage, field::poissonRatio, where));
         r.porosity = orNaN(result::readNumber(stage, field::isotropicPorosity, where));
+        // The other definitions; E50 as the definitions pair it, with ν50 (plane strain). A
+        // stage that failed before it was interpreted has none.
+        if (stage.contains(result::kDefinitions)) {
+            namespace def = field::definition;
+            r.measuredPeakFrictionDeg =
+                orNaN(result::readNumber(stage, def::measuredPeakFrictionDeg, where));
+            r.secantModulus50Pa =
+                orNaN(result::readNumber(stage, def::secantModulus50MPa, where)) * 1e6;
+            r.unloadReloadModulusPa =
+                orNaN(result::readNumber(stage, def::unloadReloadModulusMPa, where)) * 1e6;
+            r.poissonSecant50 = orNaN(result::readNumber(stage, def::poissonSecant50, where));
+            r.poissonUnloadReload =
+                orNaN(result::readNumber(stage, def::poissonUnloadReload, where));
+        }
         // A field the curve does not give (null: no clear peak, a volumetric curve without a
         // linear start) is skipped for its own target only: the run still tells the
         // calibration what it measured. A missing one is an error (result_fields.hpp).
-        const bool anything = std::isfinite(r.peakFrictionDeg) ||
-                              std::isfinite(r.secantModulus50Pa) ||
-                              std::isfinite(r.initialModulusPa) || std::isfinite(r.poissonRatio);
+        const bool anything =
+            std::isfinite(r.peakFrictionDeg) || std::isfinite(r.measuredPeakFrictionDeg) ||
+            std::isfinite(r.secantModulus50Pa) || std::isfinite(r.initialModulusPa) ||
+            std::isfinite(r.poissonRatio) || std::isfinite(r.poissonSecant50) ||
+            std::isfinite(r.poissonUnloadReload) || std::isfinite(r.unloadReloadModulusPa);
         const bool stageOk = result::readText(stage, field::status, where) == "ok";
         r.ok = stageOk && anything;
         if (!r.ok)

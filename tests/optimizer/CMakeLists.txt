@@ -1,5 +1,6 @@
 add_executable(optimizer_tests
   calibration_candidates_test.cpp
+  calibration_definitions_test.cpp
   calibration_request_test.cpp
   calibration_test.cpp
   calibration_uncertainty_test.cpp

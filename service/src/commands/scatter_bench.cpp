@@ -45,14 +45,12 @@ constexpr Column kColumns[] = {{"friction_deg", "measured_peak"},
                                {"E_MPa", "E50 (nu initial)"}};
 
 double valueOf(const json& stage, const Column& c) {
-    const json* v = nullptr;
-    if (std::string(c.definition) == "E50 (nu initial)") {
-        const auto& e = stage.value("elasticity", json::object());
-        if (e.is_object() && e.contains("young_modulus_50_MPa")) v = &e["young_modulus_50_MPa"];
-    } else if (stage.contains("definitions")) {
-        v = &stage["definitions"][c.quantity][c.definition];
-    }
-    return v && v->is_number() ? v->get<double>() : NAN;
+    const bool before = std::string(c.definition) == "E50 (nu initial)";
+    const char* group = before ? "elasticity" : "definitions";
+    if (!stage.contains(group) || !stage[group].is_object()) return NAN;
+    const json& v = before ? stage[group].value("young_modulus_50_MPa", json())
+                           : stage[group][c.quantity].value(c.definition, json());
+    return v.is_number() ? v.get<double>() : NAN;
 }
 
 json statistics(const std::vector<double>& values, bool relative) {

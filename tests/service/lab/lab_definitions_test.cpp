@@ -2,6 +2,9 @@
 // curve whose values are computed by hand: a Duncan–Chang hyperbola q = ε/(1/E + ε/q_ult)
 // (E = 30 MPa, q_ult = 200 kPa) to 10 % strain at σ_c = 100 kPa with σ3 measured at 101 kPa,
 // ε_v = 0.6 ε − 20 ε² (plane strain), and an unload–reload loop.
+#include "graincal/service/calibration_spec.hpp"
+#include "graincal/service/lab_runner.hpp"
+#include "graincal/service/measurements.hpp"
 #include "lab_report.hpp"
 
 #include <gtest/gtest.h>
@@ -98,6 +101,61 @@ TEST(ResultDefinitions, EachPoissonAndModulusDefinitionMatchesItsHandValue) {
     EXPECT_EQ(stage["unload_reload"]["status"], "ok");
     EXPECT_DOUBLE_EQ(stage["unload_reload"]["top_q_kPa"].get<double>(), 120.0);
     EXPECT_DOUBLE_EQ(stage["unload_reload"]["bottom_q_kPa"].get<double>(), 60.0);
+}
+
+TEST(ResultDefinitions, TheCalibrationReadsEveryDefinitionOfAResult) {
+    const nlohmann::json result = {{"status", "ok"},
+                                   {"spec", canonicalLabSpec({{"test", "biaxial"}})},
+                                   {"stages", {syntheticStage()}}};
+    const auto m = measurementsOf(result);
+    ASSERT_EQ(m.size(), 1u);
+    const auto& r = m[0].response;
+    const auto& d = result["stages"][0]["definitions"];
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_DOUBLE_EQ(r.peakFrictionDeg, d["friction_deg"]["fitted_peak"].get<double>());
+    EXPECT_DOUBLE_EQ(r.measuredPeakFrictionDeg, d["friction_deg"]["measured_peak"].get<double>());
+    EXPECT_DOUBLE_EQ(r.residualFrictionDeg, d["friction_deg"]["residual"].get<double>());
+    EXPECT_DOUBLE_EQ(r.poissonRatio, d["poisson"]["initial"].get<double>());
+    EXPECT_DOUBLE_EQ(r.poissonSecant50, d["poisson"]["secant50"].get<double>());
+    EXPECT_DOUBLE_EQ(r.poissonUnloadReload, d["poisson"]["unload_reload"].get<double>());
+    EXPECT_NEAR(r.initialModulusPa, d["E_MPa"]["initial"].get<double>() * 1e6, 1e-6);
+    EXPECT_NEAR(r.secantModulus50Pa, d["E_MPa"]["E50"].get<double>() * 1e6, 1e-6);
+    EXPECT_NEAR(r.unloadReloadModulusPa, d["E_MPa"]["E_ur"].get<double>() * 1e6, 1e-6);
+}
+
+TEST(CalibrationRequestDefinitions, TargetsNameTheirDefinitionsAndBadOnesAreRefused) {
+    using nlohmann::json;
+    const auto plan = readCalibrationSpec({{"targets",
+                                            {{"friction_deg", 32},
+                                             {"friction_definition", "measured_peak"},
+                                             {"E_MPa", 60},
+                                             {"E_definition", "E_ur"},
+                                             {"poisson", 0.25},
+                                             {"poisson_definition", "unload_reload"}}}});
+    const auto& t = plan.request.targets;
+    EXPECT_EQ(t.frictionDefinition, optimizer::FrictionDefinition::MeasuredPeak);
+    EXPECT_EQ(t.modulusDefinition, optimizer::ModulusDefinition::UnloadReload);
+    EXPECT_EQ(t.poissonDefinition, optimizer::PoissonDefinition::UnloadReload);
+    EXPECT_EQ(plan.canonical["targets"]["poisson_definition"], "unload_reload");
+    // Absent: the defaults, written into the canonical request.
+    const auto defaults = readCalibrationSpec({{"targets", {{"friction_deg", 32}}}});
+    EXPECT_TRUE(defaults.canonical["targets"]["friction_definition"].is_string());
+    EXPECT_TRUE(defaults.canonical["targets"]["poisson_definition"].is_string());
+    try {
+        readCalibrationSpec({{"targets", {{"poisson", 0.3}, {"poisson_definition", "tangent"}}}});
+        ADD_FAILURE() << "an unknown definition was taken";
+    } catch (const SpecError& e) {
+        EXPECT_EQ(e.field(), "/targets/poisson_definition");
+    }
+    try {
+        readCalibrationSpec({{"targets",
+                              {{"friction_deg", 25},
+                               {"friction_definition", "residual"},
+                               {"residual_friction_deg", 25}}}});
+        ADD_FAILURE() << "the residual was targeted twice";
+    } catch (const SpecError& e) {
+        EXPECT_EQ(e.field(), "/targets/residual_friction_deg");
+    }
 }
 
 }  // namespace

@@ -28,7 +28,19 @@ json stage(const optimizer::ParticleParameters& particles, double confiningKPa) 
         {kPeak, {{kFrictionAngleDeg, syntheticPeakFrictionDeg(particles)}}},
         {kResidual, {{kFrictionAngleDeg, residualFrictionDeg(particles)}}},
         {kElasticity, {{kYoungModulusMPa, 1.8 * secant / 1e6}, {kYoungModulus50MPa, secant / 1e6}}},
-        {kPoissonRatio, syntheticPoissonRatio(particles)}};
+        {kPoissonRatio, syntheticPoissonRatio(particles)},
+        // The model has one friction and one ν: every definition reads them.
+        {kDefinitions,
+         {{kFrictionDeg,
+           {{kMeasuredPeak, syntheticPeakFrictionDeg(particles)},
+            {"fitted_peak", syntheticPeakFrictionDeg(particles)},
+            {kResidual, residualFrictionDeg(particles)}}},
+          {kPoisson,
+           {{"initial", syntheticPoissonRatio(particles)},
+            {kSecant50, syntheticPoissonRatio(particles)},
+            {kUnloadReload, syntheticPoissonRatio(particles)}}},
+          {kModulusMPa,
+           {{"initial", 1.8 * secant / 1e6}, {kE50, secant / 1e6}, {kEur, 3 * secant / 1e6}}}}}};
 }
 
 // Lasts `milliseconds`, reporting progress; false when cancelled on the way.

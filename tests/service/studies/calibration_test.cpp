@@ -29,6 +29,7 @@ TEST_F(StudyTest, CalibrationRecoversTheInterparticleFrictionOfADemTarget) {
                            {{"friction_deg", target.response.peakFrictionDeg},
                             {"E_MPa", target.response.secantModulus50Pa / 1e6},
                             {"E_definition", "E50"},
+                            {"friction_definition", "fitted_peak"},
                             {"reference_confining_kPa", 100}}},
                           {"tolerances", {{"friction_deg", 1.5}, {"E_relative", 0.15}}},
                           {"sample", smallSample()},

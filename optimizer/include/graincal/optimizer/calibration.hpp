@@ -62,6 +62,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -77,16 +78,23 @@ struct ParticleParameters {
     double rollingResistance = 0.0;  ///< μ_r
 };
 
+inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+
 /// What one virtual test at one confining stress reports that a calibration can target.
 struct MacroResponse {
     bool ok = false;
     std::string reason;                ///< why not ok (failed run, failed fit)
-    double peakFrictionDeg = 0.0;      ///< mobilised at peak
+    double peakFrictionDeg = 0.0;      ///< mobilised at the fitted curve's peak
     double residualFrictionDeg = 0.0;  ///< at the largest strain
     double initialModulusPa = 0.0;     ///< E_initial (soil's E, plane-strain converted)
     double secantModulus50Pa = 0.0;    ///< E50 (soil's E, plane-strain converted)
-    double poissonRatio = 0.0;         ///< soil's ν
-    double porosity = 0.0;             ///< after the isotropic stage
+    double poissonRatio = 0.0;         ///< soil's ν, initial slope
+    // The other definitions (NaN where the run did not measure them).
+    double measuredPeakFrictionDeg = kNotMeasured;  ///< largest smoothed σ1/σ3 of the records
+    double unloadReloadModulusPa = kNotMeasured;    ///< E_ur of the unload–reload loop
+    double poissonSecant50 = kNotMeasured;          ///< ν from the strains at half the peak
+    double poissonUnloadReload = kNotMeasured;      ///< ν_ur of the unload–reload loop
+    double porosity = 0.0;                          ///< after the isotropic stage
 };
 
 struct MeasurementRequest {
@@ -119,14 +127,24 @@ class VirtualLaboratory {
     virtual std::vector<Measurement> known() = 0;
 };
 
-enum class ModulusDefinition { Initial, Secant50 };
+/// The definitions a target names, as a laboratory report does (SPEC §4).
+enum class ModulusDefinition { Initial, Secant50, UnloadReload };
+enum class FrictionDefinition { FittedPeak, MeasuredPeak, Residual };
+enum class PoissonDefinition { Initial, Secant50, UnloadReload };
+
+/// A response's modulus under a definition.
+double modulusOf(const MacroResponse& response, ModulusDefinition definition);
 
 struct CalibrationTargets {
     std::optional<double> peakFrictionDeg;
     std::optional<double> residualFrictionDeg;
     std::optional<double> youngModulusPa;
     ModulusDefinition modulusDefinition = ModulusDefinition::Secant50;
+    /// What peakFrictionDeg names; Residual makes it the residual friction (then
+    /// residualFrictionDeg must be unset).
+    FrictionDefinition frictionDefinition = FrictionDefinition::FittedPeak;
     std::optional<double> poissonRatio;
+    PoissonDefinition poissonDefinition = PoissonDefinition::Initial;
     double referenceConfiningPa = 100e3;
 };
 

@@ -41,6 +41,15 @@ inline constexpr const char* kLambda = "lambda";
 inline constexpr const char* kPreconsolidationKPa = "preconsolidation_kPa";
 inline constexpr const char* kPreconsolidationFromStrainKPa = "preconsolidation_from_strain_kPa";
 inline constexpr const char* kVoidRatio = "void_ratio";
+// Each quantity under each definition a calibration target can name (lab_report.cpp).
+inline constexpr const char* kDefinitions = "definitions";
+inline constexpr const char* kFrictionDeg = "friction_deg";
+inline constexpr const char* kPoisson = "poisson";
+inline constexpr const char* kModulusMPa = "E_MPa";
+inline constexpr const char* kSecant50 = "secant50";
+inline constexpr const char* kUnloadReload = "unload_reload";
+inline constexpr const char* kE50 = "E50";
+inline constexpr const char* kEur = "E_ur";
 
 /// A field as the keys from the object that holds it, {"peak", "friction_angle_deg"}.
 struct Field {
@@ -62,6 +71,13 @@ inline const Field youngModulus50MPa{kElasticity, kYoungModulus50MPa};
 inline const Field poissonRatio{kPoissonRatio};
 inline const Field initialModulusMPa{kInitialModulusMPa};
 inline const Field secantModulus50MPa{kSecantModulus50MPa};
+namespace definition {
+inline const Field measuredPeakFrictionDeg{kDefinitions, kFrictionDeg, kMeasuredPeak};
+inline const Field secantModulus50MPa{kDefinitions, kModulusMPa, kE50};
+inline const Field unloadReloadModulusMPa{kDefinitions, kModulusMPa, kEur};
+inline const Field poissonSecant50{kDefinitions, kPoisson, kSecant50};
+inline const Field poissonUnloadReload{kDefinitions, kPoisson, kUnloadReload};
+}  // namespace definition
 }  // namespace stage
 
 /// The fields a shear stage must have, each a value or null: the writer's side of the contract.
