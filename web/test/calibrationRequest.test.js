@@ -20,6 +20,9 @@ describe("the calibration request builder", () => {
       E_definition: "E50",
       reference_confining_kPa: 100,
       poisson: 0.3,
+      // The definitions the server declares, with its defaults.
+      friction_definition: "fitted_peak",
+      poisson_definition: "unload_reload",
     });
     expect(request.tolerances).toEqual({ friction_deg: 1, E_relative: 0.1, poisson: 0.05 });
     expect(request.bounds).toEqual({
@@ -43,7 +46,9 @@ describe("the calibration request builder", () => {
     const { request } = buildCalibrationRequest(values);
     expect(Object.keys(request.targets).sort()).toEqual([
       "E_definition",
+      "friction_definition",
       "friction_deg",
+      "poisson_definition",
       "reference_confining_kPa",
     ]);
     const none = edited(values, { "/targets/friction_deg": "" });
@@ -107,7 +112,12 @@ describe("the calibration request builder", () => {
       ["2", "100"],
     ]);
     const again = buildCalibrationRequest(values).request;
-    expect(again.targets).toEqual(stored.targets);
+    // What was stored, and the declared definitions it left to their defaults.
+    expect(again.targets).toEqual({
+      ...stored.targets,
+      friction_definition: "fitted_peak",
+      poisson_definition: "unload_reload",
+    });
     expect(again.budget).toEqual(stored.budget);
     expect(again.sample.grading).toEqual(stored.sample.grading);
   });

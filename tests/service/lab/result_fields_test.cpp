@@ -55,7 +55,9 @@ TEST(ResultFields, AReportReadsBackAsTheMeasurementsItWrote) {
             {r.peakFrictionDeg, stage["peak"]["friction_angle_deg"]},
             {r.residualFrictionDeg, stage["residual"]["friction_angle_deg"]},
             {r.initialModulusPa / 1e6, stage["elasticity"]["young_modulus_MPa"]},
-            {r.secantModulus50Pa / 1e6, stage["elasticity"]["young_modulus_50_MPa"]},
+            // E50 as its definition pairs it (plane strain: converted with ν50, not ν_initial).
+            {r.secantModulus50Pa / 1e6, stage["definitions"]["E_MPa"]["E50"]},
+            {r.measuredPeakFrictionDeg, stage["definitions"]["friction_deg"]["measured_peak"]},
             {r.poissonRatio, stage["poisson_ratio"]},
             {r.porosity, stage["isotropic"]["porosity"]}};
         for (const auto& [read, written] : pairs) {
@@ -66,14 +68,20 @@ TEST(ResultFields, AReportReadsBackAsTheMeasurementsItWrote) {
     }
 }
 
-TEST(ResultFields, AStageWhoseCurveGaveNothingIsNotMeasuredAndSaysWhy) {
-    const auto measurements = measurementsOf(biaxialResult({testing::shortStage(100e3)}));
+// Three records cannot be fitted: the fitted peak and E50 are not measured, but the largest
+// mobilised friction of the records (the measured peak's definition) still is, so the stage
+// tells a measured-peak target what it reached and leaves the others unmeasured.
+TEST(ResultFields, AStageWhoseCurveCouldNotBeFittedGivesOnlyWhatItMeasured) {
+    const json result = biaxialResult({testing::shortStage(100e3)});
+    const auto measurements = measurementsOf(result);
     ASSERT_EQ(measurements.size(), 1u);
     const auto& r = measurements[0].response;
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.reason, "the curve could not be interpreted");
+    EXPECT_TRUE(r.ok) << r.reason;
     EXPECT_TRUE(std::isnan(r.peakFrictionDeg));
     EXPECT_TRUE(std::isnan(r.secantModulus50Pa));
+    EXPECT_DOUBLE_EQ(
+        r.measuredPeakFrictionDeg,
+        result["stages"][0]["definitions"]["friction_deg"]["measured_peak"].get<double>());
 }
 
 TEST(ResultFields, AFieldTheReportDoesNotWriteIsAnErrorNamingIt) {

@@ -8,6 +8,6 @@
 
 namespace graincal::optimizer {
 
-inline constexpr const char* kInterpretationVersion = "3";
+inline constexpr const char* kInterpretationVersion = "4";
 
 }  // namespace graincal::optimizer
