@@ -84,6 +84,28 @@ TEST(ResultFields, AStageWhoseCurveCouldNotBeFittedGivesOnlyWhatItMeasured) {
         result["stages"][0]["definitions"]["friction_deg"]["measured_peak"].get<double>());
 }
 
+// A stage that measured nothing under any definition (every value null) is not measured at all,
+// and says why, while the run it belongs to still reports what it has.
+TEST(ResultFields, AStageThatMeasuredNothingIsNotMeasuredAndSaysWhy) {
+    json result = biaxialResult({testing::shortStage(100e3)});
+    json& stage = result["stages"][0];
+    stage["measured_peak"] = nullptr;
+    for (auto& [quantity, definitions] : stage["definitions"].items())
+        if (definitions.is_object())
+            for (auto& [name, value] : definitions.items())
+                value = nullptr;
+    stage["elasticity"] = nullptr;
+    stage["poisson_ratio"] = nullptr;
+    const auto measurements = measurementsOf(result);
+    ASSERT_EQ(measurements.size(), 1u);
+    const auto& r = measurements[0].response;
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.reason, "the curve could not be interpreted");
+    EXPECT_TRUE(std::isnan(r.peakFrictionDeg));
+    EXPECT_TRUE(std::isnan(r.measuredPeakFrictionDeg));
+    EXPECT_TRUE(std::isnan(r.secantModulus50Pa));
+}
+
 TEST(ResultFields, AFieldTheReportDoesNotWriteIsAnErrorNamingIt) {
     const json written =
         biaxialResult({testing::syntheticStage(50e3), testing::syntheticStage(100e3)});
