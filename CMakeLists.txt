@@ -40,10 +40,25 @@ if(GRAINCAL_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
+# Every build tree of a branch shares one compiler cache (CCACHE_BASEDIR makes it path-free).
+find_program(GRAINCAL_CCACHE ccache)
+if(GRAINCAL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GRAINCAL_CCACHE})
+endif()
+
+find_package(nlohmann_json 3.10 REQUIRED)
+
 enable_testing()
 
-add_subdirectory(engine)
-add_subdirectory(optimizer)
-add_subdirectory(db)
-add_subdirectory(service)
+# The stages of the pipeline, bottom up: each folder is a library with a public
+# include/graincal/<stage>/ and a private src/, and includes only the folders listed before it.
+add_subdirectory(engine)          # DEM core
+add_subdirectory(store)           # SQLite store
+add_subdirectory(interpretation)  # curve fits and soil parameters
+add_subdirectory(contract)        # the declared fields of every request and result
+add_subdirectory(lab)             # the virtual tests, the lab spec read into them, the report
+add_subdirectory(calibration)     # designs, correlations, the calibration
+add_subdirectory(service)         # jobs, material export, HTTP
+add_subdirectory(bench)           # graincal bench
+add_subdirectory(app)             # the graincal command
 add_subdirectory(tests)

@@ -7,7 +7,7 @@
 # Usage: scripts/bench-cluster.sh [REPEATS]   (GRAINCAL_BIN: the binary, Release by default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=${GRAINCAL_BIN:-build-release/service/graincal}
+bin=${GRAINCAL_BIN:-build-release/app/graincal}
 repeats=${1:-3}
 mpirun=(mpirun --oversubscribe)
 [[ $(id -u) -eq 0 ]] && mpirun+=(--allow-run-as-root)

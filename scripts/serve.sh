@@ -10,4 +10,4 @@ if [[ -f web/package.json ]]; then
 fi
 cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build-release --target graincal -j"$(nproc)"
-exec ./build-release/service/graincal serve "$@"
+exec ./build-release/app/graincal serve "$@"

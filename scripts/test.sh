@@ -14,5 +14,5 @@ if [[ -f web/package.json ]]; then
   # node_modules is installed again whenever package-lock.json is newer than the last install.
   (cd web && { [[ node_modules/.package-lock.json -nt package-lock.json ]] || npm ci --no-audit --no-fund; } &&
     npm test --silent && npm run build --silent)
-  GRAINCAL_BIN=build/service/graincal node --test tests/web/page.e2e.test.mjs
+  GRAINCAL_BIN=build/app/graincal node --test tests/web/page.e2e.test.mjs
 fi

@@ -1,14 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One folder per library; each registers its GoogleTest suites with CTest.
-foreach(suite engine optimizer db service)
+# One folder per library, as the tree has them; each registers its GoogleTest suites with CTest.
+# studies/ runs sweeps and calibrations on the DEM laboratory; web/ is the page's browser test.
+foreach(suite engine store interpretation contract lab calibration service studies)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()
 endforeach()
-
-# Benchmarks are built, never run by the suite.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()

@@ -8,7 +8,7 @@ strain-rate ramp and equilibrium criteria). Peak friction, E50 and Poisson's rat
 curve by the same definitions (below), and the table compares every profile with Yade.
 
 Not part of the test suite: it takes minutes per run. Run it niced, in the background, e.g.
-    nice -n 10 bench/yade/run_benchmark.py --graincal build-release/service/graincal \
+    nice -n 10 bench/yade/run_benchmark.py --graincal build-release/app/graincal \
         --work /tmp/yade-bench > /tmp/yade-bench.log 2>&1 &
 
 Definitions (both codes, from the raw curves; compression positive):

@@ -1,5 +1,5 @@
 # Yade's biaxial (plane strain) or triaxial test on a packing graincal wrote, by the procedure of
-# graincal's virtual laboratory (engine/src/lab/shear_test.cpp), so that the two codes can be
+# graincal's virtual laboratory (lab/src/shear_test.cpp), so that the two codes can be
 # compared grain for grain:
 #   walls where graincal's packing file says (its "# box lower ... upper ..." line), the grains'
 #   material with E x wall_factor for them; Hertz-Mindlin (Ip2_FrictMat_FrictMat_MindlinPhys,

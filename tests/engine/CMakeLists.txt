@@ -5,8 +5,6 @@ add_executable(engine_tests
   elastic_gas_test.cpp
   servo_packing_test.cpp
   validation_test.cpp
-  determinism_test.cpp
-  packing_test.cpp
   tangential_models_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE graincal_engine GTest::gtest_main)

@@ -1,6 +1,61 @@
-# The laboratory's JSON contract (lab/) and the HTTP service (server/).
-foreach(part lab server studies)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+# The HTTP service's tests: real servers on loopback ports and real SQLite files in temporary
+# directories, with a small deterministic laboratory in place of the DEM one, and for sweeps and
+# calibrations a synthetic one that answers real lab specs from a closed-form model.
+find_package(SQLite3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(server_test_laboratory STATIC synthetic_laboratory.cpp test_laboratory.cpp)
+target_link_libraries(server_test_laboratory PUBLIC graincal_http)
+
+# serve, sweep and calibrate with the test laboratories, for the tests that kill and restart a
+# process or run it under mpirun.
+add_executable(server_test_main server_test_main.cpp)
+target_link_libraries(server_test_main PRIVATE server_test_laboratory graincal_study_commands
+                                               CLI11::CLI11)
+
+add_library(server_test_support STATIC
+  load_generator.cpp
+  server_test_support.cpp
+  study_test_support.cpp
+)
+target_link_libraries(server_test_support PUBLIC server_test_laboratory GTest::gtest
+                                          PRIVATE SQLite::SQLite3)
+
+add_executable(server_tests
+  access_test.cpp
+  calibration_progress_test.cpp
+  calibrations_api_test.cpp
+  dem_laboratory_test.cpp
+  hostile_requests_test.cpp
+  job_queue_test.cpp
+  load_test.cpp
+  material_api_test.cpp
+  material_export_test.cpp
+  process_test.cpp
+  runs_api_test.cpp
+  schema_api_test.cpp
+  static_files_test.cpp
+  sweep_measurements_test.cpp
+  sweeps_api_test.cpp
+)
+target_link_libraries(server_tests PRIVATE server_test_support GTest::gtest_main)
+target_compile_definitions(server_tests
+  PRIVATE GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>")
+add_dependencies(server_tests server_test_main)
+gtest_discover_tests(server_tests TEST_PREFIX "server.")
+
+# Latency under load (p50, p99); built, never run by the suite.
+add_executable(server_bench server_bench.cpp)
+target_link_libraries(server_bench PRIVATE server_test_support CLI11::CLI11)
+
+# The commands under mpirun -np 3 --oversubscribe (CI runs as root, hence
+# --allow-run-as-root); only where graincal is built with MPI.
+if(GRAINCAL_MPI)
+  add_executable(cluster_tests cluster_test.cpp)
+  target_link_libraries(cluster_tests PRIVATE server_test_support GTest::gtest_main)
+  target_compile_definitions(cluster_tests PRIVATE
+    GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>"
+    GRAINCAL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(cluster_tests server_test_main)
+  gtest_discover_tests(cluster_tests TEST_PREFIX "cluster.")
+endif()

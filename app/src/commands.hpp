@@ -1,0 +1,22 @@
+#pragma once
+// The subcommands of the graincal command line.
+
+#include <CLI/CLI.hpp>
+
+#include "graincal/bench/bench_command.hpp"
+#include "graincal/jobs/laboratory.hpp"
+
+namespace graincal::cli {
+
+/// graincal run SPEC.json [--out RESULT.json] [--csv DIR] [--vtk DIR] ...
+void addRunCommand(CLI::App& app, int& exitCode);
+/// graincal sweep SWEEP.json [--out RESULT.json] [--db PATH] [--workers N] [--run-timeout S]
+void addSweepCommand(CLI::App& app, int& exitCode,
+                     server::Laboratory laboratory = server::serviceLaboratory());
+/// graincal calibrate TARGETS.json [--out RESULT.json] [--db PATH] [--workers N] [--run-timeout S]
+void addCalibrateCommand(CLI::App& app, int& exitCode,
+                         server::Laboratory laboratory = server::serviceLaboratory());
+/// graincal schema [--markdown] [--openapi FILE] [--readme FILE]
+void addSchemaCommand(CLI::App& app, int& exitCode);
+
+}  // namespace graincal::cli

@@ -1,0 +1,212 @@
+// graincal sweep and graincal calibrate: studies of many DEM runs, on workers of their own over
+// the store. Like `graincal serve`, they own the database while they run (at start they put back
+// in the queue any run a crash left running), so one of them or a server, not both, at a time.
+// Under mpirun, rank 0 does all of that with the other ranks' slots as more workers
+// (graincal/server/cluster.hpp), and the other ranks only run what it hands them.
+//
+// A sweep killed on the way (a node lost, a wall-time limit) resumes when the same command runs
+// again: the store's unfinished sweep with the same request is taken up, its finished runs are
+// kept and the interrupted ones run again. A calibration run again finds its DEM runs cached.
+#include "commands.hpp"
+#include "graincal/jobs/cluster.hpp"
+#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/studies.hpp"
+#include "graincal/lab/runner.hpp"
+#include "json_file.hpp"
+
+#include <iostream>
+#include <memory>
+#include <thread>
+
+namespace graincal::cli {
+
+namespace {
+
+struct StudyOptions {
+    std::string request;
+    std::string out;
+    std::string database = "data/graincal.sqlite";
+    int workers = int(std::max(1u, std::thread::hardware_concurrency()));
+    double runTimeoutSeconds = 60;
+};
+
+void addStudyOptions(CLI::App* command, StudyOptions& options, const std::string& what) {
+    command->add_option("request", options.request, what + " (JSON), or - for stdin")->required();
+    command->add_option("--out", options.out, "Write the result JSON here (default: stdout)");
+    command->add_option("--db", options.database, "SQLite store (runs are cached there)")
+        ->capture_default_str();
+    command->add_option("--workers", options.workers, "DEM runs at a time (per rank under mpirun)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    command
+        ->add_option("--run-timeout", options.runTimeoutSeconds,
+                     "Under mpirun: a rank silent this long with a run is given up and its run "
+                     "handed out again (seconds)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+}
+
+// The study's process: alone, or one rank of an MPI job. Only rank 0 goes on with the study
+// (run()); the others serve runs until it is done. The broker, whose pool uses the remote
+// slots, is gone by the time run() returns, so the ranks can be stopped.
+template <class Study>
+int runStudy(const StudyOptions& options, const server::Laboratory& laboratory, const char* name,
+             Study study) {
+    std::unique_ptr<server::Cluster> cluster;
+    try {
+        cluster = server::Cluster::joinIfLaunched();
+    } catch (const server::ClusterError& e) {
+        std::cerr << "graincal " << name << ": " << e.what() << "\n";
+        return 1;
+    }
+    if (cluster && cluster->rank() != 0) {
+        cluster->serveRuns(laboratory.run, options.workers);
+        return 0;
+    }
+    server::RemoteWorkers remote;
+    if (cluster) {
+        remote = cluster->remoteWorkers(
+            std::chrono::milliseconds(static_cast<long long>(options.runTimeoutSeconds * 1000)),
+            laboratory.run);
+    }
+    const int exitCode = study(std::move(remote));
+    if (cluster) cluster->finish(exitCode);
+    return exitCode;
+}
+
+std::string workersText(const StudyOptions& options, const server::RemoteWorkers& remote) {
+    std::string text = std::to_string(options.workers) + " workers";
+    if (remote.count > 0) text += " and " + std::to_string(remote.count) + " on other ranks";
+    return text;
+}
+
+// The newest sweep of this request that did not finish: a killed job's, to take up again.
+std::optional<std::int64_t> unfinishedSweep(db::Store& store, const nlohmann::json& canonical) {
+    const std::string request = canonical.dump();
+    for (const auto& sweep : store.listSweeps({.limit = 100, .offset = 0}).items) {
+        if (db::isFinished(sweep.status)) continue;
+        if (sweep.specJson == request) return sweep.id;
+    }
+    return std::nullopt;
+}
+
+template <class Read>
+auto readRequest(const std::string& path, Read read, const char* command)
+    -> std::optional<decltype(read(nlohmann::json()))> {
+    try {
+        return read(readJsonFile(path));
+    } catch (const service::SpecError& e) {
+        std::cerr << "graincal " << command << ": bad request at " << e.field() << ": " << e.what()
+                  << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "graincal " << command << ": " << e.what() << "\n";
+    }
+    return std::nullopt;
+}
+
+int sweep(const StudyOptions& options, const server::Laboratory& laboratory,
+          server::RemoteWorkers remote) {
+    const auto plan = readRequest(options.request, service::readSweepSpec, "sweep");
+    if (!plan) return 2;
+    db::Store store(options.database);
+    store.requeueInterruptedRuns();
+    const std::string workers = workersText(options, remote);
+    auto broker =
+        server::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
+    std::int64_t id = 0;
+    if (const auto unfinished = unfinishedSweep(store, plan->canonical)) {
+        id = *unfinished;
+        std::cerr << "graincal sweep: taking up sweep " << id << " where it stopped, on " << workers
+                  << "\n";
+        broker->wake();
+    } else {
+        std::cerr << "graincal sweep: " << plan->requests.size() << " runs on " << workers << "\n";
+        id = server::createSweep(*broker, *plan);
+    }
+    server::StudyHooks hooks;
+    std::size_t shown = 0;
+    hooks.progress = [&](const nlohmann::json& p) {
+        const std::size_t done = p["runs_done"];
+        if (done == shown) return;
+        shown = done;
+        std::cerr << "  " << done << " / " << p["runs_total"] << " runs finished\n";
+    };
+    const auto result = server::completeSweep(*broker, id, hooks);
+    broker.reset();
+    if (!writeJsonFile(options.out, result)) {
+        std::cerr << "graincal sweep: cannot write " << options.out << "\n";
+        return 1;
+    }
+    std::cerr << "graincal sweep: " << result["status"].get<std::string>() << ", "
+              << result["correlations"].size() << " correlations fitted (sweep " << id << ")\n";
+    return result["status"] == "ok" ? 0 : 1;
+}
+
+int calibrate(const StudyOptions& options, const server::Laboratory& laboratory,
+              server::RemoteWorkers remote) {
+    const auto plan = readRequest(options.request, service::readCalibrationSpec, "calibrate");
+    if (!plan) return 2;
+    db::Store store(options.database);
+    store.requeueInterruptedRuns();
+    if (remote.count > 0) {
+        std::cerr << "graincal calibrate: on " << workersText(options, remote) << "\n";
+    }
+    auto broker =
+        server::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
+    const auto record = store.createCalibration(plan->canonical.dump());
+    server::StudyHooks hooks;
+    hooks.progress = [](const nlohmann::json& p) {
+        std::cerr << "  " << p["phase"].get<std::string>() << ": " << p["runs_done"]
+                  << " DEM runs, best verified error "
+                  << (p["best_error"].is_number() ? p["best_error"].dump() : std::string("-"))
+                  << "\n";
+    };
+    nlohmann::json answer;
+    try {
+        answer = server::runCalibration(*broker, record.id, *plan, hooks);
+        broker.reset();
+    } catch (const std::exception& e) {
+        std::cerr << "graincal calibrate: failed: " << e.what() << "\n";
+        return 1;
+    }
+    if (!writeJsonFile(options.out, answer)) {
+        std::cerr << "graincal calibrate: cannot write " << options.out << "\n";
+        return 1;
+    }
+    std::cerr << "graincal calibrate: " << answer["status"].get<std::string>() << " after "
+              << answer["runs_used"] << " DEM runs in " << answer["wall_seconds"] << " s\n"
+              << answer["explanation"].get<std::string>() << "\n";
+    return answer["status"] == "converged" ? 0 : 1;
+}
+
+}  // namespace
+
+void addSweepCommand(CLI::App& app, int& exitCode, server::Laboratory laboratory) {
+    auto options = std::make_shared<StudyOptions>();
+    auto* command = app.add_subcommand(
+        "sweep",
+        "Run a lab spec over a design of particle parameters (grid or Latin hypercube) "
+        "and fit the micro-macro correlations");
+    addStudyOptions(command, *options, "The sweep: a lab spec plus a \"design\"");
+    command->callback([options, &exitCode, laboratory = std::move(laboratory)] {
+        exitCode = runStudy(*options, laboratory, "sweep", [&](server::RemoteWorkers remote) {
+            return sweep(*options, laboratory, std::move(remote));
+        });
+    });
+}
+
+void addCalibrateCommand(CLI::App& app, int& exitCode, server::Laboratory laboratory) {
+    auto options = std::make_shared<StudyOptions>();
+    auto* command = app.add_subcommand(
+        "calibrate",
+        "Find particle parameters whose DEM tests reproduce target soil properties "
+        "(friction angle, Young's modulus, Poisson's ratio)");
+    addStudyOptions(command, *options, "The targets, sample, bounds and budget");
+    command->callback([options, &exitCode, laboratory = std::move(laboratory)] {
+        exitCode = runStudy(*options, laboratory, "calibrate", [&](server::RemoteWorkers remote) {
+            return calibrate(*options, laboratory, std::move(remote));
+        });
+    });
+}
+
+}  // namespace graincal::cli

@@ -1,0 +1,15 @@
+# graincal bench: the benchmarks, apart from the product's libraries (public headers only). They
+# print figures and assert nothing; the suite never runs them.
+find_package(CLI11 REQUIRED)
+
+add_library(graincal_bench STATIC
+  src/bench_command.cpp
+  src/quasi_static_bench.cpp
+  src/recovery_bench.cpp
+  src/scatter_bench.cpp
+  src/scheduling_bench.cpp
+)
+target_include_directories(graincal_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(graincal_bench PUBLIC graincal_jobs graincal_lab graincal_calibration
+                                            graincal_store CLI11::CLI11)

@@ -1,0 +1,159 @@
+// graincal bench --recovery: does a calibration find the particle parameters that made its
+// targets, and does its 90 % interval hold them?
+//
+// Six ground truths spread over φ_μ 10–60° and E_p 0.3–30 GPa. For each, one DEM biaxial test
+// at the truth on a packing no calibration uses (seed 101) gives the targets, as one laboratory
+// sample would: its peak friction and E50 at 100 kPa. Each is then calibrated from a cold store
+// (a new one), with tolerances of 1.5° and 15 % (about what one 25 × 50 mm sample's scatter
+// allows) and three replicates per verification. Per truth it prints whether the truth lies in
+// the answer's intervals, their widths, the status, the runs and the wall time; then the share
+// of truths inside and the median runs. It asserts nothing: the figures are for the README and
+// the lead.
+
+#include "recovery_bench.hpp"
+#include "graincal/calibration/report_measurements.hpp"
+#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/studies.hpp"
+#include "graincal/lab/runner.hpp"
+#include "graincal/store/store.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <random>
+#include <thread>
+
+namespace graincal::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+struct Truth {
+    double frictionDeg;
+    double modulusMPa;
+};
+
+constexpr Truth kTruths[] = {{10, 300},  {20, 3000},  {30, 30000},
+                             {40, 1000}, {50, 10000}, {60, 800}};
+constexpr std::uint64_t kTargetSeed = 101;
+
+json sample() {
+    return {{"width_mm", 25}, {"height_mm", 50}, {"porosity", 0.16}};
+}
+
+double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/// The one test that stands for the laboratory sample: peak friction and E50 at 100 kPa.
+std::optional<optimizer::MacroResponse> targetTest(const Truth& truth) {
+    const json spec = {
+        {"test", "biaxial"},
+        {"material", {{"friction_deg", truth.frictionDeg}, {"E_MPa", truth.modulusMPa}}},
+        {"sample",
+         {{"width_mm", 25}, {"height_mm", 50}, {"porosity", 0.16}, {"seed", kTargetSeed}}},
+        {"confining_kPa", {100}}};
+    const json result = service::runLab(service::canonicalLabSpec(spec));
+    const auto measured = service::measurementsOf(result);
+    if (measured.empty() || !measured.front().response.ok) return std::nullopt;
+    return measured.front().response;
+}
+
+json recoverOne(const Truth& truth, bool quiet) {
+    json row = {{"truth", {{"friction_deg", truth.frictionDeg}, {"E_MPa", truth.modulusMPa}}}};
+    const auto target = targetTest(truth);
+    if (!target || !std::isfinite(target->peakFrictionDeg) || !(target->secantModulus50Pa > 0.0)) {
+        row["status"] = "target test failed";
+        return row;
+    }
+    row["targets"] = {{"friction_deg", target->peakFrictionDeg},
+                      {"E_MPa", target->secantModulus50Pa / 1e6}};
+    const json request = {{"targets",
+                           {{"friction_deg", target->peakFrictionDeg},
+                            {"E_MPa", target->secantModulus50Pa / 1e6},
+                            {"E_definition", "E50"},
+                            {"reference_confining_kPa", 100}}},
+                          {"tolerances", {{"friction_deg", 1.5}, {"E_relative", 0.15}}},
+                          {"sample", sample()},
+                          {"bounds", {{"friction_deg", {0, 70}}, {"E_MPa", {100, 100000}}}},
+                          {"budget", {{"max_runs", 40}, {"max_minutes", 30}, {"replicates", 3}}}};
+    const auto plan = service::readCalibrationSpec(request);
+    const auto folder = std::filesystem::temp_directory_path() /
+                        ("graincal-recovery-" + std::to_string(std::random_device{}()));
+    {
+        db::Store store(folder / "store.sqlite");
+        const auto laboratory = server::serviceLaboratory();
+        const int workers = int(std::max(1u, std::thread::hardware_concurrency()));
+        auto broker = server::RunBroker::withOwnWorkers(store, laboratory, workers);
+        server::StudyHooks hooks;
+        if (!quiet) hooks.progress = [](const json& p) { std::cerr << "  " << p.dump() << "\n"; };
+        const auto start = Clock::now();
+        const auto record = store.createCalibration(plan.canonical.dump());
+        const json answer = server::runCalibration(*broker, record.id, plan, hooks);
+        row["wall_seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
+        row["status"] = answer["status"];
+        row["runs_used"] = answer["runs_used"];
+        row["parameters"] = answer["parameters"];
+        row["verified"] = answer["verified"];
+        row["verdicts"] = answer["verdicts"];
+        const json& intervals = answer["intervals"];
+        const json& friction = intervals["friction_deg"];
+        const json& modulus = intervals["E_MPa"];
+        const bool bounded = friction["lower"].is_number() && modulus["lower"].is_number();
+        row["interval_friction_deg"] = {friction["lower"], friction["upper"]};
+        row["interval_E_MPa"] = {modulus["lower"], modulus["upper"]};
+        if (bounded) {
+            const bool frictionInside = truth.frictionDeg >= friction["lower"].get<double>() &&
+                                        truth.frictionDeg <= friction["upper"].get<double>();
+            const bool modulusInside = truth.modulusMPa >= modulus["lower"].get<double>() &&
+                                       truth.modulusMPa <= modulus["upper"].get<double>();
+            row["inside"] = {{"friction_deg", frictionInside},
+                             {"E_MPa", modulusInside},
+                             {"both", frictionInside && modulusInside}};
+            row["width_friction_deg"] =
+                friction["upper"].get<double>() - friction["lower"].get<double>();
+            row["width_E_ratio"] = modulus["upper"].get<double>() / modulus["lower"].get<double>();
+        } else {
+            row["inside"] = {{"friction_deg", false}, {"E_MPa", false}, {"both", false}};
+        }
+    }
+    std::filesystem::remove_all(folder);
+    return row;
+}
+
+}  // namespace
+
+json recoveryBench(bool quiet) {
+    json rows = json::array();
+    int inside = 0;
+    std::vector<double> runs;
+    std::vector<double> seconds;
+    for (const Truth& truth : kTruths) {
+        if (!quiet)
+            std::cerr << "truth phi_mu " << truth.frictionDeg << " deg, E_p " << truth.modulusMPa
+                      << " MPa\n";
+        json row = recoverOne(truth, quiet);
+        if (row.contains("inside") && row["inside"]["both"].get<bool>()) ++inside;
+        if (row.contains("runs_used")) runs.push_back(row["runs_used"].get<double>());
+        if (row.contains("wall_seconds")) seconds.push_back(row["wall_seconds"].get<double>());
+        if (!quiet) std::cerr << "  " << row.dump() << "\n";
+        rows.push_back(std::move(row));
+    }
+    const double truths = double(std::size(kTruths));
+    return {{"sample", sample()},
+            {"tolerances", {{"friction_deg", 1.5}, {"E_relative", 0.15}}},
+            {"target_seed", kTargetSeed},
+            {"truths", rows},
+            {"inside_share", inside / truths},
+            {"median_runs", median(runs)},
+            {"median_wall_seconds", median(seconds)},
+            {"workers", int(std::max(1u, std::thread::hardware_concurrency()))}};
+}
+
+}  // namespace graincal::cli

@@ -1,0 +1,37 @@
+# Calibration: designs of sweeps, micro-macro correlations, and the search of the particle
+# parameters whose lab tests reproduce targets (surrogate, search, verification, verdicts,
+# intervals, explanation), against a VirtualLaboratory; the requests read from their tables.
+find_package(NLopt REQUIRED)
+# Boost.Math (header-only): the normal and Student's t distributions of the calibration's verdicts.
+find_package(Boost REQUIRED)
+
+add_library(graincal_calibration STATIC
+  src/calibration.cpp
+  src/candidates.cpp
+  src/correlations.cpp
+  src/design.cpp
+  src/explanation.cpp
+  src/explanation_uncertainty.cpp
+  src/intervals.cpp
+  src/kriging.cpp
+  src/measurements.cpp
+  src/noise.cpp
+  src/objective.cpp
+  src/report_measurements.cpp
+  src/rational_saturation.cpp
+  src/request_spec.cpp
+  src/search.cpp
+  src/space.cpp
+  src/statistics.cpp
+  src/surrogate.cpp
+  src/sweep_spec.cpp
+  src/validation.cpp
+  src/verdict.cpp
+  src/verification.cpp
+)
+target_include_directories(graincal_calibration
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(graincal_calibration
+  PUBLIC graincal_interpretation graincal_contract graincal_lab Eigen3::Eigen NLopt::nlopt
+  PRIVATE Boost::headers)

@@ -1,0 +1,26 @@
+#pragma once
+// What a calibration reads from a shear test's result: one optimizer::Measurement per confining
+// stress, keyed by the particle parameters and packing seed of the spec that made it.
+
+#include "graincal/calibration/calibration.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace graincal::service {
+
+/// The particle parameters of a canonical lab spec.
+optimizer::ParticleParameters particleParametersOf(const nlohmann::json& canonicalSpec);
+
+/// `spec` with these particle parameters, seed and confining stresses (kPa) written in.
+nlohmann::json withParticleParameters(nlohmann::json spec,
+                                      const optimizer::ParticleParameters& parameters,
+                                      std::uint64_t seed, const std::vector<double>& confiningKPa);
+
+/// One measurement per stage of a biaxial or triaxial result (ok = false, with the reason, for a
+/// failed run, a failed stage or a fit that did not work). E is the soil's (plane strain
+/// converted); `fromCache` is left false.
+std::vector<optimizer::Measurement> measurementsOf(const nlohmann::json& result);
+
+}  // namespace graincal::service

@@ -1,0 +1,105 @@
+#include "kriging.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace graincal::optimizer::detail {
+
+namespace {
+
+// Added to C's diagonal, relative to its mean, when round-off leaves it not quite positive
+// definite (two points closer than the kernel resolves, with tiny noise).
+constexpr double kJitter = 1e-10;
+
+}  // namespace
+
+double Kriging::kernel(const Location& a, const Location& b) const {
+    return signalVariance_ * std::exp(-0.5 * (a - b).squaredNorm() / (length_ * length_));
+}
+
+Kriging::Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMean,
+                 const TrendFeatures& trendVariance, double signalVariance, double length)
+    : points_(std::move(points)), signalVariance_(signalVariance), length_(length) {
+    const auto n = static_cast<Eigen::Index>(points_.size());
+    Eigen::MatrixXd c(n, n);
+    Eigen::Matrix<double, Eigen::Dynamic, 5> f(n, 5);
+    Eigen::VectorXd y(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const KrigingPoint& p = points_[static_cast<std::size_t>(i)];
+        for (Eigen::Index j = 0; j <= i; ++j) {
+            c(i, j) = kernel(p.z, points_[static_cast<std::size_t>(j)].z);
+            c(j, i) = c(i, j);
+        }
+        c(i, i) += p.meanVariance;
+        f.row(i) = p.f.transpose();
+        y[i] = p.mean;
+    }
+    covariance_.compute(c);
+    if (n > 0 && covariance_.info() != Eigen::Success) {
+        const double jitter = kJitter * c.diagonal().mean();
+        c.diagonal().array() += jitter;
+        covariance_.compute(c);
+    }
+
+    const TrendFeatures priorPrecision = trendVariance.cwiseInverse();
+    Eigen::Matrix<double, 5, 5> a = priorPrecision.asDiagonal();
+    Eigen::VectorXd whitenedY = y;
+    if (n > 0) {
+        whitenedTrend_ = covariance_.matrixL().solve(f);
+        whitenedY = covariance_.matrixL().solve(y);
+        a += whitenedTrend_.transpose() * whitenedTrend_;
+    } else {
+        whitenedTrend_.resize(0, 5);
+    }
+    trendPrecision_.compute(a);
+    const TrendFeatures rhs =
+        (n > 0 ? TrendFeatures(whitenedTrend_.transpose() * whitenedY) : TrendFeatures::Zero()) +
+        priorPrecision.cwiseProduct(trendMean);
+    trend_ = trendPrecision_.solve(rhs);
+    weights_ = n > 0 ? Eigen::VectorXd(covariance_.solve(y - f * trend_)) : Eigen::VectorXd();
+
+    // log N(ȳ; F b, C + F B Fᵀ) by Woodbury: the quadratic form |e|² − (Gᵀe)ᵀ A⁻¹ (Gᵀe) with
+    // e = L⁻¹ (ȳ − F b), and log det = log det C + log det B + log det A.
+    double quadratic = 0.0;
+    double logDeterminant = 0.0;
+    if (n > 0) {
+        const Eigen::VectorXd e = whitenedY - whitenedTrend_ * trendMean;
+        const TrendFeatures ge = whitenedTrend_.transpose() * e;
+        quadratic = e.squaredNorm() - ge.dot(trendPrecision_.solve(ge));
+        const auto& l = covariance_.matrixLLT();
+        for (Eigen::Index i = 0; i < n; ++i)
+            logDeterminant += 2.0 * std::log(l(i, i));
+    }
+    for (int j = 0; j < 5; ++j)
+        logDeterminant += std::log(trendVariance[j]);
+    const auto& la = trendPrecision_.matrixLLT();
+    for (int j = 0; j < 5; ++j)
+        logDeterminant += 2.0 * std::log(la(j, j));
+    logMarginalLikelihood_ = -0.5 * (quadratic + logDeterminant +
+                                     static_cast<double>(n) * std::log(2.0 * std::numbers::pi));
+}
+
+KrigingPrediction Kriging::predict(const Location& z, const TrendFeatures& f,
+                                   bool withVariance) const {
+    const auto n = static_cast<Eigen::Index>(points_.size());
+    KrigingPrediction out;
+    out.mean = f.dot(trend_);
+    Eigen::VectorXd r(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        r[i] = kernel(z, points_[static_cast<std::size_t>(i)].z);
+        out.mean += r[i] * weights_[i];
+    }
+    if (!withVariance) return out;
+    TrendFeatures u = f;
+    double explained = 0.0;
+    if (n > 0) {
+        const Eigen::VectorXd w = covariance_.matrixL().solve(r);
+        explained = w.squaredNorm();
+        u -= whitenedTrend_.transpose() * w;
+    }
+    out.variance = std::max(0.0, signalVariance_ - explained + u.dot(trendPrecision_.solve(u)));
+    return out;
+}
+
+}  // namespace graincal::optimizer::detail

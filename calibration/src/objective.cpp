@@ -1,0 +1,200 @@
+#include "objective.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace graincal::optimizer {
+
+double modulusOf(const MacroResponse& response, ModulusDefinition definition) {
+    switch (definition) {
+        case ModulusDefinition::Initial:
+            return response.initialModulusPa;
+        case ModulusDefinition::Secant50:
+            return response.secantModulus50Pa;
+        case ModulusDefinition::UnloadReload:
+            return response.unloadReloadModulusPa;
+    }
+    return kNotMeasured;
+}
+
+}  // namespace graincal::optimizer
+
+namespace graincal::optimizer::detail {
+
+std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request) {
+    const CalibrationTargets& t = request.targets;
+    const CalibrationTolerances& tol = request.tolerances;
+    std::vector<TargetSpec> specs;
+    auto add = [&](TargetKind kind, const char* name, double value, double tolerance,
+                   double weight) {
+        specs.push_back({kind, name, value, tolerance, weight, t.modulusDefinition,
+                         t.frictionDefinition, t.poissonDefinition});
+    };
+    // friction_deg under the residual definition is the residual friction, under its own name.
+    if (t.peakFrictionDeg) {
+        add(t.frictionDefinition == FrictionDefinition::Residual ? TargetKind::ResidualFriction
+                                                                 : TargetKind::PeakFriction,
+            "friction_deg", *t.peakFrictionDeg, tol.frictionDeg, tol.frictionWeight);
+    }
+    if (t.residualFrictionDeg) {
+        add(TargetKind::ResidualFriction, "residual_friction_deg", *t.residualFrictionDeg,
+            tol.frictionDeg, tol.frictionWeight);
+    }
+    if (t.youngModulusPa) {
+        add(TargetKind::Modulus, "E_MPa", *t.youngModulusPa, tol.modulusRelative,
+            tol.modulusWeight);
+    }
+    if (t.poissonRatio) {
+        add(TargetKind::Poisson, "poisson", *t.poissonRatio, tol.poisson, tol.poissonWeight);
+    }
+    return specs;
+}
+
+std::optional<double> observedValue(const TargetSpec& target, const MacroResponse& response) {
+    if (!response.ok) return std::nullopt;
+    double value = 0.0;
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+            value = target.friction == FrictionDefinition::MeasuredPeak
+                        ? response.measuredPeakFrictionDeg
+                        : response.peakFrictionDeg;
+            break;
+        case TargetKind::ResidualFriction:
+            value = response.residualFrictionDeg;
+            break;
+        case TargetKind::Modulus:
+            value = modulusOf(response, target.modulus);
+            if (!(value > 0.0)) return std::nullopt;
+            break;
+        case TargetKind::Poisson:
+            switch (target.poisson) {
+                case PoissonDefinition::Initial:
+                    value = response.poissonRatio;
+                    break;
+                case PoissonDefinition::Secant50:
+                    value = response.poissonSecant50;
+                    break;
+                case PoissonDefinition::UnloadReload:
+                    value = response.poissonUnloadReload;
+                    break;
+            }
+            break;
+    }
+    if (!std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
+double modelVariable(const TargetSpec& target, double value, const ParticleParameters& p) {
+    return target.kind == TargetKind::Modulus ? std::log(value / p.youngModulusPa) : value;
+}
+
+double normalisedError(const TargetSpec& target, double value) {
+    if (target.kind == TargetKind::Modulus) {
+        return std::log(value / target.value) / std::log1p(target.tolerance);
+    }
+    return (value - target.value) / target.tolerance;
+}
+
+double reportedError(const TargetSpec& target, double value) {
+    if (target.kind == TargetKind::Modulus) return value / target.value - 1.0;
+    return value - target.value;
+}
+
+bool withinTolerance(const TargetSpec& target, double value) {
+    return std::isfinite(value) &&
+           std::abs(reportedError(target, value)) <= target.tolerance * (1.0 + 1e-12);
+}
+
+double weightedError(std::span<const TargetSpec> targets, std::span<const double> values) {
+    double sum = 0.0;
+    double weights = 0.0;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        if (!calibrated(targets[i])) continue;
+        const double e = normalisedError(targets[i], values[i]);
+        sum += targets[i].weight * e * e;
+        weights += targets[i].weight;
+    }
+    return std::sqrt(sum / weights);
+}
+
+std::string describeValue(const TargetSpec& target, double value) {
+    char buffer[48];
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+        case TargetKind::ResidualFriction:
+            std::snprintf(buffer, sizeof buffer, "%.1f°", value);
+            break;
+        case TargetKind::Modulus:
+            return describeModulus(value);
+        case TargetKind::Poisson:
+            std::snprintf(buffer, sizeof buffer, "%.3f", value);
+            break;
+    }
+    return buffer;
+}
+
+std::string describeModulus(double pa) {
+    char buffer[48];
+    if (pa >= 1e12) {
+        std::snprintf(buffer, sizeof buffer, "%.0f GPa", pa / 1e9);
+    } else if (pa >= 1e9) {
+        std::snprintf(buffer, sizeof buffer, "%.3g GPa", pa / 1e9);
+    } else if (pa >= 1e6) {
+        std::snprintf(buffer, sizeof buffer, "%.3g MPa", pa / 1e6);
+    } else {
+        std::snprintf(buffer, sizeof buffer, "%.3g kPa", pa / 1e3);
+    }
+    return buffer;
+}
+
+std::string describeDifference(const TargetSpec& target, double difference) {
+    // Round-off (the scatter of identical replicates) reads as zero.
+    if (std::abs(difference) < 1e-9) difference = 0.0;
+    char buffer[48];
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+        case TargetKind::ResidualFriction:
+            std::snprintf(buffer, sizeof buffer, "%.3g°", difference);
+            break;
+        case TargetKind::Modulus:
+            std::snprintf(buffer, sizeof buffer, "%.3g %%", 100.0 * difference);
+            break;
+        case TargetKind::Poisson:
+            std::snprintf(buffer, sizeof buffer, "%.3g", difference);
+            break;
+    }
+    return buffer;
+}
+
+std::string describeTarget(const TargetSpec& target) {
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+            return target.friction == FrictionDefinition::MeasuredPeak ? "measured peak friction"
+                                                                       : "peak friction";
+        case TargetKind::ResidualFriction:
+            return "residual friction";
+        case TargetKind::Modulus:
+            switch (target.modulus) {
+                case ModulusDefinition::Initial:
+                    return "E_initial";
+                case ModulusDefinition::Secant50:
+                    return "E50";
+                case ModulusDefinition::UnloadReload:
+                    return "E_ur";
+            }
+            return "E";
+        case TargetKind::Poisson:
+            switch (target.poisson) {
+                case PoissonDefinition::Initial:
+                    return "Poisson's ratio";
+                case PoissonDefinition::Secant50:
+                    return "Poisson's ratio ν50";
+                case PoissonDefinition::UnloadReload:
+                    return "Poisson's ratio ν_ur";
+            }
+            return "Poisson's ratio";
+    }
+    return "target";
+}
+
+}  // namespace graincal::optimizer::detail

@@ -1,0 +1,20 @@
+#include "statistics.hpp"
+
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
+
+namespace graincal::optimizer::detail {
+
+double normalCdf(double x) {
+    return boost::math::cdf(boost::math::normal_distribution<double>(), x);
+}
+
+double normalQuantile(double p) {
+    return boost::math::quantile(boost::math::normal_distribution<double>(), p);
+}
+
+double studentQuantile(double p, double degrees) {
+    return boost::math::quantile(boost::math::students_t_distribution<double>(degrees), p);
+}
+
+}  // namespace graincal::optimizer::detail

@@ -1,0 +1,246 @@
+#include "surrogate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace graincal::optimizer::detail {
+
+namespace {
+
+/// Prior of one target kind: the φ_μ saturation h, the typical replicate scatter, the typical
+/// size of what the trend misses, and the means and spreads of β (1, s, L, ν_p − 0.25, t).
+struct Prior {
+    double saturationDeg;
+    double noise;
+    double correction;
+    TrendFeatures mean;
+    TrendFeatures spread;
+};
+
+Prior priorFor(TargetKind kind) {
+    Prior p{};
+    switch (kind) {
+        case TargetKind::PeakFriction:
+            // Eq. 4.17 of the study: 4.97 + 17.49 φ/(10.756 + 0.37 φ) = 4.97 + 47.3 φ/(29.07 + φ).
+            p.saturationDeg = 10.756 / 0.37;
+            p.noise = 0.7;
+            p.correction = 1.5;
+            p.mean << 4.97, 17.49 / 0.37, 0.0, 0.0, 0.0;
+            p.spread << 30.0, 60.0, 2.0, 20.0, 60.0;
+            break;
+        case TargetKind::ResidualFriction:
+            // Eq. 4.18: 5.00 + 270.4 φ/(91.5 + 21.41 φ) = 5.00 + 12.6 φ/(4.27 + φ).
+            p.saturationDeg = 91.5 / 21.41;
+            p.noise = 0.7;
+            p.correction = 1.5;
+            p.mean << 5.0, 270.404 / 21.41, 0.0, 0.0, 0.0;
+            p.spread << 30.0, 60.0, 2.0, 20.0, 60.0;
+            break;
+        case TargetKind::Modulus:
+            // ln(E/E_p) = β0 + β1 s + m ln(σ_c/E_p): the study's E_i rises ~40-fold from
+            // φ_μ = 0 to 30° and little after (its Table 4.5), hence a small h.
+            p.saturationDeg = 10.0;
+            p.noise = 0.08;
+            p.correction = 0.15;
+            p.mean << 0.0, 0.0, 1.0 / 3.0, 0.0, 0.0;
+            p.spread << 10.0, 10.0, 0.15, 5.0, 5.0;
+            break;
+        case TargetKind::Poisson:
+            p.saturationDeg = 10.756 / 0.37;
+            p.noise = 0.04;
+            p.correction = 0.03;
+            p.mean << 0.4, -0.2, 0.0, 0.0, 0.0;
+            p.spread << 1.0, 1.0, 0.05, 1.0, 1.0;
+            break;
+    }
+    return p;
+}
+
+// Pseudo degrees of freedom of the noise prior: half a replicate pair's worth, so that the first
+// replicated point (two degrees of freedom) already weighs four times the guess.
+constexpr double kNoisePriorDegrees = 0.5;
+// A floor on V(x), as a fraction of the typical variance: keeps C well conditioned when
+// replicates agree exactly.
+constexpr double kNoiseFloorFraction = 1e-6;
+// Log-normal hyperpriors: h around the study's value (one e-fold per standard deviation), σ_f
+// around the prior's correction (one e-fold), ℓ around 1 (half an e-fold).
+constexpr double kSaturationLogSpread = 1.0;
+constexpr double kCorrectionLogSpread = 1.0;
+constexpr double kLengthLogSpread = 0.5;
+constexpr double kSaturationMinDeg = 1.0;
+constexpr double kSaturationMaxDeg = 300.0;
+constexpr int kSaturationGrid = 41;
+constexpr int kCorrectionGrid = 9;  // σ_f = correction · e^{(k − 4)/2}, k = 0..8
+constexpr double kLengths[] = {0.5, 0.71, 1.0, 1.41, 2.0};
+// Distinct φ_μ needed before h is fitted rather than taken from the study.
+constexpr std::size_t kPointsToFitSaturation = 4;
+constexpr double kRollingScale = 0.1;
+
+double square(double x) {
+    return x * x;
+}
+
+}  // namespace
+
+double typicalReplicateVariance(TargetKind kind) {
+    return square(priorFor(kind).noise);
+}
+
+TrendFeatures TargetSurrogate::features(const ParticleParameters& p, double confiningPa,
+                                        double saturationDeg) const {
+    const double friction = std::max(p.frictionDeg, 0.0);
+    const double rolling = std::max(p.rollingResistance, 0.0);
+    TrendFeatures f;
+    f << 1.0, friction / (friction + saturationDeg), std::log(confiningPa / p.youngModulusPa),
+        p.poissonRatio - 0.25, rolling / (rolling + kRollingScale);
+    return f;
+}
+
+TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measurement> data,
+                                 double focusConfiningPa)
+    : kind_(target.kind) {
+    const Prior prior = priorFor(kind_);
+    saturationDeg_ = prior.saturationDeg;
+    signalVariance_ = square(prior.correction);
+
+    std::vector<MeasuredPoint> groups = groupByPoint(target, data);
+    for (const MeasuredPoint& g : groups)
+        pointCount_ += g.values.size();
+    // The focus stress first, then the latest first.
+    std::stable_sort(
+        groups.begin(), groups.end(), [&](const MeasuredPoint& a, const MeasuredPoint& b) {
+            const bool aFocus = std::abs(a.confiningPa / focusConfiningPa - 1.0) < 1e-6;
+            const bool bFocus = std::abs(b.confiningPa / focusConfiningPa - 1.0) < 1e-6;
+            if (aFocus != bFocus) return aFocus;
+            return a.latest > b.latest;
+        });
+
+    if (!groups.empty()) {
+        double lowRatio = std::numeric_limits<double>::infinity();
+        double highRatio = 0.0;
+        modulusRangePa_ = {std::numeric_limits<double>::infinity(), 0.0};
+        for (const MeasuredPoint& g : groups) {
+            const double e = g.parameters.youngModulusPa;
+            lowRatio = std::min(lowRatio, g.confiningPa / e);
+            highRatio = std::max(highRatio, g.confiningPa / e);
+            modulusRangePa_ = {std::min(modulusRangePa_[0], e), std::max(modulusRangePa_[1], e)};
+        }
+        // A tenth of a decade of σ_c/E_p is spread enough to see m.
+        stressRatioSpread_ = highRatio > lowRatio * 1.25;
+    }
+
+    std::vector<ReplicateGroup> replicates;
+    for (const MeasuredPoint& g : groups)
+        replicates.push_back(summarise(g));
+    noise_ = NoiseModel(replicates, square(prior.noise), kNoisePriorDegrees);
+    const double noiseFloor = kNoiseFloorFraction * square(prior.noise);
+
+    auto pointsFor = [&](double saturationDeg, std::size_t limit) {
+        std::vector<KrigingPoint> points;
+        for (std::size_t k = 0; k < std::min(limit, groups.size()); ++k) {
+            const MeasuredPoint& g = groups[k];
+            KrigingPoint p;
+            p.z = replicates[k].z;
+            p.f = features(g.parameters, g.confiningPa, saturationDeg);
+            p.mean = replicates[k].mean;
+            p.meanVariance =
+                std::max(noise_.variance(p.z), noiseFloor) / static_cast<double>(g.values.size());
+            points.push_back(p);
+        }
+        return points;
+    };
+    const TrendFeatures trendVariance = prior.spread.cwiseProduct(prior.spread);
+    auto score = [&](double saturationDeg, double correction, double length) {
+        const Kriging k(pointsFor(saturationDeg, kHyperparameterPoints), prior.mean, trendVariance,
+                        square(correction), length);
+        return k.logMarginalLikelihood() -
+               0.5 * square(std::log(saturationDeg / prior.saturationDeg) / kSaturationLogSpread) -
+               0.5 * square(std::log(correction / prior.correction) / kCorrectionLogSpread) -
+               0.5 * square(std::log(length) / kLengthLogSpread);
+    };
+
+    std::vector<double> distinctFriction;
+    for (const MeasuredPoint& g : groups) {
+        if (std::none_of(distinctFriction.begin(), distinctFriction.end(),
+                         [&](double f) { return std::abs(f - g.parameters.frictionDeg) < 1e-9; }))
+            distinctFriction.push_back(g.parameters.frictionDeg);
+    }
+    const bool fitSaturation = distinctFriction.size() >= kPointsToFitSaturation;
+    auto chooseSaturation = [&] {
+        if (!fitSaturation) return;
+        double best = -std::numeric_limits<double>::infinity();
+        for (int k = 0; k < kSaturationGrid; ++k) {
+            const double h = kSaturationMinDeg * std::pow(kSaturationMaxDeg / kSaturationMinDeg,
+                                                          double(k) / (kSaturationGrid - 1));
+            const double s = score(h, std::sqrt(signalVariance_), length_);
+            if (s > best) {
+                best = s;
+                saturationDeg_ = h;
+            }
+        }
+    };
+    auto chooseCorrection = [&] {
+        double best = -std::numeric_limits<double>::infinity();
+        for (int k = 0; k < kCorrectionGrid; ++k) {
+            const double correction = prior.correction * std::exp(0.5 * (k - kCorrectionGrid / 2));
+            for (const double length : kLengths) {
+                const double s = score(saturationDeg_, correction, length);
+                if (s > best) {
+                    best = s;
+                    signalVariance_ = square(correction);
+                    length_ = length;
+                }
+            }
+        }
+    };
+    if (!groups.empty()) {
+        chooseSaturation();
+        chooseCorrection();
+        chooseSaturation();
+    }
+    kriging_ = Kriging(pointsFor(saturationDeg_, kModelPoints), prior.mean, trendVariance,
+                       signalVariance_, length_);
+}
+
+KrigingPrediction TargetSurrogate::posterior(const ParticleParameters& parameters,
+                                             double confiningPa) const {
+    return kriging_.predict(surrogateLocation(parameters, confiningPa),
+                            features(parameters, confiningPa, saturationDeg_));
+}
+
+double TargetSurrogate::predict(const ParticleParameters& parameters, double confiningPa) const {
+    const double y = kriging_
+                         .predict(surrogateLocation(parameters, confiningPa),
+                                  features(parameters, confiningPa, saturationDeg_), false)
+                         .mean;
+    return kind_ == TargetKind::Modulus ? parameters.youngModulusPa * std::exp(y) : y;
+}
+
+double TargetSurrogate::replicateVariance(const ParticleParameters& parameters,
+                                          double confiningPa) const {
+    return noise_.variance(surrogateLocation(parameters, confiningPa));
+}
+
+PooledVariance TargetSurrogate::pooledScatter(const ParticleParameters& parameters,
+                                              double confiningPa) const {
+    return noise_.pooled(surrogateLocation(parameters, confiningPa));
+}
+
+Surrogate::Surrogate(std::span<const TargetSpec> targets, std::span<const Measurement> data,
+                     double focusConfiningPa) {
+    models_.reserve(targets.size());
+    for (const TargetSpec& t : targets)
+        models_.emplace_back(t, data, focusConfiningPa);
+}
+
+std::vector<double> Surrogate::predict(const ParticleParameters& parameters,
+                                       double confiningPa) const {
+    std::vector<double> values;
+    values.reserve(models_.size());
+    for (const TargetSurrogate& m : models_)
+        values.push_back(m.predict(parameters, confiningPa));
+    return values;
+}
+
+}  // namespace graincal::optimizer::detail

@@ -1,0 +1,111 @@
+#pragma once
+// The calibration's surrogate: one model per target, fitted to every usable measurement, that
+// knows how noisy DEM is and how much it does not know.
+//
+// Model variable. y is the friction angle, ν, or ln(E/E_p) for a modulus: dimensional analysis of
+// Hertzian grains (no other stiffness in the problem; gravity and inertia kept small by the
+// laboratory) makes every dimensionless response a function of the particle parameters and of
+// σ_c/E_p alone.
+//
+// Trend, with a prior from the study (SPEC §3):
+//     y = β0 + β1 s + β2 L + β3 (ν_p − 0.25) + β4 t,
+//     s = φ_μ/(φ_μ + h),  L = ln(σ_c/E_p),  t = μ_r/(μ_r + 0.1),   β ~ N(μ, diag τ²).
+// s is the saturating form of the study's friction laws a + b φ/(c + d φ) (eq. 4.17: h = c/d =
+// 29.07°, b/d = 47.3°, so ≈ 42° at 89°; eq. 4.18: h = 4.27°); for a modulus β2 = m of
+// E ∝ E_p^(1−m) σ_c^m (prior 1/3 ± 0.15, the Hertzian value, kept when the data have no spread in
+// σ_c/E_p). h is chosen by marginal likelihood, with a log-normal prior around the study's
+// value, once four distinct φ_μ are in the data.
+//
+// Noise. Replicate packings are averaged per point; the mean's variance is V(x)/n with V the
+// heteroscedastic noise model of calibration_noise.hpp (a kernel pool of the replicate variances
+// nearby, with a prior of one pseudo degree of freedom at a typical DEM scatter).
+//
+// Correction and uncertainty. A Gaussian process with a squared-exponential kernel in
+// z = (φ_μ/30°, L/ln 10, ν_p/0.25, μ_r/0.1) on top of the trend, the trend's coefficients
+// integrated out: stochastic kriging with a Bayesian trend (calibration_kriging.hpp). Its
+// variance σ_f² and length ℓ (and h) maximise the marginal likelihood times log-normal priors. The
+// posterior gives the expected response's mean and variance anywhere: small near replicated
+// points, growing with distance and with extrapolation of the trend. The mean is what the search
+// minimises on; mean and variance together make the calibration's intervals.
+
+#include <array>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "graincal/calibration/calibration.hpp"
+#include "kriging.hpp"
+#include "noise.hpp"
+#include "objective.hpp"
+
+namespace graincal::optimizer::detail {
+
+/// The surrogate's prior replicate variance of a target kind (model variable): a typical DEM
+/// scatter between packings, for when the data have none to tell.
+double typicalReplicateVariance(TargetKind kind);
+
+class TargetSurrogate {
+  public:
+    /// The most distinct points the model holds (its cost grows as their cube): those at the
+    /// focus stress first, then the others, the latest first.
+    static constexpr std::size_t kModelPoints = 400;
+    /// The most points the hyperparameters are chosen on (the same order).
+    static constexpr std::size_t kHyperparameterPoints = 120;
+
+    /// Fits to the measurements that report this target (failed runs and unusable fields are
+    /// skipped). With no usable data the model is the prior trend.
+    TargetSurrogate(const TargetSpec& target, std::span<const Measurement> data,
+                    double focusConfiningPa);
+
+    /// The target in its own units (Pa for a modulus: E_p exp(mean)).
+    double predict(const ParticleParameters& parameters, double confiningPa) const;
+    /// Mean and variance of the expected response, in the model variable (ln(E/E_p) for a
+    /// modulus).
+    KrigingPrediction posterior(const ParticleParameters& parameters, double confiningPa) const;
+    /// The variance of one replicate at these parameters (model variable), prior included.
+    double replicateVariance(const ParticleParameters& parameters, double confiningPa) const;
+    /// The data's own pooled replicate variance there and its effective degrees of freedom.
+    PooledVariance pooledScatter(const ParticleParameters& parameters, double confiningPa) const;
+
+    /// β̂2: m for a modulus (d ln E / d ln σ_c at fixed E_p), the σ_c/E_p sensitivity otherwise.
+    double stressExponent() const { return kriging_.trend()[2]; }
+    /// Whether the data had spread in σ_c/E_p (else β2 is its prior).
+    bool stressRatioSpread() const { return stressRatioSpread_; }
+    /// The smallest and largest E_p among the data.
+    std::array<double, 2> modulusRangePa() const { return modulusRangePa_; }
+    std::size_t pointCount() const { return pointCount_; }
+    /// The chosen hyperparameters: h [deg], σ_f, ℓ.
+    double saturationDeg() const { return saturationDeg_; }
+    double correctionScale() const { return std::sqrt(signalVariance_); }
+    double correctionLength() const { return length_; }
+
+  private:
+    TrendFeatures features(const ParticleParameters& parameters, double confiningPa,
+                           double saturationDeg) const;
+
+    TargetKind kind_;
+    double saturationDeg_ = 0.0;
+    double signalVariance_ = 0.0;
+    double length_ = 1.0;
+    NoiseModel noise_;
+    Kriging kriging_;
+    std::size_t pointCount_ = 0;
+    bool stressRatioSpread_ = false;
+    std::array<double, 2> modulusRangePa_{0.0, 0.0};
+};
+
+class Surrogate {
+  public:
+    Surrogate(std::span<const TargetSpec> targets, std::span<const Measurement> data,
+              double focusConfiningPa);
+
+    /// Every target's prediction, in target order.
+    std::vector<double> predict(const ParticleParameters& parameters, double confiningPa) const;
+    const TargetSurrogate& target(std::size_t index) const { return models_[index]; }
+    std::size_t size() const { return models_.size(); }
+
+  private:
+    std::vector<TargetSurrogate> models_;
+};
+
+}  // namespace graincal::optimizer::detail

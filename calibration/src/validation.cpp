@@ -1,0 +1,118 @@
+// validateCalibrationRequest: every field of a calibration request checked against its physical
+// range, each error naming the field by the JSON name the service uses.
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "graincal/calibration/calibration.hpp"
+#include "graincal/interpretation/argument_checks.hpp"
+
+namespace graincal::optimizer {
+
+namespace {
+
+using detail::formatNumber;
+
+[[noreturn]] void refuse(const std::string& field, const std::string& message) {
+    throw std::invalid_argument(field + ": " + message);
+}
+
+void requireFrictionAngle(const std::string& field, double deg) {
+    if (!std::isfinite(deg) || deg < 0.0 || deg >= 90.0)
+        refuse(field, formatNumber(deg) + "° is not a friction angle in [0, 90)");
+}
+
+void requirePoisson(const std::string& field, double nu) {
+    if (!std::isfinite(nu) || nu <= -1.0 || nu >= 0.5)
+        refuse(field, formatNumber(nu) + " is not a Poisson's ratio in (−1, 0.5)");
+}
+
+void requirePositive(const std::string& field, double value, const std::string& what) {
+    if (!std::isfinite(value) || !(value > 0.0))
+        refuse(field, formatNumber(value) + " must be a positive " + what);
+}
+
+void requireWeight(const std::string& field, double weight) {
+    if (!std::isfinite(weight) || weight < 0.0)
+        refuse(field, formatNumber(weight) + " must be a weight ≥ 0 (0: report, do not calibrate)");
+}
+
+void requireOrdered(const std::string& field, const double (&range)[2]) {
+    if (!(range[0] <= range[1]))
+        refuse(field, "the lower bound " + formatNumber(range[0]) + " exceeds the upper bound " +
+                          formatNumber(range[1]));
+}
+
+void validateTargets(const CalibrationTargets& t) {
+    if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio)
+        refuse("targets",
+               "at least one target (friction_deg, residual_friction_deg, E_MPa, "
+               "poisson) is needed");
+    if (t.peakFrictionDeg) requireFrictionAngle("targets.friction_deg", *t.peakFrictionDeg);
+    if (t.residualFrictionDeg)
+        requireFrictionAngle("targets.residual_friction_deg", *t.residualFrictionDeg);
+    if (t.peakFrictionDeg && t.residualFrictionDeg &&
+        t.frictionDefinition == FrictionDefinition::Residual)
+        refuse("targets.residual_friction_deg",
+               "friction_deg under friction_definition residual is already the residual "
+               "friction: give one of them");
+    if (t.youngModulusPa) requirePositive("targets.E_MPa", *t.youngModulusPa, "Young's modulus");
+    if (t.poissonRatio) requirePoisson("targets.poisson", *t.poissonRatio);
+    requirePositive("targets.reference_confining_kPa", t.referenceConfiningPa, "confining stress");
+}
+
+void validateTolerances(const CalibrationTolerances& t) {
+    requirePositive("tolerances.friction_deg", t.frictionDeg, "tolerance");
+    requirePositive("tolerances.E_relative", t.modulusRelative, "tolerance");
+    requirePositive("tolerances.poisson", t.poisson, "tolerance");
+    requireWeight("weights.friction", t.frictionWeight);
+    requireWeight("weights.E", t.modulusWeight);
+    requireWeight("weights.poisson", t.poissonWeight);
+}
+
+void validateWeights(const CalibrationRequest& r) {
+    const CalibrationTargets& t = r.targets;
+    const CalibrationTolerances& w = r.tolerances;
+    const bool anyWeighted =
+        ((t.peakFrictionDeg || t.residualFrictionDeg) && w.frictionWeight > 0) ||
+        (t.youngModulusPa && w.modulusWeight > 0) || (t.poissonRatio && w.poissonWeight > 0);
+    if (!anyWeighted) refuse("weights", "every target has weight 0: there is nothing to calibrate");
+}
+
+void validateBounds(const ParameterBounds& b) {
+    for (double deg : b.frictionDeg)
+        requireFrictionAngle("bounds.friction_deg", deg);
+    requireOrdered("bounds.friction_deg", b.frictionDeg);
+    for (double e : b.youngModulusPa)
+        requirePositive("bounds.E_MPa", e, "particle Young's modulus");
+    requireOrdered("bounds.E_MPa", b.youngModulusPa);
+    for (double nu : b.poissonRatio)
+        requirePoisson("bounds.poisson", nu);
+    requireOrdered("bounds.poisson", b.poissonRatio);
+    for (double mu : b.rollingResistance) {
+        if (!std::isfinite(mu) || mu < 0.0)
+            refuse("bounds.rolling_resistance",
+                   formatNumber(mu) + " is not a rolling resistance coefficient (≥ 0)");
+    }
+    requireOrdered("bounds.rolling_resistance", b.rollingResistance);
+}
+
+void validateBudget(const CalibrationBudget& b) {
+    if (b.maxRuns < 1) refuse("budget.max_runs", std::to_string(b.maxRuns) + " must be ≥ 1");
+    requirePositive("budget.max_seconds", b.maxSeconds, "number of seconds");
+    if (b.replicates < 1)
+        refuse("budget.replicates", std::to_string(b.replicates) + " must be ≥ 1");
+}
+
+}  // namespace
+
+void validateCalibrationRequest(const CalibrationRequest& request) {
+    validateTargets(request.targets);
+    validateTolerances(request.tolerances);
+    validateWeights(request);
+    validateBounds(request.bounds);
+    validateBudget(request.budget);
+}
+
+}  // namespace graincal::optimizer

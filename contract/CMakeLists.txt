@@ -1,0 +1,23 @@
+# The contracts, each declared once as a table of fields (lab spec, requests, results): validation,
+# canonical forms, the JSON Schemas of the OpenAPI document (openapi.json, generated from the
+# tables and compiled in) and the README listing are all made from the tables.
+
+# A binary always serves the description it was built with; editing the file re-runs the
+# configuration.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json GRAINCAL_OPENAPI_DOCUMENT)
+configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
+               @ONLY)
+
+add_library(graincal_contract STATIC
+  src/field_table.cpp
+  src/fields.cpp
+  src/lab_spec_table.cpp
+  src/result_fields.cpp
+  src/schema.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
+)
+target_include_directories(graincal_contract PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(graincal_contract PUBLIC graincal_engine nlohmann_json::nlohmann_json)

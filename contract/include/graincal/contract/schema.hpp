@@ -1,0 +1,25 @@
+#pragma once
+// The contracts as a client reads them, made from the same tables the server validates with
+// (contract/src/*_table.cpp): JSON Schemas for the OpenAPI document and GET /api/schema, and the
+// README's field listing. A test checks that contract/openapi.json and README.md hold
+// exactly what these functions make; `graincal schema` writes them.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace graincal::service {
+
+/// The lab spec as OpenAPI 3.1 components (JSON Schema 2020-12, keeping to the keywords draft-07
+/// shares): "LabSpec" is one of "LabSpec.<variant>", one object schema per test and mode with
+/// every property, its default and its bounds; unknown properties are refused.
+nlohmann::json labSpecComponents();
+
+/// GET /api/schema: {"lab_spec": {"json_schema": a self-contained JSON Schema, "fields": the
+/// table's rows (pointer, type, unit, defaults and ranges per test and mode, doc)}}.
+nlohmann::json specSchemaDocument();
+
+/// The README's listing of the lab spec's fields: a Markdown table, one row per field.
+std::string labSpecMarkdown();
+
+}  // namespace graincal::service

@@ -1,0 +1,33 @@
+# Curve interpretation: the study's models and the laboratory constructions (hyperbolic deviator,
+# volumetric curve, Mohr-Coulomb, Janbu, Pacheco Silva, compression indices, elasticity
+# conversions), fitted to curves. Pure numerics: no engine, lab, store or service.
+find_package(NLopt REQUIRED)
+
+add_library(graincal_interpretation STATIC
+  src/argument_checks.cpp
+  src/compression_indices.cpp
+  src/curve_extrema.cpp
+  src/curve_sketch.cpp
+  src/deviator_fit.cpp
+  src/deviator_model.cpp
+  src/dilatancy.cpp
+  src/fit_quality.cpp
+  src/initial_slope.cpp
+  src/janbu.cpp
+  src/least_squares.cpp
+  src/linear_regression.cpp
+  src/mobilised_friction.cpp
+  src/mohr_coulomb.cpp
+  src/oedometer_curve.cpp
+  src/pacheco_silva.cpp
+  src/plane_strain_elasticity.cpp
+  src/soft_grains.cpp
+  src/spikes.cpp
+  src/unload_reload.cpp
+  src/volumetric_fit.cpp
+  src/volumetric_model.cpp
+)
+target_include_directories(graincal_interpretation
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(graincal_interpretation PUBLIC Eigen3::Eigen NLopt::nlopt)

@@ -1,0 +1,24 @@
+#pragma once
+// A run as the API shows it. The store keeps spec and result as text; here they become JSON
+// again, times become ISO 8601 (UTC, milliseconds), and the listing leaves the result out
+// because a finished run's curves make it the one large field. A run made by another engine or
+// interpretation than the laboratory's is shown as stale: kept, never served from the cache.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+
+#include "graincal/jobs/laboratory.hpp"
+#include "graincal/store/store.hpp"
+
+namespace graincal::server {
+
+enum class RunView { full, summary };
+
+nlohmann::json runToJson(const db::RunRecord& run, RunView view, const Laboratory& current);
+
+/// "2024-05-01T12:00:00.123Z" for unix milliseconds.
+std::string formatTimestamp(std::int64_t unixMilliseconds);
+
+}  // namespace graincal::server

@@ -1,0 +1,66 @@
+#include "system_api.hpp"
+
+#include "graincal/contract/openapi_document.hpp"
+#include "json_response.hpp"
+#include "request_parameters.hpp"
+#include "run_counts.hpp"
+
+#include "graincal/contract/schema.hpp"
+
+namespace graincal::server {
+namespace {
+
+constexpr std::chrono::seconds kIntegrityVerdictLifetime{30};
+
+}  // namespace
+
+SystemApi::SystemApi(db::Store& store, const WorkerPool& workers, const Laboratory& laboratory)
+    : store_(store), workers_(workers), laboratory_(laboratory) {}
+
+void SystemApi::addRoutes(Router& router) {
+    router.add("GET", "/api/health",
+               [this](const httplib::Request& request, httplib::Response& response,
+                      const PathParameters&) {
+                   checkQueryParameters(request, {});
+                   health(response);
+               });
+    router.add(
+        "GET", "/api/openapi.json",
+        [](const httplib::Request& request, httplib::Response& response, const PathParameters&) {
+            checkQueryParameters(request, {});
+            response.set_content(std::string(openApiDocument()), "application/json");
+        });
+    // The contracts' fields with their defaults and bounds, from the tables the server
+    // validates with: enough for a client to build a valid spec.
+    router.add(
+        "GET", "/api/schema",
+        [](const httplib::Request& request, httplib::Response& response, const PathParameters&) {
+            checkQueryParameters(request, {});
+            static const std::string document = service::specSchemaDocument().dump();
+            response.set_content(document, "application/json");
+        });
+}
+
+bool SystemApi::databaseIntact() {
+    std::lock_guard lock(integrityMutex_);
+    const auto now = std::chrono::steady_clock::now();
+    if (!integrityCheckedAt_ || now - *integrityCheckedAt_ > kIntegrityVerdictLifetime) {
+        integrityOk_ = store_.integrityCheck();
+        integrityCheckedAt_ = now;
+    }
+    return integrityOk_;
+}
+
+void SystemApi::health(httplib::Response& response) {
+    const bool intact = databaseIntact();
+    sendJson(response, intact ? 200 : 503,
+             {{"status", intact ? "ok" : "degraded"},
+              {"database", intact ? "ok" : "integrity check failed"},
+              {"queue_length", countRuns(store_, db::JobStatus::queued)},
+              {"running", countRuns(store_, db::JobStatus::running)},
+              {"workers", workers_.size()},
+              {"engine_version", laboratory_.engineVersion},
+              {"interpretation_version", laboratory_.interpretationVersion}});
+}
+
+}  // namespace graincal::server

@@ -1,0 +1,53 @@
+#pragma once
+// The calibration's "run or fetch these tests", answered with DEM runs through the store: each
+// request becomes a lab spec (the calibration's base spec with the particle parameters, packing
+// seed and confining stress written in), goes through the RunBroker — so an identical run that
+// finished before costs nothing — and is read back as a Measurement. known() offers every
+// finished run in the store made on the same sample and test, whatever its particle parameters:
+// what earlier sweeps and calibrations paid for.
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+
+#include "graincal/calibration/calibration.hpp"
+#include "graincal/jobs/run_broker.hpp"
+
+namespace graincal::server {
+
+class DemLaboratory : public optimizer::VirtualLaboratory {
+  public:
+    using RunsFinished = std::function<void(std::size_t finished, std::size_t total)>;
+
+    /// `baseSpec` is a canonical lab spec (biaxial or triaxial).
+    DemLaboratory(RunBroker& broker, nlohmann::json baseSpec, std::function<bool()> cancelled = {},
+                  RunsFinished runsFinished = {});
+
+    std::vector<optimizer::Measurement> measure(
+        const std::vector<optimizer::MeasurementRequest>& requests) override;
+    std::vector<optimizer::Measurement> known() override;
+
+    /// The runs measure() went through, in order (for the answer's "verification_runs").
+    const std::vector<std::int64_t>& runIds() const { return runIds_; }
+    /// What measure() returned, in the same order as runIds().
+    const std::vector<optimizer::Measurement>& measurements() const { return measurements_; }
+    /// The mean number of grains of the samples measure() ran (0 before any): what a factor on
+    /// the grains per sample multiplies.
+    double meanParticles() const { return particleRuns_ > 0 ? particleSum_ / particleRuns_ : 0.0; }
+
+  private:
+    /// The spec with what a calibration varies taken out: equal for runs on the same sample.
+    static nlohmann::json sampleKey(nlohmann::json spec);
+
+    RunBroker& broker_;
+    nlohmann::json baseSpec_;
+    nlohmann::json baseKey_;
+    std::function<bool()> cancelled_;
+    RunsFinished runsFinished_;
+    std::vector<std::int64_t> runIds_;
+    std::vector<optimizer::Measurement> measurements_;
+    double particleSum_ = 0.0;
+    int particleRuns_ = 0;
+};
+
+}  // namespace graincal::server

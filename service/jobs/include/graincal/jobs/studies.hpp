@@ -1,0 +1,46 @@
+#pragma once
+// Sweeps and calibrations: studies made of many DEM runs, all going through the store's queue
+// (RunBroker), so their runs are cached, visible in /api/runs and shared with every later study.
+// The command line (graincal sweep / calibrate) and the HTTP API (POST /api/sweeps,
+// /api/calibrations) call the same functions; they differ only in whose workers run the runs.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+
+#include "graincal/calibration/correlations.hpp"
+#include "graincal/calibration/request_spec.hpp"
+#include "graincal/calibration/sweep_spec.hpp"
+#include "graincal/jobs/run_broker.hpp"
+
+namespace graincal::server {
+
+struct StudyHooks {
+    std::function<bool()> cancelled;
+    /// Progress as the API shows it (e.g. {"phase", "runs_done", "runs_total", "best_error"}).
+    std::function<void(const nlohmann::json&)> progress;
+};
+
+/// Queues every run of the sweep in one transaction; returns the sweep's id.
+std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan);
+
+/// Waits for the sweep's runs, fits and stores its correlations, marks it finished; returns the
+/// result: {"sweep_id", "status", "runs": [{"run_id", "parameters", "status", "result"}],
+/// "correlations": [...]}. `withResults` false leaves the run results out.
+nlohmann::json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& hooks,
+                             bool withResults = true);
+
+/// A correlation as the API shows it.
+nlohmann::json correlationJson(const optimizer::Correlation& correlation);
+/// ... and as the store keeps it.
+db::Correlation storedCorrelation(const optimizer::Correlation& correlation, std::int64_t sweepId);
+
+/// Runs a calibration recorded as `calibrationId` (queued in the store): progress and the answer
+/// go to the store; returns the answer (the "status", "parameters", "predicted",
+/// "verified", "scatter", "runs_used", "wall_seconds", "explanation", ...). A failure is stored
+/// and rethrown.
+nlohmann::json runCalibration(RunBroker& broker, std::int64_t calibrationId,
+                              const service::CalibrationPlan& plan, const StudyHooks& hooks);
+
+}  // namespace graincal::server

@@ -1,0 +1,93 @@
+#include "graincal/jobs/dem_laboratory.hpp"
+
+#include <optional>
+
+#include "graincal/calibration/report_measurements.hpp"
+
+namespace graincal::server {
+
+using nlohmann::json;
+
+DemLaboratory::DemLaboratory(RunBroker& broker, json baseSpec, std::function<bool()> cancelled,
+                             RunsFinished runsFinished)
+    : broker_(broker),
+      baseSpec_(std::move(baseSpec)),
+      baseKey_(sampleKey(baseSpec_)),
+      cancelled_(std::move(cancelled)),
+      runsFinished_(std::move(runsFinished)) {}
+
+json DemLaboratory::sampleKey(json spec) {
+    for (const char* key : {"friction_deg", "E_MPa", "poisson", "rolling_resistance"})
+        spec["material"].erase(key);
+    spec["sample"].erase("seed");
+    spec.erase("confining_kPa");
+    return spec;
+}
+
+std::vector<optimizer::Measurement> DemLaboratory::measure(
+    const std::vector<optimizer::MeasurementRequest>& requests) {
+    std::vector<json> specs;
+    for (const auto& r : requests)
+        specs.push_back(service::withParticleParameters(baseSpec_, r.parameters, r.seed,
+                                                        {r.confiningPa / 1e3}));
+    // The broker reports at every look; only a change is news.
+    std::optional<std::size_t> reported;
+    const auto runs = broker_.runAll(specs, cancelled_, [&](std::size_t finished, std::size_t all) {
+        if (!runsFinished_ || reported == finished) return;
+        reported = finished;
+        runsFinished_(finished, all);
+    });
+    std::vector<optimizer::Measurement> out;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const auto& run = runs[k].run;
+        runIds_.push_back(run.id);
+        optimizer::Measurement m;
+        m.request = requests[k];
+        m.fromCache = runs[k].fromCache;
+        if (run.resultJson) {
+            const json result = json::parse(*run.resultJson);
+            const auto measured = service::measurementsOf(result);
+            if (!measured.empty()) m.response = measured.front().response;
+            const json particles =
+                result.value("packing", json::object()).value("particles", json());
+            if (particles.is_number()) {
+                particleSum_ += particles.get<double>();
+                ++particleRuns_;
+            }
+        }
+        if (!m.response.ok && m.response.reason.empty())
+            m.response.reason = run.failureReason.value_or("the run did not finish");
+        out.push_back(m);
+        measurements_.push_back(m);
+    }
+    return out;
+}
+
+std::vector<optimizer::Measurement> DemLaboratory::known() {
+    std::vector<optimizer::Measurement> out;
+    auto& store = broker_.store();
+    db::RunFilter filter;
+    filter.status = db::JobStatus::ok;
+    filter.kind = baseSpec_["test"].get<std::string>();
+    filter.paging.limit = 200;
+    for (filter.paging.offset = 0;; filter.paging.offset += filter.paging.limit) {
+        const auto page = store.listRuns(filter);
+        for (const auto& listed : page.items) {
+            // Only what the current engine and interpretation would measure is known.
+            if (listed.engineVersion != broker_.laboratory().engineVersion ||
+                listed.interpretationVersion != broker_.laboratory().interpretationVersion)
+                continue;
+            if (sampleKey(json::parse(listed.specJson)) != baseKey_) continue;
+            const auto run = listed.resultJson ? listed : store.getRun(listed.id).value_or(listed);
+            if (!run.resultJson) continue;
+            for (auto& m : service::measurementsOf(json::parse(*run.resultJson))) {
+                m.fromCache = true;
+                out.push_back(m);
+            }
+        }
+        if (filter.paging.offset + filter.paging.limit >= page.total) break;
+    }
+    return out;
+}
+
+}  // namespace graincal::server

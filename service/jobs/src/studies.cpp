@@ -1,0 +1,233 @@
+#include "graincal/jobs/studies.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "calibration_candidates_json.hpp"
+#include "graincal/calibration/correlations.hpp"
+#include "graincal/calibration/report_measurements.hpp"
+#include "graincal/jobs/dem_laboratory.hpp"
+
+namespace graincal::server {
+
+using nlohmann::json;
+
+std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan) {
+    const auto& laboratory = broker.laboratory();
+    db::SweepRequest request;
+    request.specJson = plan.canonical.dump();
+    for (const auto& r : plan.requests) {
+        const auto spec = service::sweepRunSpec(plan, r);
+        request.points.push_back({{spec.dump(), laboratory.engineVersion, laboratory.testKind(spec),
+                                   laboratory.interpretationVersion},
+                                  service::requestParameters(r).dump()});
+    }
+    const auto detail = broker.store().createSweep(request);
+    broker.wake();
+    return detail.sweep.id;
+}
+
+json correlationJson(const optimizer::Correlation& c) {
+    json parameters = json::object();
+    for (const auto& [name, value] : c.parameters)
+        parameters[name] = value;
+    json ranges = json::array();
+    for (const auto& r : c.ranges)
+        ranges.push_back({{"name", r.name}, {"unit", r.unit}, {"min", r.min}, {"max", r.max}});
+    json checks = json::array();
+    for (const auto& k : c.checks)
+        checks.push_back({{"description", k.description},
+                          {"predicted", k.predicted},
+                          {"measured", k.measured},
+                          {"relative_error", k.relativeError}});
+    return {{"name", c.name},
+            {"equation", c.equation},
+            {"parameters", parameters},
+            {"r2", std::isfinite(c.quality.rSquared) ? json(c.quality.rSquared) : json()},
+            {"points", c.quality.pointCount},
+            {"ranges", ranges},
+            {"validity", c.validity},
+            {"checks", checks}};
+}
+
+db::Correlation storedCorrelation(const optimizer::Correlation& c, std::int64_t sweepId) {
+    const json j = correlationJson(c);
+    json range = {{"ranges", j["ranges"]},
+                  {"validity", c.validity},
+                  {"checks", j["checks"]},
+                  {"points", c.quality.pointCount}};
+    return {c.name,
+            c.equation,
+            j["parameters"].dump(),
+            std::isfinite(c.quality.rSquared) ? c.quality.rSquared : 0.0,
+            range.dump(),
+            sweepId};
+}
+
+json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& hooks,
+                   bool withResults) {
+    auto& store = broker.store();
+    const auto detail = store.getSweep(sweepId);
+    if (!detail) throw std::runtime_error("no sweep " + std::to_string(sweepId));
+    std::vector<std::int64_t> ids;
+    for (const auto& run : detail->runs)
+        ids.push_back(run.runId);
+    const auto runs = broker.waitFor(ids, hooks.cancelled, [&](std::size_t done, std::size_t all) {
+        if (hooks.progress)
+            hooks.progress({{"phase", "running"}, {"runs_done", done}, {"runs_total", all}});
+    });
+    std::vector<optimizer::Measurement> measurements;
+    json list = json::array();
+    std::size_t failed = 0;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const auto& run = runs[k].run;
+        json entry = {{"run_id", run.id},
+                      {"parameters", json::parse(detail->runs[k].designParametersJson)},
+                      {"status", db::statusName(run.status)}};
+        if (run.status != db::JobStatus::ok) {
+            ++failed;
+            entry["reason"] = run.failureReason.value_or("");
+        }
+        if (run.resultJson) {
+            const json result = json::parse(*run.resultJson);
+            for (auto& m : service::measurementsOf(result))
+                measurements.push_back(m);
+            if (withResults) entry["result"] = result;
+        }
+        list.push_back(entry);
+    }
+    const bool cancelled = hooks.cancelled && hooks.cancelled();
+    json correlations = json::array();
+    std::vector<db::Correlation> stored;
+    for (const auto& c : optimizer::fitCorrelations(measurements)) {
+        correlations.push_back(correlationJson(c));
+        stored.push_back(storedCorrelation(c, sweepId));
+    }
+    if (!stored.empty()) store.putCorrelations(stored);
+    const auto status = cancelled                                ? db::JobStatus::cancelled
+                        : failed == runs.size() && !runs.empty() ? db::JobStatus::failed
+                                                                 : db::JobStatus::ok;
+    store.updateSweepStatus(sweepId, status);
+    return {{"sweep_id", sweepId},
+            {"status", db::statusName(status)},
+            {"runs_failed", failed},
+            {"runs", list},
+            {"correlations", correlations}};
+}
+
+namespace {
+
+// An identical request (the canonical one: targets, tolerances, sample, bounds, budget) that
+// an earlier calibration of this engine and interpretation answered as converged or infeasible gets
+// that answer again without a run: the DEM behind it is what this request would run. One that ran
+// out of budget, or could not settle a target with it (unsettled), is calibrated again: with the
+// earlier runs in the store it starts where that one stopped, with a budget of its own for
+// more replicates.
+std::optional<json> earlierAnswer(db::Store& store, const Laboratory& laboratory,
+                                  std::int64_t calibrationId,
+                                  const service::CalibrationPlan& plan) {
+    const auto earlier = store.findAnsweredCalibration(plan.canonical.dump(), calibrationId);
+    if (!earlier || !earlier->answerJson) return std::nullopt;
+    json answer = json::parse(*earlier->answerJson, nullptr, false);
+    if (!answer.is_object() || answer.value("engine_version", "") != laboratory.engineVersion ||
+        answer.value("interpretation_version", "") != laboratory.interpretationVersion)
+        return std::nullopt;
+    const std::string status = answer.value("status", "");
+    if (status != "converged" && status != "infeasible") return std::nullopt;
+    answer["cached_from"] = {{"calibration_id", earlier->id},
+                             {"runs_used", answer["runs_used"]},
+                             {"wall_seconds", answer["wall_seconds"]},
+                             {"best_error", answer.value("best_error", json())}};
+    answer["explanation"] = "Answered from calibration " + std::to_string(earlier->id) +
+                            ", an identical request, without new runs. " +
+                            answer.value("explanation", std::string());
+    answer["calibration_id"] = calibrationId;
+    answer["runs_from_cache"] = answer.value("runs_used", 0) + answer.value("runs_from_cache", 0);
+    answer["runs_used"] = 0;
+    return answer;
+}
+
+// The candidates of the calibration whose answer is reused, from its last progress.
+json earlierCandidates(db::Store& store, const json& answer) {
+    const auto earlier =
+        store.getCalibration(answer["cached_from"]["calibration_id"].get<std::int64_t>());
+    if (!earlier || !earlier->progressJson) return json::array();
+    const json progress = json::parse(*earlier->progressJson, nullptr, false);
+    return progress.is_object() && progress.contains("candidates") ? progress["candidates"]
+                                                                   : json::array();
+}
+
+}  // namespace
+
+json runCalibration(RunBroker& broker, std::int64_t calibrationId,
+                    const service::CalibrationPlan& plan, const StudyHooks& hooks) {
+    auto& store = broker.store();
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        if (auto answer = earlierAnswer(store, broker.laboratory(), calibrationId, plan)) {
+            (*answer)["wall_seconds"] =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            json progress = {{"phase", "done"},
+                             {"runs_done", 0},
+                             {"iteration", 0},
+                             {"best_error", (*answer)["cached_from"]["best_error"]},
+                             {"candidates", earlierCandidates(store, *answer)}};
+            store.updateCalibrationProgress(calibrationId, progress.dump());
+            if (hooks.progress) hooks.progress(progress);
+            store.finishCalibration(calibrationId,
+                                    {db::JobStatus::ok, answer->dump(), std::nullopt});
+            return *answer;
+        }
+        // The optimizer reports between its steps; within one, the laboratory tells how many of
+        // the step's runs have ended, so that a reader sees the runs advance.
+        json progress;
+        DemLaboratory laboratory(
+            broker, plan.baseSpec, hooks.cancelled, [&](std::size_t finished, std::size_t total) {
+                progress["step_runs"] = {{"finished", finished}, {"total", total}};
+                store.updateCalibrationProgress(calibrationId, progress.dump());
+            });
+        const auto result = optimizer::calibrate(
+            plan.request, laboratory,
+            [&](const optimizer::CalibrationProgress& p) {
+                progress = {{"phase", p.phase},
+                            {"runs_done", p.runsDone},
+                            {"iteration", p.iteration},
+                            {"best_error", p.bestError >= 0 ? json(p.bestError) : json()},
+                            {"candidates", candidatesJson(plan.request, laboratory.measurements(),
+                                                          laboratory.runIds())}};
+                store.updateCalibrationProgress(calibrationId, progress.dump());
+                if (hooks.progress) hooks.progress(progress);
+            },
+            hooks.cancelled);
+        json answer = service::calibrationAnswer(result, plan);
+        answer["calibration_id"] = calibrationId;
+        answer["run_ids"] = laboratory.runIds();
+        // What would settle an unsettled target in grains per sample (SD ∝ 1/√grains).
+        const double grains = laboratory.meanParticles();
+        answer["grains_per_sample"] = grains > 0 ? json(grains) : json();
+        for (auto& [name, verdict] : answer["verdicts"].items()) {
+            const json factor = verdict["grains_factor_to_settle"];
+            verdict["grains_to_settle"] =
+                factor.is_number() && grains > 0 && verdict["settled"] == "unsettled"
+                    ? json(std::ceil(factor.get<double>() * grains))
+                    : json();
+        }
+        answer["engine_version"] = broker.laboratory().engineVersion;
+        answer["interpretation_version"] = broker.laboratory().interpretationVersion;
+        answer["best_error"] =
+            std::isfinite(result.weightedError) ? json(result.weightedError) : json();
+        const auto status = result.status == optimizer::CalibrationStatus::Cancelled
+                                ? db::JobStatus::cancelled
+                                : db::JobStatus::ok;
+        store.finishCalibration(calibrationId, {status, answer.dump(), std::nullopt});
+        return answer;
+    } catch (const std::exception& e) {
+        store.finishCalibration(calibrationId,
+                                {db::JobStatus::failed, std::nullopt, std::string(e.what())});
+        throw;
+    }
+}
+
+}  // namespace graincal::server

@@ -1,0 +1,25 @@
+#pragma once
+// What a Store holds behind its public header; shared by the files that implement it, one file
+// per kind of record.
+
+#include <filesystem>
+
+#include "connection_pool.hpp"
+#include "graincal/store/store.hpp"
+
+namespace graincal::db {
+
+struct Store::Impl {
+    Impl(const std::filesystem::path& path, StoreOptions options);
+
+    StoreOptions options;
+    ConnectionPool pool;
+};
+
+// Reads a status column, which the schema's CHECK keeps to the five known names.
+JobStatus readStatus(const sqlite::Statement& statement, int column);
+
+// Refuses a negative limit or offset.
+void checkPaging(const Paging& paging);
+
+}  // namespace graincal::db

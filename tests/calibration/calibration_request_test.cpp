@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "graincal/calibration/calibration.hpp"
+#include "synthetic_laboratory.hpp"
+
+namespace graincal::optimizer {
+namespace {
+
+CalibrationRequest validRequest() {
+    CalibrationRequest r;
+    r.targets.peakFrictionDeg = 30.0;
+    r.targets.youngModulusPa = 50e6;
+    r.targets.poissonRatio = 0.3;
+    return r;
+}
+
+/// The message of the std::invalid_argument that `change` makes validation throw.
+std::string refusal(const std::function<void(CalibrationRequest&)>& change) {
+    CalibrationRequest r = validRequest();
+    change(r);
+    try {
+        validateCalibrationRequest(r);
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+#define EXPECT_REFUSED_NAMING(field, change) \
+    EXPECT_EQ(refusal(change).rfind(field ":", 0), 0u) << refusal(change)
+
+TEST(CalibrationRequest, AcceptsTheDefaultsWithATarget) {
+    EXPECT_NO_THROW(validateCalibrationRequest(validRequest()));
+}
+
+TEST(CalibrationRequest, RefusesBadTargetsNamingTheField) {
+    EXPECT_REFUSED_NAMING("targets", [](CalibrationRequest& r) { r.targets = {}; });
+    EXPECT_REFUSED_NAMING("targets.friction_deg",
+                          [](CalibrationRequest& r) { r.targets.peakFrictionDeg = 90.0; });
+    EXPECT_REFUSED_NAMING("targets.friction_deg",
+                          [](CalibrationRequest& r) { r.targets.peakFrictionDeg = -1.0; });
+    EXPECT_REFUSED_NAMING("targets.residual_friction_deg",
+                          [](CalibrationRequest& r) { r.targets.residualFrictionDeg = NAN; });
+    EXPECT_REFUSED_NAMING("targets.E_MPa",
+                          [](CalibrationRequest& r) { r.targets.youngModulusPa = 0.0; });
+    EXPECT_REFUSED_NAMING("targets.poisson",
+                          [](CalibrationRequest& r) { r.targets.poissonRatio = 0.5; });
+    EXPECT_REFUSED_NAMING("targets.poisson",
+                          [](CalibrationRequest& r) { r.targets.poissonRatio = -1.0; });
+    EXPECT_REFUSED_NAMING("targets.reference_confining_kPa",
+                          [](CalibrationRequest& r) { r.targets.referenceConfiningPa = 0.0; });
+}
+
+TEST(CalibrationRequest, RefusesBadTolerancesNamingTheField) {
+    EXPECT_REFUSED_NAMING("tolerances.friction_deg",
+                          [](CalibrationRequest& r) { r.tolerances.frictionDeg = 0.0; });
+    EXPECT_REFUSED_NAMING("tolerances.E_relative",
+                          [](CalibrationRequest& r) { r.tolerances.modulusRelative = -0.1; });
+    EXPECT_REFUSED_NAMING("tolerances.poisson",
+                          [](CalibrationRequest& r) { r.tolerances.poisson = 0.0; });
+    EXPECT_REFUSED_NAMING("weights.E",
+                          [](CalibrationRequest& r) { r.tolerances.modulusWeight = -1.0; });
+    EXPECT_REFUSED_NAMING("weights", [](CalibrationRequest& r) {
+        r.tolerances.frictionWeight = r.tolerances.modulusWeight = r.tolerances.poissonWeight = 0;
+    });
+    // A weight of 0 is allowed while another target carries weight: it is reported only.
+    EXPECT_EQ(refusal([](CalibrationRequest& r) { r.tolerances.poissonWeight = 0.0; }),
+              "(accepted)");
+}
+
+TEST(CalibrationRequest, RefusesBoundsOutsideThePhysicalRangesOrReversed) {
+    EXPECT_REFUSED_NAMING("bounds.friction_deg", [](CalibrationRequest& r) {
+        r.bounds.frictionDeg[0] = 60.0;
+        r.bounds.frictionDeg[1] = 20.0;
+    });
+    EXPECT_REFUSED_NAMING("bounds.friction_deg",
+                          [](CalibrationRequest& r) { r.bounds.frictionDeg[1] = 90.0; });
+    EXPECT_REFUSED_NAMING("bounds.E_MPa",
+                          [](CalibrationRequest& r) { r.bounds.youngModulusPa[0] = 0.0; });
+    EXPECT_REFUSED_NAMING("bounds.E_MPa", [](CalibrationRequest& r) {
+        r.bounds.youngModulusPa[0] = 1e9;
+        r.bounds.youngModulusPa[1] = 1e8;
+    });
+    EXPECT_REFUSED_NAMING("bounds.poisson",
+                          [](CalibrationRequest& r) { r.bounds.poissonRatio[1] = 0.5; });
+    EXPECT_REFUSED_NAMING("bounds.rolling_resistance",
+                          [](CalibrationRequest& r) { r.bounds.rollingResistance[0] = -0.1; });
+}
+
+TEST(CalibrationRequest, RefusesAnEmptyBudgetNamingTheField) {
+    EXPECT_REFUSED_NAMING("budget.max_runs", [](CalibrationRequest& r) { r.budget.maxRuns = 0; });
+    EXPECT_REFUSED_NAMING("budget.replicates",
+                          [](CalibrationRequest& r) { r.budget.replicates = 0; });
+    EXPECT_REFUSED_NAMING("budget.max_seconds",
+                          [](CalibrationRequest& r) { r.budget.maxSeconds = 0.0; });
+}
+
+TEST(CalibrationRequest, CalibrateRefusesBeforeRunningAnything) {
+    testing::SyntheticLaboratory lab;
+    CalibrationRequest r = validRequest();
+    r.budget.maxRuns = 0;
+    EXPECT_THROW(calibrate(r, lab), std::invalid_argument);
+    EXPECT_EQ(lab.calls(), 0);
+}
+
+TEST(CalibrationRequest, StatusHasItsJsonName) {
+    EXPECT_EQ(toString(CalibrationStatus::Converged), "converged");
+    EXPECT_EQ(toString(CalibrationStatus::Infeasible), "infeasible");
+    EXPECT_EQ(toString(CalibrationStatus::BudgetExhausted), "budget_exhausted");
+    EXPECT_EQ(toString(CalibrationStatus::Cancelled), "cancelled");
+    EXPECT_EQ(toString(StopReason::RunBudget), "run_budget");
+    EXPECT_EQ(toString(StopReason::TimeBudget), "time_budget");
+    EXPECT_EQ(toString(StopReason::LaboratoryFailed), "laboratory_failed");
+    EXPECT_EQ(toString(BoundsRemedy::End::Either), "either");
+}
+
+}  // namespace
+}  // namespace graincal::optimizer

@@ -1,0 +1,256 @@
+#pragma once
+// Closed-form micro→macro models standing in for DEM in the calibration and correlation tests,
+// and the laboratory that answers with them (a cache: a repeated request is answered fromCache;
+// it counts new runs and calls).
+//
+// SyntheticModel has the study's functional forms (SPEC §3) with other constants, so that a
+// calibration against it does not recover the surrogate's prior means (calibration_surrogate.cpp:
+// the study's eq. 4.17 and 4.18, m = 1/3, ν falling with φ_μ/(φ_μ + 29°)):
+//     φ_peak = a + b φ_μ/(c + φ_μ) + G (1 − exp(−μ_r/0.08))   (a = 9, b = 40, c = 18; the study's
+//              eq. 4.17 has 4.97, 47.3, 29.07)
+//     φ_res  = 7 + 11 φ_μ/(8 + φ_μ) + 0.6 G (1 − exp(−μ_r/0.08))   (eq. 4.18: 5, 12.6, 4.27)
+//     E50    = C E_p^(1−m) σ_c^m (0.2 + 0.8 φ_μ/(15 + φ_μ)),  m = 0.4 (Hertz: 1/3),  E_i = 1.8 E50
+//     ν      = 0.44 − 0.2 φ_μ/(25 + φ_μ) + 0.1 (ν_p − 0.25)
+// with optional noise that depends on the seed (the packing) and the parameters.
+// SyntheticModel::study() is the study's own laws, for the correlation tests that fit them.
+//
+// CoupledModel is not the surrogate's prior in any term, so that a calibration against it tests
+// the method, not its priors: other functional forms (tanh, power, exponential saturation),
+// coupled terms (friction falls with softer grains; ν rises with E_p), m = 0.42, and noise of a
+// known size that grows with φ_μ (heteroscedastic), as DEM's does.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "graincal/calibration/calibration.hpp"
+
+namespace graincal::optimizer::testing {
+
+/// Deterministic noise: a normal draw per (request, stream), the same for the same request.
+struct PackingNoise {
+    static std::uint64_t mix(std::uint64_t h, double v) {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &v, sizeof bits);
+        h ^= bits + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+        return h;
+    }
+    static std::uint64_t hash(const MeasurementRequest& r, std::uint64_t stream = 0) {
+        std::uint64_t h = r.seed * 0x9e3779b97f4a7c15ULL + stream * 0xd1b54a32d192ed03ULL;
+        h = mix(h, r.parameters.frictionDeg);
+        h = mix(h, r.parameters.youngModulusPa);
+        h = mix(h, r.parameters.poissonRatio);
+        h = mix(h, r.parameters.rollingResistance);
+        return mix(h, r.confiningPa);
+    }
+    static std::uint64_t next(std::uint64_t& s) {
+        std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    }
+    static double normal(std::uint64_t& s) {  // Box–Muller
+        const double u1 = (static_cast<double>(next(s) >> 11) + 0.5) * 0x1.0p-53;
+        const double u2 = static_cast<double>(next(s) >> 11) * 0x1.0p-53;
+        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    }
+};
+
+struct SyntheticModel {
+    double frictionBaseDeg = 9.0;
+    double frictionGainDeg = 40.0;
+    double frictionSaturationDeg = 18.0;
+    double rollingGainDeg = 14.0;
+    double residualBaseDeg = 7.0;
+    double residualGainDeg = 11.0;
+    double residualSaturationDeg = 8.0;
+    double stiffnessExponent = 0.4;
+    double modulusConstant = 0.68;
+    double poissonBase = 0.44;
+    double poissonDrop = 0.2;
+    double poissonSaturationDeg = 25.0;
+    double frictionNoiseDeg = 0.0;
+    double modulusNoise = 0.0;  ///< relative (log-normal)
+    double poissonNoise = 0.0;
+
+    /// The study's laws (eq. 4.17 and 4.18, m = 1/3): the surrogate's prior means.
+    static SyntheticModel study() {
+        SyntheticModel m;
+        m.frictionBaseDeg = 4.97;
+        m.frictionGainDeg = 17.49 / 0.37;
+        m.frictionSaturationDeg = 10.756 / 0.37;
+        m.residualBaseDeg = 5.00;
+        m.residualGainDeg = 270.404 / 21.41;
+        m.residualSaturationDeg = 91.5 / 21.41;
+        m.stiffnessExponent = 1.0 / 3.0;
+        m.poissonBase = 0.42;
+        m.poissonDrop = 0.18;
+        m.poissonSaturationDeg = 20.0;
+        return m;
+    }
+
+    double peakFriction(const ParticleParameters& p) const {
+        return frictionBaseDeg +
+               frictionGainDeg * p.frictionDeg / (frictionSaturationDeg + p.frictionDeg) +
+               rolling(p);
+    }
+    double residualFriction(const ParticleParameters& p) const {
+        return residualBaseDeg +
+               residualGainDeg * p.frictionDeg / (residualSaturationDeg + p.frictionDeg) +
+               0.6 * rolling(p);
+    }
+    double secantModulus(const ParticleParameters& p, double confiningPa) const {
+        const double m = stiffnessExponent;
+        return modulusConstant * std::pow(p.youngModulusPa, 1.0 - m) * std::pow(confiningPa, m) *
+               (0.2 + 0.8 * p.frictionDeg / (15.0 + p.frictionDeg));
+    }
+    double poisson(const ParticleParameters& p) const {
+        return poissonBase - poissonDrop * p.frictionDeg / (poissonSaturationDeg + p.frictionDeg) +
+               0.1 * (p.poissonRatio - 0.25);
+    }
+
+    MacroResponse respond(const MeasurementRequest& r) const {
+        const ParticleParameters& p = r.parameters;
+        std::uint64_t state = PackingNoise::hash(r);
+        MacroResponse out;
+        out.ok = true;
+        out.peakFrictionDeg = peakFriction(p) + frictionNoiseDeg * PackingNoise::normal(state);
+        out.residualFrictionDeg =
+            residualFriction(p) + frictionNoiseDeg * PackingNoise::normal(state);
+        const double e50 =
+            secantModulus(p, r.confiningPa) * std::exp(modulusNoise * PackingNoise::normal(state));
+        out.secantModulus50Pa = e50;
+        out.initialModulusPa = 1.8 * e50;
+        out.poissonRatio = poisson(p) + poissonNoise * PackingNoise::normal(state);
+        out.porosity = 0.16;
+        return out;
+    }
+
+  private:
+    double rolling(const ParticleParameters& p) const {
+        return rollingGainDeg * (1.0 - std::exp(-p.rollingResistance / 0.08));
+    }
+};
+
+struct CoupledModel {
+    /// Scale the noise terms (0: exact); `noiseStream` makes other packings of the same seeds,
+    /// for repeating a calibration on independent noise.
+    double frictionNoise = 1.0;
+    double modulusNoise = 1.0;
+    double poissonNoise = 1.0;
+    std::uint64_t noiseStream = 0;
+
+    double peakFriction(const ParticleParameters& p) const {
+        return 17.0 + 23.0 * std::tanh(p.frictionDeg / 24.0) +
+               1.2 * std::log10(p.youngModulusPa / 1e9) * p.frictionDeg / 60.0 +
+               10.0 * std::sqrt(p.rollingResistance);
+    }
+    double residualFriction(const ParticleParameters& p) const {
+        return 14.0 + 12.0 * (1.0 - std::exp(-p.frictionDeg / 9.0)) +
+               6.0 * std::sqrt(p.rollingResistance);
+    }
+    double secantModulus(const ParticleParameters& p, double confiningPa) const {
+        constexpr double m = 0.42;
+        return 0.9 * std::pow(p.youngModulusPa, 1.0 - m) * std::pow(confiningPa, m) *
+               std::pow(1.0 - 0.85 * std::exp(-p.frictionDeg / 12.0), 1.3);
+    }
+    double poisson(const ParticleParameters& p) const {
+        return 0.38 - 0.14 * (1.0 - std::exp(-p.frictionDeg / 30.0)) +
+               0.015 * std::log10(p.youngModulusPa / 1e9) + 0.05 * (p.poissonRatio - 0.25);
+    }
+    /// Standard deviations between packings: they grow with φ_μ, as DEM's do.
+    double frictionScatterDeg(const ParticleParameters& p) const {
+        return frictionNoise * (0.35 + 0.012 * p.frictionDeg);
+    }
+    double modulusScatter(const ParticleParameters& p) const {  ///< relative (log-normal)
+        return modulusNoise * (0.04 + 0.0008 * p.frictionDeg);
+    }
+    double poissonScatter(const ParticleParameters& p) const {
+        return poissonNoise * (0.012 + 0.0002 * p.frictionDeg);
+    }
+
+    MacroResponse respond(const MeasurementRequest& r) const {
+        const ParticleParameters& p = r.parameters;
+        std::uint64_t state = PackingNoise::hash(r, noiseStream);
+        MacroResponse out;
+        out.ok = true;
+        out.peakFrictionDeg = peakFriction(p) + frictionScatterDeg(p) * PackingNoise::normal(state);
+        out.residualFrictionDeg =
+            residualFriction(p) + frictionScatterDeg(p) * PackingNoise::normal(state);
+        const double e50 = secantModulus(p, r.confiningPa) *
+                           std::exp(modulusScatter(p) * PackingNoise::normal(state));
+        out.secantModulus50Pa = e50;
+        out.initialModulusPa = 1.6 * e50;
+        out.poissonRatio = poisson(p) + poissonScatter(p) * PackingNoise::normal(state);
+        out.porosity = 0.17;
+        return out;
+    }
+};
+
+template <typename Model>
+class ModelLaboratory : public VirtualLaboratory {
+  public:
+    explicit ModelLaboratory(Model model = {}, std::vector<Measurement> known = {})
+        : model_(model), known_(std::move(known)) {}
+
+    std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests) override {
+        ++calls_;
+        largestBatch_ = std::max(largestBatch_, requests.size());
+        std::vector<Measurement> out;
+        for (const MeasurementRequest& r : requests) {
+            Measurement m;
+            m.request = r;
+            m.fromCache = isCached(r);
+            m.response = model_.respond(r);
+            if (!m.fromCache) {
+                ++newRuns_;
+                measured_.push_back(m);
+            }
+            out.push_back(m);
+        }
+        return out;
+    }
+
+    std::vector<Measurement> known() override { return known_; }
+
+    int newRuns() const { return newRuns_; }
+    int calls() const { return calls_; }
+    std::size_t largestBatch() const { return largestBatch_; }
+    /// Everything run so far (to hand to another laboratory as its known()).
+    std::vector<Measurement> everything() const {
+        std::vector<Measurement> all = known_;
+        all.insert(all.end(), measured_.begin(), measured_.end());
+        return all;
+    }
+    const Model& model() const { return model_; }
+
+  private:
+    bool isCached(const MeasurementRequest& r) const {
+        for (const Measurement& m : measured_) {
+            const ParticleParameters& p = m.request.parameters;
+            if (m.request.seed == r.seed && m.request.confiningPa == r.confiningPa &&
+                p.frictionDeg == r.parameters.frictionDeg &&
+                p.youngModulusPa == r.parameters.youngModulusPa &&
+                p.poissonRatio == r.parameters.poissonRatio &&
+                p.rollingResistance == r.parameters.rollingResistance)
+                return true;
+        }
+        return false;
+    }
+
+    Model model_;
+    std::vector<Measurement> known_;
+    std::vector<Measurement> measured_;
+    int newRuns_ = 0;
+    int calls_ = 0;
+    std::size_t largestBatch_ = 0;
+};
+
+using SyntheticLaboratory = ModelLaboratory<SyntheticModel>;
+using CoupledLaboratory = ModelLaboratory<CoupledModel>;
+
+}  // namespace graincal::optimizer::testing

@@ -1,0 +1,162 @@
+// Every definition a calibration target can name, as the result reports it, on a known synthetic
+// curve whose values are computed by hand: a Duncan–Chang hyperbola q = ε/(1/E + ε/q_ult)
+// (E = 30 MPa, q_ult = 200 kPa) to 10 % strain at σ_c = 100 kPa with σ3 measured at 101 kPa,
+// ε_v = 0.6 ε − 20 ε² (plane strain), and an unload–reload loop.
+#include "graincal/calibration/report_measurements.hpp"
+#include "graincal/calibration/request_spec.hpp"
+#include "graincal/lab/report.hpp"
+#include "graincal/lab/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace graincal::service {
+namespace {
+
+constexpr double E = 30e6, ult = 200e3;
+double q(double e) {
+    return e / (1 / E + e / ult);
+}
+double degrees(double sine) {
+    return std::asin(sine) * 180 / std::numbers::pi;
+}
+
+lab::ShearRecord record(double e1, double ev, double deviator, double sigma3) {
+    lab::ShearRecord r;
+    r.axialStrain = e1;
+    r.volumetricStrain = ev;
+    r.lateralStrain = ev - e1;
+    r.sigma3Pa = sigma3;
+    r.sigma1Pa = sigma3 + deviator;
+    r.deviatorPa = deviator;
+    return r;
+}
+
+nlohmann::json syntheticStage() {
+    lab::ShearStage stage;
+    stage.confiningPa = 100e3;
+    for (int k = 0; k <= 190; ++k) {
+        const double e = k <= 100 ? 1e-4 * k : 0.01 + 1e-3 * (k - 100);
+        stage.curve.push_back(record(e, 0.6 * e - 20 * e * e, q(e), 101e3));
+    }
+    lab::UnloadReloadLoop loop;
+    loop.done = true;
+    loop.peakFraction = 0.5;
+    loop.peakDeviatorPa = q(0.1);
+    loop.curve = {record(0.01, 0.004, 120e3, 100e3), record(0.0098, 0.0039, 100e3, 100e3),
+                  record(0.0095, 0.0037, 60e3, 100e3), record(0.0099, 0.0039, 100e3, 100e3),
+                  record(0.0101, 0.00405, 120e3, 100e3)};
+    loop.bottom = 2;
+    stage.unloadReload = loop;
+    lab::ShearTestResult result;
+    result.stages.push_back(stage);
+    return detail::shearReport(result, true)["stages"][0];
+}
+
+TEST(ResultDefinitions, EachFrictionDefinitionMatchesItsHandValue) {
+    const auto d = syntheticStage()["definitions"]["friction_deg"];
+    // Fitted: the hyperbola's q at 10 %, 187.5 kPa, against σ_c: sin φ = 187.5/387.5.
+    EXPECT_NEAR(d["fitted_peak"].get<double>(), degrees(187.5 / 387.5), 0.01);
+    // The curve never softens: the residual (fitted, at the largest strain) is the same.
+    EXPECT_NEAR(d["residual"].get<double>(), degrees(187.5 / 387.5), 0.01);
+    // Measured: the last record's running mean over 9.8, 9.9 and 10 %, against the walls' 101 kPa.
+    const double ratio = 1 + (q(0.098) + q(0.099) + q(0.1)) / 3 / 101e3;
+    EXPECT_NEAR(d["measured_peak"].get<double>(), degrees((ratio - 1) / (ratio + 1)), 1e-9);
+}
+
+TEST(ResultDefinitions, EachPoissonAndModulusDefinitionMatchesItsHandValue) {
+    const auto stage = syntheticStage();
+    const auto nu = stage["definitions"]["poisson"];
+    const auto modulus = stage["definitions"]["E_MPa"];
+    // Initial: d ε_v/dε1 = 0.6 at the origin, ν = (1 − 0.6)/(2 − 0.6).
+    EXPECT_NEAR(nu["initial"].get<double>(), 0.4 / 1.4, 1e-6);
+    EXPECT_DOUBLE_EQ(stage["poisson_ratio"].get<double>(), nu["initial"].get<double>());
+    // Secant at half the peak: q = 93.75 kPa at ε50 = 93.75/(30000 (1 − 93.75/200)) = 0.00588235,
+    // ε_v/ε = 0.6 − 20 ε50 = 0.482353, ν = 0.517647/1.517647 = 0.341085.
+    const double e50 = 93.75e3 / (E * (1 - 93.75 / 200));
+    const double s50 = 0.6 - 20 * e50;
+    const double nu50 = (1 - s50) / (2 - s50);
+    EXPECT_NEAR(nu["secant50"].get<double>(), nu50, 1e-5);
+    EXPECT_NEAR(nu50, 0.341085, 1e-6);
+    // E50 = 93.75 kPa / ε50 = 15.9375 MPa in plane strain, the soil's E50 (1 − ν50²).
+    EXPECT_NEAR(modulus["E50"].get<double>(), 15.9375 * (1 - nu50 * nu50), 1e-3);
+    // Initial: the tangent a of q ≈ a ε + b ε² by least squares over the records up to 30 % of
+    // the largest q (to ε = 0.0026, 56.25 kPa; the hyperbola's curvature there puts a 4 % below
+    // E = 30 MPa), solved here from its normal equations, times (1 − ν_i²).
+    double s2 = 0, s3 = 0, s4 = 0, s1y = 0, s2y = 0;
+    for (int k = 1; k <= 26; ++k) {
+        const double e = 1e-4 * k, y = q(e);
+        s2 += e * e, s3 += e * e * e, s4 += e * e * e * e, s1y += e * y, s2y += e * e * y;
+    }
+    const double tangent = (s1y * s4 - s2y * s3) / (s2 * s4 - s3 * s3);
+    EXPECT_NEAR(tangent / E, 0.9614, 5e-4);
+    EXPECT_NEAR(modulus["initial"].get<double>(), tangent * (1 - 0.4 / 1.4 * 0.4 / 1.4) / 1e6,
+                1e-6);
+    // The loop's chord (top: the mean of A and C): Δε1 = 0.00055, Δε_v = 0.000325, Δq = 60 kPa;
+    // s = 0.590909, ν_ur = 0.290323, E_ur = 109.0909 MPa (1 − ν_ur²) = 99.896 MPa.
+    EXPECT_NEAR(nu["unload_reload"].get<double>(), 0.290323, 1e-6);
+    EXPECT_NEAR(modulus["E_ur"].get<double>(), 99.8959, 1e-3);
+    EXPECT_EQ(stage["unload_reload"]["status"], "ok");
+    EXPECT_DOUBLE_EQ(stage["unload_reload"]["top_q_kPa"].get<double>(), 120.0);
+    EXPECT_DOUBLE_EQ(stage["unload_reload"]["bottom_q_kPa"].get<double>(), 60.0);
+}
+
+TEST(ResultDefinitions, TheCalibrationReadsEveryDefinitionOfAResult) {
+    const nlohmann::json result = {{"status", "ok"},
+                                   {"spec", canonicalLabSpec({{"test", "biaxial"}})},
+                                   {"stages", {syntheticStage()}}};
+    const auto m = measurementsOf(result);
+    ASSERT_EQ(m.size(), 1u);
+    const auto& r = m[0].response;
+    const auto& d = result["stages"][0]["definitions"];
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_DOUBLE_EQ(r.peakFrictionDeg, d["friction_deg"]["fitted_peak"].get<double>());
+    EXPECT_DOUBLE_EQ(r.measuredPeakFrictionDeg, d["friction_deg"]["measured_peak"].get<double>());
+    EXPECT_DOUBLE_EQ(r.residualFrictionDeg, d["friction_deg"]["residual"].get<double>());
+    EXPECT_DOUBLE_EQ(r.poissonRatio, d["poisson"]["initial"].get<double>());
+    EXPECT_DOUBLE_EQ(r.poissonSecant50, d["poisson"]["secant50"].get<double>());
+    EXPECT_DOUBLE_EQ(r.poissonUnloadReload, d["poisson"]["unload_reload"].get<double>());
+    EXPECT_NEAR(r.initialModulusPa, d["E_MPa"]["initial"].get<double>() * 1e6, 1e-6);
+    EXPECT_NEAR(r.secantModulus50Pa, d["E_MPa"]["E50"].get<double>() * 1e6, 1e-6);
+    EXPECT_NEAR(r.unloadReloadModulusPa, d["E_MPa"]["E_ur"].get<double>() * 1e6, 1e-6);
+}
+
+TEST(CalibrationRequestDefinitions, TargetsNameTheirDefinitionsAndBadOnesAreRefused) {
+    using nlohmann::json;
+    const auto plan = readCalibrationSpec({{"targets",
+                                            {{"friction_deg", 32},
+                                             {"friction_definition", "measured_peak"},
+                                             {"E_MPa", 60},
+                                             {"E_definition", "E_ur"},
+                                             {"poisson", 0.25},
+                                             {"poisson_definition", "unload_reload"}}}});
+    const auto& t = plan.request.targets;
+    EXPECT_EQ(t.frictionDefinition, optimizer::FrictionDefinition::MeasuredPeak);
+    EXPECT_EQ(t.modulusDefinition, optimizer::ModulusDefinition::UnloadReload);
+    EXPECT_EQ(t.poissonDefinition, optimizer::PoissonDefinition::UnloadReload);
+    EXPECT_EQ(plan.canonical["targets"]["poisson_definition"], "unload_reload");
+    // Absent: the defaults, written into the canonical request.
+    const auto defaults = readCalibrationSpec({{"targets", {{"friction_deg", 32}}}});
+    EXPECT_TRUE(defaults.canonical["targets"]["friction_definition"].is_string());
+    EXPECT_TRUE(defaults.canonical["targets"]["poisson_definition"].is_string());
+    try {
+        readCalibrationSpec({{"targets", {{"poisson", 0.3}, {"poisson_definition", "tangent"}}}});
+        ADD_FAILURE() << "an unknown definition was taken";
+    } catch (const SpecError& e) {
+        EXPECT_EQ(e.field(), "/targets/poisson_definition");
+    }
+    try {
+        readCalibrationSpec({{"targets",
+                              {{"friction_deg", 25},
+                               {"friction_definition", "residual"},
+                               {"residual_friction_deg", 25}}}});
+        ADD_FAILURE() << "the residual was targeted twice";
+    } catch (const SpecError& e) {
+        EXPECT_EQ(e.field(), "/targets/residual_friction_deg");
+    }
+}
+
+}  // namespace
+}  // namespace graincal::service

@@ -1,0 +1,205 @@
+// The lab spec is the public contract: defaults filled, units kept, and every bad input refused
+// before any simulation with the JSON pointer of the field at fault.
+#include "graincal/contract/schema.hpp"
+#include "graincal/lab/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace graincal::service {
+namespace {
+
+using nlohmann::json;
+
+void expectRefused(const json& spec, const std::string& field) {
+    try {
+        canonicalLabSpec(spec);
+        ADD_FAILURE() << "accepted " << spec.dump();
+    } catch (const SpecError& e) {
+        EXPECT_EQ(e.field(), field) << e.what();
+        EXPECT_NE(std::string(e.what()).find(field), std::string::npos);
+    }
+}
+
+TEST(LabSpec, DefaultsAreTheStudysAndCanonicalFormIsStable) {
+    const json canonical = canonicalLabSpec({{"test", "biaxial"}});
+    EXPECT_EQ(canonical["mode"], "plane_strain");
+    EXPECT_EQ(canonical["material"]["friction_deg"], 30.0);
+    EXPECT_EQ(canonical["material"]["E_MPa"], 800.0);
+    EXPECT_EQ(canonical["sample"]["width_mm"], 50.0);
+    EXPECT_EQ(canonical["sample"]["porosity"], 0.16);
+    EXPECT_EQ(canonical["confining_kPa"], json::array({100.0}));
+    EXPECT_EQ(canonical["axial_strain_max"], 0.25);
+    EXPECT_EQ(canonical["sample"]["grading"]["diameters_mm"].size(), 7u);
+    // Same test, written differently: same text, so the same cache entry.
+    const json a = canonicalLabSpec(
+        {{"test", "biaxial"}, {"confining_kPa", 100}, {"material", {{"E_MPa", 800}}}});
+    const json b = canonicalLabSpec({{"material", {{"E_MPa", 800.0}, {"friction_deg", 30}}},
+                                     {"confining_kPa", {100.0}},
+                                     {"test", "biaxial"}});
+    EXPECT_EQ(a.dump(), b.dump());
+    EXPECT_EQ(a.dump(), canonicalLabSpec(a).dump());
+    EXPECT_EQ(testKind(a), "biaxial");
+    EXPECT_EQ(canonicalLabSpec({{"test", "triaxial"}})["mode"], "3d");
+}
+
+TEST(LabSpec, BadSpecsAreRefusedNamingTheField) {
+    expectRefused({{"test", "shear_box"}}, "/test");
+    expectRefused({{"material", {{"E_MPa", 800}}}}, "/test");
+    expectRefused(json::array({1, 2}), "/");
+    expectRefused({{"test", "biaxial"}, {"materail", json::object()}}, "/materail");
+    expectRefused({{"test", "biaxial"}, {"material", {{"frction_deg", 30}}}},
+                  "/material/frction_deg");
+    expectRefused({{"test", "biaxial"}, {"material", {{"E_MPa", "800"}}}}, "/material/E_MPa");
+    expectRefused({{"test", "biaxial"}, {"material", {{"E_MPa", -5}}}}, "/material/E_MPa");
+    expectRefused({{"test", "biaxial"}, {"material", {{"poisson", 0.5}}}}, "/material/poisson");
+    expectRefused({{"test", "biaxial"}, {"material", {{"friction_deg", 90}}}},
+                  "/material/friction_deg");
+    expectRefused({{"test", "biaxial"}, {"material", {{"restitution_normal", 0}}}},
+                  "/material/restitution_normal");
+    expectRefused({{"test", "biaxial"}, {"confining_kPa", {100, -5}}}, "/confining_kPa/1");
+    expectRefused({{"test", "biaxial"}, {"confining_kPa", json::array()}}, "/confining_kPa");
+    expectRefused({{"test", "biaxial"}, {"axial_strain_max", 0}}, "/axial_strain_max");
+    expectRefused({{"test", "oedometer"}, {"stages_kPa", {1, 2, -4}}}, "/stages_kPa/2");
+    expectRefused({{"test", "oedometer"}, {"confining_kPa", {100}}}, "/confining_kPa");
+    expectRefused({{"test", "biaxial"}, {"mode", "3d"}}, "/mode");
+    expectRefused({{"test", "biaxial"}, {"sample", {{"porosity", 0.05}}}}, "/sample/porosity");
+    expectRefused({{"test", "triaxial"}, {"sample", {{"porosity", 0.16}}}}, "/sample/porosity");
+    expectRefused(
+        {{"test", "biaxial"},
+         {"sample", {{"grading", {{"diameters_mm", {1.0, 0.5}}, {"passing_percent", {50, 100}}}}}}},
+        "/sample/grading/diameters_mm");
+    expectRefused(
+        {{"test", "biaxial"},
+         {"sample", {{"grading", {{"diameters_mm", {0.5, 1.0}}, {"passing_percent", {50, 90}}}}}}},
+        "/sample/grading/passing_percent");
+    expectRefused({{"test", "biaxial"}, {"sample", {{"width_mm", 5}}}}, "/sample");
+    expectRefused({{"test", "biaxial"}, {"sample", {{"depth_mm", 5}}}}, "/sample/depth_mm");
+    expectRefused({{"test", "biaxial"}, {"sample", {{"seed", 1.5}}}}, "/sample/seed");
+    expectRefused({{"test", "biaxial"}, {"numerics", {{"contact_law", "jkr"}}}},
+                  "/numerics/contact_law");
+    expectRefused({{"test", "biaxial"}, {"numerics", {{"time_step_safety", 0}}}},
+                  "/numerics/time_step_safety");
+    expectRefused({{"test", "oedometer"}, {"unload_reload", {{"from_kPa", 100}, {"to_kPa", 200}}}},
+                  "/unload_reload/to_kPa");
+    expectRefused({{"test", "oedometer"}, {"unload_reload", {{"from_kPa", 100}, {"to_kPa", 10}}}},
+                  "/unload_reload/from_kPa");
+}
+
+std::string sourceFile(const std::string& path) {
+    std::ifstream in(std::string(GRAINCAL_SOURCE_DIR) + "/" + path);
+    EXPECT_TRUE(in) << path;
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+TEST(LabSpec, FieldsOfOtherTestsAndModesAreRefusedSayingWhereTheyBelong) {
+    try {
+        canonicalLabSpec({{"test", "oedometer"}, {"axial_strain_max", 0.1}});
+        ADD_FAILURE() << "accepted";
+    } catch (const SpecError& e) {
+        EXPECT_EQ(e.field(), "/axial_strain_max");
+        EXPECT_NE(std::string(e.what()).find("biaxial and triaxial"), std::string::npos)
+            << e.what();
+    }
+    expectRefused({{"test", "biaxial"}, {"gravity", nullptr}}, "/gravity");
+    // null is a value only where the table says so: the walls' friction (the grains').
+    EXPECT_TRUE(canonicalLabSpec({{"test", "biaxial"},
+                                  {"walls", {{"friction_deg", nullptr}}}})["walls"]["friction_deg"]
+                    .is_null());
+}
+
+TEST(LabSpec, NumbersAreStoredAsTheUserWroteThem) {
+    // The study's grading is declared in mm: no unit round trip adds noise to the default.
+    const json defaults = canonicalLabSpec({{"test", "biaxial"}});
+    EXPECT_EQ(defaults["sample"]["grading"]["diameters_mm"][1].dump(), "0.9");
+    EXPECT_EQ(defaults.dump().find("99999"), std::string::npos) << defaults.dump();
+    const json written = canonicalLabSpec(json::parse(
+        R"({"test": "biaxial", "sample": {"grading": {"diameters_mm": [0.3, 0.9, 1.1],
+            "passing_percent": [0.7, 33.3, 100]}}, "confining_kPa": [0.1, 12.3]})"));
+    EXPECT_EQ(written["sample"]["grading"]["diameters_mm"].dump(), "[0.3,0.9,1.1]");
+    EXPECT_EQ(written["sample"]["grading"]["passing_percent"].dump(), "[0.7,33.3,100.0]");
+    EXPECT_EQ(written["confining_kPa"].dump(), "[0.1,12.3]");
+}
+
+TEST(LabSpec, TheThreeDimensionalDefaultsAreTheTables) {
+    const json triaxial = canonicalLabSpec({{"test", "triaxial"}});
+    EXPECT_EQ(triaxial["sample"]["porosity"], 0.40);
+    EXPECT_EQ(triaxial["sample"]["width_mm"], 15.0);
+    EXPECT_EQ(triaxial["sample"]["depth_mm"], 15.0);
+    EXPECT_FALSE(triaxial["sample"].contains("thickness_mm"));
+    const json oedometer = canonicalLabSpec({{"test", "oedometer"}, {"mode", "3d"}});
+    EXPECT_EQ(oedometer["sample"]["porosity"], 0.40);
+    EXPECT_EQ(oedometer["stages_kPa"].size(), 16u);
+    EXPECT_EQ(oedometer["stages_kPa"].back(), 32768.0);
+}
+
+TEST(LabSpec, SamplesGetTheVerdictsTheyRecord) {
+    const json samples = json::parse(sourceFile("tests/lab/lab_spec_samples.json")).at("samples");
+    ASSERT_GT(samples.size(), 30u);
+    for (const auto& sample : samples) {
+        const json& refusedAt = sample.at("refused_at");
+        try {
+            const json canonical = canonicalLabSpec(sample.at("spec"));
+            EXPECT_TRUE(refusedAt.is_null()) << "accepted " << sample.at("spec").dump();
+            EXPECT_EQ(canonicalLabSpec(canonical).dump(), canonical.dump());
+        } catch (const SpecError& e) {
+            EXPECT_EQ(refusedAt, e.field()) << sample.at("spec").dump() << ": " << e.what();
+        }
+    }
+}
+
+/// The README's field listing, one row per field: {pointer: cells}.
+std::map<std::string, std::vector<std::string>> listingRows(const std::string& text) {
+    std::map<std::string, std::vector<std::string>> rows;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("| `", 0) != 0) continue;
+        std::vector<std::string> cells;
+        std::size_t from = 1;
+        for (auto bar = line.find(" |", from); bar != std::string::npos;
+             bar = line.find(" |", from)) {
+            std::string cellText = line.substr(from, bar - from);
+            cellText.erase(0, cellText.find_first_not_of(' '));
+            cells.push_back(cellText);
+            from = bar + 2;
+        }
+        rows[cells.at(0)] = cells;
+    }
+    return rows;
+}
+
+TEST(LabSpec, TheReadmeListsEveryFieldWithTheTablesDefaultAndRange) {
+    const std::string readme = sourceFile("README.md");
+    const auto begin = readme.find("<!-- lab-spec-fields:begin -->");
+    const auto end = readme.find("<!-- lab-spec-fields:end -->");
+    ASSERT_NE(begin, std::string::npos);
+    ASSERT_NE(end, std::string::npos);
+    const auto listed = listingRows(readme.substr(begin, end - begin));
+    const auto table = listingRows(labSpecMarkdown());
+    ASSERT_GT(table.size(), 40u);
+    const std::string fix =
+        "; the table (contract/src/lab_spec_table.cpp) is the reference: "
+        "`graincal schema --readme README.md` rewrites the listing";
+    for (const auto& [field, cells] : table) {
+        const auto it = listed.find(field);
+        if (it == listed.end()) {
+            ADD_FAILURE() << "the README does not list " << field << fix;
+            continue;
+        }
+        EXPECT_EQ(it->second.at(1), cells.at(1)) << field << ": unit" << fix;
+        EXPECT_EQ(it->second.at(2), cells.at(2)) << field << ": default" << fix;
+        EXPECT_EQ(it->second.at(3), cells.at(3)) << field << ": allowed range" << fix;
+        EXPECT_EQ(it->second.at(4), cells.at(4)) << field << ": tests and modes" << fix;
+    }
+    for (const auto& [field, cells] : listed)
+        EXPECT_TRUE(table.contains(field))
+            << "the README lists " << field << ", which the table does not have" << fix;
+}
+
+}  // namespace
+}  // namespace graincal::service

@@ -1,0 +1,48 @@
+// The calibration's laboratory starts from what the store already measured, but only from runs
+// the current engine and interpretation made: an older version's result is not evidence.
+
+#include <gtest/gtest.h>
+
+#include "graincal/calibration/report_measurements.hpp"
+#include "graincal/jobs/dem_laboratory.hpp"
+#include "graincal/store/store.hpp"
+#include "server_test_support.hpp"
+#include "synthetic_laboratory.hpp"
+
+namespace graincal::server::testing {
+namespace {
+
+using nlohmann::json;
+
+TEST(DemLaboratory, KnowsOnlyTheRunsOfTheCurrentEngineAndInterpretation) {
+    const TemporaryDirectory directory;
+    db::Store store(directory.path() / "graincal.sqlite");
+    const Laboratory laboratory = syntheticLaboratory(std::make_shared<SyntheticLabControl>());
+    RunBroker broker(store, laboratory, [] {});
+    const json base = laboratory.canonicalSpec({{"test", "biaxial"}, {"confining_kPa", {100}}});
+    auto storeRun = [&](double frictionDeg, const std::string& engineVersion,
+                        const std::string& interpretationVersion) {
+        optimizer::ParticleParameters particles = service::particleParametersOf(base);
+        particles.frictionDeg = frictionDeg;
+        const json spec =
+            laboratory.canonicalSpec(service::withParticleParameters(base, particles, 1, {100}));
+        const auto submission =
+            store.submitRun({spec.dump(), engineVersion, "biaxial", interpretationVersion});
+        store.claimNextRun();
+        db::RunOutcome outcome;
+        outcome.resultJson = laboratory.run(spec, {}).dump();
+        store.finishRun(submission.run.id, outcome);
+    };
+    storeRun(20, kSyntheticEngineVersion, kSyntheticInterpretationVersion);
+    storeRun(30, kSyntheticEngineVersion, "synthetic-interpretation-0");
+    storeRun(40, "synthetic-lab-0", kSyntheticInterpretationVersion);
+
+    DemLaboratory dem(broker, base);
+    const auto known = dem.known();
+    ASSERT_EQ(known.size(), 1u);
+    EXPECT_EQ(known[0].request.parameters.frictionDeg, 20);
+    EXPECT_TRUE(known[0].response.ok) << known[0].response.reason;
+}
+
+}  // namespace
+}  // namespace graincal::server::testing

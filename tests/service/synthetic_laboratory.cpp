@@ -1,0 +1,97 @@
+#include "synthetic_laboratory.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "graincal/calibration/report_measurements.hpp"
+#include "graincal/contract/result_fields.hpp"
+#include "graincal/lab/runner.hpp"
+
+namespace graincal::server::testing {
+namespace {
+
+using nlohmann::json;
+
+double residualFrictionDeg(const optimizer::ParticleParameters& p) {
+    return 5.00 + 270.4 * p.frictionDeg / (91.5 + 21.41 * p.frictionDeg);
+}
+
+json stage(const optimizer::ParticleParameters& particles, double confiningKPa) {
+    const double secant = syntheticSecantModulusPa(particles, confiningKPa * 1e3);
+    using namespace service::result;
+    return {
+        {kConfiningKPa, confiningKPa},
+        {kStatus, "ok"},
+        {kReason, ""},
+        {kIsotropic, {{kPorosity, 0.16}}},
+        {kPeak, {{kFrictionAngleDeg, syntheticPeakFrictionDeg(particles)}}},
+        {kResidual, {{kFrictionAngleDeg, residualFrictionDeg(particles)}}},
+        {kElasticity, {{kYoungModulusMPa, 1.8 * secant / 1e6}, {kYoungModulus50MPa, secant / 1e6}}},
+        {kPoissonRatio, syntheticPoissonRatio(particles)},
+        // The model has one friction and one ν: every definition reads them.
+        {kDefinitions,
+         {{kFrictionDeg,
+           {{kMeasuredPeak, syntheticPeakFrictionDeg(particles)},
+            {"fitted_peak", syntheticPeakFrictionDeg(particles)},
+            {kResidual, residualFrictionDeg(particles)}}},
+          {kPoisson,
+           {{"initial", syntheticPoissonRatio(particles)},
+            {kSecant50, syntheticPoissonRatio(particles)},
+            {kUnloadReload, syntheticPoissonRatio(particles)}}},
+          {kModulusMPa,
+           {{"initial", 1.8 * secant / 1e6}, {kE50, secant / 1e6}, {kEur, 3 * secant / 1e6}}}}}};
+}
+
+// Lasts `milliseconds`, reporting progress; false when cancelled on the way.
+bool last(int milliseconds, const service::LabHooks& hooks) {
+    constexpr int kStepMs = 5;
+    for (int elapsed = 0; elapsed < milliseconds; elapsed += kStepMs) {
+        if (hooks.cancelled && hooks.cancelled()) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(kStepMs));
+        if (hooks.progress)
+            hooks.progress({.phase = "shear", .percent = 100.0 * elapsed / milliseconds});
+    }
+    return true;
+}
+
+json runSpec(const json& spec, const service::LabHooks& hooks, int milliseconds) {
+    if (!last(milliseconds, hooks)) return {{"status", "failed"}, {"reason", "cancelled"}};
+    const optimizer::ParticleParameters particles = service::particleParametersOf(spec);
+    json stages = json::array();
+    for (const json& confining : spec.at("confining_kPa"))
+        stages.push_back(stage(particles, confining.get<double>()));
+    return {{"status", "ok"}, {"spec", spec}, {"stages", std::move(stages)}};
+}
+
+}  // namespace
+
+double syntheticPeakFrictionDeg(const optimizer::ParticleParameters& p) {
+    return 4.97 + 17.49 * p.frictionDeg / (10.756 + 0.37 * p.frictionDeg) +
+           14.0 * (1.0 - std::exp(-p.rollingResistance / 0.08));
+}
+
+double syntheticSecantModulusPa(const optimizer::ParticleParameters& p, double confiningPa) {
+    return 0.68 * std::pow(p.youngModulusPa, 2.0 / 3.0) * std::cbrt(confiningPa) *
+           (0.2 + 0.8 * p.frictionDeg / (15.0 + p.frictionDeg));
+}
+
+double syntheticPoissonRatio(const optimizer::ParticleParameters& p) {
+    return 0.42 - 0.18 * p.frictionDeg / (20.0 + p.frictionDeg) + 0.1 * (p.poissonRatio - 0.25);
+}
+
+Laboratory syntheticLaboratory(std::shared_ptr<SyntheticLabControl> control) {
+    return {
+        .canonicalSpec = service::canonicalLabSpec,
+        .testKind = service::testKind,
+        .engineVersion = kSyntheticEngineVersion,
+        .interpretationVersion = kSyntheticInterpretationVersion,
+        .run =
+            [control](const json& spec, const service::LabHooks& hooks) {
+                ++control->runs;
+                return runSpec(spec, hooks, control->runMilliseconds);
+            },
+    };
+}
+
+}  // namespace graincal::server::testing
