@@ -47,6 +47,7 @@ if(GRAINCAL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)
+include(cmake/GraincalLibrary.cmake)
 
 enable_testing()
 

@@ -2,14 +2,12 @@
 # print figures and assert nothing; the suite never runs them.
 find_package(CLI11 REQUIRED)
 
-add_library(graincal_bench STATIC
+graincal_stage_library(graincal_bench
+  SOURCES
   src/bench_command.cpp
   src/quasi_static_bench.cpp
   src/recovery_bench.cpp
   src/scatter_bench.cpp
   src/scheduling_bench.cpp
+  PUBLIC graincal_jobs graincal_lab graincal_calibration graincal_store CLI11::CLI11
 )
-target_include_directories(graincal_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_bench PUBLIC graincal_jobs graincal_lab graincal_calibration
-                                            graincal_store CLI11::CLI11)

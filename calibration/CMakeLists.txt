@@ -5,7 +5,8 @@ find_package(NLopt REQUIRED)
 # Boost.Math (header-only): the normal and Student's t distributions of the calibration's verdicts.
 find_package(Boost REQUIRED)
 
-add_library(graincal_calibration STATIC
+graincal_stage_library(graincal_calibration
+  SOURCES
   src/calibration.cpp
   src/candidates.cpp
   src/correlations.cpp
@@ -28,10 +29,6 @@ add_library(graincal_calibration STATIC
   src/validation.cpp
   src/verdict.cpp
   src/verification.cpp
-)
-target_include_directories(graincal_calibration
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_calibration
   PUBLIC graincal_interpretation graincal_contract graincal_lab Eigen3::Eigen NLopt::nlopt
-  PRIVATE Boost::headers)
+  PRIVATE Boost::headers
+)

@@ -10,14 +10,13 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json GRAINCAL_OPENAPI_DOCUMENT)
 configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
                @ONLY)
 
-add_library(graincal_contract STATIC
+graincal_stage_library(graincal_contract
+  SOURCES
   src/field_table.cpp
   src/fields.cpp
   src/lab_spec_table.cpp
   src/result_fields.cpp
   src/schema.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
+  PUBLIC graincal_engine nlohmann_json::nlohmann_json
 )
-target_include_directories(graincal_contract PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_contract PUBLIC graincal_engine nlohmann_json::nlohmann_json)

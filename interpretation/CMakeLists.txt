@@ -3,7 +3,8 @@
 # conversions), fitted to curves. Pure numerics: no engine, lab, store or service.
 find_package(NLopt REQUIRED)
 
-add_library(graincal_interpretation STATIC
+graincal_stage_library(graincal_interpretation
+  SOURCES
   src/argument_checks.cpp
   src/compression_indices.cpp
   src/curve_extrema.cpp
@@ -26,8 +27,5 @@ add_library(graincal_interpretation STATIC
   src/unload_reload.cpp
   src/volumetric_fit.cpp
   src/volumetric_model.cpp
+  PUBLIC Eigen3::Eigen NLopt::nlopt
 )
-target_include_directories(graincal_interpretation
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_interpretation PUBLIC Eigen3::Eigen NLopt::nlopt)

@@ -1,7 +1,8 @@
 # The virtual laboratory: gradings, packings, samples, the oedometer and the biaxial/triaxial
 # tests on the engine; a lab spec (contract) read into them and run, packings kept in the store,
 # the curves interpreted into the lab report, and the outputs (CSV, VTK).
-add_library(graincal_lab STATIC
+graincal_stage_library(graincal_lab
+  SOURCES
   src/conditions.cpp
   src/grading.cpp
   src/lab_spec.cpp
@@ -16,9 +17,5 @@ add_library(graincal_lab STATIC
   src/shear_test.cpp
   src/stored_packings.cpp
   src/unload_reload_loop.cpp
+  PUBLIC graincal_engine graincal_contract graincal_interpretation graincal_store nlohmann_json::nlohmann_json Threads::Threads
 )
-target_include_directories(graincal_lab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_lab
-  PUBLIC graincal_engine graincal_contract graincal_interpretation graincal_store
-         nlohmann_json::nlohmann_json Threads::Threads)

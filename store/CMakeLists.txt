@@ -2,7 +2,8 @@
 # what it stores arrives as JSON text.
 find_package(SQLite3 REQUIRED)
 
-add_library(graincal_store STATIC
+graincal_stage_library(graincal_store
+  SOURCES
   src/calibrations.cpp
   src/connection_pool.cpp
   src/curve_encoding.cpp
@@ -18,9 +19,6 @@ add_library(graincal_store STATIC
   src/store.cpp
   src/stored_correlations.cpp
   src/sweeps.cpp
-)
-target_include_directories(graincal_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_store
+  PUBLIC Threads::Threads
   PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json
-  PUBLIC Threads::Threads)
+)

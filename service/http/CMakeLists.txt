@@ -5,7 +5,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(CLI11 REQUIRED)
 
-add_library(graincal_http STATIC
+graincal_stage_library(graincal_http
+  SOURCES
   src/access_control.cpp
   src/calibrations_api.cpp
   src/correlations_api.cpp
@@ -25,10 +26,6 @@ add_library(graincal_http STATIC
   src/sweep_measurements_api.cpp
   src/sweeps_api.cpp
   src/system_api.cpp
+  PUBLIC graincal_jobs graincal_export graincal_contract graincal_store nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE PkgConfig::CPP_HTTPLIB CLI11::CLI11
 )
-target_include_directories(graincal_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_http
-  PUBLIC graincal_jobs graincal_export graincal_contract graincal_store
-         nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE PkgConfig::CPP_HTTPLIB CLI11::CLI11)

@@ -1,6 +1,7 @@
 # Jobs: the laboratories runs go to (the DEM one, the service's), the worker pool and run broker,
 # sweeps and calibrations as studies, and the same over MPI ranks.
-add_library(graincal_jobs STATIC
+graincal_stage_library(graincal_jobs
+  SOURCES
   src/calibration_candidates_json.cpp
   src/cluster.cpp
   src/dem_laboratory.cpp
@@ -11,12 +12,8 @@ add_library(graincal_jobs STATIC
   src/studies.cpp
   src/study_queue.cpp
   src/worker_pool.cpp
+  PUBLIC graincal_calibration graincal_lab graincal_store nlohmann_json::nlohmann_json Threads::Threads
 )
-target_include_directories(graincal_jobs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graincal_jobs
-  PUBLIC graincal_calibration graincal_lab graincal_store nlohmann_json::nlohmann_json
-         Threads::Threads)
 if(GRAINCAL_MPI)
   target_sources(graincal_jobs PRIVATE src/mpi_session.cpp src/rank_coordinator.cpp
                                        src/rank_worker.cpp)
