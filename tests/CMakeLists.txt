@@ -8,3 +8,8 @@ foreach(suite engine store interpretation contract lab calibration service studi
     add_subdirectory(${suite})
   endif()
 endforeach()
+
+# The folders' arrows, checked on the sources as they are.
+add_test(NAME layering.IncludesPointDownThePipeline
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
