@@ -1,4 +1,9 @@
 #pragma once
+// Folder map — engine/, the DEM core and the bottom of the pipeline: particles, materials, the
+// contact laws (contact_laws/), the Verlet cell list, walls and their stress servo, the
+// integrator and its diagnostics. It includes nothing of graincal's other folders (Eigen and the
+// standard library only); lab/ builds the virtual tests on it. This header is its entry point.
+//
 // A DEM simulation of spheres and axis-aligned walls, in plane strain (D = 2) or 3D (D = 3).
 //
 // One step (leapfrog / velocity Verlet in kick–drift form, as Yade's NewtonIntegrator):

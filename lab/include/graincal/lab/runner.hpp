@@ -1,4 +1,10 @@
 #pragma once
+// Folder map — lab/, the virtual laboratory: gradings, packings, samples, the oedometer and the
+// biaxial/triaxial tests (on engine/), the lab spec (declared in contract/) read into them, the
+// runner below, the lab report (curves interpreted with interpretation/) and the CSV/VTK outputs.
+// It may include engine/, contract/, interpretation/ and store/ (packings are cached there);
+// calibration/ and service/ use it through this header.
+//
 // The laboratory as the service sees it: a lab spec in JSON (the public contract, in the field's
 // units: kPa, MPa, mm, degrees) is validated and made canonical, then run. Everything the HTTP
 // API, the job queue, the command line and the calibration need from the lab goes through here.

@@ -1,4 +1,8 @@
 #pragma once
+// Folder map — store/, the SQLite store: schema, migrations, typed queries, the run cache and the
+// job records. It includes no other graincal folder (what it keeps arrives as JSON text and
+// hashes), so lab/, calibration/ and service/ can all use it. This header is all of its API.
+//
 // The graincal store: every packing, run, sweep, fitted correlation and calibration lives in one
 // SQLite file, so a virtual laboratory test that costs minutes is computed once and afterwards
 // answered from the cache.

@@ -1,4 +1,7 @@
 #pragma once
+// Folder map — service/export/, the calibrated material written for other DEM codes. It may
+// include calibration/, lab/ and below; service/http/ serves it.
+//
 // A calibrated material, written for the DEM code the user runs: a graincal lab spec (the
 // calibration's test at its reference stress with the particle parameters found), a Yade
 // script fragment (FrictMat for the grains and the walls, Hertz–Mindlin engine lines with the

@@ -1,4 +1,8 @@
 #pragma once
+// Folder map — service/http/, the HTTP service: router, the API's handlers (*_api.cpp), the page's
+// static files and `graincal serve`. It may include service/jobs/, service/export/, contract/ (the
+// OpenAPI document) and below; only app/ includes it.
+//
 // The graincal HTTP service: a JSON API over the store, a bounded pool of workers that run the
 // laboratory on queued runs, as many study threads that follow sweeps and calibrations, and the
 // web page's static files. One Server owns one database file; it is the only process expected

@@ -1,4 +1,8 @@
 #pragma once
+// Folder map — service/jobs/, the work the service does: the run backends (laboratory.hpp), the
+// worker pool and run broker, these studies, and the same over MPI ranks (cluster.hpp). It may
+// include calibration/, lab/, store/ and below; service/http/ and the command line drive it.
+//
 // Sweeps and calibrations: studies made of many DEM runs, all going through the store's queue
 // (RunBroker), so their runs are cached, visible in /api/runs and shared with every later study.
 // The command line (graincal sweep / calibrate) and the HTTP API (POST /api/sweeps,
