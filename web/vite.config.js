@@ -1,6 +1,6 @@
 // Builds the page into dist/, which `graincal serve --web web/dist` serves at /. In development
 // (`npm run dev`) the API is proxied to a server on 127.0.0.1:8080. The form reads the lab spec's
-// fields from ../service/server/openapi.json, so the repository root is served too.
+// fields from ../contract/openapi.json, so the repository root is served too.
 import { defineConfig } from "vite";
 
 export default defineConfig({

@@ -12,7 +12,7 @@
 // A plot "carries data" when its uPlot data hold the points and its canvas has pixels in the
 // colour of the first series, which axes and grid never use: an axes-only plot has none.
 //
-// Needs: the graincal binary (GRAINCAL_BIN, default build/service/graincal), the page built
+// Needs: the graincal binary (GRAINCAL_BIN, default build/app/graincal), the page built
 // (npm run build in web/), Debian's chromium (CHROMIUM, default /usr/bin/chromium) and
 // playwright-core from web/node_modules. GRAINCAL_E2E_SCREENSHOTS=<dir> saves a screenshot of
 // each page (scripts/screenshots.sh writes docs/screenshots/ that way).
@@ -32,7 +32,7 @@ const repoRoot = path.resolve(
 );
 const graincal = path.resolve(
   repoRoot,
-  process.env.GRAINCAL_BIN ?? "build/service/graincal",
+  process.env.GRAINCAL_BIN ?? "build/app/graincal",
 );
 const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 const webDist = path.join(repoRoot, "web/dist");

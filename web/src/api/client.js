@@ -1,4 +1,4 @@
-// The graincal HTTP API (service/server/openapi.json), same origin as the page. Every error
+// The graincal HTTP API (contract/openapi.json), same origin as the page. Every error
 // answer is {error, field?}; it comes back as an ApiError carrying both.
 
 const TOKEN_KEY = "graincal.token";

@@ -6,7 +6,7 @@
 // declares the calibration request the same way, and this module is the one place that will
 // read that instead.
 
-import { components } from "../../../service/server/openapi.json";
+import { components } from "../../../contract/openapi.json";
 import { fieldSchema } from "../spec/labSpecSchema.js";
 
 // The targets as the OpenAPI document declares them: a definition the server takes is offered,

@@ -3,7 +3,7 @@
 // the server's tests. Which fields a test has in which mode, their defaults, bounds and choices
 // are read from here, at build time, so the page keeps no copy of its own to drift.
 
-import { components } from "../../../service/server/openapi.json";
+import { components } from "../../../contract/openapi.json";
 
 const schemas = components.schemas;
 
