@@ -3,18 +3,18 @@
 
 import "./styles.css";
 import { getHealth } from "./api/client.js";
-import { createCalibratePage } from "./calibration/calibratePage.js";
-import { createCalibrationForm } from "./calibration/calibrationForm.js";
-import { createCalibrationPage } from "./calibration/calibrationPage.js";
-import { calibrationValuesFromRequest } from "./calibration/requestBuilder.js";
-import { createRunForm } from "./form/runForm.js";
-import { createHistoryPage } from "./history/historyPage.js";
+import { createCalibratePage } from "./pages/calibrate/calibrateHome.js";
+import { createCalibrationForm } from "./pages/calibrate/calibrationForm.js";
+import { createCalibrationPage } from "./pages/calibrate/calibrationDetail.js";
+import { calibrationValuesFromRequest } from "./pages/calibrate/calibrationRequest.js";
+import { createRunForm } from "./pages/runs/runForm.js";
+import { createHistoryPage } from "./pages/history/historyPage.js";
 import { calibrationUrl, parseRoute, runUrl, sectionOf } from "./routes.js";
-import { createRunPage } from "./run/runPage.js";
-import { createRunsList } from "./runs/runsList.js";
-import { formValuesFromSpec } from "./spec/specBuilder.js";
-import { createSweepPage } from "./sweeps/sweepPage.js";
-import { createSweepsPage } from "./sweeps/sweepsPage.js";
+import { createRunPage } from "./pages/runs/runDetail.js";
+import { createRunsList } from "./lists/runsList.js";
+import { formValuesFromSpec } from "./pages/runs/runSpec.js";
+import { createSweepPage } from "./pages/sweeps/sweepDetail.js";
+import { createSweepsPage } from "./pages/sweeps/sweepsHome.js";
 import { h } from "./ui/dom.js";
 
 const view = document.getElementById("view");

@@ -1,18 +1,22 @@
 import { describe, expect, it } from "vitest";
-import { SMOOTH_SPHERE_FRICTION_LIMIT_DEG } from "../src/calibration/calibrationFields.js";
+import { generatedSchemas as schemas } from "./generatedContract.js";
+import { SMOOTH_SPHERE_FRICTION_LIMIT_DEG } from "../src/pages/calibrate/calibrationFields.js";
 import {
   buildCalibrationRequest,
   calibrationValuesFromRequest,
   defaultCalibrationValues,
   needsRollingResistance,
   withCalibrationTest,
-} from "../src/calibration/requestBuilder.js";
+} from "../src/pages/calibrate/calibrationRequest.js";
 
 const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
 
 describe("the calibration request builder", () => {
   it("sends the README's example request from the defaults", () => {
-    const { request, errors } = buildCalibrationRequest(defaultCalibrationValues());
+    const { request, errors } = buildCalibrationRequest(
+      defaultCalibrationValues("biaxial", schemas),
+      schemas,
+    );
     expect(errors).toEqual([]);
     expect(request.targets).toEqual({
       friction_deg: 32,
@@ -39,11 +43,11 @@ describe("the calibration request builder", () => {
   });
 
   it("leaves out the targets left blank and refuses a request with none", () => {
-    const values = edited(defaultCalibrationValues(), {
+    const values = edited(defaultCalibrationValues("biaxial", schemas), {
       "/targets/E_MPa": "",
       "/targets/poisson": " ",
     });
-    const { request } = buildCalibrationRequest(values);
+    const { request } = buildCalibrationRequest(values, schemas);
     expect(Object.keys(request.targets).sort()).toEqual([
       "E_definition",
       "friction_definition",
@@ -52,21 +56,21 @@ describe("the calibration request builder", () => {
       "reference_confining_kPa",
     ]);
     const none = edited(values, { "/targets/friction_deg": "" });
-    expect(buildCalibrationRequest(none).errors).toContainEqual({
+    expect(buildCalibrationRequest(none, schemas).errors).toContainEqual({
       pointer: "/targets",
       message: "give at least one target",
     });
   });
 
   it("reads decimal commas, one value for fixed bounds, and names a bad entry", () => {
-    const values = edited(defaultCalibrationValues(), {
+    const values = edited(defaultCalibrationValues("biaxial", schemas), {
       "/targets/poisson": "0,28",
       "/bounds/rolling_resistance": "0; 0,3",
       "/bounds/poisson": "0.2",
       "/bounds/E_MPa": "100, abc",
       "/budget/replicates": "2.5",
     });
-    const { request, errors } = buildCalibrationRequest(values);
+    const { request, errors } = buildCalibrationRequest(values, schemas);
     expect(request.targets.poisson).toBe(0.28);
     expect(request.bounds.rolling_resistance).toEqual([0, 0.3]);
     expect(request.bounds.poisson).toEqual([0.2, 0.2]);
@@ -77,9 +81,11 @@ describe("the calibration request builder", () => {
   });
 
   it("follows the 3D sample defaults for a triaxial test unless they were edited", () => {
-    const values = edited(defaultCalibrationValues(), { "/sample/height_mm": "80" });
-    const triaxial = withCalibrationTest(values, "triaxial");
-    const { request } = buildCalibrationRequest(triaxial);
+    const values = edited(defaultCalibrationValues("biaxial", schemas), {
+      "/sample/height_mm": "80",
+    });
+    const triaxial = withCalibrationTest(values, "triaxial", schemas);
+    const { request } = buildCalibrationRequest(triaxial, schemas);
     expect(request.test).toBe("triaxial");
     expect(request.sample).toMatchObject({
       width_mm: 15,
@@ -103,7 +109,7 @@ describe("the calibration request builder", () => {
         grading: { diameters_mm: [1, 2], passing_percent: [40, 100], kind: "continuous" },
       },
     };
-    const values = calibrationValuesFromRequest(stored);
+    const values = calibrationValuesFromRequest(stored, schemas);
     expect(values.fields["/targets/friction_deg"]).toBe("");
     expect(values.fields["/targets/E_definition"]).toBe("initial");
     expect(values.fields["/bounds/E_MPa"]).toBe("100, 10000");
@@ -111,7 +117,7 @@ describe("the calibration request builder", () => {
       ["1", "40"],
       ["2", "100"],
     ]);
-    const again = buildCalibrationRequest(values).request;
+    const again = buildCalibrationRequest(values, schemas).request;
     // What was stored, and the declared definitions it left to their defaults.
     expect(again.targets).toEqual({
       ...stored.targets,
@@ -124,10 +130,12 @@ describe("the calibration request builder", () => {
 
   it("says when a friction target needs rolling resistance", () => {
     const limit = SMOOTH_SPHERE_FRICTION_LIMIT_DEG;
-    const steep = edited(defaultCalibrationValues(), { "/targets/friction_deg": "45" });
+    const steep = edited(defaultCalibrationValues("biaxial", schemas), {
+      "/targets/friction_deg": "45",
+    });
     expect(needsRollingResistance(steep, limit)).toBe(true);
     const opened = edited(steep, { "/bounds/rolling_resistance": "0, 0.3" });
     expect(needsRollingResistance(opened, limit)).toBe(false);
-    expect(needsRollingResistance(defaultCalibrationValues(), limit)).toBe(false);
+    expect(needsRollingResistance(defaultCalibrationValues("biaxial", schemas), limit)).toBe(false);
   });
 });

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { declaredChoices } from "../src/calibration/calibrationFields.js";
+import { SCHEMAS } from "../src/contract/openapi.js";
+import { calibrationFieldsFor } from "../src/pages/calibrate/calibrationFields.js";
 import {
   modulusName,
   parameterRows,
@@ -7,7 +8,7 @@ import {
   sensitivityTable,
   settlingAdvice,
   verdictOf,
-} from "../src/calibration/answerTargets.js";
+} from "../src/pages/calibrate/answerTargets.js";
 
 // The uncertainty and verdict fields an answer may carry (intervals of the plausible region, its
 // most probable point, sensitivities, per-target verdicts): the view shows them when present.
@@ -101,16 +102,30 @@ describe("an answer's uncertainty", () => {
 
 describe("the target definitions", () => {
   it("offers a definition only where the server declares it, with its choices", () => {
-    const declared = {
-      friction_definition: { type: "string", enum: ["measured_peak", "fitted_peak", "residual"] },
-      E_definition: { type: "string", enum: ["E50", "initial", "E_ur"] },
+    const targets = SCHEMAS.CalibrationRequest.properties.targets;
+    const { poisson_definition: _left, ...declared } = targets.properties;
+    const schemas = {
+      ...SCHEMAS,
+      CalibrationRequest: {
+        ...SCHEMAS.CalibrationRequest,
+        properties: {
+          ...SCHEMAS.CalibrationRequest.properties,
+          targets: { ...targets, properties: declared },
+        },
+      },
     };
-    expect(declaredChoices("friction_definition", declared)).toEqual([
+    const fields = calibrationFieldsFor("biaxial", schemas);
+    const friction = fields.find((field) => field.pointer === "/targets/friction_definition");
+    expect(friction.choices.map(([value]) => value)).toEqual([
       "measured_peak",
       "fitted_peak",
       "residual",
     ]);
-    expect(declaredChoices("poisson_definition", declared)).toBeNull();
+    expect(friction.start).toBe("fitted_peak");
+    expect(fields.some((field) => field.pointer === "/targets/poisson_definition")).toBe(false);
+    expect(
+      calibrationFieldsFor("biaxial").some((f) => f.pointer.endsWith("poisson_definition")),
+    ).toBe(true);
   });
 
   it("reads each replicate under the request's definition", () => {

@@ -4,8 +4,8 @@ import {
   defaultFormValues,
   formValuesFromSpec,
   withTest,
-} from "../src/spec/specBuilder.js";
-import { STUDY_OEDOMETER_STAGES_KPA } from "../src/spec/specFields.js";
+} from "../src/pages/runs/runSpec.js";
+import { STUDY_OEDOMETER_STAGES_KPA } from "../src/contract/labSpec.js";
 
 const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
 
@@ -31,6 +31,8 @@ describe("the spec builder", () => {
         height_mm: 100,
         porosity: 0.16,
         seed: 1,
+        // null is the declared default: the grains' friction.
+        generation_friction_deg: null,
         generation_stress_kPa: 1,
         grading: {
           diameters_mm: [0.6, 0.9, 1.2, 1.5, 1.8, 2.1, 2.4],

@@ -2,16 +2,15 @@
 // (or says it leaves it to the server's default), has no field the server does not, and starts
 // every field at the server's default.
 import { describe, expect, it } from "vitest";
-import { defaultFormValues, formValuesFromSpec } from "../src/spec/specBuilder.js";
-import { fieldSchema, leafPointers, modesOf } from "../src/spec/labSpecSchema.js";
+import { defaultFormValues, formValuesFromSpec } from "../src/pages/runs/runSpec.js";
 import {
   GRADING_DIAMETER_POINTER,
   GRADING_PASSING_POINTER,
-  LEFT_TO_THE_SERVER,
-  SPEC_FIELDS,
-  choicesOf,
-  fieldApplies,
-} from "../src/spec/specFields.js";
+  fieldSchema,
+  leafPointers,
+  modesOf,
+} from "../src/contract/labSpec.js";
+import { LEFT_TO_THE_SERVER, SPEC_FIELDS, runFieldsFor } from "../src/pages/runs/runFields.js";
 
 const pageTests = Object.keys(SPEC_FIELDS.find((field) => field.pointer === "/test").labels);
 const offered = new Set([
@@ -53,8 +52,8 @@ describe("the form's fields", () => {
   it.each(variants)("start at the server's defaults in a %s test in %s", (test, mode) => {
     const values =
       mode === modesOf(test)[0] ? defaultFormValues(test) : formValuesFromSpec({ test, mode });
-    for (const field of SPEC_FIELDS) {
-      if (!fieldApplies(field, test, mode) || field.enabledBy || field.kind === "toggle") continue;
+    for (const field of runFieldsFor(test, mode)) {
+      if (field.enabledBy || field.kind === "toggle") continue;
       if (field.pointer === "/test" || field.pointer === "/mode") continue;
       const expected = fieldSchema(field.pointer, test, mode).default;
       const text = values.fields[field.pointer];
@@ -66,11 +65,23 @@ describe("the form's fields", () => {
   });
 
   it("offer the server's choices, labelled", () => {
-    const law = SPEC_FIELDS.find((field) => field.pointer === "/numerics/contact_law");
-    expect(choicesOf(law, "biaxial", "plane_strain")).toEqual([
+    const fields = runFieldsFor("biaxial", "plane_strain");
+    const law = fields.find((field) => field.pointer === "/numerics/contact_law");
+    expect(law.choices).toEqual([
       ["hertz_mindlin", "Hertz–Mindlin"],
       ["linear_spring_dashpot", "Linear spring–dashpot"],
     ]);
     expect(fieldSchema("/sample/porosity", "triaxial", "3d").default).toBe(0.4);
+    const test = fields.find((field) => field.pointer === "/test");
+    expect(test.choices.map(([value]) => value)).toEqual(["biaxial", "triaxial", "oedometer"]);
+  });
+
+  it("show the declared unit as people write it, and a reading aid only where none is declared", () => {
+    const fields = runFieldsFor("biaxial", "plane_strain");
+    const unitOf = (pointer) => fields.find((field) => field.pointer === pointer).unit;
+    expect(unitOf("/material/friction_deg")).toBe("°");
+    expect(unitOf("/material/density_kg_m3")).toBe("kg/m³");
+    expect(unitOf("/confining_kPa")).toBe("kPa");
+    expect(unitOf("/walls/stiffness_factor")).toBe("× Eₚ");
   });
 });

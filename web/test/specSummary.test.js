@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { summariseSpec } from "../src/spec/specSummary.js";
+import { summariseSpec } from "../src/lists/specSummary.js";
 import { biaxialResult } from "./fixtures.js";
 
 describe("a run's one-line summary", () => {

@@ -1,15 +1,22 @@
 import { describe, expect, it } from "vitest";
-import { verificationSeries } from "../src/calibration/verificationSeries.js";
-import { filterCalibrations } from "../src/history/historyPage.js";
-import { linearTicks, logTicks, scale } from "../src/plots/scales.js";
+import { verificationSeries } from "../src/pages/calibrate/verificationSeries.js";
+import { filterCalibrations } from "../src/pages/history/historyPage.js";
+import { linearTicks, logTicks, scale } from "../src/charts/scales.js";
 import {
   ATMOSPHERIC_KPA,
   correlationPlot,
   frictionNamed,
   rangeText,
-} from "../src/sweeps/correlationCurves.js";
-import { buildSweepRequest, defaultSweepValues } from "../src/sweeps/sweepRequest.js";
+} from "../src/pages/sweeps/correlationCurves.js";
+import {
+  buildSweepRequest,
+  defaultSweepValues,
+  withSweepEdit,
+} from "../src/pages/sweeps/sweepFields.js";
+
+const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
 import { biaxialResult } from "./fixtures.js";
+import { generatedSchemas as schemas } from "./generatedContract.js";
 
 // The study's peak friction law (SPEC §3) as a fitted correlation, and four sweep points on it.
 const study = (phi) => 4.97 + (47.27 * phi) / (29.07 + phi);
@@ -86,7 +93,7 @@ describe("a correlation over its data", () => {
 
 describe("the sweep request", () => {
   it("sends a grid by default and counts its runs", () => {
-    const { request, errors, runs } = buildSweepRequest(defaultSweepValues());
+    const { request, errors, runs } = buildSweepRequest(defaultSweepValues(schemas), schemas);
     expect(errors).toEqual([]);
     expect(request.design).toEqual({
       kind: "grid",
@@ -99,8 +106,11 @@ describe("the sweep request", () => {
   });
 
   it("sends a Latin hypercube with its bounds, points and seed", () => {
-    const values = { ...defaultSweepValues(), "any:/design/kind": "lhs", "lhs:/design/runs": "5" };
-    const { request, runs } = buildSweepRequest(values);
+    const values = edited(defaultSweepValues(schemas), {
+      "/design/kind": "lhs",
+      "lhs:/design/runs": "5",
+    });
+    const { request, runs } = buildSweepRequest(values, schemas);
     expect(request.design).toEqual({
       kind: "lhs",
       friction_deg: [5, 60],
@@ -113,14 +123,32 @@ describe("the sweep request", () => {
   });
 
   it("refuses a bound that is not a pair", () => {
-    const values = {
-      ...defaultSweepValues(),
-      "any:/design/kind": "lhs",
-      "lhs:/design/E_MPa": "200",
-    };
-    expect(buildSweepRequest(values).errors).toEqual([
-      { pointer: "/design/E_MPa", message: "needs two values: lower, upper" },
+    const values = edited(defaultSweepValues(schemas), {
+      "/design/kind": "lhs",
+      "lhs:/design/E_MPa": "200, 300, 400",
+    });
+    expect(buildSweepRequest(values, schemas).errors).toEqual([
+      { pointer: "/design/E_MPa", message: "needs two values: lower, upper (or one to fix it)" },
     ]);
+  });
+
+  it("keeps what was typed for the grid while the hypercube is shown, and sends only the design shown", () => {
+    const grid = edited(defaultSweepValues(schemas), { "grid:/design/friction_deg": "12, 24" });
+    const lhs = withSweepEdit(grid, "/design/kind", "lhs", schemas);
+    expect(buildSweepRequest(lhs, schemas).request.design).toHaveProperty("seed", 7);
+    expect(buildSweepRequest(lhs, schemas).request.design.friction_deg).toEqual([5, 60]);
+    const back = withSweepEdit(lhs, "/design/kind", "grid", schemas);
+    const { request } = buildSweepRequest(back, schemas);
+    expect(request.design.friction_deg).toEqual([12, 24]);
+    expect(request.design).not.toHaveProperty("runs");
+  });
+
+  it("starts from the sample the contract declares, and blank where today's document has none", () => {
+    const today = buildSweepRequest(defaultSweepValues()).request;
+    expect(today.design.kind).toBe("grid");
+    expect(today.design).not.toHaveProperty("friction_deg");
+    const generated = buildSweepRequest(defaultSweepValues(schemas), schemas).request;
+    expect(generated.sample).toEqual({ width_mm: 20, height_mm: 40, porosity: 0.18 });
   });
 });
 

@@ -1,0 +1,29 @@
+// A calibration request in one line: "φ_peak 32 ± 1°, E50 20 MPa ± 10 %, ν 0.3 ± 0.05 at
+// σ_c = 100 kPa (biaxial)".
+
+import { formatCompact } from "../ui/format.js";
+import { modulusName } from "../pages/calibrate/answerTargets.js";
+
+export function summariseTargets(request) {
+  const t = request?.targets ?? {};
+  const tol = request?.tolerances ?? {};
+  const parts = [];
+  if (Number.isFinite(t.friction_deg))
+    parts.push(
+      `φ_peak ${formatCompact(t.friction_deg)} ± ${formatCompact(tol.friction_deg ?? 1)}°`,
+    );
+  if (Number.isFinite(t.residual_friction_deg))
+    parts.push(
+      `φ_res ${formatCompact(t.residual_friction_deg)} ± ${formatCompact(tol.friction_deg ?? 1)}°`,
+    );
+  if (Number.isFinite(t.E_MPa)) {
+    const name = modulusName(request);
+    parts.push(
+      `${name} ${formatCompact(t.E_MPa)} MPa ± ${formatCompact(100 * (tol.E_relative ?? 0.1))} %`,
+    );
+  }
+  if (Number.isFinite(t.poisson))
+    parts.push(`ν ${formatCompact(t.poisson)} ± ${formatCompact(tol.poisson ?? 0.05)}`);
+  const stress = t.reference_confining_kPa ?? 100;
+  return `${parts.join(", ")} at σ_c = ${formatCompact(stress)} kPa (${request?.test ?? "biaxial"})`;
+}

@@ -1,0 +1,190 @@
+// How the calibration request's fields read on the page: their group, label, hint, the labels
+// of their choices, in the form's order. What each field is (type, default, bounds, choices,
+// unit) is the contract's CalibrationRequest (contract/requestSchema.js); its sample and grains
+// are the LabSpec's of the request's test. Nothing here is a default, a range or a unit.
+
+import { requestFieldSchema } from "../../contract/requestSchema.js";
+import { SCHEMAS } from "../../contract/openapi.js";
+import { resolveFields } from "../../forms/fields.js";
+
+/** Peak friction above which smooth spheres in plane strain need rolling resistance (SPEC §1). */
+export const SMOOTH_SPHERE_FRICTION_LIMIT_DEG = 42;
+
+/** The targets a calibration may ask for: it needs at least one. */
+export const TARGETS = ["friction_deg", "residual_friction_deg", "E_MPa", "poisson"];
+
+const DEFINITION_LABELS = {
+  measured_peak: "measured peak: the largest q recorded",
+  fitted_peak: "fitted peak: of the study's deviator model",
+  residual: "residual: at the largest strain",
+  E50: "E50: secant at half the peak deviator",
+  initial: "initial: tangent (slope) at the origin",
+  E_ur: "E_ur: unload–reload",
+  secant50: "secant at half the peak deviator",
+  unload_reload: "unload–reload",
+};
+
+// A definition the server does not declare is not offered (and so never sent).
+const definition = (name, label) => ({
+  pointer: `/targets/${name}`,
+  group: "targets",
+  label,
+  labels: DEFINITION_LABELS,
+});
+
+export const CALIBRATION_ENTRIES = [
+  {
+    pointer: "/targets/friction_deg",
+    group: "targets",
+    label: "Peak friction angle φ_peak",
+    hint: "from the fitted peak of q–ε₁ (leave blank not to target it)",
+  },
+  definition("friction_definition", "Friction definition"),
+  {
+    pointer: "/targets/residual_friction_deg",
+    group: "targets",
+    label: "Residual friction angle φ_res",
+    hint: "at the largest strain; asking for it shears to 25 %",
+  },
+  {
+    pointer: "/targets/E_MPa",
+    group: "targets",
+    label: "Young's modulus E",
+    hint: "the soil's E (plane strain converted), at the reference confining stress",
+  },
+  definition("E_definition", "E definition"),
+  {
+    pointer: "/targets/reference_confining_kPa",
+    group: "targets",
+    label: "Reference confining stress σ_c",
+    hint: "every calibration run is sheared at this σ₃",
+  },
+  {
+    pointer: "/targets/poisson",
+    group: "targets",
+    label: "Poisson's ratio ν",
+    hint: "plane strain converted (below 0.5)",
+  },
+  definition("poisson_definition", "ν definition"),
+
+  { pointer: "/tolerances/friction_deg", group: "tolerances", label: "Friction tolerance ±" },
+  {
+    pointer: "/tolerances/E_relative",
+    group: "tolerances",
+    label: "E tolerance ±",
+    unitNote: "fraction of E",
+    hint: "0.1 is ±10 %",
+  },
+  { pointer: "/tolerances/poisson", group: "tolerances", label: "ν tolerance ±" },
+  { pointer: "/weights/friction", group: "weights", label: "Weight of friction" },
+  { pointer: "/weights/E", group: "weights", label: "Weight of E" },
+  {
+    pointer: "/weights/poisson",
+    group: "weights",
+    label: "Weight of ν",
+    hint: "0 monitors a target without searching for it",
+  },
+
+  {
+    pointer: "/bounds/friction_deg",
+    group: "bounds",
+    label: "Interparticle friction φ_μ, lower, upper",
+    kind: "pair",
+  },
+  {
+    pointer: "/bounds/E_MPa",
+    group: "bounds",
+    label: "Particle modulus E_p, lower, upper",
+    kind: "pair",
+    hint: "searched in log space: orders of magnitude are fine",
+  },
+  {
+    pointer: "/bounds/poisson",
+    group: "bounds",
+    label: "Particle Poisson's ratio ν_p, lower, upper",
+    kind: "pair",
+    hint: "equal bounds fix it",
+  },
+  {
+    pointer: "/bounds/rolling_resistance",
+    group: "bounds",
+    label: "Rolling resistance μ_r, lower, upper",
+    kind: "pair",
+    hint:
+      `smooth spheres in plane strain reach about ${SMOOTH_SPHERE_FRICTION_LIMIT_DEG}° of peak ` +
+      "friction at most (the study): above that, open it, e.g. 0, 0.3",
+  },
+
+  {
+    pointer: "/budget/max_runs",
+    group: "budget",
+    label: "DEM runs at most",
+    hint: "new runs; answers from the store are free",
+  },
+  { pointer: "/budget/max_minutes", group: "budget", label: "Time at most" },
+  {
+    pointer: "/budget/replicates",
+    group: "budget",
+    label: "Replicate packings",
+    hint: "each verification runs on this many packings: its scatter",
+  },
+
+  {
+    pointer: "/test",
+    group: "sample",
+    label: "Test",
+    labels: { biaxial: "Biaxial (plane strain)", triaxial: "Triaxial (3D)" },
+  },
+  { pointer: "/sample/width_mm", group: "sample", label: "Width" },
+  { pointer: "/sample/height_mm", group: "sample", label: "Height" },
+  { pointer: "/sample/depth_mm", group: "sample", label: "Depth" },
+  {
+    pointer: "/sample/porosity",
+    group: "sample",
+    label: "Porosity n",
+    hint: "the study's 0.16 (plane strain)",
+  },
+  {
+    pointer: "/axial_strain_max",
+    group: "sample",
+    label: "Axial strain at the end",
+    unitNote: "fraction",
+    hint: "blank: 0.10, or 0.25 with a residual target",
+  },
+  {
+    pointer: "/sample/grading/kind",
+    group: "grading",
+    label: "Grading kind",
+    labels: {
+      discrete: "Discrete: grains of the sieve sizes (the study)",
+      continuous: "Continuous between sieves",
+    },
+  },
+
+  { pointer: "/material/density_kg_m3", group: "material", label: "Grain density ρ" },
+  { pointer: "/material/restitution_normal", group: "material", label: "Normal restitution e_n" },
+  {
+    pointer: "/material/restitution_tangential",
+    group: "material",
+    label: "Tangential restitution e_t",
+  },
+];
+
+/** The groups of the form, in order; `collapsed` ones start closed. */
+export const CALIBRATION_GROUPS = [
+  { id: "targets", title: "Targets: what the laboratory measured" },
+  { id: "tolerances", title: "Tolerances" },
+  { id: "weights", title: "Weights", collapsed: true },
+  { id: "bounds", title: "Particle parameters searched (bounds)" },
+  { id: "budget", title: "Budget" },
+  { id: "sample", title: "Test and sample" },
+  { id: "grading", title: "Grading", grading: true },
+  { id: "material", title: "Grains (not varied)", collapsed: true },
+];
+
+/** The calibration form's fields for a test, as the contract declares them. */
+export function calibrationFieldsFor(test, schemas = SCHEMAS) {
+  return resolveFields(CALIBRATION_ENTRIES, (pointer) =>
+    requestFieldSchema("CalibrationRequest", pointer, { "/test": test }, schemas),
+  );
+}

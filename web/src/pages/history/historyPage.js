@@ -1,0 +1,194 @@
+// What the store holds: the calibrations (filtered by status, outcome or words of their
+// targets), the sweeps and the runs, newest first, each opening its own page by URL.
+
+import { listCalibrations, listSweeps } from "../../api/client.js";
+import { summariseTargets } from "../../lists/targetSummary.js";
+import { calibrationUrl, sweepUrl } from "../../routes.js";
+import { createRunsList } from "../../lists/runsList.js";
+import { statusBadge } from "../../ui/status.js";
+import { h, replaceContent } from "../../ui/dom.js";
+import { formatTime } from "../../ui/format.js";
+import { Poller } from "../../ui/poller.js";
+
+const STATUSES = ["", "queued", "running", "ok", "failed", "cancelled"];
+const OUTCOMES = ["", "converged", "infeasible", "budget_exhausted", "cancelled"];
+
+function select(label, options, onChange) {
+  return h(
+    "label",
+    { class: "filter" },
+    `${label} `,
+    h(
+      "select",
+      { onChange: (event) => onChange(event.target.value) },
+      options.map((option) => h("option", { value: option, text: option || "all" })),
+    ),
+  );
+}
+
+/** Calibrations as the history lists them, filtered on the page (pure). */
+export function filterCalibrations(items, { outcome = "", words = "" } = {}) {
+  const needle = words.trim().toLowerCase();
+  return items.filter(
+    (c) =>
+      (!outcome || c.outcome === outcome) &&
+      (!needle ||
+        summariseTargets(c.request).toLowerCase().includes(needle) ||
+        String(c.id) === needle),
+  );
+}
+
+export function createHistoryPage() {
+  const filter = { status: "", outcome: "", words: "" };
+  const calibrationsBody = h("tbody");
+  const sweepsBody = h("tbody");
+  const runsList = createRunsList();
+  let sweepStatus = "";
+
+  const element = h(
+    "div",
+    { class: "history" },
+    h(
+      "section",
+      { class: "runs-list", "aria-label": "calibrations" },
+      h(
+        "div",
+        { class: "list-header" },
+        h("h2", { text: "Calibrations" }),
+        select("status", STATUSES, (value) => {
+          filter.status = value;
+          poller.poke();
+        }),
+        select("outcome", OUTCOMES, (value) => {
+          filter.outcome = value;
+          poller.poke();
+        }),
+        h(
+          "label",
+          { class: "filter" },
+          "targets ",
+          h("input", {
+            type: "search",
+            "aria-label": "filter calibrations by their targets",
+            placeholder: "e.g. E50",
+            onInput: (event) => {
+              filter.words = event.target.value;
+              poller.poke();
+            },
+          }),
+        ),
+      ),
+      h(
+        "div",
+        { class: "table-scroll" },
+        h(
+          "table",
+          { class: "runs-table", dataset: { testid: "history-calibrations" } },
+          h(
+            "thead",
+            {},
+            h(
+              "tr",
+              {},
+              ["#", "Targets", "Status", "Outcome", "Created"].map((t) => h("th", { text: t })),
+            ),
+          ),
+          calibrationsBody,
+        ),
+      ),
+    ),
+    h(
+      "section",
+      { class: "runs-list", "aria-label": "sweeps" },
+      h(
+        "div",
+        { class: "list-header" },
+        h("h2", { text: "Sweeps" }),
+        select("status", STATUSES, (value) => {
+          sweepStatus = value;
+          poller.poke();
+        }),
+      ),
+      h(
+        "div",
+        { class: "table-scroll" },
+        h(
+          "table",
+          { class: "runs-table" },
+          h(
+            "thead",
+            {},
+            h(
+              "tr",
+              {},
+              ["#", "Status", "Runs", "Created"].map((t) => h("th", { text: t })),
+            ),
+          ),
+          sweepsBody,
+        ),
+      ),
+    ),
+    runsList.element,
+  );
+
+  async function refresh() {
+    const [calibrations, sweeps] = await Promise.all([
+      listCalibrations({ status: filter.status, limit: 100 }),
+      listSweeps({ limit: 100 }),
+    ]);
+    const shown = filterCalibrations(calibrations.items ?? [], filter);
+    replaceContent(
+      calibrationsBody,
+      shown.length
+        ? shown.map((c) =>
+            h(
+              "tr",
+              { dataset: { calibrationId: String(c.id), status: c.status } },
+              h("td", {}, h("a", { href: calibrationUrl(c.id), text: String(c.id) })),
+              h(
+                "td",
+                {},
+                h("a", { href: calibrationUrl(c.id), text: summariseTargets(c.request) }),
+              ),
+              h("td", {}, statusBadge(c.status)),
+              h("td", { text: c.outcome ?? "—" }),
+              h("td", { class: "nowrap", text: formatTime(c.created_at) }),
+            ),
+          )
+        : h("tr", {}, h("td", { colspan: "5", class: "empty", text: "No calibrations match." })),
+    );
+    const sweepItems = (sweeps.items ?? []).filter((s) => !sweepStatus || s.status === sweepStatus);
+    replaceContent(
+      sweepsBody,
+      sweepItems.length
+        ? sweepItems.map((s) =>
+            h(
+              "tr",
+              { dataset: { sweepId: String(s.id) } },
+              h("td", {}, h("a", { href: sweepUrl(s.id), text: String(s.id) })),
+              h("td", {}, statusBadge(s.status)),
+              h("td", {
+                class: "number",
+                text: `${s.progress?.ok ?? 0} / ${s.progress?.total ?? 0}`,
+              }),
+              h("td", { class: "nowrap", text: formatTime(s.created_at) }),
+            ),
+          )
+        : h("tr", {}, h("td", { colspan: "4", class: "empty", text: "No sweeps match." })),
+    );
+    return [...(calibrations.items ?? []), ...(sweeps.items ?? [])].some(
+      (item) => item.status === "queued" || item.status === "running",
+    );
+  }
+
+  const poller = new Poller(refresh, { activeMs: 2000, idleMs: 10000 });
+  poller.start();
+  runsList.start();
+  return {
+    element,
+    stop() {
+      poller.stop();
+      runsList.stop();
+    },
+  };
+}

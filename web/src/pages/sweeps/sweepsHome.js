@@ -1,0 +1,114 @@
+// Sweeps and correlations: start a sweep, the sweeps so far, and every correlation the store
+// holds (cached from earlier sweeps), each opening its sweep.
+
+import { listCorrelations, listSweeps } from "../../api/client.js";
+import { sweepUrl } from "../../routes.js";
+import { statusBadge } from "../../ui/status.js";
+import { h, replaceContent } from "../../ui/dom.js";
+import { formatFixed, formatTime } from "../../ui/format.js";
+import { rangeText } from "./correlationCurves.js";
+import { createSweepForm } from "./sweepForm.js";
+
+export function createSweepsPage() {
+  const form = createSweepForm({ onSubmitted: (id) => (location.hash = sweepUrl(id)) });
+  const sweepsBody = h("tbody");
+  const correlationsBody = h("tbody");
+  const element = h(
+    "div",
+    { class: "home" },
+    h(
+      "section",
+      { class: "composer", "aria-label": "new sweep" },
+      h("h2", { text: "New sweep" }),
+      form.element,
+    ),
+    h(
+      "section",
+      { class: "runs-list" },
+      h("h2", { text: "Sweeps" }),
+      h(
+        "div",
+        { class: "table-scroll" },
+        h(
+          "table",
+          { class: "runs-table" },
+          h(
+            "thead",
+            {},
+            h(
+              "tr",
+              {},
+              ["#", "Status", "Runs", "Created"].map((t) => h("th", { text: t })),
+            ),
+          ),
+          sweepsBody,
+        ),
+      ),
+      h("h2", { text: "Cached correlations" }),
+      h(
+        "div",
+        { class: "table-scroll" },
+        h(
+          "table",
+          { class: "runs-table", dataset: { testid: "cached-correlations" } },
+          h(
+            "thead",
+            {},
+            h(
+              "tr",
+              {},
+              ["Correlation", "R²", "Points", "Holds for", "Sweep"].map((t) =>
+                h("th", { text: t }),
+              ),
+            ),
+          ),
+          correlationsBody,
+        ),
+      ),
+    ),
+  );
+
+  async function load() {
+    const [sweeps, correlations] = await Promise.all([
+      listSweeps({ limit: 50 }).catch(() => ({ items: [] })),
+      listCorrelations().catch(() => ({ items: [] })),
+    ]);
+    replaceContent(
+      sweepsBody,
+      sweeps.items.length
+        ? sweeps.items.map((s) =>
+            h(
+              "tr",
+              { dataset: { sweepId: String(s.id) } },
+              h("td", {}, h("a", { href: sweepUrl(s.id), text: String(s.id) })),
+              h("td", {}, statusBadge(s.status)),
+              h("td", {
+                class: "number",
+                text: `${s.progress?.ok ?? 0} / ${s.progress?.total ?? 0}`,
+              }),
+              h("td", { class: "nowrap", text: formatTime(s.created_at) }),
+            ),
+          )
+        : h("tr", {}, h("td", { colspan: "4", class: "empty", text: "No sweeps yet." })),
+    );
+    replaceContent(
+      correlationsBody,
+      correlations.items.length
+        ? correlations.items.map((c) =>
+            h(
+              "tr",
+              { dataset: { correlationId: String(c.id) } },
+              h("td", { title: c.equation, text: c.name }),
+              h("td", { class: "number", text: formatFixed(c.r2, 3) }),
+              h("td", { class: "number", text: c.points === null ? "—" : String(c.points) }),
+              h("td", { text: rangeText(c) }),
+              h("td", {}, h("a", { href: sweepUrl(c.sweep_id), text: `sweep ${c.sweep_id}` })),
+            ),
+          )
+        : h("tr", {}, h("td", { colspan: "5", class: "empty", text: "None fitted yet." })),
+    );
+  }
+
+  load();
+  return { element, stop() {} };
+}
