@@ -1,10 +1,15 @@
 import { describe, expect, it } from "vitest";
 import { curvesCsv, toCsv } from "../src/results/curvesCsv.js";
+import { curveColumns } from "../src/contract/curveColumns.js";
+import { SCHEMAS } from "../src/contract/openapi.js";
 import { biaxialResult, oedometerResult } from "./fixtures.js";
+import { generatedSchemas } from "./generatedContract.js";
+
+const headerOf = (csv) => csv.split("\n")[0].split(",");
 
 describe("curves as CSV", () => {
   it("puts every recorded point of every confining stress on its own row", () => {
-    const lines = curvesCsv(biaxialResult).trimEnd().split("\n");
+    const lines = curvesCsv(biaxialResult, "biaxial", generatedSchemas).trimEnd().split("\n");
     const header = lines[0].split(",");
     expect(header.slice(0, 4)).toEqual([
       "confining_kPa",
@@ -46,5 +51,24 @@ describe("curves as CSV", () => {
       ),
     ).toBe('a,b\n"say ""x"", y",\n,2\n');
     expect(curvesCsv({ test: "biaxial", stages: [] })).toBeNull();
+  });
+
+  it("has the document's columns, in its order, for both kinds of curve", () => {
+    for (const [kind, result] of [
+      ["shear", biaxialResult],
+      ["oedometer", oedometerResult],
+    ]) {
+      const test = kind === "shear" ? "biaxial" : "oedometer";
+      const declared = curveColumns(kind, generatedSchemas);
+      const header = headerOf(curvesCsv(result, test, generatedSchemas)).slice(1);
+      expect(header.slice(0, declared.length)).toEqual(declared);
+      // Today's document: its columns when it declares them, else the curve's own keys.
+      const today = curveColumns(kind, SCHEMAS);
+      const own = kind === "shear" ? Object.keys(result.stages[0].curve) : null;
+      const page = headerOf(curvesCsv(result, test)).slice(1);
+      if (today) expect(page.slice(0, today.length)).toEqual(today);
+      else if (own) expect(page).toEqual(own);
+    }
+    expect(curveColumns("shear", generatedSchemas)).toHaveLength(13);
   });
 });

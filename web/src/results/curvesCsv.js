@@ -1,18 +1,16 @@
 // A result's curves as CSV, for a spreadsheet: a shear result gives one row per recorded point
-// with its confining stress in the first column; an oedometer result one row per stage.
+// with its confining stress in the first column; an oedometer result one row per stage. The
+// columns are the contract's (CurveColumns), in its order, so the page's CSV and the one
+// `graincal run` writes agree; a column a result has beyond them follows, in the result's order.
 
-const SHEAR_COLUMNS = [
-  "axial_strain",
-  "lateral_strain",
-  "volumetric_strain",
-  "sigma1_kPa",
-  "sigma3_kPa",
-  "q_kPa",
-  "porosity",
-  "coordination_number",
-  "unbalanced_force",
-  "inertial_number",
-];
+import { curveColumns } from "../contract/curveColumns.js";
+import { SCHEMAS } from "../contract/openapi.js";
+
+function columnsOf(declared, records) {
+  const keys = [...(declared ?? [])];
+  for (const record of records) for (const key of record) if (!keys.includes(key)) keys.push(key);
+  return keys;
+}
 
 function cell(value) {
   if (value === null || value === undefined) return "";
@@ -25,10 +23,11 @@ export function toCsv(header, rows) {
   return [header, ...rows].map((row) => row.map(cell).join(",")).join("\n") + "\n";
 }
 
-function shearCsv(stages) {
-  const keys = [...SHEAR_COLUMNS];
-  for (const stage of stages)
-    for (const key of Object.keys(stage.curve ?? {})) if (!keys.includes(key)) keys.push(key);
+function shearCsv(stages, schemas) {
+  const keys = columnsOf(
+    curveColumns("shear", schemas),
+    stages.map((stage) => Object.keys(stage.curve ?? {})),
+  );
   const rows = [];
   for (const stage of stages) {
     const curve = stage.curve ?? {};
@@ -39,18 +38,19 @@ function shearCsv(stages) {
   return toCsv(["confining_kPa", ...keys], rows);
 }
 
-function oedometerCsv(stages) {
-  const keys = [];
-  for (const stage of stages)
-    for (const [key, value] of Object.entries(stage))
-      if (!keys.includes(key) && (value === null || typeof value !== "object")) keys.push(key);
+function oedometerCsv(stages, schemas) {
+  const scalars = (stage) =>
+    Object.entries(stage)
+      .filter(([, value]) => value === null || typeof value !== "object")
+      .map(([key]) => key);
+  const keys = columnsOf(curveColumns("oedometer", schemas), stages.map(scalars));
   const rows = stages.map((stage, k) => [k + 1, ...keys.map((key) => stage[key])]);
   return toCsv(["stage", ...keys], rows);
 }
 
 /** The CSV text of a result's curves, or null when it has none; test: the run's kind. */
-export function curvesCsv(result, test = result?.test) {
+export function curvesCsv(result, test = result?.test, schemas = SCHEMAS) {
   const stages = result?.stages ?? [];
   if (stages.length === 0) return null;
-  return test === "oedometer" ? oedometerCsv(stages) : shearCsv(stages);
+  return test === "oedometer" ? oedometerCsv(stages, schemas) : shearCsv(stages, schemas);
 }
