@@ -3,19 +3,18 @@
 
 import "./styles.css";
 import { getHealth } from "./api/client.js";
-import { createCalibratePage } from "./pages/calibrate/calibrateHome.js";
+import { createCalibrateHome } from "./pages/calibrate/calibrateHome.js";
 import { createCalibrationForm } from "./pages/calibrate/calibrationForm.js";
-import { createCalibrationPage } from "./pages/calibrate/calibrationDetail.js";
+import { createCalibrationDetail } from "./pages/calibrate/calibrationDetail.js";
 import { calibrationValuesFromRequest } from "./pages/calibrate/calibrationRequest.js";
 import { createRunForm } from "./pages/runs/runForm.js";
 import { createHistoryPage } from "./pages/history/historyPage.js";
 import { calibrationUrl, parseRoute, runUrl, sectionOf } from "./routes.js";
-import { createRunPage } from "./pages/runs/runDetail.js";
-import { createRunsList } from "./lists/runsList.js";
+import { createRunDetail } from "./pages/runs/runDetail.js";
+import { createRunsHome } from "./pages/runs/runsHome.js";
 import { formValuesFromSpec } from "./pages/runs/runSpec.js";
-import { createSweepPage } from "./pages/sweeps/sweepDetail.js";
-import { createSweepsPage } from "./pages/sweeps/sweepsHome.js";
-import { h } from "./ui/dom.js";
+import { createSweepDetail } from "./pages/sweeps/sweepDetail.js";
+import { createSweepsHome } from "./pages/sweeps/sweepsHome.js";
 
 const view = document.getElementById("view");
 const healthLine = document.getElementById("health");
@@ -25,45 +24,34 @@ const calibrationForm = createCalibrationForm({
     location.hash = calibrationUrl(id);
   },
 });
-const calibratePage = createCalibratePage(calibrationForm);
+const calibratePage = createCalibrateHome(calibrationForm);
 const runForm = createRunForm({
   onSubmitted: (id) => {
     location.hash = runUrl(id);
   },
 });
-const runsList = createRunsList();
-const runsHome = h(
-  "div",
-  { class: "home" },
-  h(
-    "section",
-    { class: "composer", "aria-label": "new run" },
-    h("h2", { text: "New run" }),
-    runForm.element,
-  ),
-  runsList.element,
-);
+const runsHome = createRunsHome(runForm);
 
 let current = null;
 
 function pageFor(route) {
   switch (route.page) {
     case "calibration":
-      return createCalibrationPage(route.id, {
+      return createCalibrationDetail(route.id, {
         onEditRequest: (request) => {
           calibrationForm.load(calibrationValuesFromRequest(request));
           location.hash = "#/";
         },
       });
     case "sweeps":
-      return createSweepsPage();
+      return createSweepsHome();
     case "sweep":
-      return createSweepPage(route.id);
+      return createSweepDetail(route.id);
     case "runs":
-      runsList.start();
-      return { element: runsHome, stop: () => runsList.stop() };
+      runsHome.start();
+      return runsHome;
     case "run":
-      return createRunPage(route.id, {
+      return createRunDetail(route.id, {
         onEditSpec: (spec) => {
           runForm.load(formValuesFromSpec(spec));
           location.hash = "#/runs";

@@ -58,6 +58,8 @@ function readList(field, text, errors) {
     return {};
   }
   if (parsed.values.length === 0) {
+    // A list the contract gives no default of is the server's to fill.
+    if (field.optional) return field.nullable ? { value: null } : {};
     errors.push({ pointer: field.pointer, message: "needs at least one value" });
     return {};
   }

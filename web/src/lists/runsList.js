@@ -5,26 +5,13 @@
 import { cancelRun, isActive, listRuns } from "../api/client.js";
 import { summariseSpec } from "./specSummary.js";
 import { h } from "../ui/dom.js";
+import { STATUSES, filterSelect } from "./filterSelect.js";
 import { formatDuration, formatTime } from "../ui/format.js";
 import { Poller } from "../ui/poller.js";
 import { progressBar, statusBadge } from "../ui/status.js";
 
 const PAGE_SIZE = 20;
-const STATUSES = ["", "queued", "running", "ok", "failed", "cancelled"];
 const KINDS = ["", "biaxial", "triaxial", "oedometer", "packing"];
-
-function filterSelect(label, options, onChange) {
-  return h(
-    "label",
-    { class: "filter" },
-    `${label} `,
-    h(
-      "select",
-      { onChange: (event) => onChange(event.target.value) },
-      options.map((option) => h("option", { value: option, text: option || "all" })),
-    ),
-  );
-}
 
 export function createRunsList() {
   const filter = { status: "", kind: "", offset: 0 };

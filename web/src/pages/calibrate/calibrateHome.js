@@ -8,7 +8,7 @@ import { h, replaceContent } from "../../ui/dom.js";
 import { formatTime } from "../../ui/format.js";
 import { summariseTargets } from "../../lists/targetSummary.js";
 
-export function createCalibratePage(calibrationForm) {
+export function createCalibrateHome(calibrationForm) {
   const recent = h("ul", { class: "recent", dataset: { testid: "recent-calibrations" } });
   const element = h(
     "div",

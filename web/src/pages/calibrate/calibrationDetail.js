@@ -7,7 +7,7 @@ import { statusBadge } from "../../ui/status.js";
 import { h, replaceContent } from "../../ui/dom.js";
 import { downloadText } from "../../ui/download.js";
 import { MISSING, formatDuration, formatNumber, formatTime } from "../../ui/format.js";
-import { Poller } from "../../ui/poller.js";
+import { createPolledPage } from "../../ui/polledPage.js";
 import { answerCsv } from "./answerCsv.js";
 import { answerView } from "./answerView.js";
 import { candidatePlot } from "./candidatePlot.js";
@@ -68,16 +68,9 @@ function progressView(calibration) {
  * @param {{onEditRequest: (request: object) => void}} callbacks
  * @returns {{element: HTMLElement, stop: () => void}}
  */
-export function createCalibrationPage(id, { onEditRequest }) {
+export function createCalibrationDetail(id, { onEditRequest }) {
   const header = h("div", { class: "run-header" });
   const body = h("div", { class: "calibration-body" });
-  const element = h(
-    "section",
-    { class: "run-page calibration-page", dataset: { calibrationId: String(id) } },
-    h("p", {}, h("a", { href: "#/", text: "← New calibration" })),
-    header,
-    body,
-  );
   let latest = null;
   let shownKey = null;
   let shownAnswer = null;
@@ -94,7 +87,7 @@ export function createCalibrationPage(id, { onEditRequest }) {
             event.target.disabled = true;
             event.target.textContent = "Cancelling…";
             await cancelCalibration(id).catch(() => {});
-            poller.poke();
+            page.poke();
           },
         }),
       );
@@ -189,29 +182,19 @@ export function createCalibrationPage(id, { onEditRequest }) {
     );
   }
 
-  async function refresh() {
-    try {
-      latest = await getCalibration(id);
-    } catch (error) {
-      replaceContent(
-        header,
-        h("h2", { text: `Calibration ${id}` }),
-        h("p", { class: "failure", role: "alert", text: error.message }),
-      );
-      return error.status !== 404;
-    }
-    renderHeader(latest);
-    renderBody(latest);
-    return isActive(latest.status);
-  }
-
-  const poller = new Poller(refresh, { activeMs: 1000, idleMs: 60000 });
-  poller.start();
-  return {
-    element,
-    stop() {
-      poller.stop();
-      shownAnswer?.destroy();
+  const page = createPolledPage({
+    name: "Calibration",
+    id,
+    section: { class: "run-page calibration-page", dataset: { calibrationId: String(id) } },
+    back: { href: "#/", text: "← New calibration" },
+    header,
+    body: [body],
+    load: async (one) => (latest = await getCalibration(one)),
+    show: (calibration) => {
+      renderHeader(calibration);
+      renderBody(calibration);
     },
-  };
+    destroy: () => shownAnswer?.destroy(),
+  });
+  return page;
 }

@@ -3,28 +3,16 @@
 
 import { listCalibrations, listSweeps } from "../../api/client.js";
 import { summariseTargets } from "../../lists/targetSummary.js";
-import { calibrationUrl, sweepUrl } from "../../routes.js";
+import { filterSelect, STATUSES } from "../../lists/filterSelect.js";
+import { sweepsTable } from "../../lists/sweepsTable.js";
+import { calibrationUrl } from "../../routes.js";
 import { createRunsList } from "../../lists/runsList.js";
 import { statusBadge } from "../../ui/status.js";
 import { h, replaceContent } from "../../ui/dom.js";
 import { formatTime } from "../../ui/format.js";
 import { Poller } from "../../ui/poller.js";
 
-const STATUSES = ["", "queued", "running", "ok", "failed", "cancelled"];
 const OUTCOMES = ["", "converged", "infeasible", "budget_exhausted", "cancelled"];
-
-function select(label, options, onChange) {
-  return h(
-    "label",
-    { class: "filter" },
-    `${label} `,
-    h(
-      "select",
-      { onChange: (event) => onChange(event.target.value) },
-      options.map((option) => h("option", { value: option, text: option || "all" })),
-    ),
-  );
-}
 
 /** Calibrations as the history lists them, filtered on the page (pure). */
 export function filterCalibrations(items, { outcome = "", words = "" } = {}) {
@@ -41,7 +29,7 @@ export function filterCalibrations(items, { outcome = "", words = "" } = {}) {
 export function createHistoryPage() {
   const filter = { status: "", outcome: "", words: "" };
   const calibrationsBody = h("tbody");
-  const sweepsBody = h("tbody");
+  const sweeps = sweepsTable();
   const runsList = createRunsList();
   let sweepStatus = "";
 
@@ -55,11 +43,11 @@ export function createHistoryPage() {
         "div",
         { class: "list-header" },
         h("h2", { text: "Calibrations" }),
-        select("status", STATUSES, (value) => {
+        filterSelect("status", STATUSES, (value) => {
           filter.status = value;
           poller.poke();
         }),
-        select("outcome", OUTCOMES, (value) => {
+        filterSelect("outcome", OUTCOMES, (value) => {
           filter.outcome = value;
           poller.poke();
         }),
@@ -104,35 +92,18 @@ export function createHistoryPage() {
         "div",
         { class: "list-header" },
         h("h2", { text: "Sweeps" }),
-        select("status", STATUSES, (value) => {
+        filterSelect("status", STATUSES, (value) => {
           sweepStatus = value;
           poller.poke();
         }),
       ),
-      h(
-        "div",
-        { class: "table-scroll" },
-        h(
-          "table",
-          { class: "runs-table" },
-          h(
-            "thead",
-            {},
-            h(
-              "tr",
-              {},
-              ["#", "Status", "Runs", "Created"].map((t) => h("th", { text: t })),
-            ),
-          ),
-          sweepsBody,
-        ),
-      ),
+      sweeps.element,
     ),
     runsList.element,
   );
 
   async function refresh() {
-    const [calibrations, sweeps] = await Promise.all([
+    const [calibrations, sweepPage] = await Promise.all([
       listCalibrations({ status: filter.status, limit: 100 }),
       listSweeps({ limit: 100 }),
     ]);
@@ -157,26 +128,11 @@ export function createHistoryPage() {
           )
         : h("tr", {}, h("td", { colspan: "5", class: "empty", text: "No calibrations match." })),
     );
-    const sweepItems = (sweeps.items ?? []).filter((s) => !sweepStatus || s.status === sweepStatus);
-    replaceContent(
-      sweepsBody,
-      sweepItems.length
-        ? sweepItems.map((s) =>
-            h(
-              "tr",
-              { dataset: { sweepId: String(s.id) } },
-              h("td", {}, h("a", { href: sweepUrl(s.id), text: String(s.id) })),
-              h("td", {}, statusBadge(s.status)),
-              h("td", {
-                class: "number",
-                text: `${s.progress?.ok ?? 0} / ${s.progress?.total ?? 0}`,
-              }),
-              h("td", { class: "nowrap", text: formatTime(s.created_at) }),
-            ),
-          )
-        : h("tr", {}, h("td", { colspan: "4", class: "empty", text: "No sweeps match." })),
+    const sweepItems = (sweepPage.items ?? []).filter(
+      (s) => !sweepStatus || s.status === sweepStatus,
     );
-    return [...(calibrations.items ?? []), ...(sweeps.items ?? [])].some(
+    sweeps.show(sweepItems, "No sweeps match.");
+    return [...(calibrations.items ?? []), ...(sweepPage.items ?? [])].some(
       (item) => item.status === "queued" || item.status === "running",
     );
   }

@@ -8,7 +8,7 @@ import { summariseSpec } from "../../lists/specSummary.js";
 import { h, replaceContent } from "../../ui/dom.js";
 import { downloadText } from "../../ui/download.js";
 import { formatDuration, formatTime } from "../../ui/format.js";
-import { Poller } from "../../ui/poller.js";
+import { createPolledPage } from "../../ui/polledPage.js";
 import { oedometerReport } from "./oedometerReport.js";
 import { packingSummary } from "./packingSummary.js";
 import { shearReport } from "./shearReport.js";
@@ -61,16 +61,9 @@ function failure(run) {
  * @param {{onEditSpec: (spec: object) => void}} callbacks
  * @returns {{element: HTMLElement, stop: () => void}}
  */
-export function createRunPage(id, { onEditSpec }) {
+export function createRunDetail(id, { onEditSpec }) {
   const header = h("div", { class: "run-header" });
   const reportHolder = h("div", { class: "report-holder" });
-  const element = h(
-    "section",
-    { class: "run-page", dataset: { runId: String(id) } },
-    h("p", {}, h("a", { href: "#/runs", text: "← Single runs" })),
-    header,
-    reportHolder,
-  );
   let shownKey = null;
   let shownReport = null;
   let latest = null;
@@ -87,7 +80,7 @@ export function createRunPage(id, { onEditSpec }) {
           onClick: async (event) => {
             event.target.disabled = true;
             await cancelRun(id).catch(() => {});
-            poller.poke();
+            page.poke();
           },
         }),
       );
@@ -159,29 +152,19 @@ export function createRunPage(id, { onEditSpec }) {
     );
   }
 
-  async function refresh() {
-    try {
-      latest = await getRun(id);
-    } catch (error) {
-      replaceContent(
-        header,
-        h("h2", { text: `Run ${id}` }),
-        h("p", { class: "failure", role: "alert", text: error.message }),
-      );
-      return error.status !== 404;
-    }
-    renderHeader(latest);
-    renderReport(latest);
-    return isActive(latest.status);
-  }
-
-  const poller = new Poller(refresh, { activeMs: 1000, idleMs: 60000 });
-  poller.start();
-  return {
-    element,
-    stop() {
-      poller.stop();
-      shownReport?.destroy();
+  const page = createPolledPage({
+    name: "Run",
+    id,
+    section: { class: "run-page", dataset: { runId: String(id) } },
+    back: { href: "#/runs", text: "← Single runs" },
+    header,
+    body: [reportHolder],
+    load: async (one) => (latest = await getRun(one)),
+    show: (run) => {
+      renderHeader(run);
+      renderReport(run);
     },
-  };
+    destroy: () => shownReport?.destroy(),
+  });
+  return page;
 }

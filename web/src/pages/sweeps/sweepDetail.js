@@ -6,7 +6,7 @@ import { runUrl } from "../../routes.js";
 import { statusBadge } from "../../ui/status.js";
 import { h, replaceContent } from "../../ui/dom.js";
 import { formatTime } from "../../ui/format.js";
-import { Poller } from "../../ui/poller.js";
+import { createPolledPage } from "../../ui/polledPage.js";
 import { correlationView } from "./correlationView.js";
 
 function designText(spec) {
@@ -19,22 +19,13 @@ function designText(spec) {
   return `${over}; seeds ${list(design.seeds)}; σ_c ${list(spec?.confining_kPa)} kPa (${spec?.test ?? "biaxial"})`;
 }
 
-export function createSweepPage(id) {
+export function createSweepDetail(id) {
   const header = h("div", { class: "run-header" });
   const runsHolder = h("div", { class: "sweep-runs" });
   const correlationsHolder = h("div", {
     class: "correlations",
     dataset: { testid: "correlations" },
   });
-  const element = h(
-    "section",
-    { class: "run-page sweep-page", dataset: { sweepId: String(id) } },
-    h("p", {}, h("a", { href: "#/sweeps", text: "← Sweeps and correlations" })),
-    header,
-    runsHolder,
-    h("h3", { text: "Correlations" }),
-    correlationsHolder,
-  );
   let shownKey = null;
   let views = [];
 
@@ -98,18 +89,7 @@ export function createSweepPage(id) {
     replaceContent(correlationsHolder, views);
   }
 
-  async function refresh() {
-    let sweep;
-    try {
-      sweep = await getSweep(id);
-    } catch (error) {
-      replaceContent(
-        header,
-        h("h2", { text: `Sweep ${id}` }),
-        h("p", { class: "failure", role: "alert", text: error.message }),
-      );
-      return error.status !== 404;
-    }
+  async function showSweep(sweep) {
     replaceContent(
       header,
       h("h2", {}, `Sweep ${sweep.id} `, statusBadge(sweep.status)),
@@ -125,16 +105,18 @@ export function createSweepPage(id) {
     );
     renderRuns(sweep);
     await renderCorrelations(sweep);
-    return isActive(sweep.status);
   }
 
-  const poller = new Poller(refresh, { activeMs: 1000, idleMs: 60000 });
-  poller.start();
-  return {
-    element,
-    stop() {
-      poller.stop();
-      views.forEach((view) => view.destroy());
-    },
-  };
+  const page = createPolledPage({
+    name: "Sweep",
+    id,
+    section: { class: "run-page sweep-page", dataset: { sweepId: String(id) } },
+    back: { href: "#/sweeps", text: "← Sweeps and correlations" },
+    header,
+    body: [runsHolder, h("h3", { text: "Correlations" }), correlationsHolder],
+    load: getSweep,
+    show: showSweep,
+    destroy: () => views.forEach((view) => view.destroy()),
+  });
+  return page;
 }

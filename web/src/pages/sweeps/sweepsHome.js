@@ -2,16 +2,16 @@
 // holds (cached from earlier sweeps), each opening its sweep.
 
 import { listCorrelations, listSweeps } from "../../api/client.js";
+import { sweepsTable } from "../../lists/sweepsTable.js";
 import { sweepUrl } from "../../routes.js";
-import { statusBadge } from "../../ui/status.js";
 import { h, replaceContent } from "../../ui/dom.js";
-import { formatFixed, formatTime } from "../../ui/format.js";
+import { formatFixed } from "../../ui/format.js";
 import { rangeText } from "./correlationCurves.js";
 import { createSweepForm } from "./sweepForm.js";
 
-export function createSweepsPage() {
+export function createSweepsHome() {
   const form = createSweepForm({ onSubmitted: (id) => (location.hash = sweepUrl(id)) });
-  const sweepsBody = h("tbody");
+  const sweeps = sweepsTable();
   const correlationsBody = h("tbody");
   const element = h(
     "div",
@@ -26,24 +26,7 @@ export function createSweepsPage() {
       "section",
       { class: "runs-list" },
       h("h2", { text: "Sweeps" }),
-      h(
-        "div",
-        { class: "table-scroll" },
-        h(
-          "table",
-          { class: "runs-table" },
-          h(
-            "thead",
-            {},
-            h(
-              "tr",
-              {},
-              ["#", "Status", "Runs", "Created"].map((t) => h("th", { text: t })),
-            ),
-          ),
-          sweepsBody,
-        ),
-      ),
+      sweeps.element,
       h("h2", { text: "Cached correlations" }),
       h(
         "div",
@@ -69,28 +52,11 @@ export function createSweepsPage() {
   );
 
   async function load() {
-    const [sweeps, correlations] = await Promise.all([
+    const [sweepPage, correlations] = await Promise.all([
       listSweeps({ limit: 50 }).catch(() => ({ items: [] })),
       listCorrelations().catch(() => ({ items: [] })),
     ]);
-    replaceContent(
-      sweepsBody,
-      sweeps.items.length
-        ? sweeps.items.map((s) =>
-            h(
-              "tr",
-              { dataset: { sweepId: String(s.id) } },
-              h("td", {}, h("a", { href: sweepUrl(s.id), text: String(s.id) })),
-              h("td", {}, statusBadge(s.status)),
-              h("td", {
-                class: "number",
-                text: `${s.progress?.ok ?? 0} / ${s.progress?.total ?? 0}`,
-              }),
-              h("td", { class: "nowrap", text: formatTime(s.created_at) }),
-            ),
-          )
-        : h("tr", {}, h("td", { colspan: "4", class: "empty", text: "No sweeps yet." })),
-    );
+    sweeps.show(sweepPage.items, "No sweeps yet.");
     replaceContent(
       correlationsBody,
       correlations.items.length

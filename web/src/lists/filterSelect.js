@@ -1,0 +1,19 @@
+// The select above a list that filters it by one value ("all" is the empty choice).
+
+import { h } from "../ui/dom.js";
+
+export function filterSelect(label, options, onChange) {
+  return h(
+    "label",
+    { class: "filter" },
+    `${label} `,
+    h(
+      "select",
+      { onChange: (event) => onChange(event.target.value) },
+      options.map((option) => h("option", { value: option, text: option || "all" })),
+    ),
+  );
+}
+
+/** The statuses a run, a sweep or a calibration can be in, as the lists filter them. */
+export const STATUSES = ["", "queued", "running", "ok", "failed", "cancelled"];

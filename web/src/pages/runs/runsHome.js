@@ -1,0 +1,20 @@
+// Single runs: compose one (the run form, kept for the whole visit) beside the runs so far.
+
+import { createRunsList } from "../../lists/runsList.js";
+import { h } from "../../ui/dom.js";
+
+export function createRunsHome(runForm) {
+  const runsList = createRunsList();
+  const element = h(
+    "div",
+    { class: "home" },
+    h(
+      "section",
+      { class: "composer", "aria-label": "new run" },
+      h("h2", { text: "New run" }),
+      runForm.element,
+    ),
+    runsList.element,
+  );
+  return { element, start: () => runsList.start(), stop: () => runsList.stop() };
+}
