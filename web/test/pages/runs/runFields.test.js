@@ -2,15 +2,19 @@
 // (or says it leaves it to the server's default), has no field the server does not, and starts
 // every field at the server's default.
 import { describe, expect, it } from "vitest";
-import { defaultFormValues, formValuesFromSpec } from "../src/pages/runs/runSpec.js";
+import { defaultFormValues, formValuesFromSpec } from "../../../src/pages/runs/runSpec.js";
 import {
   GRADING_DIAMETER_POINTER,
   GRADING_PASSING_POINTER,
   fieldSchema,
   leafPointers,
   modesOf,
-} from "../src/contract/labSpec.js";
-import { LEFT_TO_THE_SERVER, SPEC_FIELDS, runFieldsFor } from "../src/pages/runs/runFields.js";
+} from "../../../src/contract/labSpec.js";
+import {
+  LEFT_TO_THE_SERVER,
+  SPEC_FIELDS,
+  runFieldsFor,
+} from "../../../src/pages/runs/runFields.js";
 
 const pageTests = Object.keys(SPEC_FIELDS.find((field) => field.pointer === "/test").labels);
 const offered = new Set([

@@ -1,9 +1,9 @@
 import { describe, expect, it } from "vitest";
-import { alignSeries } from "../src/results/alignSeries.js";
-import { envelopeLine, mohrCircle, mohrCoulombSeries } from "../src/results/mohrCoulomb.js";
-import { envelopeRows, shearParameterRows } from "../src/results/shearParameters.js";
-import { shearPlotSeries } from "../src/results/shearSeries.js";
-import { biaxialResult } from "./fixtures.js";
+import { alignSeries } from "../../src/results/alignSeries.js";
+import { envelopeLine, mohrCircle, mohrCoulombSeries } from "../../src/results/mohrCoulomb.js";
+import { envelopeRows, shearParameterRows } from "../../src/results/shearParameters.js";
+import { shearPlotSeries } from "../../src/results/shearSeries.js";
+import { biaxialResult } from "../fixtures.js";
 
 describe("a biaxial result as plot series", () => {
   const { deviator, volumetric } = shearPlotSeries(biaxialResult);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { parseNumber, parseNumberList } from "../src/forms/numberParsing.js";
+import { parseNumber, parseNumberList } from "../../src/forms/numberParsing.js";
 
 describe("numbers as typed", () => {
   it("reads points, decimal commas and exponents, and refuses words", () => {

@@ -1,9 +1,9 @@
 import { describe, expect, it } from "vitest";
-import { curvesCsv, toCsv } from "../src/results/curvesCsv.js";
-import { curveColumns } from "../src/contract/curveColumns.js";
-import { SCHEMAS } from "../src/contract/openapi.js";
-import { biaxialResult, oedometerResult } from "./fixtures.js";
-import { generatedSchemas } from "./generatedContract.js";
+import { curvesCsv, toCsv } from "../../src/results/curvesCsv.js";
+import { curveColumns } from "../../src/contract/curveColumns.js";
+import { SCHEMAS } from "../../src/contract/openapi.js";
+import { biaxialResult, oedometerResult } from "../fixtures.js";
+import { generatedSchemas } from "../generatedContract.js";
 
 const headerOf = (csv) => csv.split("\n")[0].split(",");
 

@@ -1,14 +1,18 @@
 import { describe, expect, it } from "vitest";
-import { answerCsv } from "../src/pages/calibrate/answerCsv.js";
-import { intervalOf, parameterRows, targetRows } from "../src/pages/calibrate/answerTargets.js";
+import { answerCsv } from "../../../src/pages/calibrate/answerCsv.js";
+import {
+  intervalOf,
+  parameterRows,
+  targetRows,
+} from "../../../src/pages/calibrate/answerTargets.js";
 import {
   NO_VALUE_COLOUR,
   candidatePlotModel,
   errorColour,
-} from "../src/pages/calibrate/candidateMap.js";
-import { bandGeometry } from "../src/pages/calibrate/toleranceBand.js";
-import { summariseTargets } from "../src/lists/targetSummary.js";
-import { verifyingRunIds } from "../src/pages/calibrate/verificationSeries.js";
+} from "../../../src/pages/calibrate/candidateMap.js";
+import { bandGeometry } from "../../../src/pages/calibrate/toleranceBand.js";
+import { summariseTargets } from "../../../src/lists/targetSummary.js";
+import { verifyingRunIds } from "../../../src/pages/calibrate/verificationSeries.js";
 
 // An answer in the server's form (service/src/calibration_spec.cpp calibrationAnswer).
 const request = {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { formatDuration, formatFixed, formatNumber, formatPercent } from "../src/ui/format.js";
+import { formatDuration, formatFixed, formatNumber, formatPercent } from "../../src/ui/format.js";
 
 describe("numbers on the page", () => {
   it("keep significant digits, switch to exponents for the very small or large, dash the missing", () => {

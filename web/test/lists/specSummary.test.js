@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { summariseSpec } from "../src/lists/specSummary.js";
-import { biaxialResult } from "./fixtures.js";
+import { summariseSpec } from "../../src/lists/specSummary.js";
+import { biaxialResult } from "../fixtures.js";
 
 describe("a run's one-line summary", () => {
   it("names the grains, the sample and the loading", () => {

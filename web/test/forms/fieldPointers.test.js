@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { fieldForPointer, placeErrors } from "../src/forms/fieldPointers.js";
+import { fieldForPointer, placeErrors } from "../../src/forms/fieldPointers.js";
 
 const onScreen = new Set([
   "/test",

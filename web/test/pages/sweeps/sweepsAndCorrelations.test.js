@@ -1,22 +1,22 @@
 import { describe, expect, it } from "vitest";
-import { verificationSeries } from "../src/pages/calibrate/verificationSeries.js";
-import { filterCalibrations } from "../src/pages/history/historyPage.js";
-import { linearTicks, logTicks, scale } from "../src/charts/scales.js";
+import { verificationSeries } from "../../../src/pages/calibrate/verificationSeries.js";
+import { filterCalibrations } from "../../../src/pages/history/historyPage.js";
+import { linearTicks, logTicks, scale } from "../../../src/charts/scales.js";
 import {
   ATMOSPHERIC_KPA,
   correlationPlot,
   frictionNamed,
   rangeText,
-} from "../src/pages/sweeps/correlationCurves.js";
+} from "../../../src/pages/sweeps/correlationCurves.js";
 import {
   buildSweepRequest,
   defaultSweepValues,
   withSweepEdit,
-} from "../src/pages/sweeps/sweepFields.js";
+} from "../../../src/pages/sweeps/sweepFields.js";
 
 const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
-import { biaxialResult } from "./fixtures.js";
-import { generatedSchemas as schemas } from "./generatedContract.js";
+import { biaxialResult } from "../../fixtures.js";
+import { generatedSchemas as schemas } from "../../generatedContract.js";
 
 // The study's peak friction law (SPEC §3) as a fitted correlation, and four sweep points on it.
 const study = (phi) => 4.97 + (47.27 * phi) / (29.07 + phi);

@@ -1,13 +1,13 @@
 import { describe, expect, it } from "vitest";
-import { generatedSchemas as schemas } from "./generatedContract.js";
-import { SMOOTH_SPHERE_FRICTION_LIMIT_DEG } from "../src/pages/calibrate/calibrationFields.js";
+import { generatedSchemas as schemas } from "../../generatedContract.js";
+import { SMOOTH_SPHERE_FRICTION_LIMIT_DEG } from "../../../src/pages/calibrate/calibrationFields.js";
 import {
   buildCalibrationRequest,
   calibrationValuesFromRequest,
   defaultCalibrationValues,
   needsRollingResistance,
   withCalibrationTest,
-} from "../src/pages/calibrate/calibrationRequest.js";
+} from "../../../src/pages/calibrate/calibrationRequest.js";
 
 const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
 

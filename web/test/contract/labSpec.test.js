@@ -8,8 +8,8 @@ import Ajv2020 from "ajv/dist/2020.js";
 import { describe, expect, it } from "vitest";
 
 const read = (path) => JSON.parse(readFileSync(new URL(path, import.meta.url), "utf8"));
-const openapi = read("../../contract/openapi.json");
-const { samples } = read("../../tests/service/lab/lab_spec_samples.json");
+const openapi = read("../../../contract/openapi.json");
+const { samples } = read("../../../tests/service/lab/lab_spec_samples.json");
 
 const ajv = new Ajv2020({ allErrors: true, strict: true, allowUnionTypes: true });
 // The OpenAPI document's own keywords: components holds the schemas, x-unit is annotation.

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { deviatorModel, strainGrid, volumetricModel } from "../src/results/curveModels.js";
-import { biaxialResult } from "./fixtures.js";
+import { deviatorModel, strainGrid, volumetricModel } from "../../src/results/curveModels.js";
+import { biaxialResult } from "../fixtures.js";
 
 describe("the deviator model q = ε/(1/E_h + ε/σ_res) + c ε exp(−(ε/b)^a)", () => {
   const fit = { E_h_kPa: 20000, sigma_res_kPa: 100, c_kPa: 5000, a: 1, b: 0.02 };

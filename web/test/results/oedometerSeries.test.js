@@ -2,9 +2,9 @@ import { describe, expect, it } from "vitest";
 import {
   oedometerParameterRows,
   oedometricModulusSeries,
-} from "../src/results/oedometerParameters.js";
-import { monotonicRuns, oedometerPlotSeries } from "../src/results/oedometerSeries.js";
-import { oedometerResult } from "./fixtures.js";
+} from "../../src/results/oedometerParameters.js";
+import { monotonicRuns, oedometerPlotSeries } from "../../src/results/oedometerSeries.js";
+import { oedometerResult } from "../fixtures.js";
 
 describe("an oedometer result as plot series", () => {
   const { strain, voidRatio } = oedometerPlotSeries(oedometerResult);

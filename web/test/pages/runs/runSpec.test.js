@@ -4,8 +4,8 @@ import {
   defaultFormValues,
   formValuesFromSpec,
   withTest,
-} from "../src/pages/runs/runSpec.js";
-import { STUDY_OEDOMETER_STAGES_KPA } from "../src/contract/labSpec.js";
+} from "../../../src/pages/runs/runSpec.js";
+import { STUDY_OEDOMETER_STAGES_KPA } from "../../../src/contract/labSpec.js";
 
 const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
 

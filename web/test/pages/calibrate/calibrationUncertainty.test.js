@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { SCHEMAS } from "../src/contract/openapi.js";
-import { calibrationFieldsFor } from "../src/pages/calibrate/calibrationFields.js";
+import { SCHEMAS } from "../../../src/contract/openapi.js";
+import { calibrationFieldsFor } from "../../../src/pages/calibrate/calibrationFields.js";
 import {
   modulusName,
   parameterRows,
@@ -8,7 +8,7 @@ import {
   sensitivityTable,
   settlingAdvice,
   verdictOf,
-} from "../src/pages/calibrate/answerTargets.js";
+} from "../../../src/pages/calibrate/answerTargets.js";
 
 // The uncertainty and verdict fields an answer may carry (intervals of the plausible region, its
 // most probable point, sensitivities, per-target verdicts): the view shows them when present.
