@@ -1,3 +1,6 @@
+// api/ owns talking to the server: one function per endpoint of contract/openapi.json, the
+// token, ApiError. It imports nothing of the page; every page and form may import it.
+//
 // The graincal HTTP API (contract/openapi.json), same origin as the page. Every error
 // answer is {error, field?}; it comes back as an ApiError carrying both.
 

@@ -1,3 +1,7 @@
+// charts/ owns drawing: uPlot line plots (this module, the only one that knows uPlot) and the
+// small SVG plots (svg.js, scales.js) for what uPlot is not made for. It may import ui/; it
+// knows no result, request or page: callers give it series.
+//
 // Line plots with uPlot (small, fast, canvas). A plot is described by its axes and a list of
 // series {label, role, stage, x, y}; the role says how it is drawn and the stage picks the
 // colour, so a confining stress keeps its colour across the q–ε1, εv–ε1 and Mohr plots.

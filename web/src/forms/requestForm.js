@@ -1,3 +1,8 @@
+// forms/ owns the one form mechanism (this module), the one request builder (requestBuilder.js)
+// and joining a page's presentation entries to the contract's fields (fields.js), with the
+// inputs, the grading table, number parsing and where a refusal's message goes. It may import
+// api/, contract/, ui/; never a page: a page gives it its fields.
+//
 // The one form mechanism: the run, calibration and sweep forms are this, given their fields.
 // It draws the groups of fields (a collapsed group is a <details>), the grading table where a
 // group asks for it, shows the JSON it will send, and puts each refusal (its own parsing, or the

@@ -1,3 +1,7 @@
+// lists/ owns the lists more than one page shows: the runs, the sweeps table, the filters above
+// them and the one-line summaries of a spec or a calibration's targets. It may import api/,
+// ui/, routes.js; never a page.
+//
 // The runs, newest first: status, kind, progress while running, when it was made, how long it
 // took, and a cancel button for those still queued or running. It polls every second while
 // something is active and every ten seconds otherwise.

@@ -2,7 +2,12 @@
 // σ_c = 100 kPa (biaxial)".
 
 import { formatCompact } from "../ui/format.js";
-import { modulusName } from "../pages/calibrate/answerTargets.js";
+
+const MODULUS_NAMES = { E50: "E50", initial: "E_initial", E_ur: "E_ur" };
+
+/** E's name under the request's definition: "E50", "E_initial", "E_ur". */
+export const modulusName = (request) =>
+  MODULUS_NAMES[request?.targets?.E_definition ?? "E50"] ?? request.targets.E_definition;
 
 export function summariseTargets(request) {
   const t = request?.targets ?? {};

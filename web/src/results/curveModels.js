@@ -1,3 +1,7 @@
+// results/ owns the pure functions from a result (as the server reports it) to what is drawn
+// and tabled: models, series, Mohr circles, parameter rows, the curves' CSV. It may import
+// contract/ (the declared curve columns); no DOM, no api/, no page.
+//
 // The study's models of a biaxial curve (its eq. 4.8–4.13), evaluated from the fitted
 // parameters the server reports under each stage's "fits", to draw them over the data.
 //

@@ -1,3 +1,7 @@
+// ui/ owns the page's small building blocks: h() (this module), formatting, downloads, the
+// status badge, the Poller and the shape of a polled page. It may import api/ (isActive);
+// nothing above it.
+//
 // A few lines instead of a framework: h("tag", props, ...children) builds an element.
 // props: class, text, dataset, on<Event> handlers, anything else becomes an attribute
 // (false/null/undefined leave it off). Children may be nodes, strings, arrays or null.

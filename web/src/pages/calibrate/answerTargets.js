@@ -3,6 +3,8 @@
 // replicate), the error and the verdict; and per parameter the value found with its interval
 // when the answer gives one. Pure: the page tables and draws these rows.
 
+import { modulusName } from "../../lists/targetSummary.js";
+
 const TARGETS = [
   { name: "friction_deg", label: "Peak friction angle φ_peak", unit: "°", decimals: 2 },
   { name: "residual_friction_deg", label: "Residual friction angle φ_res", unit: "°", decimals: 2 },
@@ -18,12 +20,6 @@ export const PARAMETERS = [
 ];
 
 const finiteOrNull = (value) => (Number.isFinite(value) ? value : null);
-
-const MODULUS_NAMES = { E50: "E50", initial: "E_initial", E_ur: "E_ur" };
-
-/** E's name under the request's definition: "E50", "E_initial", "E_ur". */
-export const modulusName = (request) =>
-  MODULUS_NAMES[request?.targets?.E_definition ?? "E50"] ?? request.targets.E_definition;
 
 /**
  * The value of a verification replicate that measures a target: its own field, under the

@@ -1,3 +1,8 @@
+// pages/calibrate/ owns calibrating: the calibration form (its fields' presentation, its
+// request), the calibrate page (#/, this module) and one calibration's page (#/calibrations/<id>)
+// with its answer, tolerance bands, candidates and material. It may import the shared folders
+// (api, contract, forms, charts, lists, results, ui); never another page.
+//
 // The first page: what the laboratory measured in, particle parameters out. The form, and
 // beside it the latest calibrations.
 

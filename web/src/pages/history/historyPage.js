@@ -1,3 +1,6 @@
+// pages/history/ owns the history (#/history, this module): calibrations, sweeps and runs
+// from the store. It may import the shared folders; never another page.
+//
 // What the store holds: the calibrations (filtered by status, outcome or words of their
 // targets), the sweeps and the runs, newest first, each opening its own page by URL.
 

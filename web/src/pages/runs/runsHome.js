@@ -1,3 +1,7 @@
+// pages/runs/ owns single runs: the run form (its fields' presentation, its spec), the runs page
+// (#/runs, this module) and one run's page with its shear or oedometer report. It may import
+// the shared folders; never another page.
+//
 // Single runs: compose one (the run form, kept for the whole visit) beside the runs so far.
 
 import { createRunsList } from "../../lists/runsList.js";

@@ -1,3 +1,7 @@
+// pages/sweeps/ owns sweeps and correlations: the sweep form, the sweeps page (#/sweeps, this
+// module), one sweep's page and its correlations drawn over its data. It may import the shared
+// folders; never another page.
+//
 // Sweeps and correlations: start a sweep, the sweeps so far, and every correlation the store
 // holds (cached from earlier sweeps), each opening its sweep.
 

@@ -1,8 +1,8 @@
 import { describe, expect, it } from "vitest";
+import { modulusName } from "../../../src/lists/targetSummary.js";
 import { SCHEMAS } from "../../../src/contract/openapi.js";
 import { calibrationFieldsFor } from "../../../src/pages/calibrate/calibrationFields.js";
 import {
-  modulusName,
   parameterRows,
   replicateValue,
   sensitivityTable,
