@@ -3,28 +3,12 @@
 import { sweepUrl } from "../routes.js";
 import { h, replaceContent } from "../ui/dom.js";
 import { formatTime } from "../ui/format.js";
+import { scrollingTable } from "../ui/layout.js";
 import { statusBadge } from "../ui/status.js";
 
 export function sweepsTable() {
   const body = h("tbody");
-  const element = h(
-    "div",
-    { class: "table-scroll" },
-    h(
-      "table",
-      { class: "runs-table" },
-      h(
-        "thead",
-        {},
-        h(
-          "tr",
-          {},
-          ["#", "Status", "Runs", "Created"].map((t) => h("th", { text: t })),
-        ),
-      ),
-      body,
-    ),
-  );
+  const element = scrollingTable({}, ["#", "Status", "Runs", "Created"], body);
   /** @param {string} empty what an empty table says */
   function show(sweeps, empty) {
     replaceContent(

@@ -19,6 +19,7 @@ import { candidatePlot } from "./candidatePlot.js";
 import { materialPanel } from "./materialPanel.js";
 import { bandLegend, toleranceBand } from "./toleranceBand.js";
 import { verificationSeries, verifyingRunIds } from "./verificationSeries.js";
+import { scrollingTable } from "../../ui/layout.js";
 
 const OUTCOME_WORDS = {
   converged: "Converged: every target is met within its tolerance on the mean of the replicates.",
@@ -228,40 +229,26 @@ function sensitivitySection(answer) {
         "Tolerances the target moves per step of the parameter (1° of friction, 10 % of E_p, " +
         "0.01 of ν_p and μ_r): 1 or more pins the parameter to within a step.",
     }),
-    h(
-      "div",
-      { class: "table-scroll" },
+    scrollingTable(
+      { class: "parameters" },
+      ["Target", ...table.parameters.map((p) => label(p))],
       h(
-        "table",
-        { class: "parameters" },
-        h(
-          "thead",
-          {},
+        "tbody",
+        {},
+        table.rows.map((row) =>
           h(
             "tr",
             {},
-            h("th", { text: "Target" }),
-            table.parameters.map((p) => h("th", { text: label(p) })),
-          ),
-        ),
-        h(
-          "tbody",
-          {},
-          table.rows.map((row) =>
-            h(
-              "tr",
-              {},
-              h("th", { scope: "row", text: row.target }),
-              row.cells.map((cell) =>
-                h("td", {
-                  class: "number",
-                  title:
-                    cell.derivative !== null
-                      ? `${formatNumber(cell.derivative)} ${cell.unit ?? ""}`
-                      : null,
-                  text: formatNumber(cell.value),
-                }),
-              ),
+            h("th", { scope: "row", text: row.target }),
+            row.cells.map((cell) =>
+              h("td", {
+                class: "number",
+                title:
+                  cell.derivative !== null
+                    ? `${formatNumber(cell.derivative)} ${cell.unit ?? ""}`
+                    : null,
+                text: formatNumber(cell.value),
+              }),
             ),
           ),
         ),
@@ -278,37 +265,24 @@ function evidenceSection(answer) {
     "section",
     { dataset: { testid: "evidence" } },
     h("h3", { text: "The nearest verified candidates" }),
-    h(
-      "div",
-      { class: "table-scroll" },
+    scrollingTable(
+      { class: "parameters" },
+      ["φ_μ (°)", "E_p (MPa)", "Replicates", ...targets],
       h(
-        "table",
-        { class: "parameters" },
-        h(
-          "thead",
-          {},
+        "tbody",
+        {},
+        evidence.map((e) =>
           h(
             "tr",
             {},
-            ["φ_μ (°)", "E_p (MPa)", "Replicates", ...targets].map((t) => h("th", { text: t })),
-          ),
-        ),
-        h(
-          "tbody",
-          {},
-          evidence.map((e) =>
-            h(
-              "tr",
-              {},
-              h("td", { class: "number", text: formatFixed(e.parameters?.friction_deg, 2) }),
-              h("td", { class: "number", text: formatNumber(e.parameters?.E_MPa, 4) }),
-              h("td", { class: "number", text: String(e.replicates ?? "—") }),
-              targets.map((t) =>
-                h("td", {
-                  class: "number",
-                  text: `${formatNumber(e.targets?.[t]?.mean)} (${e.targets?.[t]?.settled ?? "—"})`,
-                }),
-              ),
+            h("td", { class: "number", text: formatFixed(e.parameters?.friction_deg, 2) }),
+            h("td", { class: "number", text: formatNumber(e.parameters?.E_MPa, 4) }),
+            h("td", { class: "number", text: String(e.replicates ?? "—") }),
+            targets.map((t) =>
+              h("td", {
+                class: "number",
+                text: `${formatNumber(e.targets?.[t]?.mean)} (${e.targets?.[t]?.settled ?? "—"})`,
+              }),
             ),
           ),
         ),

@@ -11,6 +11,7 @@ import { calibrationUrl } from "../../routes.js";
 import { statusBadge } from "../../ui/status.js";
 import { h, replaceContent } from "../../ui/dom.js";
 import { formatTime } from "../../ui/format.js";
+import { composer } from "../../ui/layout.js";
 import { summariseTargets } from "../../lists/targetSummary.js";
 
 export function createCalibrateHome(calibrationForm) {
@@ -18,10 +19,9 @@ export function createCalibrateHome(calibrationForm) {
   const element = h(
     "div",
     { class: "home" },
-    h(
-      "section",
-      { class: "composer", "aria-label": "new calibration" },
-      h("h2", { text: "Calibrate a DEM material" }),
+    composer(
+      "new calibration",
+      "Calibrate a DEM material",
       h("p", {
         class: "intro",
         text:

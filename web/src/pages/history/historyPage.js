@@ -13,6 +13,7 @@ import { createRunsList } from "../../lists/runsList.js";
 import { statusBadge } from "../../ui/status.js";
 import { h, replaceContent } from "../../ui/dom.js";
 import { formatTime } from "../../ui/format.js";
+import { scrollingTable } from "../../ui/layout.js";
 import { Poller } from "../../ui/poller.js";
 
 const OUTCOMES = ["", "converged", "infeasible", "budget_exhausted", "cancelled"];
@@ -69,23 +70,10 @@ export function createHistoryPage() {
           }),
         ),
       ),
-      h(
-        "div",
-        { class: "table-scroll" },
-        h(
-          "table",
-          { class: "runs-table", dataset: { testid: "history-calibrations" } },
-          h(
-            "thead",
-            {},
-            h(
-              "tr",
-              {},
-              ["#", "Targets", "Status", "Outcome", "Created"].map((t) => h("th", { text: t })),
-            ),
-          ),
-          calibrationsBody,
-        ),
+      scrollingTable(
+        { dataset: { testid: "history-calibrations" } },
+        ["#", "Targets", "Status", "Outcome", "Created"],
+        calibrationsBody,
       ),
     ),
     h(

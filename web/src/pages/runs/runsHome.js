@@ -6,18 +6,14 @@
 
 import { createRunsList } from "../../lists/runsList.js";
 import { h } from "../../ui/dom.js";
+import { composer } from "../../ui/layout.js";
 
 export function createRunsHome(runForm) {
   const runsList = createRunsList();
   const element = h(
     "div",
     { class: "home" },
-    h(
-      "section",
-      { class: "composer", "aria-label": "new run" },
-      h("h2", { text: "New run" }),
-      runForm.element,
-    ),
+    composer("new run", "New run", runForm.element),
     runsList.element,
   );
   return { element, start: () => runsList.start(), stop: () => runsList.stop() };

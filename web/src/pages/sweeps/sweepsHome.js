@@ -10,6 +10,7 @@ import { sweepsTable } from "../../lists/sweepsTable.js";
 import { sweepUrl } from "../../routes.js";
 import { h, replaceContent } from "../../ui/dom.js";
 import { formatFixed } from "../../ui/format.js";
+import { composer, scrollingTable } from "../../ui/layout.js";
 import { rangeText } from "./correlationCurves.js";
 import { createSweepForm } from "./sweepForm.js";
 
@@ -20,37 +21,17 @@ export function createSweepsHome() {
   const element = h(
     "div",
     { class: "home" },
-    h(
-      "section",
-      { class: "composer", "aria-label": "new sweep" },
-      h("h2", { text: "New sweep" }),
-      form.element,
-    ),
+    composer("new sweep", "New sweep", form.element),
     h(
       "section",
       { class: "runs-list" },
       h("h2", { text: "Sweeps" }),
       sweeps.element,
       h("h2", { text: "Cached correlations" }),
-      h(
-        "div",
-        { class: "table-scroll" },
-        h(
-          "table",
-          { class: "runs-table", dataset: { testid: "cached-correlations" } },
-          h(
-            "thead",
-            {},
-            h(
-              "tr",
-              {},
-              ["Correlation", "R²", "Points", "Holds for", "Sweep"].map((t) =>
-                h("th", { text: t }),
-              ),
-            ),
-          ),
-          correlationsBody,
-        ),
+      scrollingTable(
+        { dataset: { testid: "cached-correlations" } },
+        ["Correlation", "R²", "Points", "Holds for", "Sweep"],
+        correlationsBody,
       ),
     ),
   );
