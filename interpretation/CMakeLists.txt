@@ -10,9 +10,9 @@ graincal_stage_library(graincal_interpretation
   src/curve_extrema.cpp
   src/curve_sketch.cpp
   src/deviator_fit.cpp
-  src/deviator_model.cpp
   src/dilatancy.cpp
   src/fit_quality.cpp
+  src/hyperbola_pulse.cpp
   src/initial_slope.cpp
   src/janbu.cpp
   src/least_squares.cpp
@@ -26,6 +26,5 @@ graincal_stage_library(graincal_interpretation
   src/spikes.cpp
   src/unload_reload.cpp
   src/volumetric_fit.cpp
-  src/volumetric_model.cpp
   PUBLIC Eigen3::Eigen NLopt::nlopt
 )

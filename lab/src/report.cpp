@@ -29,34 +29,32 @@ json quality(const opt::FitQuality& q) {
 
 json deviatorFit(const opt::DeviatorFit& fit) {
     const auto& m = fit.model;
-    return {
-        {"model", fit.choice == opt::DeviatorModelChoice::Softening ? "softening" : "hyperbola"},
-        {"equation", "q = e / (1/E_h + e/sigma_res) + c e exp(-(e/b)^a)"},
-        {"E_h_kPa", m.hyperbolicModulusPa / kPa},
-        {"sigma_res_kPa", m.residualStrengthPa / kPa},
-        {"c_kPa", m.softeningModulusPa / kPa},
-        {"a", m.softeningExponent},
-        {"b", m.softeningStrain},
-        {"initial_tangent_modulus_MPa", m.initialTangentModulusPa() / MPa},
-        {"r2", finite(fit.quality.rSquared)},
-        {"quality", quality(fit.quality)}};
+    return {{"model", fit.pulseKept ? "softening" : "hyperbola"},
+            {"equation", "q = e / (1/E_h + e/sigma_res) + c e exp(-(e/b)^a)"},
+            {"E_h_kPa", m.hyperbolaSlope / kPa},
+            {"sigma_res_kPa", m.hyperbolaAsymptote / kPa},
+            {"c_kPa", m.pulseAmplitude / kPa},
+            {"a", m.pulseExponent},
+            {"b", m.pulseStrain},
+            {"initial_tangent_modulus_MPa", m.initialSlope() / MPa},
+            {"r2", finite(fit.quality.rSquared)},
+            {"quality", quality(fit.quality)}};
 }
 
 json volumetricFit(const opt::VolumetricFit& fit, bool planeStrain) {
     const auto& m = fit.model;
     const double nu = planeStrain ? fit.features.poissonPlaneStrain : fit.features.poissonTriaxial;
-    return {
-        {"model", fit.choice == opt::VolumetricModelChoice::Transient ? "transient" : "hyperbola"},
-        {"equation", "ev = e / (1/s + e/ev_res) + h e exp(-(e/g)^f)"},
-        {"s", m.hyperbolicSlope},
-        {"ev_res", m.residualVolumetricStrain},
-        {"h", m.transientSlope},
-        {"g", m.transientStrain},
-        {"f", m.transientExponent},
-        {"initial_slope", m.initialSlope()},
-        {"poisson_ratio", finite(nu)},
-        {"r2", finite(fit.quality.rSquared)},
-        {"quality", quality(fit.quality)}};
+    return {{"model", fit.pulseKept ? "transient" : "hyperbola"},
+            {"equation", "ev = e / (1/s + e/ev_res) + h e exp(-(e/g)^f)"},
+            {"s", m.hyperbolaSlope},
+            {"ev_res", m.hyperbolaAsymptote},
+            {"h", m.pulseAmplitude},
+            {"g", m.pulseStrain},
+            {"f", m.pulseExponent},
+            {"initial_slope", m.initialSlope()},
+            {"poisson_ratio", finite(nu)},
+            {"r2", finite(fit.quality.rSquared)},
+            {"quality", quality(fit.quality)}};
 }
 
 /// Half the strain window of the measured peak's running mean: the records' spacing.

@@ -49,7 +49,7 @@ const Case kSoftening{8e6, 150e3, 12e6, 1.5, 0.03};
 
 TEST(DeviatorFit, RecoversSofteningCurveFromNoisyData) {
     for (const DeviatorFit& fit : fitAndCheckAgainstTruth(kSoftening, 0.01)) {
-        EXPECT_EQ(fit.choice, DeviatorModelChoice::Softening);
+        EXPECT_EQ(fit.choice(), DeviatorModelChoice::Softening);
         EXPECT_TRUE(fit.features.softens);
         // Residual: at 25 % the pulse has decayed and the true curve is the hyperbola alone,
         // 0.25 / (1/8e6 + 0.25/150e3) = 139 535 Pa.
@@ -64,7 +64,7 @@ TEST(DeviatorFit, RecoversSofteningCurveAtTwoPercentNoise) {
 TEST(DeviatorFit, ChoosesHyperbolaWhenCurveDoesNotSoften) {
     const Case c{10e6, 300e3, 0.0, 1.0, 1.0};
     for (const DeviatorFit& fit : fitAndCheckAgainstTruth(c, 0.01)) {
-        EXPECT_EQ(fit.choice, DeviatorModelChoice::Hyperbola);
+        EXPECT_EQ(fit.choice(), DeviatorModelChoice::Hyperbola);
         EXPECT_FALSE(fit.features.softens);
         EXPECT_NEAR(fit.features.asymptoticResidualPa, 300e3, 0.10 * 300e3);
     }
@@ -74,8 +74,8 @@ TEST(DeviatorFit, ChoosesHyperbolaWhenCurveDoesNotSoften) {
 TEST(DeviatorFit, RecoversBrittleHighExponentPeak) {
     const Case c{6e6, 120e3, 8e6, 10.0, 0.04};
     for (const DeviatorFit& fit : fitAndCheckAgainstTruth(c, 0.01)) {
-        EXPECT_EQ(fit.choice, DeviatorModelChoice::Softening);
-        EXPECT_GT(fit.softening.softeningExponent, 5.0);
+        EXPECT_EQ(fit.choice(), DeviatorModelChoice::Softening);
+        EXPECT_GT(fit.withPulse.pulseExponent, 5.0);
     }
 }
 
@@ -90,7 +90,7 @@ TEST(DeviatorFit, LeavesOutSingleSpike) {
     const DeviatorFit fit = fitDeviatorCurve(strain, q);
     ASSERT_EQ(fit.excludedPoints, std::vector<std::size_t>{40});
     EXPECT_EQ(fit.quality.pointCount, strain.size() - 1);
-    EXPECT_EQ(fit.choice, DeviatorModelChoice::Softening);
+    EXPECT_EQ(fit.choice(), DeviatorModelChoice::Softening);
     EXPECT_NEAR(fit.features.peakDeviatorPa, truePeak, 0.02 * truePeak);
     EXPECT_NEAR(fit.features.initialTangentModulusPa, 20e6, 0.05 * 20e6);
     EXPECT_DOUBLE_EQ(fit.rawPeakDeviatorPa, 5.0 * truePeak);
@@ -107,11 +107,11 @@ TEST(DeviatorFit, RecoversParametersFromNoiselessCurve) {
     const auto strain = biaxialStrains();
     const DeviatorFit fit = fitDeviatorCurve(strain, sample(truth, strain));
     EXPECT_GT(fit.quality.rSquared, 0.999999);
-    EXPECT_NEAR(fit.model.hyperbolicModulusPa, 8e6, 0.01 * 8e6);
-    EXPECT_NEAR(fit.model.residualStrengthPa, 150e3, 0.01 * 150e3);
-    EXPECT_NEAR(fit.model.softeningModulusPa, 12e6, 0.01 * 12e6);
-    EXPECT_NEAR(fit.model.softeningExponent, 1.5, 0.01 * 1.5);
-    EXPECT_NEAR(fit.model.softeningStrain, 0.03, 0.01 * 0.03);
+    EXPECT_NEAR(fit.model.hyperbolaSlope, 8e6, 0.01 * 8e6);
+    EXPECT_NEAR(fit.model.hyperbolaAsymptote, 150e3, 0.01 * 150e3);
+    EXPECT_NEAR(fit.model.pulseAmplitude, 12e6, 0.01 * 12e6);
+    EXPECT_NEAR(fit.model.pulseExponent, 1.5, 0.01 * 1.5);
+    EXPECT_NEAR(fit.model.pulseStrain, 0.03, 0.01 * 0.03);
 }
 
 // E50 of a hyperbola by hand: the secant modulus at q is 1/(1/E + ε/σ_res) = E (1 − q/σ_res).
@@ -119,8 +119,8 @@ TEST(DeviatorFit, RecoversParametersFromNoiselessCurve) {
 // = 283 018.9 Pa, q50 = 141 509.4 Pa, E50 = 20e6 · (1 − 141509.4/300000) = 10.566 MPa.
 TEST(DeviatorFit, SecantModulusAtHalfPeakMatchesHandValue) {
     DeviatorModel model;
-    model.hyperbolicModulusPa = 20e6;
-    model.residualStrengthPa = 300e3;
+    model.hyperbolaSlope = 20e6;
+    model.hyperbolaAsymptote = 300e3;
     const DeviatorCurveFeatures exact = describeDeviatorCurve(model, 0.25);
     EXPECT_NEAR(exact.peakDeviatorPa, 283018.9, 0.1);
     EXPECT_NEAR(exact.secantModulus50Pa, 10.5660e6, 1e3);

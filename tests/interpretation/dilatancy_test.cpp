@@ -40,8 +40,8 @@ TEST(Dilatancy, LateralContractionHasNoAngle) {
 // slope −0.5, ψ = asin(0.5/2.5) = 11.537°.
 TEST(Dilatancy, FittedCurveAngleIsReadAtSteepestDilation) {
     VolumetricModel model;
-    model.hyperbolicSlope = -0.5;
-    model.residualVolumetricStrain = -0.1;
+    model.hyperbolaSlope = -0.5;
+    model.hyperbolaAsymptote = -0.1;
     const VolumetricCurveFeatures features = describeVolumetricCurve(model, 0.25);
     EXPECT_NEAR(features.steepestDilativeSlope, -0.5, 1e-9);
     EXPECT_NEAR(features.strainAtSteepestDilation, 0.0, 1e-9);

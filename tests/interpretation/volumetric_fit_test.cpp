@@ -43,7 +43,7 @@ TEST(VolumetricFit, RecoversDenseDilativeCurveWithNegativeTransient) {
         const VolumetricFit fit = fitVolumetricCurve(biaxialStrains(), noisyCurve(c, 0.01, seed));
         ASSERT_TRUE(fit.quality.ok) << fit.quality.message;
         EXPECT_GT(fit.quality.rSquared, 0.99);
-        EXPECT_EQ(fit.choice, VolumetricModelChoice::Transient);
+        EXPECT_EQ(fit.choice(), VolumetricModelChoice::Transient);
         EXPECT_NEAR(fit.features.initialSlope, -0.8, 0.06) << "seed " << seed;
         EXPECT_NEAR(fit.features.poissonPlaneStrain, 0.642857, 0.01) << "seed " << seed;
         EXPECT_TRUE(fit.features.dilates);
@@ -65,7 +65,7 @@ TEST(VolumetricFit, RecoversDenseCurveThatContractsThenDilates) {
     for (unsigned seed : {1u, 2u, 3u}) {
         const VolumetricFit fit = fitVolumetricCurve(biaxialStrains(), noisyCurve(c, 0.01, seed));
         ASSERT_TRUE(fit.quality.ok) << fit.quality.message;
-        EXPECT_EQ(fit.choice, VolumetricModelChoice::Transient);
+        EXPECT_EQ(fit.choice(), VolumetricModelChoice::Transient);
         EXPECT_NEAR(fit.features.initialSlope, 0.5, 0.05) << "seed " << seed;
         EXPECT_NEAR(fit.features.poissonTriaxial, 0.25, 0.03);
         EXPECT_NEAR(fit.features.poissonPlaneStrain, 1.0 / 3.0, 0.03);
@@ -84,13 +84,13 @@ TEST(VolumetricFit, ChoosesHyperbolaForLooseContractiveCurve) {
     for (unsigned seed : {1u, 2u, 3u}) {
         const VolumetricFit fit = fitVolumetricCurve(biaxialStrains(), noisyCurve(c, 0.01, seed));
         ASSERT_TRUE(fit.quality.ok) << fit.quality.message;
-        EXPECT_EQ(fit.choice, VolumetricModelChoice::Hyperbola) << "seed " << seed;
+        EXPECT_EQ(fit.choice(), VolumetricModelChoice::Hyperbola) << "seed " << seed;
         EXPECT_NEAR(fit.features.initialSlope, 0.6, 0.02);
         EXPECT_NEAR(fit.features.poissonTriaxial, 0.2, 0.01);
         EXPECT_NEAR(fit.features.poissonPlaneStrain, 0.285714, 0.01);
         EXPECT_FALSE(fit.features.dilates);
         EXPECT_LT(fit.features.dilatancyAngleDeg, 0.0);
-        EXPECT_NEAR(fit.model.residualVolumetricStrain, 0.04, 0.1 * 0.04);
+        EXPECT_NEAR(fit.model.hyperbolaAsymptote, 0.04, 0.1 * 0.04);
     }
 }
 
@@ -107,11 +107,11 @@ TEST(VolumetricFit, RecoversParametersFromNoiselessCurve) {
     const Case c{-0.3, -0.06, 0.8, 0.06, 1.5};
     const VolumetricFit fit = fitVolumetricCurve(biaxialStrains(), noisyCurve(c, 0.0, 1));
     EXPECT_GT(fit.quality.rSquared, 0.999999);
-    EXPECT_NEAR(fit.model.hyperbolicSlope, -0.3, 0.01 * 0.3);
-    EXPECT_NEAR(fit.model.residualVolumetricStrain, -0.06, 0.01 * 0.06);
-    EXPECT_NEAR(fit.model.transientSlope, 0.8, 0.01 * 0.8);
-    EXPECT_NEAR(fit.model.transientStrain, 0.06, 0.01 * 0.06);
-    EXPECT_NEAR(fit.model.transientExponent, 1.5, 0.01 * 1.5);
+    EXPECT_NEAR(fit.model.hyperbolaSlope, -0.3, 0.01 * 0.3);
+    EXPECT_NEAR(fit.model.hyperbolaAsymptote, -0.06, 0.01 * 0.06);
+    EXPECT_NEAR(fit.model.pulseAmplitude, 0.8, 0.01 * 0.8);
+    EXPECT_NEAR(fit.model.pulseStrain, 0.06, 0.01 * 0.06);
+    EXPECT_NEAR(fit.model.pulseExponent, 1.5, 0.01 * 1.5);
 }
 
 // Hand values of the two readings of an initial slope: slope 0.4 means ν = 0.3 in a triaxial

@@ -3,10 +3,11 @@
 // virtual tests, as pure numerics (no engine, db or service). Include this header for all of it.
 //
 // What is here (each header states its model, equation and reference):
-//   deviator_fit.hpp / deviator_model.hpp        q(ε) of a biaxial or triaxial test, study
-//   eq. 4.10:
+//   hyperbola_pulse.hpp                        the study's model of both shear curves, a
+//       hyperbola plus a pulse (eq. 4.10, 4.11), fitted by the two below.
+//   deviator_fit.hpp                           q(ε) of a biaxial or triaxial test, eq. 4.10:
 //       fitDeviatorCurve → initial tangent modulus, peak (fitted and raw), residual, E50.
-//   volumetric_fit.hpp / volumetric_model.hpp    ε_v(ε), study eq. 4.11: fitVolumetricCurve →
+//   volumetric_fit.hpp                         ε_v(ε), eq. 4.11: fitVolumetricCurve →
 //       initial slope, Poisson's ratio (triaxial and plane-strain readings), dilatancy.
 //   initial_slope.hpp                          the tangent at the origin from the first points.
 //   dilatancy.hpp                              sin ψ = −(dε_v/dε_1)/(2 − dε_v/dε_1).
@@ -45,9 +46,9 @@
 
 #include "graincal/interpretation/compression_indices.hpp"
 #include "graincal/interpretation/deviator_fit.hpp"
-#include "graincal/interpretation/deviator_model.hpp"
 #include "graincal/interpretation/dilatancy.hpp"
 #include "graincal/interpretation/fit_quality.hpp"
+#include "graincal/interpretation/hyperbola_pulse.hpp"
 #include "graincal/interpretation/initial_slope.hpp"
 #include "graincal/interpretation/janbu.hpp"
 #include "graincal/interpretation/linear_regression.hpp"
@@ -59,4 +60,3 @@
 #include "graincal/interpretation/soft_grains.hpp"
 #include "graincal/interpretation/unload_reload.hpp"
 #include "graincal/interpretation/volumetric_fit.hpp"
-#include "graincal/interpretation/volumetric_model.hpp"

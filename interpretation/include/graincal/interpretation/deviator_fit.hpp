@@ -1,6 +1,16 @@
 #pragma once
-// Fitting the study's deviator model (deviator_model.hpp, eq. 4.10) to a biaxial or triaxial
-// curve q(ε_a), and reading from the fitted curve what a soil laboratory reports.
+// Fitting the study's deviator model (eq. 4.10) to a biaxial or triaxial curve q(ε_a), and
+// reading from the fitted curve what a soil laboratory reports.
+//
+// The model is the hyperbola-plus-pulse of hyperbola_pulse.hpp read as a Duncan–Chang hyperbola
+// plus a softening term,
+//
+//     q(ε) = ε / (1/E_h + ε/σ_res)  +  c · ε · exp(−(ε/b)^a):
+//
+// s = E_h is the hyperbola's initial modulus (the study's E_i of eq. 4.8), r = σ_res the
+// residual strength it tends to, and the pulse the softening (eq. 4.9): c its initial slope in
+// Pa, a how brittle it is (larger a, sharper drop), b where it happens. The sum has a peak and
+// softens to σ_res; its initial tangent modulus E_h + c is the study's "E_i" of eq. 4.10.
 //
 // Why fit at all: DEM curves are noisy (the study blames the loading rate), so peak, residual
 // and slopes read point by point scatter; the study fitted eq. 4.10 for the same reason.
@@ -27,10 +37,11 @@
 #include <span>
 #include <vector>
 
-#include "graincal/interpretation/deviator_model.hpp"
-#include "graincal/interpretation/fit_quality.hpp"
+#include "graincal/interpretation/hyperbola_pulse.hpp"
 
 namespace graincal::optimizer {
+
+using DeviatorModel = HyperbolaPulse;
 
 enum class DeviatorModelChoice { Hyperbola, Softening };
 
@@ -57,23 +68,16 @@ struct DeviatorCurveFeatures {
 /// Reads the features of a deviator model over the strain range [0, maximumStrain].
 DeviatorCurveFeatures describeDeviatorCurve(const DeviatorModel& model, double maximumStrain);
 
-struct DeviatorFit {
-    /// The model chosen by the parsimony rule, its quality and the features read from it.
-    DeviatorModelChoice choice = DeviatorModelChoice::Hyperbola;
-    DeviatorModel model;
-    FitQuality quality;
+/// The fit (its softening candidate is `withPulse`) and the features read from the kept model.
+struct DeviatorFit : HyperbolaPulseFit {
     DeviatorCurveFeatures features;
-    /// Both candidates, for comparison.
-    DeviatorModel hyperbola;
-    FitQuality hyperbolaQuality;
-    DeviatorModel softening;
-    FitQuality softeningQuality;
     /// Largest measured q and its strain, without any model (spikes included).
     double rawPeakDeviatorPa = 0.0;
     double rawStrainAtPeak = 0.0;
-    /// Input indices of the spikes left out of the fit (see below); the qualities count only the
-    /// points that were fitted.
-    std::vector<std::size_t> excludedPoints;
+
+    DeviatorModelChoice choice() const {
+        return pulseKept ? DeviatorModelChoice::Softening : DeviatorModelChoice::Hyperbola;
+    }
 };
 
 /// Fits q(ε) to (axialStrain, deviatorPa) pairs. Throws std::invalid_argument when the arrays

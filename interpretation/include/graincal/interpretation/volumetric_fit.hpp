@@ -1,7 +1,28 @@
 #pragma once
-// Fitting the study's volumetric model (volumetric_model.hpp, eq. 4.11) to ε_v(ε_a) from a
-// biaxial or triaxial test (compression positive), and reading Poisson's ratio and the
-// dilatancy angle from the fitted curve.
+// Fitting the study's volumetric model (eq. 4.11) to ε_v(ε_a) from a biaxial or triaxial test
+// (compression positive), and reading Poisson's ratio and the dilatancy angle from the fitted
+// curve.
+//
+// The model is the hyperbola-plus-pulse of hyperbola_pulse.hpp, the same construction as the
+// deviator's, with a transient pulse:
+//
+//     ε_v(ε) = ε / (1/s + ε/ε_res)  +  h · ε · exp(−(ε/g)^f).
+//
+// Sign convention: compression positive (ε_v > 0 is a loss of volume, or of area in plane
+// strain). The hyperbola starts with slope s and tends to r = ε_res, the volume at which the
+// sample shears without further change (critical state): a loose, contractive sample has
+// s > 0, ε_res > 0; a dense, dilative one s < 0, ε_res < 0 ("the slope term changes sign",
+// study §4.2). The transient pulse (slope h at the origin, extreme at ε = g · f^(−1/f)) shapes
+// the start: with h < 0 the dense sample dilates from the first increment, as the study's
+// low-confinement plane-strain curves do (and then ν > 0.5); with h > |s| it first contracts
+// and then dilates, the textbook dense-sand curve. The study asks |h| ≥ |1 − 2ν_i|
+// (eq. 4.12–4.13); that is a statement about the sign of the initial slope, so the fit does not
+// impose it and reports the initial slope s + h instead.
+//
+// The initial slope's elastic reading depends on the test:
+//     triaxial (ε_v = ε_1 + 2ε_3, dε_3/dε_1 = −ν):               s + h = 1 − 2ν
+//     plane strain (ε_v = ε_1 + ε_3, dε_3/dε_1 = −ν/(1 − ν)):    s + h = (1 − 2ν)/(1 − ν)
+// The study writes the hyperbola's slope as 1 − 2ν_i, its 3D form (eq. 4.22).
 //
 // How: as for the deviator (deviator_fit.hpp), the hyperbola alone (h = 0) and the full model
 // are fitted by bounded multi-start Levenberg–Marquardt and the full model is reported only when
@@ -21,10 +42,11 @@
 #include <span>
 #include <vector>
 
-#include "graincal/interpretation/fit_quality.hpp"
-#include "graincal/interpretation/volumetric_model.hpp"
+#include "graincal/interpretation/hyperbola_pulse.hpp"
 
 namespace graincal::optimizer {
+
+using VolumetricModel = HyperbolaPulse;
 
 enum class VolumetricModelChoice { Hyperbola, Transient };
 
@@ -57,17 +79,13 @@ struct VolumetricCurveFeatures {
 /// Reads the features of a volumetric model over [0, maximumStrain].
 VolumetricCurveFeatures describeVolumetricCurve(const VolumetricModel& model, double maximumStrain);
 
-struct VolumetricFit {
-    VolumetricModelChoice choice = VolumetricModelChoice::Hyperbola;
-    VolumetricModel model;
-    FitQuality quality;
+/// The fit (its transient candidate is `withPulse`) and the features read from the kept model.
+struct VolumetricFit : HyperbolaPulseFit {
     VolumetricCurveFeatures features;
-    VolumetricModel hyperbola;
-    FitQuality hyperbolaQuality;
-    VolumetricModel transient;
-    FitQuality transientQuality;
-    /// Input indices of the spikes left out of the fit (as in deviator_fit.hpp).
-    std::vector<std::size_t> excludedPoints;
+
+    VolumetricModelChoice choice() const {
+        return pulseKept ? VolumetricModelChoice::Transient : VolumetricModelChoice::Hyperbola;
+    }
 };
 
 /// Fits ε_v(ε) to (axialStrain, volumetricStrain) pairs, compression positive. Throws
