@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace graincal {
@@ -322,39 +323,142 @@ double Simulation<D>::timeStep() {
     return dt_;
 }
 
-template <int D>
-void Simulation<D>::step() {
-    if (failure_) return;
-    Impl& m = *impl_;
-    auto& p = particles_;
+namespace {
+
+/// The critical time step of the contacts just summed (stiffnessTimeStep), and of the hardest
+/// impact the smallest particle could make at twice the fastest speed now, with a grain or a wall.
+template <int D, class Law>
+double criticalTimeStep(const Particles<D>& p, const std::vector<Wall<D>>& walls,
+                        const detail::StiffnessSums<D>& sums,
+                        const std::vector<typename Law::Parameters>& table,
+                        std::size_t materialCount, const LawOptions& lawOptions) {
     const std::size_t n = p.size();
-
-    if (!m.tablesValid) {
-        std::visit(
-            [&](const auto& law) {
-                using Law = std::decay_t<decltype(law)>;
-                m.lawTables = lawTable<D, Law>(materials_, settings_.lawOptions);
-            },
-            settings_.contactLaw);
-        m.rollingTable.clear();
-        m.rolling = false;
-        for (const auto& a : materials_)
-            for (const auto& b : materials_) {
-                m.rollingTable.push_back(
-                    ElasticPlasticRolling::combine(a, b, settings_.rollingViscousDamping));
-                m.rolling = m.rolling || m.rollingTable.back().coefficient > 0.0;
-            }
-        m.tablesValid = true;
+    double critical = detail::stiffnessTimeStep<D>(p, sums);
+    double speed = 0.0;
+    std::size_t smallest = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        speed = std::max(speed, p.velocity[i].squaredNorm());
+        if (p.radius[i] < p.radius[smallest]) smallest = i;
     }
-    if (skin_ <= 0.0)
-        skin_ = settings_.verletSkin > 0.0 ? settings_.verletSkin : 0.15 * (n ? meanRadius() : 1.0);
-    const double dt = timeStep();
+    speed = std::sqrt(speed);
+    double wallSpeed = 0.0;
+    for (const auto& w : walls)
+        wallSpeed = std::max(wallSpeed, std::abs(w.velocity));
+    if (n > 0) {
+        const double r = p.radius[smallest], mass = p.mass[smallest];
+        const std::size_t mat = p.material[smallest];
+        const std::size_t nm = materialCount;
+        critical =
+            std::min(critical, detail::impactTimeStep<Law>(table[mat * nm + mat], r, r, 0.5 * r,
+                                                           0.5 * mass, 2.0 * speed));
+        for (const auto& w : walls)
+            critical =
+                std::min(critical, detail::impactTimeStep<Law>(table[mat * nm + w.material], r, r,
+                                                               lawOptions.wallEffectiveRadius(r),
+                                                               mass, speed + wallSpeed));
+    }
+    return critical;
+}
 
+struct Finding {
+    FailureKind kind;
+    std::string message;
+};
+
+template <int D>
+std::optional<Finding> nonFiniteParticle(const Particles<D>& p, std::int64_t step) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!Space<D>::finite(p.position[i]) || !Space<D>::finite(p.velocity[i])) {
+            std::ostringstream out;
+            out << "particle " << i << " has a non-finite position or velocity (NaN or inf) at "
+                << "step " << step << ": the time step is too large for the contact stiffness";
+            return Finding{FailureKind::NotFinite, out.str()};
+        }
+    }
+    return std::nullopt;
+}
+
+template <int D>
+std::optional<Finding> escapedParticle(const Particles<D>& p, const std::vector<Wall<D>>& walls,
+                                       std::int64_t step, double time) {
+    for (std::size_t wi = 0; wi < walls.size(); ++wi) {
+        const auto& w = walls[wi];
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (w.inward() * (p.position[i][w.axis] - w.position) < 0.0) {
+                std::ostringstream out;
+                out << "particle " << i << " escaped through the "
+                    << (w.side == WallSide::Lower ? "lower " : "upper ") << axisName(w.axis)
+                    << " wall (wall " << wi << ") at step " << step << ", t = " << time
+                    << " s: its centre is beyond the wall plane";
+                return Finding{FailureKind::ParticleEscaped, out.str()};
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+template <int D>
+std::optional<Finding> excessiveOverlap(const Particles<D>& p,
+                                        const std::vector<ContactState<D>>& pairs,
+                                        const std::vector<ContactState<D>>& wallPairs, double limit,
+                                        std::int64_t step) {
+    for (const auto& c : pairs) {
+        if (c.overlap > limit * std::min(p.radius[c.first], p.radius[c.second])) {
+            std::ostringstream out;
+            out << "particles " << c.first << " and " << c.second << " overlap by "
+                << c.overlap / std::min(p.radius[c.first], p.radius[c.second]) * 100
+                << " % of the smaller radius (limit " << limit * 100 << " %) at step " << step
+                << ": the particles are too soft for the load or the time step is too large";
+            return Finding{FailureKind::ExcessiveOverlap, out.str()};
+        }
+    }
+    for (const auto& c : wallPairs) {
+        if (c.overlap > limit * p.radius[c.first]) {
+            std::ostringstream out;
+            out << "particle " << c.first << " overlaps wall " << c.second << " by "
+                << c.overlap / p.radius[c.first] * 100 << " % of its radius (limit " << limit * 100
+                << " %) at step " << step
+                << ": the particles are too soft for the load or the time step is too large";
+            return Finding{FailureKind::ExcessiveOverlap, out.str()};
+        }
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+template <int D>
+void Simulation<D>::prepareContactTables() {
+    Impl& m = *impl_;
+    std::visit(
+        [&](const auto& law) {
+            using Law = std::decay_t<decltype(law)>;
+            m.lawTables = lawTable<D, Law>(materials_, settings_.lawOptions);
+        },
+        settings_.contactLaw);
+    m.rollingTable.clear();
+    m.rolling = false;
+    for (const auto& a : materials_)
+        for (const auto& b : materials_) {
+            m.rollingTable.push_back(
+                ElasticPlasticRolling::combine(a, b, settings_.rollingViscousDamping));
+            m.rolling = m.rolling || m.rollingTable.back().coefficient > 0.0;
+        }
+    m.tablesValid = true;
+}
+
+template <int D>
+void Simulation<D>::refreshNeighbours() {
+    Impl& m = *impl_;
     if (m.verlet.stale(m.maxDisplacement2, skin_, walls_)) {
-        m.verlet.rebuild(p, walls_, skin_, m.pairs, m.wallPairs);
+        m.verlet.rebuild(particles_, walls_, skin_, m.pairs, m.wallPairs);
         m.maxDisplacement2 = 0.0;
     }
+}
 
+template <int D>
+void Simulation<D>::clearForces(bool estimateTimeStep) {
+    auto& p = particles_;
     std::fill(p.force.begin(), p.force.end(), Vec::Zero());
     std::fill(p.torque.begin(), p.torque.end(), Space<D>::zeroAng());
     for (auto& w : walls_) {
@@ -362,13 +466,16 @@ void Simulation<D>::step() {
         w.contactStiffness = 0.0;
         w.force.setZero();
     }
-    const bool estimate =
-        settings_.fixedTimeStep <= 0.0 && steps_ % settings_.timeStepInterval == 0;
-    if (estimate) {
-        m.sums.translation.assign(n, Vec::Zero());
-        m.sums.rotation.assign(n, Space<D>::zeroAng());
+    if (estimateTimeStep) {
+        impl_->sums.translation.assign(p.size(), Vec::Zero());
+        impl_->sums.rotation.assign(p.size(), Space<D>::zeroAng());
     }
+}
 
+template <int D>
+double Simulation<D>::contactForces(double dt, bool estimateTimeStep) {
+    Impl& m = *impl_;
+    auto& p = particles_;
     double nextDt = dt;
     std::visit(
         [&](const auto& law) {
@@ -377,6 +484,8 @@ void Simulation<D>::step() {
             const detail::ContactTables<D, Law> tables{
                 table, m.rollingTable, materials_.size(), settings_.lawOptions.slider,
                 settings_.lawOptions.wallEffectiveRadius(1.0)};
+            // The law, tangential model, rolling and whether to sum stiffnesses are template
+            // arguments: the loops over pairs and walls are compiled once per combination.
             auto run = [&](auto rollingTag, auto stiffnessTag) {
                 using Rolling = decltype(rollingTag);
                 constexpr bool stiffness = decltype(stiffnessTag)::value;
@@ -391,41 +500,24 @@ void Simulation<D>::step() {
                     settings_.tangentialModel);
             };
             if (m.rolling) {
-                estimate ? run(ElasticPlasticRolling{}, std::true_type{})
-                         : run(ElasticPlasticRolling{}, std::false_type{});
+                estimateTimeStep ? run(ElasticPlasticRolling{}, std::true_type{})
+                                 : run(ElasticPlasticRolling{}, std::false_type{});
             } else {
-                estimate ? run(NoRolling{}, std::true_type{}) : run(NoRolling{}, std::false_type{});
+                estimateTimeStep ? run(NoRolling{}, std::true_type{})
+                                 : run(NoRolling{}, std::false_type{});
             }
-            if (!estimate) return;
-            double critical = detail::stiffnessTimeStep<D>(p, m.sums);
-            double speed = 0.0;
-            std::size_t smallest = 0;
-            for (std::size_t i = 0; i < n; ++i) {
-                speed = std::max(speed, p.velocity[i].squaredNorm());
-                if (p.radius[i] < p.radius[smallest]) smallest = i;
-            }
-            speed = std::sqrt(speed);
-            double wallSpeed = 0.0;
-            for (const auto& w : walls_)
-                wallSpeed = std::max(wallSpeed, std::abs(w.velocity));
-            if (n > 0) {
-                const double r = p.radius[smallest], mass = p.mass[smallest];
-                const std::size_t mat = p.material[smallest];
-                const std::size_t nm = materials_.size();
-                critical = std::min(
-                    critical, detail::impactTimeStep<Law>(table[mat * nm + mat], r, r, 0.5 * r,
-                                                          0.5 * mass, 2.0 * speed));
-                for (const auto& w : walls_)
-                    critical = std::min(critical, detail::impactTimeStep<Law>(
-                                                      table[mat * nm + w.material], r, r,
-                                                      settings_.lawOptions.wallEffectiveRadius(r),
-                                                      mass, speed + wallSpeed));
-            }
+            if (!estimateTimeStep) return;
+            const double critical = criticalTimeStep<D, Law>(
+                p, walls_, m.sums, table, materials_.size(), settings_.lawOptions);
             if (std::isfinite(critical)) nextDt = settings_.timeStepSafety * critical;
         },
         settings_.contactLaw);
+    return nextDt;
+}
 
-    // Walls: the servo reads the force just measured and sets the speed for this step.
+template <int D>
+void Simulation<D>::servoWalls(double dt) {
+    // The servo reads the force just measured and sets the speed for this step.
     for (auto& w : walls_) {
         if (w.control != WallControl::Stress) continue;
         const double area = wallArea(int(&w - walls_.data()));
@@ -447,7 +539,12 @@ void Simulation<D>::step() {
         inwardSpeed = std::clamp(inwardSpeed, -w.servo.maxSpeed, w.servo.maxSpeed);
         w.velocity = inwardSpeed * w.inward();
     }
+}
 
+template <int D>
+void Simulation<D>::integrate(double dt) {
+    Impl& m = *impl_;
+    auto& p = particles_;
     // Velocities live at half steps: with a varying step the kick spans half of each neighbour.
     const double kick = previousDt_ > 0.0 ? 0.5 * (previousDt_ + dt) : dt;
     previousDt_ = dt;
@@ -455,7 +552,7 @@ void Simulation<D>::step() {
     const double lambda = settings_.cundallDamping;
     const auto& reference = m.verlet.referencePositions();
     double maxDisplacement2 = m.maxDisplacement2;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
         Vec f = p.force[i] + p.mass[i] * gravity;
         Ang t = p.torque[i];
         if (lambda > 0.0) {
@@ -488,58 +585,39 @@ void Simulation<D>::step() {
     m.maxDisplacement2 = maxDisplacement2;
     for (auto& w : walls_)
         w.position += dt * w.velocity;
+}
 
+template <int D>
+void Simulation<D>::checkHealth() {
+    std::optional<Finding> finding = nonFiniteParticle(particles_, steps_);
+    if (!finding) finding = escapedParticle(particles_, walls_, steps_, time_);
+    if (!finding) {
+        finding = excessiveOverlap(particles_, impl_->pairs, impl_->wallPairs,
+                                   settings_.overlapLimit, steps_);
+    }
+    if (finding) fail(finding->kind, finding->message);
+}
+
+template <int D>
+void Simulation<D>::step() {
+    if (failure_) return;
+    if (!impl_->tablesValid) prepareContactTables();
+    if (skin_ <= 0.0) {
+        skin_ = settings_.verletSkin > 0.0 ? settings_.verletSkin
+                                           : 0.15 * (particles_.size() ? meanRadius() : 1.0);
+    }
+    const double dt = timeStep();
+    refreshNeighbours();
+    const bool estimateTimeStep =
+        settings_.fixedTimeStep <= 0.0 && steps_ % settings_.timeStepInterval == 0;
+    clearForces(estimateTimeStep);
+    const double nextDt = contactForces(dt, estimateTimeStep);
+    servoWalls(dt);
+    integrate(dt);
     time_ += dt;
     ++steps_;
     dt_ = nextDt;
-
-    if (steps_ % settings_.checkInterval != 0) return;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!Space<D>::finite(p.position[i]) || !Space<D>::finite(p.velocity[i])) {
-            std::ostringstream out;
-            out << "particle " << i << " has a non-finite position or velocity (NaN or inf) at "
-                << "step " << steps_ << ": the time step is too large for the contact stiffness";
-            fail(FailureKind::NotFinite, out.str());
-            return;
-        }
-    }
-    for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
-        const auto& w = walls_[wi];
-        for (std::size_t i = 0; i < n; ++i) {
-            if (w.inward() * (p.position[i][w.axis] - w.position) < 0.0) {
-                std::ostringstream out;
-                out << "particle " << i << " escaped through the "
-                    << (w.side == WallSide::Lower ? "lower " : "upper ") << axisName(w.axis)
-                    << " wall (wall " << wi << ") at step " << steps_ << ", t = " << time_
-                    << " s: its centre is beyond the wall plane";
-                fail(FailureKind::ParticleEscaped, out.str());
-                return;
-            }
-        }
-    }
-    const double limit = settings_.overlapLimit;
-    for (const auto& c : m.pairs) {
-        if (c.overlap > limit * std::min(p.radius[c.first], p.radius[c.second])) {
-            std::ostringstream out;
-            out << "particles " << c.first << " and " << c.second << " overlap by "
-                << c.overlap / std::min(p.radius[c.first], p.radius[c.second]) * 100
-                << " % of the smaller radius (limit " << limit * 100 << " %) at step " << steps_
-                << ": the particles are too soft for the load or the time step is too large";
-            fail(FailureKind::ExcessiveOverlap, out.str());
-            return;
-        }
-    }
-    for (const auto& c : m.wallPairs) {
-        if (c.overlap > limit * p.radius[c.first]) {
-            std::ostringstream out;
-            out << "particle " << c.first << " overlaps wall " << c.second << " by "
-                << c.overlap / p.radius[c.first] * 100 << " % of its radius (limit " << limit * 100
-                << " %) at step " << steps_
-                << ": the particles are too soft for the load or the time step is too large";
-            fail(FailureKind::ExcessiveOverlap, out.str());
-            return;
-        }
-    }
+    if (steps_ % settings_.checkInterval == 0) checkHealth();
 }
 
 template <int D>

@@ -172,6 +172,16 @@ class Simulation {
     struct Impl;
     void requireParticle(std::size_t particle, const char* what) const;
     void requireWall(int wall, const char* what) const;
+    // The phases of step(), in the order it runs them.
+    void prepareContactTables();
+    void refreshNeighbours();
+    void clearForces(bool estimateTimeStep);
+    /// Adds every contact's force to its grains and walls; returns the next step's length.
+    double contactForces(double dt, bool estimateTimeStep);
+    void servoWalls(double dt);
+    void integrate(double dt);
+    /// Fails the run on a non-finite grain, a grain beyond a wall or an excessive overlap.
+    void checkHealth();
 
     SimulationSettings<D> settings_;
     Particles<D> particles_;
