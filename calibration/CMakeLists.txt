@@ -7,7 +7,8 @@ find_package(Boost REQUIRED)
 
 graincal_stage_library(graincal_calibration
   SOURCES
-  src/calibration.cpp
+  src/campaign.cpp
+  src/campaign_policy.cpp
   src/candidates.cpp
   src/correlations.cpp
   src/design.cpp
@@ -19,6 +20,7 @@ graincal_stage_library(graincal_calibration
   src/noise.cpp
   src/objective.cpp
   src/report_measurements.cpp
+  src/result_names.cpp
   src/rational_saturation.cpp
   src/request_spec.cpp
   src/search.cpp

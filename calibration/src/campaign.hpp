@@ -1,9 +1,9 @@
 #pragma once
 // The state of one calibration while it runs: the request, the laboratory, every measurement
-// (known and new), the verifications and the run ledger. calibration.cpp drives the loop;
-// calibration_measurements.cpp asks the laboratory (initial design, cache look-ups, adopting
-// what earlier calibrations verified); calibration_verdict.cpp turns the end state into the
-// result.
+// (known and new), the verifications and the run ledger. campaign.cpp drives the loop;
+// campaign_policy.cpp decides when it stops, how many packings a point deserves and what to
+// verify next; measurements.cpp asks the laboratory (initial design, cache look-ups, adopting
+// what earlier calibrations verified); verdict.cpp turns the end state into the result.
 
 #include <chrono>
 #include <cstddef>
@@ -48,7 +48,7 @@ constexpr std::size_t kEvidenceCandidates = 2;
 // search: enough to take them as close as the others allow, too little to trade the others.
 constexpr double kRelaxedWeight = 0.01;
 // A target whose nearest reachable value misses it by more than this many tolerances is out of
-// reach for the search too: where ρ turns linear (calibration_search.cpp).
+// reach for the search too: where ρ turns linear (search.cpp).
 constexpr double kFarOutOfReach = 3.0;
 
 class Campaign {

@@ -49,7 +49,7 @@ std::string format(const char* pattern, double value);
 /// "1 run", "3 runs".
 std::string plural(int n, const char* one, const char* many);
 
-// The sentences about the answer's uncertainty (calibration_explanation_uncertainty.cpp), made
+// The sentences about the answer's uncertainty (explanation_uncertainty.cpp), made
 // from the result's fields.
 
 /// "At 90 %, the parameters whose expected responses meet every target lie in φ_μ 31.2–35.8°

@@ -17,12 +17,12 @@
 // value, once four distinct φ_μ are in the data.
 //
 // Noise. Replicate packings are averaged per point; the mean's variance is V(x)/n with V the
-// heteroscedastic noise model of calibration_noise.hpp (a kernel pool of the replicate variances
+// heteroscedastic noise model of noise.hpp (a kernel pool of the replicate variances
 // nearby, with a prior of one pseudo degree of freedom at a typical DEM scatter).
 //
 // Correction and uncertainty. A Gaussian process with a squared-exponential kernel in
 // z = (φ_μ/30°, L/ln 10, ν_p/0.25, μ_r/0.1) on top of the trend, the trend's coefficients
-// integrated out: stochastic kriging with a Bayesian trend (calibration_kriging.hpp). Its
+// integrated out: stochastic kriging with a Bayesian trend (kriging.hpp). Its
 // variance σ_f² and length ℓ (and h) maximise the marginal likelihood times log-normal priors. The
 // posterior gives the expected response's mean and variance anywhere: small near replicated
 // points, growing with distance and with extrapolation of the trend. The mean is what the search

@@ -6,7 +6,7 @@
 //     within   |e| + t·SE ≤ tol        outside   |e| − t·SE > tol
 // e = mean − target (relative for E), t the one-sided `level` quantile of Student's t on the
 // scatter's degrees of freedom. The scatter is the replicates' pooled with that of verified
-// points nearby (calibration_noise.hpp), so that three packings at a new point borrow the
+// points nearby (noise.hpp), so that three packings at a new point borrow the
 // degrees of freedom of their neighbours.
 
 #include <limits>
