@@ -1,5 +1,8 @@
 #include "graincal/interpretation/linear_regression.hpp"
 
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "graincal/interpretation/argument_checks.hpp"
@@ -16,13 +19,27 @@ FitQuality qualityOfLine(std::span<const double> x, std::span<const double> y, d
     return assessFit(y, predicted, parameterCount);
 }
 
+void requireLinePoints(std::span<const double> x, std::span<const double> y, std::size_t minimum,
+                       std::string_view purpose) {
+    detail::requireSameLength("x", x, "y", y);
+    detail::requireAtLeast("x", x, minimum, purpose);
+    detail::requireFinite("x", x);
+    detail::requireFinite("y", y);
+}
+
+LinearFit undeterminedSlope(std::size_t pointCount, std::size_t parameterCount,
+                            std::string message) {
+    LinearFit fit;
+    fit.quality.pointCount = pointCount;
+    fit.quality.parameterCount = parameterCount;
+    fit.quality.message = std::move(message);
+    return fit;
+}
+
 }  // namespace
 
 LinearFit fitLine(std::span<const double> x, std::span<const double> y) {
-    detail::requireSameLength("x", x, "y", y);
-    detail::requireAtLeast("x", x, 2, "to fit a line");
-    detail::requireFinite("x", x);
-    detail::requireFinite("y", y);
+    requireLinePoints(x, y, 2, "to fit a line");
     const double n = static_cast<double>(x.size());
     double meanX = 0.0;
     double meanY = 0.0;
@@ -39,13 +56,10 @@ LinearFit fitLine(std::span<const double> x, std::span<const double> y) {
         sxx += (x[i] - meanX) * (x[i] - meanX);
         sxy += (x[i] - meanX) * (y[i] - meanY);
     }
-    LinearFit fit;
     if (!(sxx > 0.0)) {
-        fit.quality.pointCount = x.size();
-        fit.quality.parameterCount = 2;
-        fit.quality.message = "all x values are equal: the slope is undetermined";
-        return fit;
+        return undeterminedSlope(x.size(), 2, "all x values are equal: the slope is undetermined");
     }
+    LinearFit fit;
     fit.slope = sxy / sxx;
     fit.intercept = meanY - fit.slope * meanX;
     fit.quality = qualityOfLine(x, y, fit.slope, fit.intercept, 2);
@@ -53,23 +67,17 @@ LinearFit fitLine(std::span<const double> x, std::span<const double> y) {
 }
 
 LinearFit fitLineThroughOrigin(std::span<const double> x, std::span<const double> y) {
-    detail::requireSameLength("x", x, "y", y);
-    detail::requireAtLeast("x", x, 1, "to fit a line through the origin");
-    detail::requireFinite("x", x);
-    detail::requireFinite("y", y);
+    requireLinePoints(x, y, 1, "to fit a line through the origin");
     double sxx = 0.0;
     double sxy = 0.0;
     for (std::size_t i = 0; i < x.size(); ++i) {
         sxx += x[i] * x[i];
         sxy += x[i] * y[i];
     }
-    LinearFit fit;
     if (!(sxx > 0.0)) {
-        fit.quality.pointCount = x.size();
-        fit.quality.parameterCount = 1;
-        fit.quality.message = "all x values are zero: the slope is undetermined";
-        return fit;
+        return undeterminedSlope(x.size(), 1, "all x values are zero: the slope is undetermined");
     }
+    LinearFit fit;
     fit.slope = sxy / sxx;
     fit.quality = qualityOfLine(x, y, fit.slope, 0.0, 1);
     return fit;

@@ -11,11 +11,14 @@
 #include <vector>
 
 #include "graincal/calibration/calibration.hpp"
+#include "result_lookups.hpp"
 #include "synthetic_laboratory.hpp"
 
 namespace graincal::optimizer {
 namespace {
 
+using testing::interval;
+using testing::outcome;
 using testing::SyntheticLaboratory;
 using testing::SyntheticModel;
 
@@ -32,20 +35,6 @@ CalibrationRequest requestFor(const SyntheticModel& model, const ParticleParamet
     r.budget.maxRuns = 20;
     r.budget.replicates = 3;
     return r;
-}
-
-const TargetOutcome& outcome(const CalibrationResult& result, const std::string& name) {
-    for (const TargetOutcome& o : result.targets) {
-        if (o.name == name) return o;
-    }
-    throw std::runtime_error("no target " + name);
-}
-
-const ParameterInterval& interval(const CalibrationResult& result, Parameter p) {
-    for (const ParameterInterval& i : result.uncertainty.intervals) {
-        if (i.parameter == p) return i;
-    }
-    throw std::runtime_error("no interval");
 }
 
 /// The parameters that made the targets lie in the answer's 90 % intervals.

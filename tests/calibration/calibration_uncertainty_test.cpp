@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "graincal/calibration/calibration.hpp"
+#include "result_lookups.hpp"
 #include "synthetic_laboratory.hpp"
 
 namespace graincal::optimizer {
@@ -25,22 +26,10 @@ namespace {
 
 using testing::CoupledLaboratory;
 using testing::CoupledModel;
+using testing::interval;
+using testing::outcome;
 
 constexpr double kReferencePa = 100e3;
-
-const TargetOutcome& outcome(const CalibrationResult& result, const std::string& name) {
-    for (const TargetOutcome& o : result.targets) {
-        if (o.name == name) return o;
-    }
-    throw std::runtime_error("no target " + name);
-}
-
-const ParameterInterval& interval(const CalibrationResult& result, Parameter p) {
-    for (const ParameterInterval& i : result.uncertainty.intervals) {
-        if (i.parameter == p) return i;
-    }
-    throw std::runtime_error("no interval");
-}
 
 bool inside(const ParameterInterval& i, double value) {
     return value >= i.lower && value <= i.upper;

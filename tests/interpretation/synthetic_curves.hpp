@@ -51,24 +51,28 @@ inline std::pair<double, double> bruteForceMaximum(const std::function<double(do
     return {bestX, bestY};
 }
 
-/// The study's eq. 4.10 written out: ε/(1/E + ε/S) + c ε exp(−(ε/b)^a).
-inline std::function<double(double)> deviatorCurve(double modulus, double residual,
-                                                   double softening, double exponent,
-                                                   double strainScale) {
+/// The study's eq. 4.10 and 4.11 written out: ε/(1/s + ε/r) + c ε exp(−(ε/b)^a).
+inline std::function<double(double)> hyperbolaPulseCurve(double slope, double asymptote,
+                                                         double amplitude, double strainScale,
+                                                         double exponent) {
     return [=](double e) {
-        return e / (1.0 / modulus + e / residual) +
-               softening * e * std::exp(-std::pow(e / strainScale, exponent));
+        return e / (1.0 / slope + e / asymptote) +
+               amplitude * e * std::exp(-std::pow(e / strainScale, exponent));
     };
 }
 
-/// The study's eq. 4.11 written out: ε/(1/s + ε/r) + h ε exp(−(ε/g)^f).
+/// Eq. 4.10 with its parameters in the study's order: E, σ_res, c, a, b.
+inline std::function<double(double)> deviatorCurve(double modulus, double residual,
+                                                   double softening, double exponent,
+                                                   double strainScale) {
+    return hyperbolaPulseCurve(modulus, residual, softening, strainScale, exponent);
+}
+
+/// Eq. 4.11 with its parameters in the study's order: s, ε_res, h, g, f.
 inline std::function<double(double)> volumetricCurve(double slope, double residual,
                                                      double transient, double strainScale,
                                                      double exponent) {
-    return [=](double e) {
-        return e / (1.0 / slope + e / residual) +
-               transient * e * std::exp(-std::pow(e / strainScale, exponent));
-    };
+    return hyperbolaPulseCurve(slope, residual, transient, strainScale, exponent);
 }
 
 /// The stages of the study's oedometer: 1, 2, 4, …, 32768 kPa.

@@ -34,6 +34,7 @@ class Job {
   public:
     Job(std::vector<std::string> arguments, const std::map<std::string, std::string>& environment,
         const std::filesystem::path& output) {
+        std::vector<char*> argv = argumentVector(arguments);
         pid_ = fork();
         if (pid_ == 0) {
             setpgid(0, 0);
@@ -43,10 +44,6 @@ class Job {
             close(file);
             for (const auto& [name, value] : environment)
                 setenv(name.c_str(), value.c_str(), 1);
-            std::vector<char*> argv;
-            for (std::string& argument : arguments)
-                argv.push_back(argument.data());
-            argv.push_back(nullptr);
             execv(argv[0], argv.data());
             _exit(127);
         }
@@ -60,16 +57,9 @@ class Job {
 
     // The exit code, 128 + signal when killed, or -1 when still running after the timeout.
     int wait(milliseconds timeout) {
-        const auto deadline = std::chrono::steady_clock::now() + timeout;
-        while (std::chrono::steady_clock::now() < deadline) {
-            int status = 0;
-            if (waitpid(pid_, &status, WNOHANG) == pid_) {
-                exited_ = true;
-                return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-            }
-            std::this_thread::sleep_for(milliseconds(10));
-        }
-        return -1;
+        const int code = waitForExit(pid_, timeout);
+        exited_ = code >= 0;
+        return code;
     }
 
     void signal(int number) const { kill(pid_, number); }

@@ -24,10 +24,7 @@ class ServeProcess {
     explicit ServeProcess(const std::vector<std::string>& options) {
         std::vector<std::string> arguments = {GRAINCAL_SERVER_TEST_MAIN, "serve"};
         arguments.insert(arguments.end(), options.begin(), options.end());
-        std::vector<char*> argv;
-        for (std::string& argument : arguments)
-            argv.push_back(argument.data());
-        argv.push_back(nullptr);
+        std::vector<char*> argv = argumentVector(arguments);
         int output[2];
         if (pipe(output) != 0) throw std::runtime_error("pipe failed");
         pid_ = fork();
@@ -79,16 +76,9 @@ class ServeProcess {
 
     // The exit code, 128 + signal when killed, or -1 when it is still running after the timeout.
     int waitForExit(milliseconds timeout) {
-        const auto deadline = std::chrono::steady_clock::now() + timeout;
-        while (std::chrono::steady_clock::now() < deadline) {
-            int status = 0;
-            if (waitpid(pid_, &status, WNOHANG) == pid_) {
-                exited_ = true;
-                return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-            }
-            std::this_thread::sleep_for(milliseconds(10));
-        }
-        return -1;
+        const int code = testing::waitForExit(pid_, timeout);
+        exited_ = code >= 0;
+        return code;
     }
 
   private:

@@ -13,12 +13,21 @@
 #include <string>
 #include <vector>
 
+#include <sys/types.h>
 #include <nlohmann/json.hpp>
 
 #include "graincal/http/server.hpp"
 #include "test_laboratory.hpp"
 
 namespace graincal::server::testing {
+
+/// execv's argument vector over `arguments` (which must outlive it), null-terminated; built
+/// before fork, since the child of a threaded process should not allocate.
+std::vector<char*> argumentVector(std::vector<std::string>& arguments);
+
+/// The exit code of child `pid`, 128 + signal when killed, or -1 when it is still running after
+/// the timeout.
+int waitForExit(pid_t pid, std::chrono::milliseconds timeout);
 
 class TemporaryDirectory {
   public:
