@@ -15,6 +15,7 @@ graincal_stage_library(graincal_lab
   src/runner.cpp
   src/sample.cpp
   src/shear_test.cpp
+  src/shear_test_setup.cpp
   src/stored_packings.cpp
   src/unload_reload_loop.cpp
   PUBLIC graincal_engine graincal_contract graincal_interpretation graincal_store nlohmann_json::nlohmann_json Threads::Threads

@@ -19,11 +19,10 @@
 #include "graincal/contract/result_fields.hpp"
 #include "graincal/jobs/laboratory.hpp"
 #include "graincal/jobs/studies.hpp"
-#include "graincal/lab/lab_spec.hpp"
-#include "graincal/lab/packing_source.hpp"
 #include "graincal/lab/progress_printer.hpp"
 #include "graincal/lab/runner.hpp"
 #include "graincal/lab/sample.hpp"
+#include "graincal/lab/shear_test_setup.hpp"
 #include "graincal/lab/stored_packings.hpp"
 #include "graincal/store/store.hpp"
 #include "quasi_static_bench.hpp"
@@ -116,10 +115,8 @@ service::LabHooks packingCache(db::Store* store) {
 }
 
 json planeStrainBench(const BenchOptions& options, db::Store* store) {
-    const auto plan = service::detail::readLabSpec({{"test", "biaxial"}});
-    std::string source;
-    const auto packing = service::detail::obtainPacking(plan, packingCache(store), {}, source);
-    auto sample = lab::buildSample<2>(packing, plan.shear.conditions, Eigen::Vector2d::Zero());
+    const auto setup = service::shearTestSetup({{"test", "biaxial"}}, packingCache(store));
+    auto sample = lab::buildSample<2>(setup.packing, setup.conditions, Eigen::Vector2d::Zero());
     for (int a = 0; a < 2; ++a) {
         sample.sim.setWallStressGoal(sample.lower[a], 100e3);
         sample.sim.setWallStressGoal(sample.upper[a], 100e3);
@@ -127,7 +124,7 @@ json planeStrainBench(const BenchOptions& options, db::Store* store) {
     const auto settled = lab::settle(sample, 0.01, 0.01, 2'000'000, {});
     json figures = timeSteps(sample.sim, options.warmup, options.steps);
     figures["setup"] = "study grading, n = 0.16, phi 30 deg, E 800 MPa, 100 kPa isotropic";
-    figures["packing"] = source;
+    figures["packing"] = setup.packingSource;
     figures["settled_at_100kPa"] = settled.reached;
     return figures;
 }
