@@ -1,13 +1,17 @@
-# graincal bench: the benchmarks, apart from the product's libraries (public headers only). They
-# print figures and assert nothing; the suite never runs them.
-find_package(CLI11 REQUIRED)
-
+# The benchmarks, apart from the product's libraries: one file per benchmark, each behind a small
+# header in include/graincal/bench/ (options in, figures out as JSON), reaching the stages through
+# their public headers only. `graincal bench` (app/src/bench_command.cpp) is their command line.
+# They print figures and assert nothing; the suite builds them and never runs them.
 graincal_stage_library(graincal_bench
   SOURCES
-  src/bench_command.cpp
+  src/calibration_bench.cpp
+  src/engine_throughput_bench.cpp
+  src/figure_table.cpp
   src/quasi_static_bench.cpp
   src/recovery_bench.cpp
   src/scatter_bench.cpp
   src/scheduling_bench.cpp
-  PUBLIC graincal_jobs graincal_lab graincal_calibration graincal_store CLI11::CLI11
+  src/study_lab_bench.cpp
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE graincal_jobs graincal_lab graincal_calibration graincal_store
 )

@@ -3,7 +3,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "graincal/bench/bench_command.hpp"
 #include "graincal/jobs/laboratory.hpp"
 
 namespace graincal::cli {
@@ -18,5 +17,8 @@ void addCalibrateCommand(CLI::App& app, int& exitCode,
                          server::Laboratory laboratory = server::serviceLaboratory());
 /// graincal schema [--markdown] [--openapi FILE] [--readme FILE]
 void addSchemaCommand(CLI::App& app, int& exitCode);
+/// graincal bench [--json] [--lab | --quasi-static | --calibration | --recovery | --scatter |
+/// --scheduling] [their options]: the benchmarks under bench/
+void addBenchCommand(CLI::App& app, int& exitCode);
 
 }  // namespace graincal::cli

@@ -1,15 +1,13 @@
+#include "command_files.hpp"
 #include "commands.hpp"
 #include "graincal/lab/outputs.hpp"
 #include "graincal/lab/progress_printer.hpp"
 #include "graincal/lab/runner.hpp"
 #include "graincal/lab/stored_packings.hpp"
 #include "graincal/store/store.hpp"
-#include "json_file.hpp"
+#include "subcommand.hpp"
 
-#include <fstream>
 #include <iostream>
-#include <memory>
-#include <sstream>
 
 namespace graincal::cli {
 
@@ -63,18 +61,11 @@ int run(const RunOptions& options) {
     if (!options.csv.empty())
         for (auto& f : service::writeCurvesCsv(result, options.csv))
             files.push_back(f);
-    const std::string text = result.dump(2);
-    if (options.out.empty()) {
-        std::cout << text << "\n";
-    } else {
-        std::ofstream out(options.out);
-        if (!out) {
-            std::cerr << "graincal run: cannot write " << options.out << "\n";
-            return 1;
-        }
-        out << text << "\n";
-        files.insert(files.begin(), options.out);
+    if (!writeJsonFile(options.out, result)) {
+        std::cerr << "graincal run: cannot write " << options.out << "\n";
+        return 1;
     }
+    if (!options.out.empty()) files.insert(files.begin(), options.out);
     for (const auto& f : files)
         std::cerr << "wrote " << f.string() << "\n";
     const std::string status = result["status"];
@@ -88,11 +79,11 @@ int run(const RunOptions& options) {
 }  // namespace
 
 void addRunCommand(CLI::App& app, int& exitCode) {
-    auto options = std::make_shared<RunOptions>();
-    auto* command = app.add_subcommand(
-        "run",
+    const auto [command, options] = addSubcommand<RunOptions>(
+        app, exitCode, "run",
         "Run a virtual laboratory test from a JSON spec (packing, oedometer, biaxial, "
-        "triaxial); the result is JSON on stdout or --out");
+        "triaxial); the result is JSON on stdout or --out",
+        run);
     command->add_option("spec", options->spec, "The spec file (JSON), or - for stdin")->required();
     command->add_option("--out", options->out, "Write the result JSON here");
     command->add_option("--csv", options->csv, "Write the curves as CSV files into this folder");
@@ -105,7 +96,6 @@ void addRunCommand(CLI::App& app, int& exitCode) {
     command->add_option("--db", options->database, "SQLite store that caches packings")
         ->capture_default_str();
     command->add_flag("--no-cache", options->noCache, "Always generate the packing");
-    command->callback([options, &exitCode] { exitCode = run(*options); });
 }
 
 }  // namespace graincal::cli

@@ -2,14 +2,14 @@
 // copies of them (the OpenAPI document, the README's listing) rewritten from the tables. A
 // test fails while either file differs from what this writes.
 
+#include "command_files.hpp"
 #include "commands.hpp"
 #include "graincal/contract/schema.hpp"
+#include "subcommand.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace graincal::cli {
 
@@ -23,23 +23,10 @@ struct SchemaOptions {
     std::string readme;
 };
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path);
-    if (!out || !(out << text)) throw std::runtime_error("cannot write " + path);
-}
-
 /// The document's schemas with the generated ones in place of their old copies (at the first
 /// one's position; at the end when there was none), every other entry kept in its order.
 void rewriteOpenApi(const std::string& path) {
-    ordered document = ordered::parse(readText(path));
+    ordered document = ordered::parse(readTextFile(path));
     const ordered generated = ordered::parse(service::labSpecComponents().dump());
     auto isGenerated = [&](const std::string& name) { return generated.contains(name); };
     const std::string family = "LabSpec.";
@@ -60,20 +47,20 @@ void rewriteOpenApi(const std::string& path) {
         for (const auto& [generatedName, generatedSchema] : generated.items())
             schemas[generatedName] = generatedSchema;
     document["components"]["schemas"] = schemas;
-    writeText(path, document.dump(2) + "\n");
+    writeTextFile(path, document.dump(2) + "\n");
 }
 
 /// The README's listing between its two markers.
 void rewriteReadme(const std::string& path) {
     const std::string begin = "<!-- lab-spec-fields:begin -->\n";
     const std::string end = "<!-- lab-spec-fields:end -->";
-    std::string text = readText(path);
+    std::string text = readTextFile(path);
     const auto from = text.find(begin);
     const auto to = text.find(end);
     if (from == std::string::npos || to == std::string::npos || to < from)
         throw std::runtime_error(path + " has no " + begin + "..." + end + " section");
     text.replace(from + begin.size(), to - from - begin.size(), service::labSpecMarkdown());
-    writeText(path, text);
+    writeTextFile(path, text);
 }
 
 int schema(const SchemaOptions& options) {
@@ -94,18 +81,17 @@ int schema(const SchemaOptions& options) {
 }  // namespace
 
 void addSchemaCommand(CLI::App& app, int& exitCode) {
-    auto options = std::make_shared<SchemaOptions>();
-    auto* command = app.add_subcommand(
-        "schema",
+    const auto [command, options] = addSubcommand<SchemaOptions>(
+        app, exitCode, "schema",
         "Print the contracts' fields (GET /api/schema), or rewrite the copies of them in the "
-        "OpenAPI document and the README from the tables the server validates with");
+        "OpenAPI document and the README from the tables the server validates with",
+        schema);
     command->add_flag("--markdown", options->markdown, "Print the README's field listing");
     command->add_option("--openapi", options->openapi,
                         "Rewrite the generated schemas of this OpenAPI document "
                         "(contract/openapi.json)");
     command->add_option("--readme", options->readme,
                         "Rewrite the field listing of this README (README.md)");
-    command->callback([options, &exitCode] { exitCode = schema(*options); });
 }
 
 }  // namespace graincal::cli

@@ -7,12 +7,13 @@
 // A sweep killed on the way (a node lost, a wall-time limit) resumes when the same command runs
 // again: the store's unfinished sweep with the same request is taken up, its finished runs are
 // kept and the interrupted ones run again. A calibration run again finds its DEM runs cached.
+#include "command_files.hpp"
 #include "commands.hpp"
 #include "graincal/jobs/cluster.hpp"
 #include "graincal/jobs/laboratory.hpp"
 #include "graincal/jobs/studies.hpp"
 #include "graincal/lab/runner.hpp"
-#include "json_file.hpp"
+#include "subcommand.hpp"
 
 #include <iostream>
 #include <memory>
@@ -179,34 +180,35 @@ int calibrate(const StudyOptions& options, const server::Laboratory& laboratory,
     return answer["status"] == "converged" ? 0 : 1;
 }
 
+// sweep and calibrate: the same options and the same process around a different study.
+void addStudyCommand(CLI::App& app, int& exitCode, const server::Laboratory& laboratory,
+                     const std::string& name, const std::string& description,
+                     const std::string& request,
+                     int (*study)(const StudyOptions&, const server::Laboratory&,
+                                  server::RemoteWorkers)) {
+    const auto added = addSubcommand<StudyOptions>(
+        app, exitCode, name, description, [laboratory, name, study](const StudyOptions& options) {
+            return runStudy(options, laboratory, name.c_str(), [&](server::RemoteWorkers remote) {
+                return study(options, laboratory, std::move(remote));
+            });
+        });
+    addStudyOptions(added.command, *added.options, request);
+}
+
 }  // namespace
 
 void addSweepCommand(CLI::App& app, int& exitCode, server::Laboratory laboratory) {
-    auto options = std::make_shared<StudyOptions>();
-    auto* command = app.add_subcommand(
-        "sweep",
-        "Run a lab spec over a design of particle parameters (grid or Latin hypercube) "
-        "and fit the micro-macro correlations");
-    addStudyOptions(command, *options, "The sweep: a lab spec plus a \"design\"");
-    command->callback([options, &exitCode, laboratory = std::move(laboratory)] {
-        exitCode = runStudy(*options, laboratory, "sweep", [&](server::RemoteWorkers remote) {
-            return sweep(*options, laboratory, std::move(remote));
-        });
-    });
+    addStudyCommand(app, exitCode, laboratory, "sweep",
+                    "Run a lab spec over a design of particle parameters (grid or Latin "
+                    "hypercube) and fit the micro-macro correlations",
+                    "The sweep: a lab spec plus a \"design\"", sweep);
 }
 
 void addCalibrateCommand(CLI::App& app, int& exitCode, server::Laboratory laboratory) {
-    auto options = std::make_shared<StudyOptions>();
-    auto* command = app.add_subcommand(
-        "calibrate",
-        "Find particle parameters whose DEM tests reproduce target soil properties "
-        "(friction angle, Young's modulus, Poisson's ratio)");
-    addStudyOptions(command, *options, "The targets, sample, bounds and budget");
-    command->callback([options, &exitCode, laboratory = std::move(laboratory)] {
-        exitCode = runStudy(*options, laboratory, "calibrate", [&](server::RemoteWorkers remote) {
-            return calibrate(*options, laboratory, std::move(remote));
-        });
-    });
+    addStudyCommand(app, exitCode, laboratory, "calibrate",
+                    "Find particle parameters whose DEM tests reproduce target soil properties "
+                    "(friction angle, Young's modulus, Poisson's ratio)",
+                    "The targets, sample, bounds and budget", calibrate);
 }
 
 }  // namespace graincal::cli

@@ -10,15 +10,17 @@
 // The goal (issue 9): the adaptive peak within 0.5° of the slow one on average. It asserts
 // nothing.
 
-#include "quasi_static_bench.hpp"
+#include "graincal/bench/quasi_static_bench.hpp"
 #include "graincal/lab/runner.hpp"
 #include "graincal/lab/stored_packings.hpp"
+#include "graincal/store/store.hpp"
 
 #include <cmath>
 #include <iostream>
-#include <sstream>
+#include <map>
+#include <string>
 
-namespace graincal::cli {
+namespace graincal::bench {
 
 namespace {
 
@@ -113,15 +115,6 @@ Run runOne(const QuasiStaticBenchOptions& options, double frictionDeg, int seed,
 
 }  // namespace
 
-std::vector<double> parseFrictions(const std::string& text) {
-    std::vector<double> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ','))
-        out.push_back(std::stod(item));
-    return out;
-}
-
 json quasiStaticBench(const QuasiStaticBenchOptions& options, db::Store* store) {
     json out = {{"sample",
                  {{"width_mm", options.widthMm},
@@ -193,4 +186,4 @@ json quasiStaticBench(const QuasiStaticBenchOptions& options, db::Store* store) 
     return out;
 }
 
-}  // namespace graincal::cli
+}  // namespace graincal::bench

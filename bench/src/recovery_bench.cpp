@@ -10,7 +10,7 @@
 // of truths inside and the median runs. It asserts nothing: the figures are for the README and
 // the lead.
 
-#include "recovery_bench.hpp"
+#include "graincal/bench/recovery_bench.hpp"
 #include "graincal/calibration/report_measurements.hpp"
 #include "graincal/jobs/laboratory.hpp"
 #include "graincal/jobs/studies.hpp"
@@ -24,7 +24,7 @@
 #include <random>
 #include <thread>
 
-namespace graincal::cli {
+namespace graincal::bench {
 
 namespace {
 
@@ -156,4 +156,4 @@ json recoveryBench(bool quiet) {
             {"workers", int(std::max(1u, std::thread::hardware_concurrency()))}};
 }
 
-}  // namespace graincal::cli
+}  // namespace graincal::bench

@@ -8,7 +8,7 @@
 // defaults of the calibration's definitions are those with the least scatter here (README).
 // It asserts nothing.
 
-#include "scatter_bench.hpp"
+#include "graincal/bench/scatter_bench.hpp"
 #include "graincal/lab/runner.hpp"
 #include "graincal/lab/stored_packings.hpp"
 #include "graincal/store/store.hpp"
@@ -22,7 +22,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace graincal::cli {
+namespace graincal::bench {
 
 namespace {
 
@@ -99,7 +99,14 @@ std::vector<ScatterPoint> parseScatterPoints(const std::string& text) {
     return points;
 }
 
-json scatterBench(const ScatterOptions& options, db::Store* store) {
+std::string formatScatterPoints(const std::vector<ScatterPoint>& points) {
+    std::ostringstream out;
+    for (std::size_t p = 0; p < points.size(); ++p)
+        out << (p ? "," : "") << points[p].frictionDeg << "/" << points[p].modulusMPa;
+    return out.str();
+}
+
+json scatterBench(const ScatterBenchOptions& options, db::Store* store) {
     struct Job {
         std::size_t point;
         int seed;
@@ -189,4 +196,4 @@ json scatterBench(const ScatterOptions& options, db::Store* store) {
     return out;
 }
 
-}  // namespace graincal::cli
+}  // namespace graincal::bench

@@ -2,7 +2,7 @@
 // handed to a slot (a thread here, or another rank's under mpirun), its result stored — but the
 // laboratory returns at once, so the time per run is the scheduling's alone. Each slot does one
 // run at a time, so wall time × slots / runs is what each run costs a slot beyond its DEM time.
-#include "scheduling_bench.hpp"
+#include "graincal/bench/scheduling_bench.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -14,7 +14,7 @@
 #include "graincal/jobs/run_broker.hpp"
 #include "graincal/store/store.hpp"
 
-namespace graincal::cli {
+namespace graincal::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -34,7 +34,8 @@ server::Laboratory instantLaboratory() {
 
 }  // namespace
 
-std::optional<json> schedulingBench(int runs, int workers) {
+std::optional<json> schedulingBench(const SchedulingBenchOptions& options) {
+    const int runs = options.runs, workers = options.workers;
     const server::Laboratory laboratory = instantLaboratory();
     const auto cluster = server::Cluster::joinIfLaunched();
     if (cluster && cluster->rank() != 0) {
@@ -74,4 +75,4 @@ std::optional<json> schedulingBench(int runs, int workers) {
     return out;
 }
 
-}  // namespace graincal::cli
+}  // namespace graincal::bench

@@ -2,14 +2,15 @@
 // graincal bench --quasi-static (quasi_static_bench.cpp): is the adaptive shear rate
 // quasi-static at any friction? Its peak against a run four times slower, per φ_μ, over packings.
 
-#include "graincal/store/store.hpp"
-
 #include <nlohmann/json.hpp>
 
-#include <string>
 #include <vector>
 
-namespace graincal::cli {
+namespace graincal::db {
+class Store;
+}
+
+namespace graincal::bench {
 
 struct QuasiStaticBenchOptions {
     std::vector<double> frictionsDeg{30, 60, 89};
@@ -21,9 +22,6 @@ struct QuasiStaticBenchOptions {
     bool quiet = false;
 };
 
-/// Parses "30,60,89".
-std::vector<double> parseFrictions(const std::string& text);
-
 nlohmann::json quasiStaticBench(const QuasiStaticBenchOptions& options, db::Store* store);
 
-}  // namespace graincal::cli
+}  // namespace graincal::bench

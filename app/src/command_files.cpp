@@ -1,4 +1,4 @@
-#include "json_file.hpp"
+#include "command_files.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -7,7 +7,7 @@
 
 namespace graincal::cli {
 
-nlohmann::json readJsonFile(const std::string& path) {
+std::string readTextFile(const std::string& path) {
     std::ostringstream all;
     if (path == "-") {
         all << std::cin.rdbuf();
@@ -16,8 +16,18 @@ nlohmann::json readJsonFile(const std::string& path) {
         if (!in) throw std::runtime_error("cannot open " + path);
         all << in.rdbuf();
     }
+    return all.str();
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+    std::ofstream out(path);
+    if (!out || !(out << text)) throw std::runtime_error("cannot write " + path);
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+    const std::string text = readTextFile(path);
     try {
-        return nlohmann::json::parse(all.str());
+        return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw std::runtime_error(path + ": not valid JSON (byte " + std::to_string(e.byte) +
                                  "): " + e.what());
@@ -25,14 +35,13 @@ nlohmann::json readJsonFile(const std::string& path) {
 }
 
 bool writeJsonFile(const std::string& path, const nlohmann::json& value) {
+    const std::string text = value.dump(2) + "\n";
     if (path.empty()) {
-        std::cout << value.dump(2) << "\n";
+        std::cout << text;
         return true;
     }
     std::ofstream out(path);
-    if (!out) return false;
-    out << value.dump(2) << "\n";
-    return bool(out);
+    return out && (out << text);
 }
 
 }  // namespace graincal::cli

@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace graincal::cli {
+namespace graincal::bench {
 
 /// Runs every truth; `quiet` keeps progress off stderr.
 nlohmann::json recoveryBench(bool quiet);
 
-}  // namespace graincal::cli
+}  // namespace graincal::bench

@@ -11,14 +11,14 @@ namespace graincal::db {
 class Store;
 }
 
-namespace graincal::cli {
+namespace graincal::bench {
 
 struct ScatterPoint {
     double frictionDeg;
     double modulusMPa;
 };
 
-struct ScatterOptions {
+struct ScatterBenchOptions {
     int seeds = 4;
     std::vector<ScatterPoint> points{{30, 800}, {45, 800}, {60, 3000}};
     int workers = 1;
@@ -27,8 +27,10 @@ struct ScatterOptions {
 
 /// "30/800,45/800" → the points; throws std::invalid_argument on anything else.
 std::vector<ScatterPoint> parseScatterPoints(const std::string& text);
+/// The points as parseScatterPoints reads them: "30/800,45/800".
+std::string formatScatterPoints(const std::vector<ScatterPoint>& points);
 
 /// Runs every point on seeds 1..N (packings cached in `store` when there is one).
-nlohmann::json scatterBench(const ScatterOptions& options, db::Store* store);
+nlohmann::json scatterBench(const ScatterBenchOptions& options, db::Store* store);
 
-}  // namespace graincal::cli
+}  // namespace graincal::bench

@@ -1,0 +1,65 @@
+// graincal bench --calibration: the whole calibration as graincal calibrate runs it (the DEM
+// laboratory, the store, the worker pool), timed twice so that the cache's worth is one ratio.
+#include "graincal/bench/calibration_bench.hpp"
+#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/studies.hpp"
+#include "graincal/store/store.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <random>
+#include <thread>
+
+namespace graincal::bench {
+
+using nlohmann::json;
+
+json calibrationBench(bool quiet) {
+    const json request = {
+        {"targets",
+         {{"friction_deg", 32},
+          {"E_MPa", 20},
+          {"E_definition", "E50"},
+          {"reference_confining_kPa", 100},
+          {"poisson", 0.3}}},
+        {"tolerances", {{"friction_deg", 1}, {"E_relative", 0.1}, {"poisson", 0.05}}},
+        {"sample", {{"width_mm", 50}, {"height_mm", 100}, {"porosity", 0.16}}},
+        {"bounds", {{"friction_deg", {0, 89}}, {"E_MPa", {10, 100000}}}},
+        {"budget", {{"max_runs", 60}, {"max_minutes", 15}, {"replicates", 3}}}};
+    const auto plan = service::readCalibrationSpec(request);
+    const auto folder = std::filesystem::temp_directory_path() /
+                        ("graincal-bench-" + std::to_string(std::random_device{}()));
+    json out;
+    {
+        db::Store store(folder / "store.sqlite");
+        const auto laboratory = server::serviceLaboratory();
+        const int workers = int(std::max(1u, std::thread::hardware_concurrency()));
+        auto broker = server::RunBroker::withOwnWorkers(store, laboratory, workers);
+        server::StudyHooks hooks;
+        if (!quiet) hooks.progress = [](const json& p) { std::cerr << "  " << p.dump() << "\n"; };
+        for (const char* cache : {"cold", "warm"}) {
+            const auto start = std::chrono::steady_clock::now();
+            const auto record = store.createCalibration(plan.canonical.dump());
+            const auto answer = server::runCalibration(*broker, record.id, plan, hooks);
+            const double seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            out[cache] = {{"wall_seconds", seconds},
+                          {"status", answer["status"]},
+                          {"runs_used", answer["runs_used"]},
+                          {"runs_from_cache", answer["runs_from_cache"]},
+                          {"parameters", answer["parameters"]},
+                          {"verified", answer["verified"]},
+                          {"scatter", answer["scatter"]},
+                          {"within_tolerance", answer["within_tolerance"]},
+                          {"verdicts", answer["verdicts"]},
+                          {"intervals", answer["intervals"]},
+                          {"explanation", answer["explanation"]}};
+        }
+        out["workers"] = workers;
+    }
+    std::filesystem::remove_all(folder);
+    return out;
+}
+
+}  // namespace graincal::bench
