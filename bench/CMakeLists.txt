@@ -15,3 +15,9 @@ graincal_stage_library(graincal_bench
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE graincal_jobs graincal_lab graincal_calibration graincal_store
 )
+
+# The server's latency under load (p50, p99 per request kind), on the loopback server with the
+# test laboratory that the server's tests use (tests/service, server_loopback); built, never run.
+find_package(CLI11 REQUIRED)
+add_executable(server_bench server_bench.cpp)
+target_link_libraries(server_bench PRIVATE server_loopback CLI11::CLI11)

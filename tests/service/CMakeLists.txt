@@ -13,12 +13,17 @@ add_executable(server_test_main server_test_main.cpp)
 target_link_libraries(server_test_main PRIVATE server_test_laboratory graincal_study_commands
                                                CLI11::CLI11)
 
+# The loopback server, its raw HTTP client and the load generator, without GoogleTest: the load
+# test and the latency benchmark (bench/server_bench.cpp) measure the same server the same way.
+add_library(server_loopback STATIC load_generator.cpp loopback_server.cpp)
+target_include_directories(server_loopback PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(server_loopback PUBLIC server_test_laboratory)
+
 add_library(server_test_support STATIC
-  load_generator.cpp
   server_test_support.cpp
   study_test_support.cpp
 )
-target_link_libraries(server_test_support PUBLIC server_test_laboratory GTest::gtest
+target_link_libraries(server_test_support PUBLIC server_loopback GTest::gtest
                                           PRIVATE SQLite::SQLite3)
 
 add_executable(server_tests
@@ -43,10 +48,6 @@ target_compile_definitions(server_tests
   PRIVATE GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>")
 add_dependencies(server_tests server_test_main)
 gtest_discover_tests(server_tests TEST_PREFIX "server.")
-
-# Latency under load (p50, p99); built, never run by the suite.
-add_executable(server_bench server_bench.cpp)
-target_link_libraries(server_bench PRIVATE server_test_support CLI11::CLI11)
 
 # The commands under mpirun -np 3 --oversubscribe (CI runs as root, hence
 # --allow-run-as-root); only where graincal is built with MPI.

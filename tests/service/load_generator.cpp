@@ -5,7 +5,7 @@
 #include <mutex>
 #include <thread>
 
-#include "server_test_support.hpp"
+#include "loopback_server.hpp"
 
 namespace graincal::server::testing {
 

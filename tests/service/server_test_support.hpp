@@ -1,36 +1,20 @@
 #pragma once
-// What the server's tests share: temporary directories, a real server on a loopback port with
-// the test laboratory, a plain HTTP/1.1 client over a socket (so hostile requests go out byte
-// for byte, without a client library tidying them), polling for a run's status, and direct
-// SQLite access to compare the database before and after.
+// What the server's tests share: the loopback server and its client (loopback_server.hpp), runs
+// held in the running state, a web root with traps in it, waiting for a run's status as a test
+// expectation, and direct SQLite access to compare the database before and after.
 
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <map>
-#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "graincal/http/server.hpp"
-#include "test_laboratory.hpp"
+#include "loopback_server.hpp"
 
 namespace graincal::server::testing {
-
-class TemporaryDirectory {
-  public:
-    TemporaryDirectory();
-    ~TemporaryDirectory();
-    TemporaryDirectory(const TemporaryDirectory&) = delete;
-    TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
-    const std::filesystem::path& path() const { return path_; }
-
-  private:
-    std::filesystem::path path_;
-};
 
 /// The file that test runs given {"hold_until_file": path()} wait for before their last step:
 /// they stay running until release() creates it, whichever process runs them.
@@ -44,50 +28,10 @@ class RunHold {
     std::filesystem::path path_;
 };
 
-struct Reply {
-    int status = 0;                              ///< 0 when no answer came
-    std::map<std::string, std::string> headers;  ///< names in lower case
-    std::string body;
-    nlohmann::json json() const;  ///< the body parsed; discarded when it is not JSON
-    std::string header(const std::string& lowerCaseName) const;  ///< "" when absent
-};
-
-/// Sends exactly these bytes on a new connection and reads the answer until the server closes.
-Reply sendRaw(int port, const std::string& bytes);
-/// A request with Host, Connection: close and (with a body) Content-Length added.
-std::string buildRequest(const std::string& method, const std::string& target,
-                         const std::string& body = "",
-                         const std::vector<std::string>& headerLines = {});
-Reply get(int port, const std::string& target);
-/// POST with Content-Type: application/json.
-Reply postJson(int port, const std::string& target, const std::string& body,
-               const std::vector<std::string>& headerLines = {});
-Reply deleteRequest(int port, const std::string& target,
-                    const std::vector<std::string>& headerLines = {});
-
 /// A web root in directory/web: index.html, app.js, style.css, logo.svg, sub/index.html, a
 /// hidden .secret, and two symlinks leading outside it (escape.txt to a file, outside/ to a
 /// directory) next to directory/outside.txt, which must never be served.
 std::filesystem::path makeWebRoot(const std::filesystem::path& directory);
-
-/// Options for a test server: loopback, a free port, the database in directory, one worker,
-/// progress written every 20 ms, no shutdown grace (tests end fast).
-ServerOptions testServerOptions(const std::filesystem::path& directory);
-
-/// A started Server with the test laboratory.
-class ServerUnderTest {
-  public:
-    explicit ServerUnderTest(ServerOptions options,
-                             std::shared_ptr<LabCalls> calls = std::make_shared<LabCalls>());
-    int port() const { return port_; }
-    Server& server() { return server_; }
-    LabCalls& calls() { return *calls_; }
-
-  private:
-    std::shared_ptr<LabCalls> calls_;
-    Server server_;
-    int port_;
-};
 
 /// Polls GET /api/runs/{id} until its status is one of `statuses`; fails the test (and
 /// returns the last answer) after the timeout.

@@ -1,7 +1,8 @@
-// server_bench [--clients N] [--requests M] [--http-threads T]: latency of the API under concurrent
-// load on loopback, with a run going in the background, as a page polling cached results would see
-// it. Prints p50, p99 and the maximum per request kind; the goal is p99 < 50 ms. Built, never
-// run by the test suite.
+// build/bench/server_bench [--clients N] [--requests M] [--http-threads T]: latency of the API
+// under concurrent load on loopback, with a run going in the background, as a page polling cached
+// results would see it. Prints p50, p99 and the maximum per request kind; the goal is p99 < 50 ms.
+// The server runs the test laboratory (tests/service), so the figures are the HTTP layer's and the
+// queue's, not the DEM's. Built, never run by the test suite.
 
 #include <CLI/CLI.hpp>
 
@@ -9,7 +10,7 @@
 #include <iostream>
 
 #include "load_generator.hpp"
-#include "server_test_support.hpp"
+#include "loopback_server.hpp"
 
 using namespace graincal::server;
 using namespace graincal::server::testing;
@@ -46,7 +47,10 @@ int main(int argc, char** argv) {
     ServerUnderTest server(options);
     const std::string cachedSpec = R"({"test": "triaxial", "label": "cached"})";
     const nlohmann::json cached = postJson(server.port(), "/api/runs", cachedSpec).json();
-    waitForRunStatus(server.port(), cached["id"], {"ok"});
+    if (!pollRunStatus(server.port(), cached["id"], {"ok"}).reached) {
+        std::fprintf(stderr, "the cached run did not finish\n");
+        return 1;
+    }
     for (int index = 0; index < 200; ++index) {
         postJson(server.port(), "/api/runs",
                  nlohmann::json{{"test", "oedometer"},
@@ -58,7 +62,11 @@ int main(int argc, char** argv) {
     const nlohmann::json running = postJson(server.port(), "/api/runs",
                                             R"({"test": "biaxial", "steps": 10000, "step_ms": 50})")
                                        .json();
-    waitForRunStatus(server.port(), running["id"], {"running"}, std::chrono::seconds(30));
+    if (!pollRunStatus(server.port(), running["id"], {"running"}, std::chrono::seconds(30))
+             .reached) {
+        std::fprintf(stderr, "the background run did not start\n");
+        return 1;
+    }
 
     const std::vector<std::pair<std::string, std::string>> kinds = {
         {"GET /api/runs/{id} (cached)", buildRequest("GET", "/api/runs/" + cached["id"].dump())},
