@@ -4,7 +4,7 @@
 #    each), each from the same store holding only the packing the runs share, so both time the
 #    runs and nothing else; repeated, with the machine's load before each;
 #  - the scheduling overhead per run (graincal bench --scheduling) on threads and on ranks.
-# Usage: scripts/bench-cluster.sh [REPEATS]   (GRAINCAL_BIN: the binary, Release by default)
+# Usage: bench/bench-cluster.sh [REPEATS]   (GRAINCAL_BIN: the binary, Release by default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${GRAINCAL_BIN:-build-release/app/graincal}
