@@ -5,6 +5,7 @@
 graincal_stage_library(graincal_bench
   SOURCES
   src/calibration_bench.cpp
+  src/cold_store_calibration.cpp
   src/engine_throughput_bench.cpp
   src/figure_table.cpp
   src/quasi_static_bench.cpp

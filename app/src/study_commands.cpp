@@ -105,12 +105,18 @@ auto readRequest(const std::string& path, Read read, const char* command)
     return std::nullopt;
 }
 
+// The store, which the study owns while it runs: runs a crash left running go back in the queue.
+db::Store openStudyStore(const StudyOptions& options) {
+    db::Store store(options.database);
+    store.requeueInterruptedRuns();
+    return store;
+}
+
 int sweep(const StudyOptions& options, const server::Laboratory& laboratory,
           server::RemoteWorkers remote) {
     const auto plan = readRequest(options.request, service::readSweepSpec, "sweep");
     if (!plan) return 2;
-    db::Store store(options.database);
-    store.requeueInterruptedRuns();
+    db::Store store = openStudyStore(options);
     const std::string workers = workersText(options, remote);
     auto broker =
         server::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
@@ -147,8 +153,7 @@ int calibrate(const StudyOptions& options, const server::Laboratory& laboratory,
               server::RemoteWorkers remote) {
     const auto plan = readRequest(options.request, service::readCalibrationSpec, "calibrate");
     if (!plan) return 2;
-    db::Store store(options.database);
-    store.requeueInterruptedRuns();
+    db::Store store = openStudyStore(options);
     if (remote.count > 0) {
         std::cerr << "graincal calibrate: on " << workersText(options, remote) << "\n";
     }

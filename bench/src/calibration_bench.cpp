@@ -1,15 +1,9 @@
 // graincal bench --calibration: the whole calibration as graincal calibrate runs it (the DEM
 // laboratory, the store, the worker pool), timed twice so that the cache's worth is one ratio.
 #include "graincal/bench/calibration_bench.hpp"
-#include "graincal/jobs/laboratory.hpp"
-#include "graincal/jobs/studies.hpp"
-#include "graincal/store/store.hpp"
+#include "cold_store_calibration.hpp"
 
 #include <chrono>
-#include <filesystem>
-#include <iostream>
-#include <random>
-#include <thread>
 
 namespace graincal::bench {
 
@@ -28,20 +22,12 @@ json calibrationBench(bool quiet) {
         {"bounds", {{"friction_deg", {0, 89}}, {"E_MPa", {10, 100000}}}},
         {"budget", {{"max_runs", 60}, {"max_minutes", 15}, {"replicates", 3}}}};
     const auto plan = service::readCalibrationSpec(request);
-    const auto folder = std::filesystem::temp_directory_path() /
-                        ("graincal-bench-" + std::to_string(std::random_device{}()));
     json out;
     {
-        db::Store store(folder / "store.sqlite");
-        const auto laboratory = server::serviceLaboratory();
-        const int workers = int(std::max(1u, std::thread::hardware_concurrency()));
-        auto broker = server::RunBroker::withOwnWorkers(store, laboratory, workers);
-        server::StudyHooks hooks;
-        if (!quiet) hooks.progress = [](const json& p) { std::cerr << "  " << p.dump() << "\n"; };
+        ColdStoreCalibration calibration("graincal-bench-", quiet);
         for (const char* cache : {"cold", "warm"}) {
             const auto start = std::chrono::steady_clock::now();
-            const auto record = store.createCalibration(plan.canonical.dump());
-            const auto answer = server::runCalibration(*broker, record.id, plan, hooks);
+            const auto answer = calibration.calibrate(plan);
             const double seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             out[cache] = {{"wall_seconds", seconds},
@@ -56,9 +42,8 @@ json calibrationBench(bool quiet) {
                           {"intervals", answer["intervals"]},
                           {"explanation", answer["explanation"]}};
         }
-        out["workers"] = workers;
+        out["workers"] = calibration.workers();
     }
-    std::filesystem::remove_all(folder);
     return out;
 }
 

@@ -11,17 +11,15 @@
 // the lead.
 
 #include "graincal/bench/recovery_bench.hpp"
+#include "cold_store_calibration.hpp"
 #include "graincal/calibration/report_measurements.hpp"
-#include "graincal/jobs/laboratory.hpp"
-#include "graincal/jobs/studies.hpp"
 #include "graincal/lab/runner.hpp"
-#include "graincal/store/store.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
+#include <cmath>
 #include <iostream>
-#include <random>
+#include <optional>
 #include <thread>
 
 namespace graincal::bench {
@@ -84,18 +82,10 @@ json recoverOne(const Truth& truth, bool quiet) {
                           {"bounds", {{"friction_deg", {0, 70}}, {"E_MPa", {100, 100000}}}},
                           {"budget", {{"max_runs", 40}, {"max_minutes", 30}, {"replicates", 3}}}};
     const auto plan = service::readCalibrationSpec(request);
-    const auto folder = std::filesystem::temp_directory_path() /
-                        ("graincal-recovery-" + std::to_string(std::random_device{}()));
     {
-        db::Store store(folder / "store.sqlite");
-        const auto laboratory = server::serviceLaboratory();
-        const int workers = int(std::max(1u, std::thread::hardware_concurrency()));
-        auto broker = server::RunBroker::withOwnWorkers(store, laboratory, workers);
-        server::StudyHooks hooks;
-        if (!quiet) hooks.progress = [](const json& p) { std::cerr << "  " << p.dump() << "\n"; };
+        ColdStoreCalibration calibration("graincal-recovery-", quiet);
         const auto start = Clock::now();
-        const auto record = store.createCalibration(plan.canonical.dump());
-        const json answer = server::runCalibration(*broker, record.id, plan, hooks);
+        const json answer = calibration.calibrate(plan);
         row["wall_seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
         row["status"] = answer["status"];
         row["runs_used"] = answer["runs_used"];
@@ -123,7 +113,6 @@ json recoverOne(const Truth& truth, bool quiet) {
             row["inside"] = {{"friction_deg", false}, {"E_MPa", false}, {"both", false}};
         }
     }
-    std::filesystem::remove_all(folder);
     return row;
 }
 
