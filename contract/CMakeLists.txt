@@ -12,6 +12,7 @@ configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_d
 
 graincal_stage_library(graincal_contract
   SOURCES
+  src/calibration_request_table.cpp
   src/field_table.cpp
   src/fields.cpp
   src/lab_spec_table.cpp

@@ -1,5 +1,7 @@
 #include "explanation.hpp"
 
+#include "graincal/contract/calibration_request_table.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -17,8 +19,16 @@ constexpr double kOnBound = 1e-3;
 constexpr double kMatters = 0.25;
 // The study's ceiling for smooth spheres in plane strain (SPEC §3), quoted, not used to decide.
 constexpr double kSmoothSphereCeilingDeg = 42.0;
-// The default upper end of bounds.friction_deg (ParameterBounds): as rough as grains get.
-constexpr double kMaxFrictionDeg = 89.0;
+/// The default upper end of bounds.friction_deg, as the request table declares it: as rough as
+/// grains get.
+double maxFrictionDeg() {
+    static const double deg = service::detail::calibrationRequestTable()
+                                  .row("/bounds/friction_deg")
+                                  .fallback.at({})
+                                  ->at(1)
+                                  .get<double>();
+    return deg;
+}
 
 std::string modulusText(double pa) {
     return describeModulus(pa);
@@ -121,13 +131,13 @@ std::optional<BoundsRemedy> frictionRemedy(const ExplanationInput& in, std::size
             return BoundsRemedy{boundsName(kRolling), End::Lower, kNotEstimated, kNotEstimated};
         return std::nullopt;  // frictionless spheres already: outside the model
     }
-    if (space.upper(kFriction) < kMaxFrictionDeg) {
+    if (space.upper(kFriction) < maxFrictionDeg()) {
         ParticleParameters relaxed = range.argMax;
-        relaxed.frictionDeg = kMaxFrictionDeg;
+        relaxed.frictionDeg = maxFrictionDeg();
         const double reach =
             in.surrogate->target(i).predict(relaxed, in.request->targets.referenceConfiningPa);
         if (reach + t.tolerance >= t.value)
-            return BoundsRemedy{boundsName(kFriction), End::Upper, kMaxFrictionDeg, reach};
+            return BoundsRemedy{boundsName(kFriction), End::Upper, maxFrictionDeg(), reach};
     }
     // Smooth spheres in plane strain saturate: only rolling resistance lifts friction further.
     return BoundsRemedy{boundsName(kRolling), End::Upper, kNotEstimated, kNotEstimated};

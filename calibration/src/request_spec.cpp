@@ -1,33 +1,16 @@
 #include "graincal/calibration/request_spec.hpp"
 
-#include "graincal/contract/fields.hpp"
+#include "graincal/contract/calibration_request_table.hpp"
 #include "graincal/lab/runner.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace graincal::service {
 
 using nlohmann::json;
 
 namespace {
-
-constexpr double inf = std::numeric_limits<double>::infinity();
-
-// The defaults scatter least between packings (graincal bench --scatter, README): ν_ur far less
-// than the initial ν, the fitted peak no more than the measured one.
-constexpr const char* kDefaultFrictionDefinition = "fitted_peak";
-constexpr const char* kDefaultPoissonDefinition = "unload_reload";
-
-/// A [lower, upper] pair inside `range`, lower ≤ upper.
-void readBounds(detail::Fields& f, const std::string& key, const std::vector<double>& fallback,
-                const detail::Range& range, const std::string& unit, double (&out)[2]) {
-    const auto values = f.numbers(key, fallback, range, unit);
-    if (values.size() != 2) throw SpecError(f.pointerTo(key), "must be a pair [lower, upper]");
-    if (values[0] > values[1]) throw SpecError(f.pointerTo(key), "lower bound above the upper one");
-    out[0] = values[0];
-    out[1] = values[1];
-}
 
 std::string pointerOf(const std::string& dotted) {
     std::string pointer = "/" + dotted;
@@ -36,111 +19,120 @@ std::string pointerOf(const std::string& dotted) {
     return pointer;
 }
 
-}  // namespace
+/// The variant the request asks for; the first one when its test is missing or unknown (the
+/// table's own check then refuses an unknown one).
+detail::Variant calibrationVariant(const detail::SpecTable& table, const json& spec) {
+    const auto test = spec.find("test");
+    if (test != spec.end() && test->is_string())
+        for (const auto& variant : table.variants)
+            if (variant.test == test->get<std::string>()) return variant;
+    return table.variants.front();
+}
 
-CalibrationPlan readCalibrationSpec(const json& spec) {
-    if (!spec.is_object()) throw SpecError("/", "a calibration request must be a JSON object");
-    CalibrationPlan plan;
-    auto& request = plan.request;
-    detail::Fields top(&spec, "");
+std::optional<double> optionalNumber(const json& value, double scale = 1.0) {
+    if (value.is_null()) return std::nullopt;
+    return value.get<double>() * scale;
+}
 
-    detail::Fields targets(top.object("targets"), "/targets");
-    if (!top.has("targets")) throw SpecError("/targets", "is required");
+void readPair(const json& value, double scale, double (&out)[2]) {
+    out[0] = value[0].get<double>() * scale;
+    out[1] = value[1].get<double>() * scale;
+}
+
+optimizer::ModulusDefinition modulusDefinition(const std::string& name) {
+    return name == "E50"       ? optimizer::ModulusDefinition::Secant50
+           : name == "initial" ? optimizer::ModulusDefinition::Initial
+                               : optimizer::ModulusDefinition::UnloadReload;
+}
+
+optimizer::FrictionDefinition frictionDefinition(const std::string& name) {
+    return name == "measured_peak" ? optimizer::FrictionDefinition::MeasuredPeak
+           : name == "fitted_peak" ? optimizer::FrictionDefinition::FittedPeak
+                                   : optimizer::FrictionDefinition::Residual;
+}
+
+optimizer::PoissonDefinition poissonDefinition(const std::string& name) {
+    return name == "initial"    ? optimizer::PoissonDefinition::Initial
+           : name == "secant50" ? optimizer::PoissonDefinition::Secant50
+                                : optimizer::PoissonDefinition::UnloadReload;
+}
+
+/// The canonical request (every field the table declares, checked) in the optimizer's structs,
+/// SI units.
+optimizer::CalibrationRequest bindRequest(const json& c) {
+    optimizer::CalibrationRequest request;
+    const json& targets = c["targets"];
     auto& t = request.targets;
-    t.peakFrictionDeg = targets.optionalNumber("friction_deg", {0, 90, false, true}, "deg");
-    t.residualFrictionDeg =
-        targets.optionalNumber("residual_friction_deg", {0, 90, false, true}, "deg");
-    const auto modulus = targets.optionalNumber("E_MPa", {0, 1e6, true}, "MPa");
-    if (modulus) t.youngModulusPa = *modulus * 1e6;
-    const auto modulusDefinition =
-        targets.choice("E_definition", "E50", {"E50", "initial", "E_ur"});
-    t.modulusDefinition = modulusDefinition == "E50" ? optimizer::ModulusDefinition::Secant50
-                          : modulusDefinition == "initial"
-                              ? optimizer::ModulusDefinition::Initial
-                              : optimizer::ModulusDefinition::UnloadReload;
-    const auto frictionDefinition =
-        targets.choice("friction_definition", kDefaultFrictionDefinition,
-                       {"measured_peak", "fitted_peak", "residual"});
-    t.frictionDefinition =
-        frictionDefinition == "measured_peak" ? optimizer::FrictionDefinition::MeasuredPeak
-        : frictionDefinition == "fitted_peak" ? optimizer::FrictionDefinition::FittedPeak
-                                              : optimizer::FrictionDefinition::Residual;
-    t.poissonRatio = targets.optionalNumber("poisson", {-1, 0.5, true, true});
-    const auto poissonDefinition = targets.choice("poisson_definition", kDefaultPoissonDefinition,
-                                                  {"initial", "secant50", "unload_reload"});
-    t.poissonDefinition = poissonDefinition == "initial" ? optimizer::PoissonDefinition::Initial
-                          : poissonDefinition == "secant50"
-                              ? optimizer::PoissonDefinition::Secant50
-                              : optimizer::PoissonDefinition::UnloadReload;
-    if (t.residualFrictionDeg && t.peakFrictionDeg && frictionDefinition == "residual")
+    t.peakFrictionDeg = optionalNumber(targets["friction_deg"]);
+    t.residualFrictionDeg = optionalNumber(targets["residual_friction_deg"]);
+    t.youngModulusPa = optionalNumber(targets["E_MPa"], 1e6);
+    t.modulusDefinition = modulusDefinition(targets["E_definition"]);
+    t.frictionDefinition = frictionDefinition(targets["friction_definition"]);
+    t.poissonRatio = optionalNumber(targets["poisson"]);
+    t.poissonDefinition = poissonDefinition(targets["poisson_definition"]);
+    t.referenceConfiningPa = targets["reference_confining_kPa"].get<double>() * 1e3;
+
+    auto& tol = request.tolerances;
+    tol.frictionDeg = c["tolerances"]["friction_deg"];
+    tol.modulusRelative = c["tolerances"]["E_relative"];
+    tol.poisson = c["tolerances"]["poisson"];
+    tol.frictionWeight = c["weights"]["friction"];
+    tol.modulusWeight = c["weights"]["E"];
+    tol.poissonWeight = c["weights"]["poisson"];
+
+    auto& b = request.bounds;
+    readPair(c["bounds"]["friction_deg"], 1.0, b.frictionDeg);
+    readPair(c["bounds"]["E_MPa"], 1e6, b.youngModulusPa);
+    readPair(c["bounds"]["poisson"], 1.0, b.poissonRatio);
+    readPair(c["bounds"]["rolling_resistance"], 1.0, b.rollingResistance);
+
+    auto& money = request.budget;
+    money.maxRuns = c["budget"]["max_runs"];
+    money.maxSeconds = 60 * c["budget"]["max_minutes"].get<double>();
+    money.replicates = c["budget"]["replicates"];
+    return request;
+}
+
+/// What the table cannot say field by field: the targets taken together.
+void checkTargets(const optimizer::CalibrationTargets& t) {
+    if (t.residualFrictionDeg && t.peakFrictionDeg &&
+        t.frictionDefinition == optimizer::FrictionDefinition::Residual)
         throw SpecError("/targets/residual_friction_deg",
                         "friction_deg under friction_definition residual is already the "
                         "residual friction: give one of them");
-    const double reference = targets.number("reference_confining_kPa", 100, {0, 1e5, true}, "kPa");
-    t.referenceConfiningPa = reference * 1e3;
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio)
         throw SpecError("/targets",
                         "names no target: give friction_deg, residual_friction_deg, "
                         "E_MPa or poisson");
-    top.canonical()["targets"] = targets.finish();
+}
 
-    detail::Fields tolerances(top.object("tolerances"), "/tolerances");
-    auto& tol = request.tolerances;
-    tol.frictionDeg = tolerances.number("friction_deg", 1.0, {0, 90, true}, "deg");
-    tol.modulusRelative = tolerances.number("E_relative", 0.10, {0, 1, true});
-    tol.poisson = tolerances.number("poisson", 0.05, {0, 1, true});
-    top.canonical()["tolerances"] = tolerances.finish();
+}  // namespace
 
-    detail::Fields weights(top.object("weights"), "/weights");
-    tol.frictionWeight = weights.number("friction", 1, {0, 1e3});
-    tol.modulusWeight = weights.number("E", 1, {0, 1e3});
-    tol.poissonWeight = weights.number("poisson", 1, {0, 1e3});
-    top.canonical()["weights"] = weights.finish();
-
-    detail::Fields bounds(top.object("bounds"), "/bounds");
-    auto& b = request.bounds;
-    readBounds(bounds, "friction_deg", {0, 89}, {0, 90, false, true}, "deg", b.frictionDeg);
-    readBounds(bounds, "E_MPa", {10, 100000}, {0, 1e7, true}, "MPa", b.youngModulusPa);
-    b.youngModulusPa[0] *= 1e6;
-    b.youngModulusPa[1] *= 1e6;
-    readBounds(bounds, "poisson", {0.25, 0.25}, {-1, 0.5, true, true}, "", b.poissonRatio);
-    readBounds(bounds, "rolling_resistance", {0, 0}, {0, 1}, "", b.rollingResistance);
-    top.canonical()["bounds"] = bounds.finish();
-
-    detail::Fields budget(top.object("budget"), "/budget");
-    auto& money = request.budget;
-    money.maxRuns = int(budget.integer("max_runs", 60, 1, 10000));
-    money.maxSeconds = 60 * budget.number("max_minutes", 15, {0, 1440, true}, "min");
-    money.replicates = int(budget.integer("replicates", 3, 1, 10));
-    top.canonical()["budget"] = budget.finish();
+CalibrationPlan readCalibrationSpec(const json& spec) {
+    const auto& table = detail::calibrationRequestTable();
+    if (!spec.is_object()) throw SpecError("/", "a calibration request must be a JSON object");
+    CalibrationPlan plan;
+    plan.canonical = detail::canonicalise(table, spec, calibrationVariant(table, spec));
+    plan.request = bindRequest(plan.canonical);
+    checkTargets(plan.request.targets);
 
     // The lab spec of every run: the calibration's test and sample, at the reference stress.
-    const std::string test = top.choice("test", "biaxial", {"biaxial", "triaxial"});
-    const double strain =
-        top.number("axial_strain_max", t.residualFrictionDeg ? 0.25 : 0.10, {0, 0.6, true});
-    json lab = {{"test", test}, {"confining_kPa", {reference}}, {"axial_strain_max", strain}};
-    for (const char* key : {"sample", "numerics", "walls"}) {
-        const auto* part = top.object(key);
-        if (part) lab[key] = *part;
-    }
-    detail::Fields material(top.object("material"), "/material");
-    json grains = json::object();
-    for (const char* key : {"density_kg_m3", "restitution_normal", "restitution_tangential"})
-        if (material.has(key)) grains[key] = (*top.object("material"))[key];
-    material.optionalNumber("density_kg_m3", {0, inf, true});
-    material.optionalNumber("restitution_normal", {0, 1, true, false});
-    material.optionalNumber("restitution_tangential", {0, 1, true, false});
-    material.finish();
-    if (!grains.empty()) lab["material"] = grains;
+    const json& c = plan.canonical;
+    const bool residualTarget = plan.request.targets.residualFrictionDeg.has_value();
+    const double strain = c["axial_strain_max"].is_null() ? (residualTarget ? 0.25 : 0.10)
+                                                          : c["axial_strain_max"].get<double>();
+    json lab = {{"test", c["test"]},
+                {"confining_kPa", {c["targets"]["reference_confining_kPa"]}},
+                {"axial_strain_max", strain},
+                {"material", c["material"]}};
+    for (const char* key : {"sample", "numerics", "walls"})
+        lab[key] = c[key];
     plan.baseSpec = canonicalLabSpec(lab);
-    top.canonical()["sample"] = plan.baseSpec["sample"];
-    top.canonical()["numerics"] = plan.baseSpec["numerics"];
-    top.canonical()["walls"] = plan.baseSpec["walls"];
-    top.canonical()["material"] = grains;
-    plan.canonical = top.finish();
+    for (const char* key : {"sample", "numerics", "walls"})
+        plan.canonical[key] = plan.baseSpec[key];
 
     try {
-        optimizer::validateCalibrationRequest(request);
+        optimizer::validateCalibrationRequest(plan.request);
     } catch (const std::invalid_argument& e) {
         const std::string message = e.what();
         const auto colon = message.find(':');

@@ -28,10 +28,6 @@ std::string joined(const std::vector<std::string>& words) {
     return text;
 }
 
-std::string modeWords(const std::string& mode) {
-    return mode == "3d" ? "3D" : "plane strain";
-}
-
 /// "is for biaxial and triaxial tests", "is for 3D samples": said from the row's `where`.
 std::string refusal(const SpecTable& table, const FieldRow& row, const Variant& variant) {
     if (!row.elsewhere.empty()) return row.elsewhere;
@@ -49,13 +45,14 @@ std::string refusal(const SpecTable& table, const FieldRow& row, const Variant& 
     }
     std::vector<std::string> modes;
     for (const auto& m : row.where.modes)
-        modes.push_back(modeWords(m));
-    return "is not a field in " + modeWords(variant.mode) + "; it is for " + joined(modes);
+        modes.push_back(modeLabel(table, m));
+    return "is not a field in " + modeLabel(table, variant.mode) + "; it is for " + joined(modes);
 }
 
 std::string typeWords(const FieldRow& row) {
     switch (row.type) {
         case FieldType::object:
+        case FieldType::embedded:
             return "an object";
         case FieldType::number:
             return "a number";
@@ -126,6 +123,11 @@ void readField(const SpecTable& table, Fields& fields, const FieldRow& row,
         case FieldType::text:
             fields.optionalText(key);
             return;
+        case FieldType::embedded: {
+            const json* inner = fields.object(key);
+            fields.canonical()[key] = inner ? *inner : json::object();
+            return;
+        }
         case FieldType::numberList:
         case FieldType::numberPair: {
             const auto values = fields.numbers(
@@ -163,6 +165,11 @@ json readObject(const SpecTable& table, const json* object, const std::string& p
 }
 
 }  // namespace
+
+std::string modeLabel(const SpecTable& table, const std::string& mode) {
+    const auto label = table.modeLabels.find(mode);
+    return label == table.modeLabels.end() ? mode : label->second;
+}
 
 bool Where::covers(const Variant& variant) const {
     const bool test = tests.empty() || std::ranges::find(tests, variant.test) != tests.end();

@@ -57,6 +57,7 @@ SpecTable makeLabSpecTable() {
         "interpretation versions are the cache key.";
     t.testPointer = "/test";
     t.modePointer = "/mode";
+    t.modeLabels = studyModeLabels();
     t.crossChecks = {
         "sample.grading: diameters_mm strictly increasing, passing_percent non-decreasing, "
         "one passing value per diameter",

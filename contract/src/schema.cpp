@@ -38,6 +38,7 @@ std::string join(const std::vector<std::string>& words, const std::string& separ
 const char* typeName(FieldType type) {
     switch (type) {
         case FieldType::object:
+        case FieldType::embedded:
             return "object";
         case FieldType::number:
             return "number";
@@ -99,6 +100,8 @@ json propertySchema(const SpecTable& table, const FieldRow& row, const Variant& 
         }
         return schema;
     }
+    if (row.type == FieldType::embedded)
+        return {{"$ref", "#/components/schemas/" + *row.reference.at(variant)}};
     json schema = {{"type", typeOf(row)}};
     if (isSelector(table, row)) schema["const"] = selectedValue(table, row, variant);
     if (!row.unit.empty()) schema["x-unit"] = row.unit;
@@ -183,6 +186,9 @@ std::string allowed(const FieldRow& row, const Variant& variant) {
         case FieldType::object:
             text = "an object";
             break;
+        case FieldType::embedded:
+            text = "an object: " + *row.reference.at(variant);
+            break;
         case FieldType::number:
             text = range ? range->describe(row.unit) : "a number";
             break;
@@ -213,20 +219,20 @@ std::string allowed(const FieldRow& row, const Variant& variant) {
     return row.nullable ? text + ", or null" : text;
 }
 
-std::string modeWords(const std::string& mode) {
-    return mode == "3d" ? "3D" : "plane strain";
-}
-
 /// Names a set of variants: a mode when it is all of that mode's, else the tests.
 std::string variantsLabel(const SpecTable& table, const FieldRow& row,
                           const std::vector<Variant>& chosen) {
-    for (const std::string mode : {"plane_strain", "3d"}) {
+    std::vector<std::string> modes;
+    for (const auto& v : table.variants)
+        if (std::ranges::find(modes, v.mode) == modes.end()) modes.push_back(v.mode);
+    for (const std::string& mode : modes) {
         std::size_t inMode = 0;
         for (const auto& v : table.variants)
             inMode += row.where.covers(v) && v.mode == mode;
         const bool all =
             std::ranges::all_of(chosen, [&](const Variant& v) { return v.mode == mode; });
-        if (all && chosen.size() == inMode && !table.modePointer.empty()) return modeWords(mode);
+        if (all && chosen.size() == inMode && !table.modePointer.empty())
+            return modeLabel(table, mode);
     }
     std::vector<std::string> names;
     for (const auto& v : chosen) {
@@ -235,7 +241,7 @@ std::string variantsLabel(const SpecTable& table, const FieldRow& row,
                        return c.test == other.test && c.mode == other.mode;
                    });
         });
-        const std::string name = wholeTest ? v.test : v.test + " in " + modeWords(v.mode);
+        const std::string name = wholeTest ? v.test : v.test + " in " + modeLabel(table, v.mode);
         if (std::ranges::find(names, name) == names.end()) names.push_back(name);
     }
     return join(names, ", ");
@@ -261,11 +267,11 @@ std::string cell(const SpecTable& table, const FieldRow& row, Text text) {
     return join(parts, "; ");
 }
 
-std::string whereLabel(const FieldRow& row) {
+std::string whereLabel(const SpecTable& table, const FieldRow& row) {
     if (row.where.tests.empty() && row.where.modes.empty()) return "all";
     std::vector<std::string> words = row.where.tests;
     for (const auto& m : row.where.modes)
-        words.push_back(modeWords(m));
+        words.push_back(modeLabel(table, m));
     return join(words, ", ");
 }
 
@@ -397,6 +403,7 @@ std::string markdownListing(const SpecTable& table) {
         "| field | unit | default | allowed | in | what |\n|---|---|---|---|---|---|\n";
     for (const auto& row : table.rows) {
         const std::string fallback = cell(table, row, [&](const Variant& v) -> std::string {
+            if (row.type == FieldType::embedded) return "";
             if (row.type == FieldType::object && !row.nullable) return "";
             if (row.required) return "required";
             const json* f = row.fallback.at(v);
@@ -411,7 +418,7 @@ std::string markdownListing(const SpecTable& table) {
             .append(" | ")
             .append(cell(table, row, [&](const Variant& v) { return allowed(row, v); }))
             .append(" | ")
-            .append(whereLabel(row))
+            .append(whereLabel(table, row))
             .append(" | ")
             .append(row.doc)
             .append(" |\n");

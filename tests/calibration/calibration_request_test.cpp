@@ -5,6 +5,8 @@
 #include <string>
 
 #include "graincal/calibration/calibration.hpp"
+#include "graincal/calibration/request_spec.hpp"
+#include "graincal/contract/calibration_request_table.hpp"
 #include "synthetic_laboratory.hpp"
 
 namespace graincal::optimizer {
@@ -116,6 +118,38 @@ TEST(CalibrationRequest, StatusHasItsJsonName) {
     EXPECT_EQ(toString(StopReason::TimeBudget), "time_budget");
     EXPECT_EQ(toString(StopReason::LaboratoryFailed), "laboratory_failed");
     EXPECT_EQ(toString(BoundsRemedy::End::Either), "either");
+}
+
+// The optimizer's request structs keep defaults for C++ callers; they are the table's (what the
+// service stores for a request that leaves the field out), in SI.
+TEST(CalibrationRequestDefaults, TheStructsDefaultsAreTheTables) {
+    const auto& table = service::detail::calibrationRequestTable();
+    auto fallback = [&](const char* pointer) { return *table.row(pointer).fallback.at({}); };
+    const CalibrationRequest structs;
+    // A request with one target and nothing else, read through the table.
+    const auto served = service::readCalibrationSpec({{"targets", {{"friction_deg", 30}}}}).request;
+    EXPECT_EQ(structs.targets.modulusDefinition, served.targets.modulusDefinition);
+    EXPECT_EQ(structs.targets.frictionDefinition, served.targets.frictionDefinition);
+    EXPECT_EQ(structs.targets.poissonDefinition, served.targets.poissonDefinition);
+    EXPECT_EQ(structs.targets.referenceConfiningPa,
+              fallback("/targets/reference_confining_kPa").get<double>() * 1e3);
+    EXPECT_EQ(structs.tolerances.frictionDeg, fallback("/tolerances/friction_deg"));
+    EXPECT_EQ(structs.tolerances.modulusRelative, fallback("/tolerances/E_relative"));
+    EXPECT_EQ(structs.tolerances.poisson, fallback("/tolerances/poisson"));
+    EXPECT_EQ(structs.tolerances.frictionWeight, fallback("/weights/friction"));
+    EXPECT_EQ(structs.tolerances.modulusWeight, fallback("/weights/E"));
+    EXPECT_EQ(structs.tolerances.poissonWeight, fallback("/weights/poisson"));
+    for (int end = 0; end < 2; ++end) {
+        EXPECT_EQ(structs.bounds.frictionDeg[end], fallback("/bounds/friction_deg")[end]);
+        EXPECT_EQ(structs.bounds.youngModulusPa[end],
+                  fallback("/bounds/E_MPa")[end].get<double>() * 1e6);
+        EXPECT_EQ(structs.bounds.poissonRatio[end], fallback("/bounds/poisson")[end]);
+        EXPECT_EQ(structs.bounds.rollingResistance[end],
+                  fallback("/bounds/rolling_resistance")[end]);
+    }
+    EXPECT_EQ(structs.budget.maxRuns, fallback("/budget/max_runs"));
+    EXPECT_EQ(structs.budget.maxSeconds, fallback("/budget/max_minutes").get<double>() * 60);
+    EXPECT_EQ(structs.budget.replicates, fallback("/budget/replicates"));
 }
 
 }  // namespace

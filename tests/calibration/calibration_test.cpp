@@ -28,6 +28,7 @@ CalibrationRequest requestFor(const SyntheticModel& model, const ParticleParamet
     r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
     r.targets.modulusDefinition = ModulusDefinition::Secant50;
     r.targets.poissonRatio = model.poisson(truth);
+    r.targets.poissonDefinition = PoissonDefinition::Initial;  // what the synthetic model measures
     r.targets.referenceConfiningPa = kReferencePa;
     r.budget.maxRuns = 20;
     r.budget.replicates = 3;
@@ -231,6 +232,8 @@ TEST(Calibration, PoissonRatioNoParametersGiveIsInfeasible) {
     SyntheticLaboratory lab(model);
     CalibrationRequest request = requestFor(model, truth());
     request.targets.poissonRatio = 0.15;  // the model spans 0.284 (φ_μ = 89°) to 0.44
+    request.targets.poissonDefinition =
+        PoissonDefinition::Initial;  // what the synthetic model measures
     request.tolerances.poisson = 0.02;
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
@@ -282,6 +285,8 @@ CalibrationRequest conflictingFrictionAndPoisson() {
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 24.0;
     request.targets.poissonRatio = 0.34;
+    request.targets.poissonDefinition =
+        PoissonDefinition::Initial;  // what the synthetic model measures
     request.tolerances.poisson = 0.01;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 800e6;
     return request;
@@ -352,6 +357,8 @@ TEST(Calibration, AWeightOfZeroReportsATargetWithoutCalibratingIt) {
     SyntheticLaboratory lab(model);
     CalibrationRequest request = requestFor(model, truth());
     request.targets.poissonRatio = 0.15;  // out of reach, but only monitored
+    request.targets.poissonDefinition =
+        PoissonDefinition::Initial;  // what the synthetic model measures
     request.tolerances.poissonWeight = 0.0;
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;

@@ -196,6 +196,8 @@ TEST(CalibrationUncertainty, AnUnsettledTargetSaysWhatWouldSettleIt) {
     truth.youngModulusPa = 2e9;
     CalibrationRequest request = twoTargets(model, truth, 0.0, 0.0);
     request.targets.poissonRatio = model.poisson(truth);
+    request.targets.poissonDefinition =
+        PoissonDefinition::Initial;  // what the synthetic model measures
     request.tolerances.poisson = 0.03;
     request.budget.maxRuns = 20;
     CoupledLaboratory lab(model);
@@ -284,6 +286,8 @@ TEST(CalibrationUncertainty, TheOtherEndOfATradeOffIsVerifiedByDemBeforeInfeasib
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 25.0;
     request.targets.poissonRatio = 0.27;
+    request.targets.poissonDefinition =
+        PoissonDefinition::Initial;  // what the synthetic model measures
     request.tolerances.poisson = 0.01;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 1e9;
     request.budget.maxRuns = 30;
@@ -341,6 +345,8 @@ TEST(CalibrationUncertainty, AtEqualWeightsTheGiveUpOrderIsPoissonThenEThenResid
     CalibrationRequest modulusAndPoisson;
     modulusAndPoisson.targets.youngModulusPa = 12e6;
     modulusAndPoisson.targets.poissonRatio = 0.27;
+    modulusAndPoisson.targets.poissonDefinition =
+        PoissonDefinition::Initial;  // what the synthetic model measures
     modulusAndPoisson.tolerances.poisson = 0.01;
     r = conflictOf(modulusAndPoisson);
     EXPECT_EQ(r.status, CalibrationStatus::Infeasible) << r.explanation;
@@ -360,6 +366,8 @@ TEST(CalibrationUncertainty, StudyScatterMakesTheReadmeExampleUnsettledNotInfeas
     request.targets.peakFrictionDeg = 32.0;
     request.targets.youngModulusPa = 20e6;
     request.targets.poissonRatio = 0.30;
+    request.targets.poissonDefinition =
+        PoissonDefinition::Initial;  // what the synthetic model measures
     request.budget.maxRuns = 60;
     for (std::uint64_t stream = 1; stream <= 5; ++stream) {
         model.noiseStream = stream;

@@ -144,9 +144,12 @@ struct CalibrationTargets {
     /// residualFrictionDeg must be unset).
     FrictionDefinition frictionDefinition = FrictionDefinition::FittedPeak;
     std::optional<double> poissonRatio;
-    PoissonDefinition poissonDefinition = PoissonDefinition::Initial;
+    PoissonDefinition poissonDefinition = PoissonDefinition::UnloadReload;
     double referenceConfiningPa = 100e3;
 };
+
+// The defaults of these request structs are the calibration request table's
+// (contract/src/calibration_request_table.cpp), in SI; a test holds them equal.
 
 /// Acceptable error per target (absolute for angles and ν, relative for E) and its weight in
 /// the objective. A weight of 0 makes a target monitored: verified and reported, but neither

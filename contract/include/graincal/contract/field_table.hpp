@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <concepts>
+#include <map>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -76,6 +77,9 @@ enum class FieldType {
     text,        ///< a non-empty string
     numberList,  ///< a non-empty list of numbers in the range (one number is a list of one)
     numberPair,  ///< [lower, upper], lower <= upper, both in the range
+    /// An object another table declares (a calibration's sample is a lab spec's): kept as given
+    /// here, validated by the binding through that table, and referred to by the schema.
+    embedded,
 };
 
 struct FieldRow {
@@ -92,6 +96,9 @@ struct FieldRow {
     std::string doc{};      ///< one line
     /// Why a variant without the field refuses it; empty: said from `where`.
     std::string elsewhere{};
+    /// For an embedded field: the OpenAPI component that declares it ("LabSpec.walls"), per
+    /// variant.
+    PerVariant<std::string> reference{};
 };
 
 struct SpecTable {
@@ -105,11 +112,21 @@ struct SpecTable {
     std::vector<FieldRow> rows;
     /// What the server checks beyond the rows (several fields at once), said in the schema.
     std::vector<std::string> crossChecks;
+    /// How messages and listings name a mode ("3d": "3D"); a mode not here is named as it is.
+    std::map<std::string, std::string> modeLabels;
 
     /// The row at `pointer`; throws std::logic_error for a pointer that is not in the table,
     /// so code reading a field the table does not declare fails its first test.
     const FieldRow& row(std::string_view pointer) const;
 };
+
+/// The lab's modes as the study names them, for the tables whose variants are a lab test's.
+inline std::map<std::string, std::string> studyModeLabels() {
+    return {{"plane_strain", "plane strain"}, {"3d", "3D"}};
+}
+
+/// The words for `mode` in messages and listings.
+std::string modeLabel(const SpecTable& table, const std::string& mode);
 
 /// Validates `spec` as `variant` of the table: every field of the variant read with its type
 /// and range checked and its default filled in, every other field refused by its JSON pointer.

@@ -1,0 +1,243 @@
+// The calibration request's fields, one row each: what a calibration targets, how closely, over
+// which particle parameters, with what budget, and the test and sample every run uses (those
+// are the lab spec's, declared by its table and referred to here). Units are the API's.
+//
+// The defaults are the service's: the definitions scatter least between packings
+// (graincal bench --scatter, README): nu_ur far less than the initial nu, the fitted peak no
+// more than the measured one.
+
+#include "graincal/contract/calibration_request_table.hpp"
+
+#include "graincal/contract/lab_spec_table.hpp"
+
+#include <limits>
+
+namespace graincal::service::detail {
+
+namespace {
+
+using nlohmann::json;
+using enum FieldType;
+
+/// (low, high]
+Range above(double low, double high) {
+    return {low, high, true, false};
+}
+/// [low, high)
+Range fromBelow(double low, double high) {
+    return {low, high, false, true};
+}
+Range open(double low, double high) {
+    return {low, high, true, true};
+}
+Range closed(double low, double high) {
+    return {low, high, false, false};
+}
+
+const Range kFrictionAngle = fromBelow(0, 90);
+const Range kPoissonRatio = open(-1, 0.5);
+
+/// A lab spec part every run of the calibration uses, as that table declares it per mode.
+FieldRow labPart(const std::string& pointer, PerVariant<std::string> reference,
+                 const std::string& doc) {
+    return {.pointer = pointer, .type = embedded, .doc = doc, .reference = std::move(reference)};
+}
+
+/// A grain property the calibration does not vary: the lab spec's row, default and range.
+FieldRow grainProperty(const std::string& pointer) {
+    FieldRow row = labSpecTable().row(pointer);
+    row.doc += " (not varied)";
+    return row;
+}
+
+SpecTable makeCalibrationRequestTable() {
+    SpecTable t;
+    t.name = "calibration request";
+    t.schemaName = "CalibrationRequest";
+    t.description =
+        "Target soil properties, the test and sample every run uses (as in a lab spec), the "
+        "bounds of the particle parameters searched and the budget. At least one target. Units: "
+        "degrees, MPa, kPa. The server canonicalises it (defaults filled in) and stores that.";
+    t.testPointer = "/test";
+    t.modeLabels = studyModeLabels();
+    t.variants = {{"biaxial", "plane_strain"}, {"triaxial", "3d"}};
+    t.crossChecks = {
+        "targets: at least one of friction_deg, residual_friction_deg, E_MPa, poisson",
+        "targets.residual_friction_deg: not with friction_deg under friction_definition "
+        "residual (that is already the residual friction)",
+        "weights: at least one given target weighs more than 0",
+        "sample, numerics, walls: as a lab spec's (LabSpec) of the test's mode",
+    };
+    using Test = PerVariant<std::string>;
+    const Test sample({{Where{{"biaxial"}, {}}, "LabSpec.sample.plane_strain"},
+                       {Where{{"triaxial"}, {}}, "LabSpec.sample.3d"}});
+    t.rows = {
+        {.pointer = "/test",
+         .type = choice,
+         .fallback = "biaxial",
+         .choices = std::vector<std::string>{"biaxial", "triaxial"},
+         .doc = "the test every run is: biaxial (plane strain) or triaxial (3D)"},
+
+        {.pointer = "/targets",
+         .type = object,
+         .required = true,
+         .doc = "what the laboratory measured on the soil"},
+        {.pointer = "/targets/friction_deg",
+         .unit = "deg",
+         .fallback = nullptr,
+         .range = kFrictionAngle,
+         .nullable = true,
+         .doc = "peak friction angle, under friction_definition; null: not a target"},
+        {.pointer = "/targets/friction_definition",
+         .type = choice,
+         .fallback = "fitted_peak",
+         .choices = std::vector<std::string>{"measured_peak", "fitted_peak", "residual"},
+         .doc = "what friction_deg is: the largest sigma1/sigma3 of the measured curve (lightly "
+                "smoothed, sigma3 on the walls), the peak of the fitted deviator model, or the "
+                "residual (fitted curve at the largest strain; then residual_friction_deg is not "
+                "given). The default has no more scatter between packings than the measured "
+                "peak (graincal bench --scatter)"},
+        {.pointer = "/targets/residual_friction_deg",
+         .unit = "deg",
+         .fallback = nullptr,
+         .range = kFrictionAngle,
+         .nullable = true,
+         .doc = "residual friction angle (fitted curve at the largest strain); null: not a "
+                "target"},
+        {.pointer = "/targets/E_MPa",
+         .unit = "MPa",
+         .fallback = nullptr,
+         .range = above(0, 1e6),
+         .nullable = true,
+         .doc = "the soil's Young's modulus under E_definition; null: not a target"},
+        {.pointer = "/targets/E_definition",
+         .type = choice,
+         .fallback = "E50",
+         .choices = std::vector<std::string>{"E50", "initial", "E_ur"},
+         .doc = "secant at half the peak, tangent at the origin, or the unload-reload loop's "
+                "(PLAXIS's E_ur); the soil's E, plane strain converted with the nu of the same "
+                "definition"},
+        {.pointer = "/targets/poisson",
+         .fallback = nullptr,
+         .range = kPoissonRatio,
+         .nullable = true,
+         .doc = "the soil's Poisson's ratio under poisson_definition; null: not a target"},
+        {.pointer = "/targets/poisson_definition",
+         .type = choice,
+         .fallback = "unload_reload",
+         .choices = std::vector<std::string>{"initial", "secant50", "unload_reload"},
+         .doc = "initial slope of the volumetric curve, its secant at the strain of half the "
+                "peak, or the unload-reload loop's chord (nu_ur); the soil's nu, plane strain "
+                "converted. The default has the least scatter between packings (graincal bench "
+                "--scatter)"},
+        {.pointer = "/targets/reference_confining_kPa",
+         .unit = "kPa",
+         .fallback = 100.0,
+         .range = above(0, 1e5),
+         .doc = "every calibration run is sheared at this confining stress"},
+
+        {.pointer = "/tolerances",
+         .type = object,
+         .doc = "how close a verified mean must come to its target"},
+        {.pointer = "/tolerances/friction_deg",
+         .unit = "deg",
+         .fallback = 1.0,
+         .range = above(0, 90),
+         .doc = "absolute, for friction_deg and residual_friction_deg"},
+        {.pointer = "/tolerances/E_relative",
+         .fallback = 0.10,
+         .range = above(0, 1),
+         .doc = "relative, for E_MPa (0.1 is +-10 %)"},
+        {.pointer = "/tolerances/poisson",
+         .fallback = 0.05,
+         .range = above(0, 1),
+         .doc = "absolute, for poisson"},
+
+        {.pointer = "/weights",
+         .type = object,
+         .doc = "each target's weight in the search; 0 monitors a target without searching for "
+                "it"},
+        {.pointer = "/weights/friction",
+         .fallback = 1.0,
+         .range = closed(0, 1e3),
+         .doc = "weight of friction_deg and residual_friction_deg"},
+        {.pointer = "/weights/E",
+         .fallback = 1.0,
+         .range = closed(0, 1e3),
+         .doc = "weight of E_MPa"},
+        {.pointer = "/weights/poisson",
+         .fallback = 1.0,
+         .range = closed(0, 1e3),
+         .doc = "weight of poisson"},
+
+        {.pointer = "/bounds",
+         .type = object,
+         .doc = "[lower, upper] of each particle parameter searched; equal bounds fix it"},
+        {.pointer = "/bounds/friction_deg",
+         .type = numberPair,
+         .unit = "deg",
+         .fallback = json::array({0.0, 89.0}),
+         .range = kFrictionAngle,
+         .doc = "interparticle friction phi_mu; the default's 89 is as rough as grains get"},
+        {.pointer = "/bounds/E_MPa",
+         .type = numberPair,
+         .unit = "MPa",
+         .fallback = json::array({10.0, 100000.0}),
+         .range = above(0, 1e7),
+         .doc = "particle Young's modulus E_p, searched in log space"},
+        {.pointer = "/bounds/poisson",
+         .type = numberPair,
+         .fallback = json::array({0.25, 0.25}),
+         .range = kPoissonRatio,
+         .doc = "particle Poisson's ratio nu_p"},
+        {.pointer = "/bounds/rolling_resistance",
+         .type = numberPair,
+         .fallback = json::array({0.0, 0.0}),
+         .range = closed(0, 1),
+         .doc = "rolling resistance mu_r; smooth spheres in plane strain reach about 42 deg of "
+                "peak friction at most (the study): above that, open it"},
+
+        {.pointer = "/budget", .type = object, .doc = "what the calibration may spend"},
+        {.pointer = "/budget/max_runs",
+         .type = integer,
+         .fallback = 60,
+         .range = closed(1, 10000),
+         .doc = "new DEM runs at most (answers from the store are free)"},
+        {.pointer = "/budget/max_minutes",
+         .unit = "min",
+         .fallback = 15.0,
+         .range = above(0, 1440),
+         .doc = "wall time at most"},
+        {.pointer = "/budget/replicates",
+         .type = integer,
+         .fallback = 3,
+         .range = closed(1, 10),
+         .doc = "packings (seeds) each verification runs on: its scatter"},
+
+        {.pointer = "/axial_strain_max",
+         .fallback = nullptr,
+         .range = above(0, 0.6),
+         .nullable = true,
+         .doc = "axial strain at which each run stops shearing; null: 0.10, or 0.25 with a "
+                "residual_friction_deg target"},
+        labPart("/sample", sample, "the sample every run uses, as a lab spec's"),
+        labPart("/numerics", Test("LabSpec.numerics"), "how the DEM integrates, as a lab spec's"),
+        labPart("/walls", Test("LabSpec.walls"), "the walls, as a lab spec's"),
+        {.pointer = "/material",
+         .type = object,
+         .doc = "the grains' properties the calibration does not vary (the others are searched)"},
+        grainProperty("/material/density_kg_m3"),
+        grainProperty("/material/restitution_normal"),
+        grainProperty("/material/restitution_tangential"),
+    };
+    return t;
+}
+
+}  // namespace
+
+const SpecTable& calibrationRequestTable() {
+    static const SpecTable table = makeCalibrationRequestTable();
+    return table;
+}
+
+}  // namespace graincal::service::detail
