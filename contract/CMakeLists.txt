@@ -5,14 +5,16 @@
 # A binary always serves the description it was built with; editing the file re-runs the
 # configuration.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json)
+             ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json ${CMAKE_CURRENT_SOURCE_DIR}/openapi_source.json)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json GRAINCAL_OPENAPI_DOCUMENT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi_source.json GRAINCAL_OPENAPI_SOURCE)
 configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
                @ONLY)
 
 graincal_stage_library(graincal_contract
   SOURCES
   src/calibration_request_table.cpp
+  src/curve_columns.cpp
   src/field_table.cpp
   src/fields.cpp
   src/lab_spec_table.cpp

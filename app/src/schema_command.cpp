@@ -15,8 +15,6 @@ namespace graincal::cli {
 
 namespace {
 
-using ordered = nlohmann::ordered_json;
-
 struct SchemaOptions {
     bool markdown = false;
     std::string openapi;
@@ -36,43 +34,23 @@ void writeText(const std::string& path, const std::string& text) {
     if (!out || !(out << text)) throw std::runtime_error("cannot write " + path);
 }
 
-/// The document's schemas with the generated ones in place of their old copies (at the first
-/// one's position; at the end when there was none), every other entry kept in its order.
+/// The whole document, as the tables and the hand-kept source make it.
 void rewriteOpenApi(const std::string& path) {
-    ordered document = ordered::parse(readText(path));
-    const ordered generated = ordered::parse(service::labSpecComponents().dump());
-    auto isGenerated = [&](const std::string& name) { return generated.contains(name); };
-    const std::string family = "LabSpec.";
-    ordered schemas = ordered::object();
-    bool placed = false;
-    for (const auto& [name, schema] : document["components"]["schemas"].items()) {
-        const bool ours = isGenerated(name) || name.rfind(family, 0) == 0;
-        if (!ours) {
-            schemas[name] = schema;
-            continue;
-        }
-        if (placed) continue;
-        for (const auto& [generatedName, generatedSchema] : generated.items())
-            schemas[generatedName] = generatedSchema;
-        placed = true;
-    }
-    if (!placed)
-        for (const auto& [generatedName, generatedSchema] : generated.items())
-            schemas[generatedName] = generatedSchema;
-    document["components"]["schemas"] = schemas;
-    writeText(path, document.dump(2) + "\n");
+    writeText(path, service::openApiFromTables().dump(2) + "\n");
 }
 
-/// The README's listing between its two markers.
+/// Each generated listing of the README, between its two markers.
 void rewriteReadme(const std::string& path) {
-    const std::string begin = "<!-- lab-spec-fields:begin -->\n";
-    const std::string end = "<!-- lab-spec-fields:end -->";
     std::string text = readText(path);
-    const auto from = text.find(begin);
-    const auto to = text.find(end);
-    if (from == std::string::npos || to == std::string::npos || to < from)
-        throw std::runtime_error(path + " has no " + begin + "..." + end + " section");
-    text.replace(from + begin.size(), to - from - begin.size(), service::labSpecMarkdown());
+    for (const auto& [name, markdown] : service::readmeListings()) {
+        const std::string begin = "<!-- " + name + ":begin -->\n";
+        const std::string end = "<!-- " + name + ":end -->";
+        const auto from = text.find(begin);
+        const auto to = text.find(end);
+        if (from == std::string::npos || to == std::string::npos || to < from)
+            throw std::runtime_error(path + " has no " + begin + "..." + end + " section");
+        text.replace(from + begin.size(), to - from - begin.size(), markdown);
+    }
     writeText(path, text);
 }
 
@@ -101,10 +79,10 @@ void addSchemaCommand(CLI::App& app, int& exitCode) {
         "OpenAPI document and the README from the tables the server validates with");
     command->add_flag("--markdown", options->markdown, "Print the README's field listing");
     command->add_option("--openapi", options->openapi,
-                        "Rewrite the generated schemas of this OpenAPI document "
-                        "(contract/openapi.json)");
+                        "Write the whole OpenAPI document (contract/openapi.json) from the "
+                        "tables and contract/openapi_source.json");
     command->add_option("--readme", options->readme,
-                        "Rewrite the field listing of this README (README.md)");
+                        "Rewrite the field listings of this README (README.md)");
     command->callback([options, &exitCode] { exitCode = schema(*options); });
 }
 

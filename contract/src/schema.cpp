@@ -4,8 +4,11 @@
 
 #include "graincal/contract/schema.hpp"
 
+#include "graincal/contract/calibration_request_table.hpp"
+#include "graincal/contract/curve_columns.hpp"
 #include "graincal/contract/field_table.hpp"
 #include "graincal/contract/lab_spec_table.hpp"
+#include "graincal/contract/openapi_document.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -433,10 +436,30 @@ nlohmann::json labSpecComponents() {
 }
 
 nlohmann::json specSchemaDocument() {
-    const auto& lab = detail::labSpecTable();
-    return {{"lab_spec",
-             {{"json_schema", detail::selfContainedSchema(lab)},
-              {"fields", detail::fieldListing(lab)}}}};
+    auto entry = [](const detail::SpecTable& table) -> nlohmann::json {
+        return {{"json_schema", detail::selfContainedSchema(table)},
+                {"fields", detail::fieldListing(table)}};
+    };
+    return {{"lab_spec", entry(detail::labSpecTable())},
+            {"calibration_request", entry(detail::calibrationRequestTable())}};
+}
+
+nlohmann::ordered_json openApiFromTables() {
+    auto document = nlohmann::ordered_json::parse(server::openApiSource());
+    auto& schemas = document["components"]["schemas"];
+    for (const auto* table : {&detail::labSpecTable(), &detail::calibrationRequestTable()}) {
+        const nlohmann::json components = detail::schemaComponents(*table);
+        for (const auto& [name, schema] : components.items())
+            schemas[name] = nlohmann::ordered_json::parse(schema.dump());
+    }
+    schemas["CurveColumns"] = nlohmann::ordered_json::parse(detail::curveColumnsComponent().dump());
+    return document;
+}
+
+std::vector<std::pair<std::string, std::string>> readmeListings() {
+    return {
+        {"lab-spec-fields", labSpecMarkdown()},
+        {"calibration-request-fields", detail::markdownListing(detail::calibrationRequestTable())}};
 }
 
 std::string labSpecMarkdown() {

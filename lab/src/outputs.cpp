@@ -1,5 +1,7 @@
 #include "graincal/lab/outputs.hpp"
 
+#include "graincal/contract/curve_columns.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -40,6 +42,13 @@ void writeColumns(const fs::path& file, const json& columns,
     }
 }
 
+std::vector<std::string> columnNames(const std::vector<detail::CurveColumn>& columns) {
+    std::vector<std::string> names;
+    for (const auto& column : columns)
+        names.push_back(column.name);
+    return names;
+}
+
 std::string stressTag(double kPa) {
     std::ostringstream tag;
     tag << kPa;
@@ -54,19 +63,7 @@ std::vector<fs::path> writeCurvesCsv(const json& result, const fs::path& directo
     const std::string test = result.value("test", "");
     if (!result.contains("stages")) return written;
     if (test == "oedometer") {
-        const std::vector<std::string> order = {"goal_kPa",
-                                                "stress_kPa",
-                                                "strain",
-                                                "void_ratio",
-                                                "void_ratio_from_strain",
-                                                "lateral_stress_kPa",
-                                                "K0",
-                                                "porosity",
-                                                "coordination_number",
-                                                "mechanical_coordination_number",
-                                                "mean_overlap_ratio",
-                                                "unbalanced_force",
-                                                "steps"};
+        const auto order = columnNames(detail::oedometerCurveColumns());
         json columns = json::object();
         for (const auto& name : order)
             columns[name] = json::array();
@@ -76,19 +73,7 @@ std::vector<fs::path> writeCurvesCsv(const json& result, const fs::path& directo
         written.push_back(directory / "oedometer.csv");
         writeColumns(written.back(), columns, order);
     } else {
-        const std::vector<std::string> order = {"axial_strain",
-                                                "lateral_strain",
-                                                "volumetric_strain",
-                                                "sigma1_kPa",
-                                                "sigma3_kPa",
-                                                "q_kPa",
-                                                "porosity",
-                                                "coordination_number",
-                                                "unbalanced_force",
-                                                "inertial_number",
-                                                "strain_rate_per_s",
-                                                "kinetic_elastic_ratio",
-                                                "non_affine_kinetic_elastic_ratio"};
+        const auto order = columnNames(detail::shearCurveColumns());
         for (const auto& stage : result["stages"]) {
             written.push_back(directory /
                               (test + "_" + stressTag(stage["confining_kPa"]) + "kPa.csv"));

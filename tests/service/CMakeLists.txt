@@ -33,6 +33,7 @@ add_executable(server_tests
   material_export_test.cpp
   process_test.cpp
   runs_api_test.cpp
+  contract_tables_test.cpp
   schema_api_test.cpp
   static_files_test.cpp
   sweep_measurements_test.cpp
@@ -40,7 +41,8 @@ add_executable(server_tests
 )
 target_link_libraries(server_tests PRIVATE server_test_support GTest::gtest_main)
 target_compile_definitions(server_tests
-  PRIVATE GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>")
+  PRIVATE GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>"
+          GRAINCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(server_tests server_test_main)
 gtest_discover_tests(server_tests TEST_PREFIX "server.")
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "graincal/calibration/request_spec.hpp"
+#include "graincal/contract/calibration_request_table.hpp"
 #include "graincal/store/store.hpp"
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
@@ -282,6 +283,31 @@ TEST_F(CalibrationsApi, UnknownCalibrationsAndMethodsAreRefused) {
     EXPECT_EQ(deleteAll.status, 405);
     EXPECT_EQ(deleteAll.header("allow"), "POST, GET, HEAD");
     EXPECT_EQ(get(port(), "/api/calibrations?offset=-1").status, 400);
+}
+
+// A request that leaves a field out is stored with exactly the default the schema declares.
+TEST_F(CalibrationsApi, AFieldLeftOutIsStoredWithTheSchemasDefault) {
+    const std::int64_t id = submit({{"targets", {{"friction_deg", 30}}}});
+    const json stored = get(port(), path(id)).json()["request"];
+    const json schemas = get(port(), "/api/openapi.json").json()["components"]["schemas"];
+    const auto& table = service::detail::calibrationRequestTable();
+    int checked = 0;
+    for (const auto& row : table.rows) {
+        if (row.type == service::detail::FieldType::object ||
+            row.type == service::detail::FieldType::embedded || row.pointer == "/test" ||
+            row.pointer == "/targets/friction_deg")
+            continue;
+        const std::string parent = row.pointer.substr(0, row.pointer.rfind('/'));
+        std::string component = "CalibrationRequest" + parent;
+        std::ranges::replace(component, '/', '.');
+        if (parent.empty()) component = "CalibrationRequest.biaxial";
+        const json declared =
+            schemas[component]["properties"][row.pointer.substr(row.pointer.rfind('/') + 1)];
+        ASSERT_TRUE(declared.contains("default")) << row.pointer << " in " << component;
+        EXPECT_EQ(stored.at(json::json_pointer(row.pointer)), declared["default"]) << row.pointer;
+        ++checked;
+    }
+    EXPECT_GT(checked, 20);
 }
 
 }  // namespace

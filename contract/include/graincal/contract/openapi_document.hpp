@@ -8,4 +8,8 @@ namespace graincal::server {
 
 std::string_view openApiDocument();
 
+/// The hand-kept parts of it (contract/openapi_source.json) that the tables' schemas are added
+/// to (graincal::service::openApiFromTables).
+std::string_view openApiSource();
+
 }  // namespace graincal::server

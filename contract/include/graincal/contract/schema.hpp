@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace graincal::service {
 
@@ -21,5 +23,15 @@ nlohmann::json specSchemaDocument();
 
 /// The README's listing of the lab spec's fields: a Markdown table, one row per field.
 std::string labSpecMarkdown();
+
+/// The whole OpenAPI document: the hand-kept parts (contract/openapi_source.json: paths,
+/// responses, the result schemas) with every table's components added to components.schemas
+/// (LabSpec, CalibrationRequest, CurveColumns). contract/openapi.json is this, written by
+/// `graincal schema --openapi`; a test holds them equal.
+nlohmann::ordered_json openApiFromTables();
+
+/// The README's generated listings: the marker name ("lab-spec-fields", between
+/// "<!-- NAME:begin -->" and "<!-- NAME:end -->") and the Markdown it holds.
+std::vector<std::pair<std::string, std::string>> readmeListings();
 
 }  // namespace graincal::service
