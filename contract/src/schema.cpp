@@ -4,8 +4,11 @@
 
 #include "graincal/contract/schema.hpp"
 
+#include "graincal/contract/calibration_request_table.hpp"
+#include "graincal/contract/curve_columns.hpp"
 #include "graincal/contract/field_table.hpp"
 #include "graincal/contract/lab_spec_table.hpp"
+#include "graincal/contract/openapi_document.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +41,7 @@ std::string join(const std::vector<std::string>& words, const std::string& separ
 const char* typeName(FieldType type) {
     switch (type) {
         case FieldType::object:
+        case FieldType::embedded:
             return "object";
         case FieldType::number:
             return "number";
@@ -99,6 +103,8 @@ json propertySchema(const SpecTable& table, const FieldRow& row, const Variant& 
         }
         return schema;
     }
+    if (row.type == FieldType::embedded)
+        return {{"$ref", "#/components/schemas/" + *row.reference.at(variant)}};
     json schema = {{"type", typeOf(row)}};
     if (isSelector(table, row)) schema["const"] = selectedValue(table, row, variant);
     if (!row.unit.empty()) schema["x-unit"] = row.unit;
@@ -183,6 +189,9 @@ std::string allowed(const FieldRow& row, const Variant& variant) {
         case FieldType::object:
             text = "an object";
             break;
+        case FieldType::embedded:
+            text = "an object: " + *row.reference.at(variant);
+            break;
         case FieldType::number:
             text = range ? range->describe(row.unit) : "a number";
             break;
@@ -213,20 +222,20 @@ std::string allowed(const FieldRow& row, const Variant& variant) {
     return row.nullable ? text + ", or null" : text;
 }
 
-std::string modeWords(const std::string& mode) {
-    return mode == "3d" ? "3D" : "plane strain";
-}
-
 /// Names a set of variants: a mode when it is all of that mode's, else the tests.
 std::string variantsLabel(const SpecTable& table, const FieldRow& row,
                           const std::vector<Variant>& chosen) {
-    for (const std::string mode : {"plane_strain", "3d"}) {
+    std::vector<std::string> modes;
+    for (const auto& v : table.variants)
+        if (std::ranges::find(modes, v.mode) == modes.end()) modes.push_back(v.mode);
+    for (const std::string& mode : modes) {
         std::size_t inMode = 0;
         for (const auto& v : table.variants)
             inMode += row.where.covers(v) && v.mode == mode;
         const bool all =
             std::ranges::all_of(chosen, [&](const Variant& v) { return v.mode == mode; });
-        if (all && chosen.size() == inMode && !table.modePointer.empty()) return modeWords(mode);
+        if (all && chosen.size() == inMode && !table.modePointer.empty())
+            return modeLabel(table, mode);
     }
     std::vector<std::string> names;
     for (const auto& v : chosen) {
@@ -235,7 +244,7 @@ std::string variantsLabel(const SpecTable& table, const FieldRow& row,
                        return c.test == other.test && c.mode == other.mode;
                    });
         });
-        const std::string name = wholeTest ? v.test : v.test + " in " + modeWords(v.mode);
+        const std::string name = wholeTest ? v.test : v.test + " in " + modeLabel(table, v.mode);
         if (std::ranges::find(names, name) == names.end()) names.push_back(name);
     }
     return join(names, ", ");
@@ -261,11 +270,11 @@ std::string cell(const SpecTable& table, const FieldRow& row, Text text) {
     return join(parts, "; ");
 }
 
-std::string whereLabel(const FieldRow& row) {
+std::string whereLabel(const SpecTable& table, const FieldRow& row) {
     if (row.where.tests.empty() && row.where.modes.empty()) return "all";
     std::vector<std::string> words = row.where.tests;
     for (const auto& m : row.where.modes)
-        words.push_back(modeWords(m));
+        words.push_back(modeLabel(table, m));
     return join(words, ", ");
 }
 
@@ -397,6 +406,7 @@ std::string markdownListing(const SpecTable& table) {
         "| field | unit | default | allowed | in | what |\n|---|---|---|---|---|---|\n";
     for (const auto& row : table.rows) {
         const std::string fallback = cell(table, row, [&](const Variant& v) -> std::string {
+            if (row.type == FieldType::embedded) return "";
             if (row.type == FieldType::object && !row.nullable) return "";
             if (row.required) return "required";
             const json* f = row.fallback.at(v);
@@ -411,7 +421,7 @@ std::string markdownListing(const SpecTable& table) {
             .append(" | ")
             .append(cell(table, row, [&](const Variant& v) { return allowed(row, v); }))
             .append(" | ")
-            .append(whereLabel(row))
+            .append(whereLabel(table, row))
             .append(" | ")
             .append(row.doc)
             .append(" |\n");
@@ -426,10 +436,30 @@ nlohmann::json labSpecComponents() {
 }
 
 nlohmann::json specSchemaDocument() {
-    const auto& lab = detail::labSpecTable();
-    return {{"lab_spec",
-             {{"json_schema", detail::selfContainedSchema(lab)},
-              {"fields", detail::fieldListing(lab)}}}};
+    auto entry = [](const detail::SpecTable& table) -> nlohmann::json {
+        return {{"json_schema", detail::selfContainedSchema(table)},
+                {"fields", detail::fieldListing(table)}};
+    };
+    return {{"lab_spec", entry(detail::labSpecTable())},
+            {"calibration_request", entry(detail::calibrationRequestTable())}};
+}
+
+nlohmann::ordered_json openApiFromTables() {
+    auto document = nlohmann::ordered_json::parse(server::openApiSource());
+    auto& schemas = document["components"]["schemas"];
+    for (const auto* table : {&detail::labSpecTable(), &detail::calibrationRequestTable()}) {
+        const nlohmann::json components = detail::schemaComponents(*table);
+        for (const auto& [name, schema] : components.items())
+            schemas[name] = nlohmann::ordered_json::parse(schema.dump());
+    }
+    schemas["CurveColumns"] = nlohmann::ordered_json::parse(detail::curveColumnsComponent().dump());
+    return document;
+}
+
+std::vector<std::pair<std::string, std::string>> readmeListings() {
+    return {
+        {"lab-spec-fields", labSpecMarkdown()},
+        {"calibration-request-fields", detail::markdownListing(detail::calibrationRequestTable())}};
 }
 
 std::string labSpecMarkdown() {
