@@ -137,6 +137,7 @@ json propertySchema(const SpecTable& table, const FieldRow& row, const Variant& 
     }
     if (const json* fallback = row.fallback.at(variant); fallback && !row.required)
         schema["default"] = *fallback;
+    if (!row.example.is_null()) schema["examples"] = json::array({row.example});
     return schema;
 }
 

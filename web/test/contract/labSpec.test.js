@@ -1,5 +1,5 @@
 // The OpenAPI document's LabSpec (made from the server's table of fields) judges lab specs as
-// the server does: each recorded sample (tests/service/lab/lab_spec_samples.json, whose verdicts
+// the server does: each recorded sample (tests/lab/lab_spec_samples.json, whose verdicts
 // the server's own test checks) is valid for a standard JSON Schema validator exactly when the
 // server accepts it, and a refused one is refused at the same field. Refusals that need several
 // fields at once are the server's alone and are marked so.
@@ -9,7 +9,7 @@ import { describe, expect, it } from "vitest";
 
 const read = (path) => JSON.parse(readFileSync(new URL(path, import.meta.url), "utf8"));
 const openapi = read("../../../contract/openapi.json");
-const { samples } = read("../../../tests/service/lab/lab_spec_samples.json");
+const { samples } = read("../../../tests/lab/lab_spec_samples.json");
 
 const ajv = new Ajv2020({ allErrors: true, strict: true, allowUnionTypes: true });
 // The OpenAPI document's own keywords: components holds the schemas, x-unit is annotation.

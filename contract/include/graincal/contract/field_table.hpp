@@ -96,6 +96,9 @@ struct FieldRow {
     std::string doc{};      ///< one line
     /// Why a variant without the field refuses it; empty: said from `where`.
     std::string elsewhere{};
+    /// A typical value where there is no default (a target): what a form starts from, shown
+    /// to clients as the schema's `examples`; never filled in by the server.
+    nlohmann::json example{};
     /// For an embedded field: the OpenAPI component that declares it ("LabSpec.walls"), per
     /// variant.
     PerVariant<std::string> reference{};

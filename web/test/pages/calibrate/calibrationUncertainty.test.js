@@ -102,17 +102,12 @@ describe("an answer's uncertainty", () => {
 
 describe("the target definitions", () => {
   it("offers a definition only where the server declares it, with its choices", () => {
-    const targets = SCHEMAS.CalibrationRequest.properties.targets;
+    // The targets are one component that every variant of the request refers to.
+    const targets = SCHEMAS["CalibrationRequest.targets"];
     const { poisson_definition: _left, ...declared } = targets.properties;
     const schemas = {
       ...SCHEMAS,
-      CalibrationRequest: {
-        ...SCHEMAS.CalibrationRequest,
-        properties: {
-          ...SCHEMAS.CalibrationRequest.properties,
-          targets: { ...targets, properties: declared },
-        },
-      },
+      "CalibrationRequest.targets": { ...targets, properties: declared },
     };
     const fields = calibrationFieldsFor("biaxial", schemas);
     const friction = fields.find((field) => field.pointer === "/targets/friction_definition");
