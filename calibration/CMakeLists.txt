@@ -1,6 +1,6 @@
 # Calibration: designs of sweeps, micro-macro correlations, and the search of the particle
 # parameters whose lab tests reproduce targets (surrogate, search, verification, verdicts,
-# intervals, explanation), against a VirtualLaboratory; the requests read from their tables.
+# intervals, explanation), against a MeasurementSource; the requests read from their tables.
 find_package(NLopt REQUIRED)
 # Boost.Math (header-only): the normal and Student's t distributions of the calibration's verdicts.
 find_package(Boost REQUIRED)

@@ -3,7 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 
 namespace graincal::cli {
 
@@ -11,10 +11,10 @@ namespace graincal::cli {
 void addRunCommand(CLI::App& app, int& exitCode);
 /// graincal sweep SWEEP.json [--out RESULT.json] [--db PATH] [--workers N] [--run-timeout S]
 void addSweepCommand(CLI::App& app, int& exitCode,
-                     server::Laboratory laboratory = server::serviceLaboratory());
+                     server::RunBackend laboratory = server::demRunBackend());
 /// graincal calibrate TARGETS.json [--out RESULT.json] [--db PATH] [--workers N] [--run-timeout S]
 void addCalibrateCommand(CLI::App& app, int& exitCode,
-                         server::Laboratory laboratory = server::serviceLaboratory());
+                         server::RunBackend laboratory = server::demRunBackend());
 /// graincal schema [--markdown] [--openapi FILE] [--readme FILE]
 void addSchemaCommand(CLI::App& app, int& exitCode);
 /// graincal bench [--json] [--lab | --quasi-static | --calibration | --recovery | --scatter |

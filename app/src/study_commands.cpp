@@ -10,7 +10,7 @@
 #include "command_files.hpp"
 #include "commands.hpp"
 #include "graincal/jobs/cluster.hpp"
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/jobs/studies.hpp"
 #include "graincal/lab/runner.hpp"
 #include "subcommand.hpp"
@@ -51,7 +51,7 @@ void addStudyOptions(CLI::App* command, StudyOptions& options, const std::string
 // (run()); the others serve runs until it is done. The broker, whose pool uses the remote
 // slots, is gone by the time run() returns, so the ranks can be stopped.
 template <class Study>
-int runStudy(const StudyOptions& options, const server::Laboratory& laboratory, const char* name,
+int runStudy(const StudyOptions& options, const server::RunBackend& laboratory, const char* name,
              Study study) {
     std::unique_ptr<server::Cluster> cluster;
     try {
@@ -112,7 +112,7 @@ db::Store openStudyStore(const StudyOptions& options) {
     return store;
 }
 
-int sweep(const StudyOptions& options, const server::Laboratory& laboratory,
+int sweep(const StudyOptions& options, const server::RunBackend& laboratory,
           server::RemoteWorkers remote) {
     const auto plan = readRequest(options.request, service::readSweepSpec, "sweep");
     if (!plan) return 2;
@@ -149,7 +149,7 @@ int sweep(const StudyOptions& options, const server::Laboratory& laboratory,
     return result["status"] == "ok" ? 0 : 1;
 }
 
-int calibrate(const StudyOptions& options, const server::Laboratory& laboratory,
+int calibrate(const StudyOptions& options, const server::RunBackend& laboratory,
               server::RemoteWorkers remote) {
     const auto plan = readRequest(options.request, service::readCalibrationSpec, "calibrate");
     if (!plan) return 2;
@@ -186,10 +186,10 @@ int calibrate(const StudyOptions& options, const server::Laboratory& laboratory,
 }
 
 // sweep and calibrate: the same options and the same process around a different study.
-void addStudyCommand(CLI::App& app, int& exitCode, const server::Laboratory& laboratory,
+void addStudyCommand(CLI::App& app, int& exitCode, const server::RunBackend& laboratory,
                      const std::string& name, const std::string& description,
                      const std::string& request,
-                     int (*study)(const StudyOptions&, const server::Laboratory&,
+                     int (*study)(const StudyOptions&, const server::RunBackend&,
                                   server::RemoteWorkers)) {
     const auto added = addSubcommand<StudyOptions>(
         app, exitCode, name, description, [laboratory, name, study](const StudyOptions& options) {
@@ -202,14 +202,14 @@ void addStudyCommand(CLI::App& app, int& exitCode, const server::Laboratory& lab
 
 }  // namespace
 
-void addSweepCommand(CLI::App& app, int& exitCode, server::Laboratory laboratory) {
+void addSweepCommand(CLI::App& app, int& exitCode, server::RunBackend laboratory) {
     addStudyCommand(app, exitCode, laboratory, "sweep",
                     "Run a lab spec over a design of particle parameters (grid or Latin "
                     "hypercube) and fit the micro-macro correlations",
                     "The sweep: a lab spec plus a \"design\"", sweep);
 }
 
-void addCalibrateCommand(CLI::App& app, int& exitCode, server::Laboratory laboratory) {
+void addCalibrateCommand(CLI::App& app, int& exitCode, server::RunBackend laboratory) {
     addStudyCommand(app, exitCode, laboratory, "calibrate",
                     "Find particle parameters whose DEM tests reproduce target soil properties "
                     "(friction angle, Young's modulus, Poisson's ratio)",

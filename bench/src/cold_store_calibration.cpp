@@ -16,7 +16,7 @@ ColdStoreCalibration::ColdStoreCalibration(const std::string& folderPrefix, bool
     : folder_{std::filesystem::temp_directory_path() /
               (folderPrefix + std::to_string(std::random_device{}()))},
       store_(folder_.path / "store.sqlite"),
-      laboratory_(server::serviceLaboratory()),
+      laboratory_(server::demRunBackend()),
       workers_(int(std::max(1u, std::thread::hardware_concurrency()))),
       broker_(server::RunBroker::withOwnWorkers(store_, laboratory_, workers_)) {
     if (!quiet)

@@ -4,7 +4,7 @@
 // as many workers as the machine has cores, as `graincal calibrate` would run it.
 
 #include "graincal/calibration/request_spec.hpp"
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/jobs/run_broker.hpp"
 #include "graincal/jobs/studies.hpp"
 #include "graincal/store/store.hpp"
@@ -37,7 +37,7 @@ class ColdStoreCalibration {
     };
     RemovedFolder folder_;
     db::Store store_;
-    server::Laboratory laboratory_;
+    server::RunBackend laboratory_;
     int workers_;
     std::unique_ptr<server::RunBroker> broker_;
     server::StudyHooks hooks_;

@@ -20,7 +20,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-server::Laboratory instantLaboratory() {
+server::RunBackend instantRunBackend() {
     return {
         .canonicalSpec = [](const json& spec) { return spec; },
         .testKind = [](const json&) { return std::string("packing"); },
@@ -36,7 +36,7 @@ server::Laboratory instantLaboratory() {
 
 std::optional<json> schedulingBench(const SchedulingBenchOptions& options) {
     const int runs = options.runs, workers = options.workers;
-    const server::Laboratory laboratory = instantLaboratory();
+    const server::RunBackend laboratory = instantRunBackend();
     const auto cluster = server::Cluster::joinIfLaunched();
     if (cluster && cluster->rank() != 0) {
         cluster->serveRuns(laboratory.run, workers);

@@ -16,7 +16,7 @@ namespace graincal::optimizer {
 
 namespace detail {
 
-Campaign::Campaign(const CalibrationRequest& request, VirtualLaboratory& laboratory,
+Campaign::Campaign(const CalibrationRequest& request, MeasurementSource& laboratory,
                    const std::function<void(const CalibrationProgress&)>& progress,
                    const std::function<bool()>& cancelled)
     : request_(request),
@@ -169,7 +169,7 @@ CalibrationResult Campaign::run() {
 
 }  // namespace detail
 
-CalibrationResult calibrate(const CalibrationRequest& request, VirtualLaboratory& laboratory,
+CalibrationResult calibrate(const CalibrationRequest& request, MeasurementSource& laboratory,
                             const std::function<void(const CalibrationProgress&)>& progress,
                             const std::function<bool()>& cancelled) {
     validateCalibrationRequest(request);

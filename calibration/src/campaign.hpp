@@ -55,7 +55,7 @@ class Campaign {
   public:
     /// Reads the laboratory's known() measurements; runs nothing yet. The request, laboratory
     /// and callbacks must outlive the campaign.
-    Campaign(const CalibrationRequest& request, VirtualLaboratory& laboratory,
+    Campaign(const CalibrationRequest& request, MeasurementSource& laboratory,
              const std::function<void(const CalibrationProgress&)>& progress,
              const std::function<bool()>& cancelled);
 
@@ -135,7 +135,7 @@ class Campaign {
     CalibrationResult verdict(StopReason stop, const std::optional<SurrogateAnswer>& last);
 
     const CalibrationRequest& request_;
-    VirtualLaboratory& laboratory_;
+    MeasurementSource& laboratory_;
     const std::function<void(const CalibrationProgress&)>& progress_;
     const std::function<bool()>& cancelled_;
     std::chrono::steady_clock::time_point start_;

@@ -4,8 +4,8 @@ graincal_stage_library(graincal_jobs
   SOURCES
   src/calibration_candidates_json.cpp
   src/cluster.cpp
-  src/dem_laboratory.cpp
-  src/laboratory.cpp
+  src/dem_measurements.cpp
+  src/run_backend.cpp
   src/log.cpp
   src/run_broker.cpp
   src/run_execution.cpp

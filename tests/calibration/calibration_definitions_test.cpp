@@ -8,21 +8,21 @@
 #include <vector>
 
 #include "graincal/calibration/calibration.hpp"
-#include "synthetic_laboratory.hpp"
+#include "synthetic_measurements.hpp"
 
 namespace graincal::optimizer {
 namespace {
 
-using testing::SyntheticLaboratory;
+using testing::SyntheticMeasurements;
 using testing::SyntheticModel;
 
 constexpr double kReferencePa = 100e3;
 
 /// The synthetic model's values, and the other definitions shifted from them: measured peak
 /// +3°, ν50 +0.08, ν_ur −0.06, E_ur 3 E50.
-class DefinitionsLaboratory : public VirtualLaboratory {
+class DefinitionsMeasurements : public MeasurementSource {
   public:
-    explicit DefinitionsLaboratory(const SyntheticModel& model) : inner_(model) {}
+    explicit DefinitionsMeasurements(const SyntheticModel& model) : inner_(model) {}
     std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests) override {
         std::vector<Measurement> out = inner_.measure(requests);
         for (Measurement& m : out) {
@@ -37,7 +37,7 @@ class DefinitionsLaboratory : public VirtualLaboratory {
     std::vector<Measurement> known() override { return {}; }
 
   private:
-    SyntheticLaboratory inner_;
+    SyntheticMeasurements inner_;
 };
 
 ParticleParameters truth() {
@@ -50,7 +50,7 @@ ParticleParameters truth() {
 CalibrationResult calibrateUnder(FrictionDefinition friction, PoissonDefinition poisson,
                                  ModulusDefinition modulus) {
     const SyntheticModel model;
-    DefinitionsLaboratory lab(model);
+    DefinitionsMeasurements lab(model);
     const ParticleParameters p = truth();
     CalibrationRequest r;
     r.targets.frictionDefinition = friction;

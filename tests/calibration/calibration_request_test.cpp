@@ -7,7 +7,7 @@
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/calibration/request_spec.hpp"
 #include "graincal/contract/calibration_request_table.hpp"
-#include "synthetic_laboratory.hpp"
+#include "synthetic_measurements.hpp"
 
 namespace graincal::optimizer {
 namespace {
@@ -102,7 +102,7 @@ TEST(CalibrationRequest, RefusesAnEmptyBudgetNamingTheField) {
 }
 
 TEST(CalibrationRequest, CalibrateRefusesBeforeRunningAnything) {
-    testing::SyntheticLaboratory lab;
+    testing::SyntheticMeasurements lab;
     CalibrationRequest r = validRequest();
     r.budget.maxRuns = 0;
     EXPECT_THROW(calibrate(r, lab), std::invalid_argument);

@@ -1,5 +1,5 @@
 // Calibration against SyntheticModel, whose laws have the study's forms but not the surrogate's
-// prior constants (synthetic_laboratory.hpp): the figures the tests expect are the closed form's,
+// prior constants (model_run_backend.hpp): the figures the tests expect are the closed form's,
 // inverted by hand; the claims are checked on the result's numbers and codes, never its words.
 #include <gtest/gtest.h>
 
@@ -12,14 +12,14 @@
 
 #include "graincal/calibration/calibration.hpp"
 #include "result_lookups.hpp"
-#include "synthetic_laboratory.hpp"
+#include "synthetic_measurements.hpp"
 
 namespace graincal::optimizer {
 namespace {
 
 using testing::interval;
 using testing::outcome;
-using testing::SyntheticLaboratory;
+using testing::SyntheticMeasurements;
 using testing::SyntheticModel;
 
 constexpr double kReferencePa = 100e3;
@@ -69,7 +69,7 @@ ParticleParameters truth() {
 
 TEST(Calibration, RecoversKnownParametersOfSyntheticModelInFewRuns) {
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request = requestFor(model, truth());
     // Tight enough that meeting them pins the parameters down (dφ_peak/dφ_μ ≈ 0.4 at 35°).
     request.tolerances.frictionDeg = 0.5;
@@ -101,7 +101,7 @@ TEST(Calibration, ConvergesWithinToleranceOnNoisyReplicates) {
     model.frictionNoiseDeg = 0.3;
     model.modulusNoise = 0.03;
     model.poissonNoise = 0.01;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request = requestFor(SyntheticModel{}, truth());
     request.budget.maxRuns = 25;
     const CalibrationResult result = calibrate(request, lab);
@@ -127,11 +127,11 @@ TEST(Calibration, ConvergesWithinToleranceOnNoisyReplicates) {
 TEST(Calibration, AMissWithinTheScatterIsSettledOnMorePackings) {
     // The parameters are fixed at the truth, so only more packings can tell noise from a real
     // miss: packings 1–3 give ν 0.012 high on average (scatter 0.01), packings 4–6 as much low.
-    class Scattered : public SyntheticLaboratory {
+    class Scattered : public SyntheticMeasurements {
       public:
         std::vector<Measurement> measure(const std::vector<MeasurementRequest>& r) override {
             static constexpr double kOffset[] = {0.002, 0.012, 0.022, -0.022, -0.012, -0.002};
-            std::vector<Measurement> out = SyntheticLaboratory::measure(r);
+            std::vector<Measurement> out = SyntheticMeasurements::measure(r);
             for (Measurement& m : out)
                 m.response.poissonRatio += kOffset[(m.request.seed - 1) % 6];
             return out;
@@ -158,7 +158,7 @@ TEST(Calibration, ConvergesWhenTheModelIsNotTheSurrogatesTrend) {
     model.frictionBaseDeg = 12.0;
     model.frictionGainDeg = 30.0;
     model.frictionSaturationDeg = 8.0;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     ParticleParameters p = truth();
     p.frictionDeg = 22.0;
     p.youngModulusPa = 30e9;
@@ -176,7 +176,7 @@ TEST(Calibration, ConvergesWhenTheModelIsNotTheSurrogatesTrend) {
 
 TEST(Calibration, FrictionAboveSmoothSpheresIsInfeasibleWithoutRollingResistance) {
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 46.0;  // 9 + 40 · 89/107 = 42.3° at most (φ_μ = 89°)
     request.targets.youngModulusPa = 60e6;
@@ -202,7 +202,7 @@ TEST(Calibration, FrictionAboveSmoothSpheresIsInfeasibleWithoutRollingResistance
 
 TEST(Calibration, RollingResistanceReachesFrictionAboveSmoothSpheres) {
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 46.0;
     request.targets.youngModulusPa = 60e6;
@@ -218,7 +218,7 @@ TEST(Calibration, RollingResistanceReachesFrictionAboveSmoothSpheres) {
 
 TEST(Calibration, PoissonRatioNoParametersGiveIsInfeasible) {
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request = requestFor(model, truth());
     request.targets.poissonRatio = 0.15;  // the model spans 0.284 (φ_μ = 89°) to 0.44
     request.targets.poissonDefinition =
@@ -239,7 +239,7 @@ TEST(Calibration, PoissonRatioNoParametersGiveIsInfeasible) {
 
 TEST(Calibration, AModulusOutOfReachLeavesTheOtherTargetsMet) {
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request = requestFor(model, truth());
     request.targets.youngModulusPa = 1e9;     // 1 GPa of soil modulus ...
     request.bounds.youngModulusPa[1] = 10e9;  // ... needs E_p far above 10 GPa
@@ -283,7 +283,7 @@ CalibrationRequest conflictingFrictionAndPoisson() {
 
 TEST(Calibration, ConflictingTargetsKeepTheWeightierAndGiveUpPoissonsRatio) {
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     const CalibrationResult result = calibrate(conflictingFrictionAndPoisson(), lab);
     EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
     EXPECT_TRUE(outcome(result, "friction_deg").reachable);
@@ -303,7 +303,7 @@ TEST(Calibration, ConflictingTargetsKeepTheWeightierAndGiveUpPoissonsRatio) {
 TEST(Calibration, TheTradeOffNamesOnlyTheTargetsThatPinAParameter) {
     // With E_p free, E50 can be met at any φ_μ: only friction and ν disagree about φ_μ.
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request = conflictingFrictionAndPoisson();
     request.bounds.youngModulusPa[0] = 100e6;
     request.bounds.youngModulusPa[1] = 100e9;
@@ -328,7 +328,7 @@ TEST(Calibration, TheTradeOffNamesOnlyTheTargetsThatPinAParameter) {
 
 TEST(Calibration, ConflictingTargetsGiveUpTheLighterOne) {
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request = conflictingFrictionAndPoisson();
     request.tolerances.poissonWeight = 3.0;
     const CalibrationResult result = calibrate(request, lab);
@@ -343,7 +343,7 @@ TEST(Calibration, ConflictingTargetsGiveUpTheLighterOne) {
 
 TEST(Calibration, AWeightOfZeroReportsATargetWithoutCalibratingIt) {
     const SyntheticModel model;
-    SyntheticLaboratory lab(model);
+    SyntheticMeasurements lab(model);
     CalibrationRequest request = requestFor(model, truth());
     request.targets.poissonRatio = 0.15;  // out of reach, but only monitored
     request.targets.poissonDefinition =
@@ -367,7 +367,7 @@ TEST(Calibration, AWeightOfZeroReportsATargetWithoutCalibratingIt) {
 
 TEST(Calibration, NeverRunsMoreThanItsBudget) {
     for (int maxRuns : {1, 2, 5, 7}) {
-        SyntheticLaboratory lab;
+        SyntheticMeasurements lab;
         CalibrationRequest request = requestFor(lab.model(), truth());
         request.tolerances.frictionDeg = 0.05;  // hard to meet: the budget decides
         request.budget.maxRuns = maxRuns;
@@ -379,7 +379,7 @@ TEST(Calibration, NeverRunsMoreThanItsBudget) {
 }
 
 TEST(Calibration, RunOutOfBudgetReportsItAndTheBestVerifiedAnswer) {
-    SyntheticLaboratory lab;
+    SyntheticMeasurements lab;
     CalibrationRequest request = requestFor(lab.model(), truth());
     request.tolerances.frictionDeg = 0.01;
     request.tolerances.modulusRelative = 0.001;
@@ -387,7 +387,7 @@ TEST(Calibration, RunOutOfBudgetReportsItAndTheBestVerifiedAnswer) {
     request.budget.maxRuns = 8;
     SyntheticModel noisy;
     noisy.frictionNoiseDeg = 0.5;
-    SyntheticLaboratory noisyLab(noisy);
+    SyntheticMeasurements noisyLab(noisy);
     const CalibrationResult result = calibrate(request, noisyLab);
     EXPECT_EQ(result.status, CalibrationStatus::BudgetExhausted) << result.explanation;
     EXPECT_FALSE(result.verification.empty());
@@ -397,7 +397,7 @@ TEST(Calibration, RunOutOfBudgetReportsItAndTheBestVerifiedAnswer) {
 }
 
 TEST(Calibration, TimeBudgetIsHonouredBetweenSteps) {
-    SyntheticLaboratory lab;
+    SyntheticMeasurements lab;
     CalibrationRequest request = requestFor(lab.model(), truth());
     request.budget.maxSeconds = 1e-9;
     const CalibrationResult result = calibrate(request, lab);
@@ -409,14 +409,14 @@ TEST(Calibration, TimeBudgetIsHonouredBetweenSteps) {
 }
 
 TEST(Calibration, CancellationIsHonouredBetweenSteps) {
-    SyntheticLaboratory lab;
+    SyntheticMeasurements lab;
     const CalibrationRequest request = requestFor(lab.model(), truth());
     const CalibrationResult before = calibrate(request, lab, {}, [] { return true; });
     EXPECT_EQ(before.status, CalibrationStatus::Cancelled);
     EXPECT_EQ(before.stop, StopReason::Cancelled);
     EXPECT_EQ(lab.newRuns(), 0);
 
-    SyntheticLaboratory second;
+    SyntheticMeasurements second;
     bool cancel = false;
     int runsWhenCancelled = -1;
     const CalibrationResult during = calibrate(
@@ -434,7 +434,7 @@ TEST(Calibration, CancellationIsHonouredBetweenSteps) {
 }
 
 TEST(Calibration, ReportsProgressThroughItsPhases) {
-    SyntheticLaboratory lab;
+    SyntheticMeasurements lab;
     const CalibrationRequest request = requestFor(lab.model(), truth());
     std::vector<CalibrationProgress> reports;
     const CalibrationResult result =
@@ -451,13 +451,13 @@ TEST(Calibration, ReportsProgressThroughItsPhases) {
 }
 
 TEST(Calibration, KnownMeasurementsSpareNewRuns) {
-    SyntheticLaboratory first;
+    SyntheticMeasurements first;
     const CalibrationRequest request = requestFor(first.model(), truth());
     const CalibrationResult a = calibrate(request, first);
     ASSERT_EQ(a.status, CalibrationStatus::Converged);
 
     // The same calibration against a laboratory that already holds the first one's runs.
-    SyntheticLaboratory second(SyntheticModel{}, first.everything());
+    SyntheticMeasurements second(SyntheticModel{}, first.everything());
     const CalibrationResult b = calibrate(request, second);
     EXPECT_EQ(b.status, CalibrationStatus::Converged) << b.explanation;
     EXPECT_LE(b.runsUsed, 3);
@@ -474,7 +474,7 @@ TEST(Calibration, KnownMeasurementsSpareNewRuns) {
             sweep.push_back({r, SyntheticModel{}.respond(r), true});
         }
     }
-    SyntheticLaboratory third(SyntheticModel{}, sweep);
+    SyntheticMeasurements third(SyntheticModel{}, sweep);
     const CalibrationResult c = calibrate(request, third);
     EXPECT_EQ(c.status, CalibrationStatus::Converged) << c.explanation;
     EXPECT_LT(c.runsUsed, a.runsUsed);
@@ -484,10 +484,10 @@ TEST(Calibration, KnownMeasurementsSpareNewRuns) {
 
 TEST(Calibration, FailedRunsAreNotData) {
     // A laboratory that fails every run at φ_μ above 60°.
-    class Failing : public SyntheticLaboratory {
+    class Failing : public SyntheticMeasurements {
       public:
         std::vector<Measurement> measure(const std::vector<MeasurementRequest>& r) override {
-            std::vector<Measurement> out = SyntheticLaboratory::measure(r);
+            std::vector<Measurement> out = SyntheticMeasurements::measure(r);
             for (Measurement& m : out) {
                 if (m.request.parameters.frictionDeg > 60.0) {
                     m.response = MacroResponse{};
@@ -505,7 +505,7 @@ TEST(Calibration, FailedRunsAreNotData) {
 }
 
 TEST(Calibration, FixedParametersAreVerifiedAsTheyAre) {
-    SyntheticLaboratory lab;
+    SyntheticMeasurements lab;
     CalibrationRequest request = requestFor(lab.model(), truth());
     request.bounds.frictionDeg[0] = request.bounds.frictionDeg[1] = 35.0;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 2e9;

@@ -19,12 +19,12 @@
 
 #include "graincal/calibration/calibration.hpp"
 #include "result_lookups.hpp"
-#include "synthetic_laboratory.hpp"
+#include "synthetic_measurements.hpp"
 
 namespace graincal::optimizer {
 namespace {
 
-using testing::CoupledLaboratory;
+using testing::CoupledMeasurements;
 using testing::CoupledModel;
 using testing::interval;
 using testing::outcome;
@@ -111,7 +111,7 @@ TEST(CalibrationUncertainty, IntervalsCoverTheTruthAtTheirStatedRate) {
         const double frictionOffset = k % 2 == 0 ? 0.9 : -0.9;
         const double modulusOffset = std::uniform_real_distribution<double>(-0.9, 0.9)(random);
         const CalibrationRequest request = twoTargets(model, truth, frictionOffset, modulusOffset);
-        CoupledLaboratory lab(model);
+        CoupledMeasurements lab(model);
         const CalibrationResult result = calibrate(request, lab);
         runs += result.runsUsed;
         const ParameterInterval& friction = interval(result, Parameter::Friction);
@@ -142,7 +142,7 @@ TEST(CalibrationUncertainty, AReachableTargetIsNeverInfeasibleAndAnUnreachableOn
         const ParticleParameters truth = drawTruth(random);
         CoupledModel model;
         model.noiseStream = 100 + static_cast<std::uint64_t>(k);
-        CoupledLaboratory lab(model);
+        CoupledMeasurements lab(model);
         const CalibrationResult reachable = calibrate(twoTargets(model, truth, 0.0, 0.0), lab);
         EXPECT_NE(reachable.status, CalibrationStatus::Infeasible) << reachable.explanation;
         if (reachable.status == CalibrationStatus::Converged) {
@@ -159,7 +159,7 @@ TEST(CalibrationUncertainty, AReachableTargetIsNeverInfeasibleAndAnUnreachableOn
         // 46° of peak friction: the law saturates near 41° (42° with the stiffest grains).
         CalibrationRequest beyond = twoTargets(model, truth, 0.0, 0.0);
         beyond.targets.peakFrictionDeg = 46.0;
-        CoupledLaboratory other(model);
+        CoupledMeasurements other(model);
         const CalibrationResult unreachable = calibrate(beyond, other);
         EXPECT_EQ(unreachable.status, CalibrationStatus::Infeasible) << unreachable.explanation;
         EXPECT_FALSE(unreachable.evidence.empty());
@@ -189,7 +189,7 @@ TEST(CalibrationUncertainty, AnUnsettledTargetSaysWhatWouldSettleIt) {
         PoissonDefinition::Initial;  // what the synthetic model measures
     request.tolerances.poisson = 0.03;
     request.budget.maxRuns = 20;
-    CoupledLaboratory lab(model);
+    CoupledMeasurements lab(model);
     const CalibrationResult result = calibrate(request, lab);
     ASSERT_EQ(result.status, CalibrationStatus::Unsettled) << result.explanation;
     const TargetOutcome& nu = outcome(result, "poisson");
@@ -226,7 +226,7 @@ TEST(CalibrationUncertainty, SensitivitiesAreTheLawsDerivativesAndNameWhatPinsEa
     truth.frictionDeg = 25.0;
     truth.youngModulusPa = 3e9;
     const CalibrationRequest request = twoTargets(model, truth, 0.0, 0.0);
-    CoupledLaboratory lab(model);
+    CoupledMeasurements lab(model);
     const CalibrationResult result = calibrate(request, lab);
     ASSERT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
     const ParticleParameters& a = result.parameters;
@@ -280,7 +280,7 @@ TEST(CalibrationUncertainty, TheOtherEndOfATradeOffIsVerifiedByDemBeforeInfeasib
     request.tolerances.poisson = 0.01;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 1e9;
     request.budget.maxRuns = 30;
-    CoupledLaboratory lab(model);
+    CoupledMeasurements lab(model);
     const CalibrationResult result = calibrate(request, lab);
     ASSERT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
     ASSERT_EQ(result.evidence.size(), 2u);
@@ -306,7 +306,7 @@ CalibrationResult conflictOf(CalibrationRequest request) {
     model.frictionNoise = model.modulusNoise = model.poissonNoise = 0.0;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 1e9;
     request.budget.maxRuns = 30;
-    CoupledLaboratory lab(model);
+    CoupledMeasurements lab(model);
     return calibrate(request, lab);
 }
 
@@ -360,7 +360,7 @@ TEST(CalibrationUncertainty, StudyScatterMakesTheReadmeExampleUnsettledNotInfeas
     request.budget.maxRuns = 60;
     for (std::uint64_t stream = 1; stream <= 5; ++stream) {
         model.noiseStream = stream;
-        CoupledLaboratory lab(model);
+        CoupledMeasurements lab(model);
         const CalibrationResult result = calibrate(request, lab);
         EXPECT_NE(result.status, CalibrationStatus::Infeasible) << result.explanation;
         EXPECT_LE(result.runsUsed, 60);

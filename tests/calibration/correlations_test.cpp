@@ -7,7 +7,7 @@
 
 #include "graincal/calibration/correlations.hpp"
 #include "graincal/interpretation/janbu.hpp"
-#include "synthetic_laboratory.hpp"
+#include "synthetic_measurements.hpp"
 
 namespace graincal::optimizer {
 namespace {

@@ -4,20 +4,20 @@
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(server_test_laboratory STATIC synthetic_laboratory.cpp test_laboratory.cpp)
-target_link_libraries(server_test_laboratory PUBLIC graincal_http)
+add_library(server_test_backends STATIC model_run_backend.cpp scripted_run_backend.cpp)
+target_link_libraries(server_test_backends PUBLIC graincal_http)
 
 # serve, sweep and calibrate with the test laboratories, for the tests that kill and restart a
 # process or run it under mpirun.
 add_executable(server_test_main server_test_main.cpp)
-target_link_libraries(server_test_main PRIVATE server_test_laboratory graincal_study_commands
+target_link_libraries(server_test_main PRIVATE server_test_backends graincal_study_commands
                                                CLI11::CLI11)
 
 # The loopback server, its raw HTTP client and the load generator, without GoogleTest: the load
 # test and the latency benchmark (bench/server_bench.cpp) measure the same server the same way.
 add_library(server_loopback STATIC load_generator.cpp loopback_server.cpp)
 target_include_directories(server_loopback PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(server_loopback PUBLIC server_test_laboratory)
+target_link_libraries(server_loopback PUBLIC server_test_backends)
 
 add_library(server_test_support STATIC
   server_test_support.cpp
@@ -30,7 +30,7 @@ add_executable(server_tests
   access_test.cpp
   calibration_progress_test.cpp
   calibrations_api_test.cpp
-  dem_laboratory_test.cpp
+  dem_measurements_test.cpp
   hostile_requests_test.cpp
   job_queue_test.cpp
   load_test.cpp

@@ -13,7 +13,7 @@ TEST(Access, BindingBeyondLoopbackWithoutATokenIsRefused) {
     for (const char* host : {"0.0.0.0", "::", "192.168.1.20"}) {
         ServerOptions options = testServerOptions(directory.path());
         options.host = host;
-        Server server(options, testLaboratory());
+        Server server(options, scriptedRunBackend());
         try {
             server.start();
             ADD_FAILURE() << host << " started without a token";
@@ -69,7 +69,7 @@ TEST(Access, AnEmptyTokenIsRefused) {
     TemporaryDirectory directory;
     ServerOptions options = testServerOptions(directory.path());
     options.token = "";
-    Server server(options, testLaboratory());
+    Server server(options, scriptedRunBackend());
     EXPECT_THROW(server.start(), ServerError);
 }
 

@@ -142,7 +142,9 @@ ServerOptions testServerOptions(const std::filesystem::path& directory) {
 }
 
 ServerUnderTest::ServerUnderTest(ServerOptions options, std::shared_ptr<LabCalls> calls)
-    : calls_(calls), server_(std::move(options), testLaboratory(calls)), port_(server_.start()) {}
+    : calls_(calls),
+      server_(std::move(options), scriptedRunBackend(calls)),
+      port_(server_.start()) {}
 
 RunStatusPoll pollRunStatus(int port, std::int64_t runId, const std::set<std::string>& statuses,
                             std::chrono::milliseconds timeout) {

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "graincal/http/server.hpp"
-#include "test_laboratory.hpp"
+#include "scripted_run_backend.hpp"
 
 namespace graincal::server::testing {
 

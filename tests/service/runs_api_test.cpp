@@ -220,7 +220,7 @@ TEST_F(RunsApi, OpenApiDocumentDescribesEveryRoute) {
 std::int64_t storeFinishedRun(const std::filesystem::path& database, const json& spec,
                               const std::string& engineVersion,
                               const std::string& interpretationVersion) {
-    const json canonical = testLaboratory().canonicalSpec(spec);
+    const json canonical = scriptedRunBackend().canonicalSpec(spec);
     db::Store store(database);
     const db::RunSubmission submission = store.submitRun(
         {canonical.dump(), engineVersion, canonical["test"], interpretationVersion});

@@ -16,14 +16,14 @@
 
 #include "commands.hpp"
 #include "graincal/http/serve_command.hpp"
-#include "synthetic_laboratory.hpp"
-#include "test_laboratory.hpp"
+#include "model_run_backend.hpp"
+#include "scripted_run_backend.hpp"
 
 namespace {
 
-using graincal::server::Laboratory;
+using graincal::server::RunBackend;
 
-Laboratory loggingRuns(Laboratory laboratory) {
+RunBackend loggingRuns(RunBackend laboratory) {
     const char* log = std::getenv("GRAINCAL_TEST_RUN_LOG");
     if (log == nullptr) return laboratory;
     const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
@@ -46,10 +46,9 @@ int main(int argc, char** argv) {
     auto control = std::make_shared<graincal::server::testing::SyntheticLabControl>();
     if (const char* milliseconds = std::getenv("GRAINCAL_TEST_RUN_MS"))
         control->runMilliseconds = std::atoi(milliseconds);
-    const Laboratory synthetic =
-        loggingRuns(graincal::server::testing::syntheticLaboratory(control));
+    const RunBackend synthetic = loggingRuns(graincal::server::testing::modelRunBackend(control));
     graincal::server::addServeCommand(app,
-                                      loggingRuns(graincal::server::testing::testLaboratory()));
+                                      loggingRuns(graincal::server::testing::scriptedRunBackend()));
     graincal::cli::addSweepCommand(app, exitCode, synthetic);
     graincal::cli::addCalibrateCommand(app, exitCode, synthetic);
     CLI11_PARSE(app, argc, argv);

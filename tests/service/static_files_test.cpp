@@ -69,7 +69,7 @@ TEST(StaticFilesWithoutRoot, MissingWebRootRefusesToStart) {
     TemporaryDirectory directory;
     ServerOptions options = testServerOptions(directory.path());
     options.webRoot = directory.path() / "no-such-dir";
-    Server server(options, testLaboratory());
+    Server server(options, scriptedRunBackend());
     EXPECT_THROW(server.start(), ServerError);
 }
 

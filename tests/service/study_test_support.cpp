@@ -39,7 +39,7 @@ using nlohmann::json;
 
 StudyServer::StudyServer(ServerOptions options, std::shared_ptr<SyntheticLabControl> control)
     : control_(control),
-      server_(std::move(options), syntheticLaboratory(control)),
+      server_(std::move(options), modelRunBackend(control)),
       port_(server_.start()) {}
 
 json sweepRequest() {

@@ -14,8 +14,8 @@
 
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/http/server.hpp"
+#include "model_run_backend.hpp"
 #include "server_test_support.hpp"
-#include "synthetic_laboratory.hpp"
 
 namespace graincal::server::testing {
 

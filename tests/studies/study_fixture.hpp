@@ -1,7 +1,7 @@
 #pragma once
 // A real store in a temporary folder, the real DEM laboratory, two workers: studies end to end.
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/jobs/studies.hpp"
 
 #include <gtest/gtest.h>
@@ -36,7 +36,7 @@ class StudyTest : public ::testing::Test {
         return {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.185}};
     }
 
-    Laboratory laboratory_ = serviceLaboratory();
+    RunBackend laboratory_ = demRunBackend();
     std::filesystem::path folder_;
     std::unique_ptr<db::Store> store_;
     std::unique_ptr<RunBroker> broker_;

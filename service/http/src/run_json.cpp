@@ -28,7 +28,7 @@ std::string formatTimestamp(std::int64_t unixMilliseconds) {
     return text;
 }
 
-nlohmann::json runToJson(const db::RunRecord& run, RunView view, const Laboratory& current) {
+nlohmann::json runToJson(const db::RunRecord& run, RunView view, const RunBackend& current) {
     nlohmann::json json = {
         {"id", run.id},
         {"kind", run.kind},

@@ -9,14 +9,14 @@
 #include <cstdint>
 #include <string>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/store/store.hpp"
 
 namespace graincal::server {
 
 enum class RunView { full, summary };
 
-nlohmann::json runToJson(const db::RunRecord& run, RunView view, const Laboratory& current);
+nlohmann::json runToJson(const db::RunRecord& run, RunView view, const RunBackend& current);
 
 /// "2024-05-01T12:00:00.123Z" for unix milliseconds.
 std::string formatTimestamp(std::int64_t unixMilliseconds);

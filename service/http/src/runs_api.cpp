@@ -17,7 +17,7 @@ bool looksLikeKind(const std::string& kind) {
     });
 }
 
-db::RunRequest toRunRequest(const Laboratory& laboratory, const nlohmann::json& spec) {
+db::RunRequest toRunRequest(const RunBackend& laboratory, const nlohmann::json& spec) {
     try {
         const nlohmann::json canonical = laboratory.canonicalSpec(spec);
         return {.specJson = canonical.dump(),
@@ -39,7 +39,7 @@ nlohmann::json acceptance(const db::RunSubmission& submission) {
 
 }  // namespace
 
-RunsApi::RunsApi(db::Store& store, WorkerPool& workers, const Laboratory& laboratory,
+RunsApi::RunsApi(db::Store& store, WorkerPool& workers, const RunBackend& laboratory,
                  RunAdmission& admission)
     : store_(store), workers_(workers), laboratory_(laboratory), admission_(admission) {}
 

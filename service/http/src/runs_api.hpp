@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/jobs/worker_pool.hpp"
 #include "graincal/store/store.hpp"
 #include "router.hpp"
@@ -15,7 +15,7 @@ namespace graincal::server {
 
 class RunsApi {
   public:
-    RunsApi(db::Store& store, WorkerPool& workers, const Laboratory& laboratory,
+    RunsApi(db::Store& store, WorkerPool& workers, const RunBackend& laboratory,
             RunAdmission& admission);
     void addRoutes(Router& router);
 
@@ -29,7 +29,7 @@ class RunsApi {
 
     db::Store& store_;
     WorkerPool& workers_;
-    const Laboratory& laboratory_;
+    const RunBackend& laboratory_;
     RunAdmission& admission_;
 };
 

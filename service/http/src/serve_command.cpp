@@ -56,7 +56,7 @@ class ShutdownSignals {
 // Under mpirun every rank but 0 only runs what rank 0 hands out; rank 0 serves, with the other
 // ranks' slots in its pool. The signals are blocked first, so that MPI's own threads inherit the
 // mask and a SIGTERM reaches the drain instead of ending the process.
-void serve(ServerOptions options, const Laboratory& laboratory,
+void serve(ServerOptions options, const RunBackend& laboratory,
            std::chrono::milliseconds runTimeout) {
     const ShutdownSignals signals;
     std::unique_ptr<Cluster> cluster;
@@ -101,7 +101,7 @@ void serve(ServerOptions options, const Laboratory& laboratory,
 
 }  // namespace
 
-void addServeCommand(CLI::App& app, Laboratory laboratory) {
+void addServeCommand(CLI::App& app, RunBackend laboratory) {
     CLI::App* command =
         app.add_subcommand("serve", "Serve the HTTP API, the job queue and the page");
     auto options = std::make_shared<ServerOptions>();

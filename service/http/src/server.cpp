@@ -65,7 +65,7 @@ class HttpServer : public httplib::Server {
 
 struct Server::Impl {
     ServerOptions options;
-    Laboratory laboratory;
+    RunBackend laboratory;
     int workers = 0;
     int port = 0;
 
@@ -177,7 +177,7 @@ void Server::Impl::listen() {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
-Server::Server(ServerOptions options, Laboratory laboratory) : impl_(std::make_unique<Impl>()) {
+Server::Server(ServerOptions options, RunBackend laboratory) : impl_(std::make_unique<Impl>()) {
     impl_->options = std::move(options);
     impl_->laboratory = std::move(laboratory);
 }

@@ -14,7 +14,7 @@ constexpr std::chrono::seconds kIntegrityVerdictLifetime{30};
 
 }  // namespace
 
-SystemApi::SystemApi(db::Store& store, const WorkerPool& workers, const Laboratory& laboratory)
+SystemApi::SystemApi(db::Store& store, const WorkerPool& workers, const RunBackend& laboratory)
     : store_(store), workers_(workers), laboratory_(laboratory) {}
 
 void SystemApi::addRoutes(Router& router) {

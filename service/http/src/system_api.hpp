@@ -8,7 +8,7 @@
 #include <mutex>
 #include <optional>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/jobs/worker_pool.hpp"
 #include "graincal/store/store.hpp"
 #include "router.hpp"
@@ -17,7 +17,7 @@ namespace graincal::server {
 
 class SystemApi {
   public:
-    SystemApi(db::Store& store, const WorkerPool& workers, const Laboratory& laboratory);
+    SystemApi(db::Store& store, const WorkerPool& workers, const RunBackend& laboratory);
     void addRoutes(Router& router);
 
   private:
@@ -26,7 +26,7 @@ class SystemApi {
 
     db::Store& store_;
     const WorkerPool& workers_;
-    const Laboratory& laboratory_;
+    const RunBackend& laboratory_;
     std::mutex integrityMutex_;
     std::optional<std::chrono::steady_clock::time_point> integrityCheckedAt_;
     bool integrityOk_ = false;

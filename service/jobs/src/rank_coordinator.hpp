@@ -24,7 +24,7 @@
 #include <thread>
 #include <vector>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "mpi_session.hpp"
 
 namespace graincal::server::ranks {

@@ -4,7 +4,7 @@
 // progress, their packing requests and their results (rank_messages.hpp). It also says it is
 // alive every second, which is how rank 0 tells a slow run from a dead or hung rank.
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "mpi_session.hpp"
 
 namespace graincal::server::ranks {

@@ -11,10 +11,10 @@ struct RunBroker::OwnWorkers {
     std::unique_ptr<WorkerPool> pool;
 };
 
-RunBroker::RunBroker(db::Store& store, const Laboratory& laboratory, std::function<void()> wake)
+RunBroker::RunBroker(db::Store& store, const RunBackend& laboratory, std::function<void()> wake)
     : store_(store), laboratory_(laboratory), wake_(std::move(wake)) {}
 
-std::unique_ptr<RunBroker> RunBroker::withOwnWorkers(db::Store& store, const Laboratory& laboratory,
+std::unique_ptr<RunBroker> RunBroker::withOwnWorkers(db::Store& store, const RunBackend& laboratory,
                                                      int workers, RemoteWorkers remote) {
     auto own = std::make_unique<OwnWorkers>();
     own->pool = std::make_unique<WorkerPool>(store, laboratory, std::chrono::milliseconds(500));

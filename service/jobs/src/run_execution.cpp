@@ -77,7 +77,7 @@ std::optional<db::RunOutcome> decideOutcome(const std::optional<nlohmann::json>&
 
 }  // namespace
 
-void executeRun(db::Store& store, const Laboratory& laboratory, const db::RunRecord& run,
+void executeRun(db::Store& store, const RunBackend& laboratory, const db::RunRecord& run,
                 RunSignals& signals, std::chrono::milliseconds progressInterval) noexcept {
     const Clock::time_point started = Clock::now();
     ThrottledProgress progress(store, run.id, progressInterval, signals);

@@ -8,7 +8,7 @@
 #include "calibration_candidates_json.hpp"
 #include "graincal/calibration/correlations.hpp"
 #include "graincal/calibration/report_measurements.hpp"
-#include "graincal/jobs/dem_laboratory.hpp"
+#include "graincal/jobs/dem_measurements.hpp"
 
 namespace graincal::server {
 
@@ -125,7 +125,7 @@ namespace {
 // out of budget, or could not settle a target with it (unsettled), is calibrated again: with the
 // earlier runs in the store it starts where that one stopped, with a budget of its own for
 // more replicates.
-std::optional<json> earlierAnswer(db::Store& store, const Laboratory& laboratory,
+std::optional<json> earlierAnswer(db::Store& store, const RunBackend& laboratory,
                                   std::int64_t calibrationId,
                                   const service::CalibrationPlan& plan) {
     const auto earlier = store.findAnsweredCalibration(plan.canonical.dump(), calibrationId);
@@ -183,7 +183,7 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
         // The optimizer reports between its steps; within one, the laboratory tells how many of
         // the step's runs have ended, so that a reader sees the runs advance.
         json progress;
-        DemLaboratory laboratory(
+        DemMeasurements laboratory(
             broker, plan.baseSpec, hooks.cancelled, [&](std::size_t finished, std::size_t total) {
                 progress["step_runs"] = {{"finished", finished}, {"total", total}};
                 store.updateCalibrationProgress(calibrationId, progress.dump());

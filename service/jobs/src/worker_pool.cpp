@@ -14,7 +14,7 @@ constexpr std::chrono::milliseconds kStoreBackoff{1000};
 
 }  // namespace
 
-WorkerPool::WorkerPool(db::Store& store, const Laboratory& laboratory,
+WorkerPool::WorkerPool(db::Store& store, const RunBackend& laboratory,
                        std::chrono::milliseconds progressInterval)
     : store_(store), laboratory_(laboratory), progressInterval_(progressInterval) {}
 
@@ -24,9 +24,9 @@ void WorkerPool::start(int workers) {
 }
 
 void WorkerPool::addWorkers(int workers, LabRunner runner) {
-    auto laboratory = std::make_unique<Laboratory>(laboratory_);
+    auto laboratory = std::make_unique<RunBackend>(laboratory_);
     laboratory->run = std::move(runner);
-    const Laboratory* shared = laboratory.get();
+    const RunBackend* shared = laboratory.get();
     runners_.push_back(std::move(laboratory));
     for (int index = 0; index < workers; ++index)
         threads_.emplace_back([this, shared] { work(*shared); });
@@ -74,7 +74,7 @@ bool WorkerPool::waitForWork(std::uint64_t submissionsSeen, std::chrono::millise
     return !stopping_;
 }
 
-void WorkerPool::work(const Laboratory& laboratory) {
+void WorkerPool::work(const RunBackend& laboratory) {
     while (true) {
         std::uint64_t submissionsSeen = 0;
         {

@@ -3,7 +3,7 @@
 // particle Poisson's ratio ν_p, rolling resistance μ_r) whose virtual tests reproduce the
 // macroscopic properties of a soil (SPEC §4).
 //
-// The optimizer never runs a simulation itself: it asks a VirtualLaboratory — "run or fetch
+// The optimizer never runs a simulation itself: it asks a MeasurementSource — "run or fetch
 // these tests" — which the service implements with its cache and worker pool. So the same
 // algorithm runs against a synthetic micro→macro model in the tests and against DEM in the
 // product, and every DEM run it causes is stored and reused.
@@ -118,9 +118,9 @@ struct Measurement {
 /// fields of the targets asked for: peakFrictionDeg, residualFrictionDeg, initialModulusPa or
 /// secantModulus50Pa (by the target's definition), poissonRatio; non-finite values (and moduli
 /// ≤ 0) are ignored for that target.
-class VirtualLaboratory {
+class MeasurementSource {
   public:
-    virtual ~VirtualLaboratory() = default;
+    virtual ~MeasurementSource() = default;
     virtual std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests) = 0;
     /// Measurements already available for this laboratory's sample (any parameters), to start
     /// the surrogate from what earlier calibrations and sweeps paid for.
@@ -403,7 +403,7 @@ struct CalibrationResult {
 /// `progress` and `cancelled` are called on the calling thread between steps (not during a
 /// measure() call); a cancelled calibration returns its best verified answer so far with status
 /// Cancelled.
-CalibrationResult calibrate(const CalibrationRequest& request, VirtualLaboratory& laboratory,
+CalibrationResult calibrate(const CalibrationRequest& request, MeasurementSource& laboratory,
                             const std::function<void(const CalibrationProgress&)>& progress = {},
                             const std::function<bool()>& cancelled = {});
 

@@ -3,7 +3,7 @@
 // drains (running runs finish or go back to the queue) and returns, so the command exits 0.
 // A second signal during the drain exits at once; the database stays consistent either way.
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 
 namespace CLI {
 class App;
@@ -13,6 +13,6 @@ namespace graincal::server {
 
 /// Registers the `serve` subcommand on app. Test executables pass a laboratory of their own;
 /// the graincal command uses the service's.
-void addServeCommand(CLI::App& app, Laboratory laboratory = serviceLaboratory());
+void addServeCommand(CLI::App& app, RunBackend laboratory = demRunBackend());
 
 }  // namespace graincal::server

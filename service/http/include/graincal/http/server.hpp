@@ -25,7 +25,7 @@
 #include <string>
 
 #include "graincal/jobs/cluster.hpp"
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/store/store.hpp"
 
 namespace graincal::server {
@@ -59,7 +59,7 @@ struct ServerOptions {
 
 class Server {
   public:
-    explicit Server(ServerOptions options, Laboratory laboratory = serviceLaboratory());
+    explicit Server(ServerOptions options, RunBackend laboratory = demRunBackend());
     ~Server();
     Server(const Server&) = delete;
     Server& operator=(const Server&) = delete;

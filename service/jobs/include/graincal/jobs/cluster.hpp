@@ -11,7 +11,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 
 namespace graincal::server {
 

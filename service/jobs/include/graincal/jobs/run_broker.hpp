@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "graincal/jobs/cluster.hpp"
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/store/store.hpp"
 
 namespace graincal::server {
@@ -27,10 +27,10 @@ struct BrokeredRun {
 class RunBroker {
   public:
     /// Sharing a server's workers: `wake` tells them a run was queued.
-    RunBroker(db::Store& store, const Laboratory& laboratory, std::function<void()> wake);
+    RunBroker(db::Store& store, const RunBackend& laboratory, std::function<void()> wake);
     /// With workers of its own (the command line): `workers` threads, and one more per remote
     /// slot; they drain when the broker goes.
-    static std::unique_ptr<RunBroker> withOwnWorkers(db::Store& store, const Laboratory& laboratory,
+    static std::unique_ptr<RunBroker> withOwnWorkers(db::Store& store, const RunBackend& laboratory,
                                                      int workers, RemoteWorkers remote = {});
     ~RunBroker();
     RunBroker(const RunBroker&) = delete;
@@ -49,13 +49,13 @@ class RunBroker {
         const std::function<void(std::size_t, std::size_t)>& progress = {});
 
     db::Store& store() { return store_; }
-    const Laboratory& laboratory() const { return laboratory_; }
+    const RunBackend& laboratory() const { return laboratory_; }
     void wake() const { wake_(); }
 
   private:
     struct OwnWorkers;
     db::Store& store_;
-    const Laboratory& laboratory_;
+    const RunBackend& laboratory_;
     std::function<void()> wake_;
     std::unique_ptr<OwnWorkers> own_;
 };

@@ -16,7 +16,7 @@
 #include <atomic>
 #include <chrono>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/store/store.hpp"
 
 namespace graincal::server {
@@ -28,7 +28,7 @@ struct RunSignals {
 };
 
 /// Never throws: a store that refuses the outcome is logged and the run is left to re-queueing.
-void executeRun(db::Store& store, const Laboratory& laboratory, const db::RunRecord& run,
+void executeRun(db::Store& store, const RunBackend& laboratory, const db::RunRecord& run,
                 RunSignals& signals, std::chrono::milliseconds progressInterval) noexcept;
 
 }  // namespace graincal::server

@@ -1,5 +1,5 @@
 #pragma once
-// Folder map — service/jobs/, the work the service does: the run backends (laboratory.hpp), the
+// Folder map — service/jobs/, the work the service does: the run backends (run_backend.hpp), the
 // worker pool and run broker, these studies, and the same over MPI ranks (cluster.hpp). It may
 // include calibration/, lab/, store/ and below; service/http/ and the command line drive it.
 //

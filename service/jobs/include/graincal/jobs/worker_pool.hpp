@@ -20,7 +20,7 @@
 #include <thread>
 #include <vector>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 #include "graincal/jobs/run_execution.hpp"
 #include "graincal/store/store.hpp"
 
@@ -28,7 +28,7 @@ namespace graincal::server {
 
 class WorkerPool {
   public:
-    WorkerPool(db::Store& store, const Laboratory& laboratory,
+    WorkerPool(db::Store& store, const RunBackend& laboratory,
                std::chrono::milliseconds progressInterval);
     ~WorkerPool();
     WorkerPool(const WorkerPool&) = delete;
@@ -48,11 +48,11 @@ class WorkerPool {
     int size() const { return static_cast<int>(threads_.size()); }
 
   private:
-    void work(const Laboratory& laboratory);
+    void work(const RunBackend& laboratory);
     bool waitForWork(std::uint64_t submissionsSeen, std::chrono::milliseconds timeout);
 
     db::Store& store_;
-    const Laboratory& laboratory_;
+    const RunBackend& laboratory_;
     std::chrono::milliseconds progressInterval_;
 
     std::mutex mutex_;
@@ -62,7 +62,7 @@ class WorkerPool {
     bool interrupting_ = false;
     std::uint64_t submissions_ = 0;
     std::map<std::int64_t, std::shared_ptr<RunSignals>> active_;
-    std::vector<std::unique_ptr<Laboratory>> runners_;  // the added workers' laboratories
+    std::vector<std::unique_ptr<RunBackend>> runners_;  // the added workers' laboratories
     std::vector<std::thread> threads_;
 };
 

@@ -1,4 +1,4 @@
-#include "test_laboratory.hpp"
+#include "scripted_run_backend.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -118,7 +118,7 @@ json runTestSpec(const json& spec, const service::LabHooks& hooks) {
 
 }  // namespace
 
-Laboratory testLaboratory(std::shared_ptr<LabCalls> calls) {
+RunBackend scriptedRunBackend(std::shared_ptr<LabCalls> calls) {
     return {
         .canonicalSpec = canonicalTestSpec,
         .testKind = [](const json& canonical) { return canonical.at("test").get<std::string>(); },

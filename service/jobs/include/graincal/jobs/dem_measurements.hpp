@@ -15,13 +15,13 @@
 
 namespace graincal::server {
 
-class DemLaboratory : public optimizer::VirtualLaboratory {
+class DemMeasurements : public optimizer::MeasurementSource {
   public:
     using RunsFinished = std::function<void(std::size_t finished, std::size_t total)>;
 
     /// `baseSpec` is a canonical lab spec (biaxial or triaxial).
-    DemLaboratory(RunBroker& broker, nlohmann::json baseSpec, std::function<bool()> cancelled = {},
-                  RunsFinished runsFinished = {});
+    DemMeasurements(RunBroker& broker, nlohmann::json baseSpec,
+                    std::function<bool()> cancelled = {}, RunsFinished runsFinished = {});
 
     std::vector<optimizer::Measurement> measure(
         const std::vector<optimizer::MeasurementRequest>& requests) override;

@@ -1,4 +1,4 @@
-#include "synthetic_laboratory.hpp"
+#include "model_run_backend.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -80,7 +80,7 @@ double syntheticPoissonRatio(const optimizer::ParticleParameters& p) {
     return 0.42 - 0.18 * p.frictionDeg / (20.0 + p.frictionDeg) + 0.1 * (p.poissonRatio - 0.25);
 }
 
-Laboratory syntheticLaboratory(std::shared_ptr<SyntheticLabControl> control) {
+RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control) {
     return {
         .canonicalSpec = service::canonicalLabSpec,
         .testKind = service::testKind,

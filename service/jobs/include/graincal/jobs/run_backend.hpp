@@ -1,8 +1,10 @@
 #pragma once
-// What the server needs from the laboratory, as replaceable parts. Production uses the service's
-// lab (graincal/service/lab_runner.hpp); tests and benchmarks put a small deterministic lab in
-// its place, so the HTTP and queue behaviour is checked without minutes-long simulations and
-// without depending on which specs the real lab accepts.
+// What runs a run: the parts the queue, the workers and the ranks need to validate a spec and run
+// it. Production runs the DEM lab (graincal/lab/runner.hpp, demRunBackend()); tests and
+// benchmarks put a small deterministic backend in its place, so the HTTP and queue behaviour is
+// checked without minutes-long simulations and without depending on which specs the DEM lab
+// accepts. (A calibration measures through a calibration::MeasurementSource, DemMeasurements
+// being the one that queues runs here; "lab" is the virtual laboratory itself.)
 
 #include <nlohmann/json.hpp>
 
@@ -18,7 +20,7 @@ namespace graincal::server {
 using LabRunner = std::function<nlohmann::json(const nlohmann::json& canonicalSpec,
                                                const service::LabHooks& hooks)>;
 
-struct Laboratory {
+struct RunBackend {
     /// Validates a spec and returns its canonical form; throws service::SpecError.
     std::function<nlohmann::json(const nlohmann::json& spec)> canonicalSpec;
     /// The virtual test a canonical spec runs ("triaxial", ...), stored as the run's kind.
@@ -29,8 +31,8 @@ struct Laboratory {
     LabRunner run;
 };
 
-/// The service's laboratory: canonicalLabSpec, testKind, engineVersion(),
+/// The DEM laboratory as a backend: canonicalLabSpec, testKind, engineVersion(),
 /// interpretationVersion() and runLab.
-Laboratory serviceLaboratory();
+RunBackend demRunBackend();
 
 }  // namespace graincal::server

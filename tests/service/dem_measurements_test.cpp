@@ -4,20 +4,20 @@
 #include <gtest/gtest.h>
 
 #include "graincal/calibration/report_measurements.hpp"
-#include "graincal/jobs/dem_laboratory.hpp"
+#include "graincal/jobs/dem_measurements.hpp"
 #include "graincal/store/store.hpp"
+#include "model_run_backend.hpp"
 #include "server_test_support.hpp"
-#include "synthetic_laboratory.hpp"
 
 namespace graincal::server::testing {
 namespace {
 
 using nlohmann::json;
 
-TEST(DemLaboratory, KnowsOnlyTheRunsOfTheCurrentEngineAndInterpretation) {
+TEST(DemMeasurements, KnowsOnlyTheRunsOfTheCurrentEngineAndInterpretation) {
     const TemporaryDirectory directory;
     db::Store store(directory.path() / "graincal.sqlite");
-    const Laboratory laboratory = syntheticLaboratory(std::make_shared<SyntheticLabControl>());
+    const RunBackend laboratory = modelRunBackend(std::make_shared<SyntheticLabControl>());
     RunBroker broker(store, laboratory, [] {});
     const json base = laboratory.canonicalSpec({{"test", "biaxial"}, {"confining_kPa", {100}}});
     auto storeRun = [&](double frictionDeg, const std::string& engineVersion,
@@ -37,7 +37,7 @@ TEST(DemLaboratory, KnowsOnlyTheRunsOfTheCurrentEngineAndInterpretation) {
     storeRun(30, kSyntheticEngineVersion, "synthetic-interpretation-0");
     storeRun(40, "synthetic-lab-0", kSyntheticInterpretationVersion);
 
-    DemLaboratory dem(broker, base);
+    DemMeasurements dem(broker, base);
     const auto known = dem.known();
     ASSERT_EQ(known.size(), 1u);
     EXPECT_EQ(known[0].request.parameters.frictionDeg, 20);

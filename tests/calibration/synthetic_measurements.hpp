@@ -192,9 +192,9 @@ struct CoupledModel {
 };
 
 template <typename Model>
-class ModelLaboratory : public VirtualLaboratory {
+class ModelMeasurements : public MeasurementSource {
   public:
-    explicit ModelLaboratory(Model model = {}, std::vector<Measurement> known = {})
+    explicit ModelMeasurements(Model model = {}, std::vector<Measurement> known = {})
         : model_(model), known_(std::move(known)) {}
 
     std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests) override {
@@ -250,7 +250,7 @@ class ModelLaboratory : public VirtualLaboratory {
     std::size_t largestBatch_ = 0;
 };
 
-using SyntheticLaboratory = ModelLaboratory<SyntheticModel>;
-using CoupledLaboratory = ModelLaboratory<CoupledModel>;
+using SyntheticMeasurements = ModelMeasurements<SyntheticModel>;
+using CoupledMeasurements = ModelMeasurements<CoupledModel>;
 
 }  // namespace graincal::optimizer::testing

@@ -17,7 +17,7 @@
 #include <memory>
 
 #include "graincal/calibration/calibration.hpp"
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 
 namespace graincal::server::testing {
 
@@ -34,6 +34,6 @@ double syntheticPeakFrictionDeg(const optimizer::ParticleParameters& particles);
 double syntheticSecantModulusPa(const optimizer::ParticleParameters& particles, double confiningPa);
 double syntheticPoissonRatio(const optimizer::ParticleParameters& particles);
 
-Laboratory syntheticLaboratory(std::shared_ptr<SyntheticLabControl> control);
+RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control);
 
 }  // namespace graincal::server::testing

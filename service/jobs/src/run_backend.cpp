@@ -1,8 +1,8 @@
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 
 namespace graincal::server {
 
-Laboratory serviceLaboratory() {
+RunBackend demRunBackend() {
     return {
         .canonicalSpec = service::canonicalLabSpec,
         .testKind = service::testKind,

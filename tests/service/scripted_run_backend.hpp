@@ -19,7 +19,7 @@
 #include <atomic>
 #include <memory>
 
-#include "graincal/jobs/laboratory.hpp"
+#include "graincal/jobs/run_backend.hpp"
 
 namespace graincal::server::testing {
 
@@ -31,6 +31,6 @@ struct LabCalls {
     std::atomic<int> runs{0};
 };
 
-Laboratory testLaboratory(std::shared_ptr<LabCalls> calls = std::make_shared<LabCalls>());
+RunBackend scriptedRunBackend(std::shared_ptr<LabCalls> calls = std::make_shared<LabCalls>());
 
 }  // namespace graincal::server::testing

@@ -1,4 +1,4 @@
-#include "graincal/jobs/dem_laboratory.hpp"
+#include "graincal/jobs/dem_measurements.hpp"
 
 #include <optional>
 
@@ -8,15 +8,15 @@ namespace graincal::server {
 
 using nlohmann::json;
 
-DemLaboratory::DemLaboratory(RunBroker& broker, json baseSpec, std::function<bool()> cancelled,
-                             RunsFinished runsFinished)
+DemMeasurements::DemMeasurements(RunBroker& broker, json baseSpec, std::function<bool()> cancelled,
+                                 RunsFinished runsFinished)
     : broker_(broker),
       baseSpec_(std::move(baseSpec)),
       baseKey_(sampleKey(baseSpec_)),
       cancelled_(std::move(cancelled)),
       runsFinished_(std::move(runsFinished)) {}
 
-json DemLaboratory::sampleKey(json spec) {
+json DemMeasurements::sampleKey(json spec) {
     for (const char* key : {"friction_deg", "E_MPa", "poisson", "rolling_resistance"})
         spec["material"].erase(key);
     spec["sample"].erase("seed");
@@ -24,7 +24,7 @@ json DemLaboratory::sampleKey(json spec) {
     return spec;
 }
 
-std::vector<optimizer::Measurement> DemLaboratory::measure(
+std::vector<optimizer::Measurement> DemMeasurements::measure(
     const std::vector<optimizer::MeasurementRequest>& requests) {
     std::vector<json> specs;
     for (const auto& r : requests)
@@ -63,7 +63,7 @@ std::vector<optimizer::Measurement> DemLaboratory::measure(
     return out;
 }
 
-std::vector<optimizer::Measurement> DemLaboratory::known() {
+std::vector<optimizer::Measurement> DemMeasurements::known() {
     std::vector<optimizer::Measurement> out;
     auto& store = broker_.store();
     db::RunFilter filter;
