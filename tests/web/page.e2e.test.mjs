@@ -430,6 +430,9 @@ test("a small sweep draws its fitted friction law over its points", async () => 
       "/axial_strain_max": "0.05",
       "/sample/width_mm": "15",
       "/sample/height_mm": "30",
+      // The form starts from the server's declared sample (the study's porosity, which a
+      // 15 x 30 mm sample cannot pack to): a quick sweep names a porosity this size reaches.
+      "/sample/porosity": "0.18",
     },
     form,
   );
