@@ -2,78 +2,112 @@
 
 #include "graincal/calibration/design.hpp"
 #include "graincal/calibration/report_measurements.hpp"
-#include "graincal/contract/fields.hpp"
+#include "graincal/contract/field_table.hpp"
+#include "graincal/contract/sweep_request_table.hpp"
 #include "graincal/lab/runner.hpp"
 
 namespace graincal::service {
 
 using nlohmann::json;
 
-SweepPlan readSweepSpec(const json& spec) {
-    if (!spec.is_object()) throw SpecError("/", "a sweep request must be a JSON object");
-    if (!spec.contains("design")) throw SpecError("/design", "is required");
-    json lab = spec;
-    lab.erase("design");
-    const std::string test = lab.value("test", "biaxial");
-    if (test != "biaxial" && test != "triaxial")
-        throw SpecError("/test", "a sweep runs \"biaxial\" or \"triaxial\" tests");
-    lab["test"] = test;
-    SweepPlan plan;
-    const json canonicalLab = canonicalLabSpec(lab);
-    std::vector<double> confining;
-    for (const auto& s : canonicalLab["confining_kPa"])
-        confining.push_back(s.get<double>() * 1e3);
+namespace {
 
-    detail::Fields design(&spec["design"], "/design");
-    const std::string kind = design.choice("kind", "grid", {"grid", "lhs"});
-    std::vector<optimizer::ParticleParameters> points;
+/// The variant of `table` whose test `spec` names at `selector`; the first one when it is
+/// missing or unknown (the table's own check then refuses an unknown one).
+detail::Variant chosenVariant(const detail::SpecTable& table, const json& spec,
+                              const std::string& selector) {
+    const auto chosen = spec.is_object() ? spec.find(selector) : spec.end();
+    if (chosen != spec.end() && chosen->is_string())
+        for (const auto& variant : table.variants)
+            if (variant.test == chosen->get<std::string>()) return variant;
+    return table.variants.front();
+}
+
+/// The design as given, with what it leaves out taken from the lab spec (the table's defaults
+/// are the lab spec's defaults, but a request that sets the material moves them): each
+/// parameter the material's value, the seeds the sample's.
+json designWithLabValues(json design, const json& canonicalLab) {
+    if (!design.is_object()) return design;  // the design table refuses it
+    const auto kind = design.find("kind");
+    const bool grid = kind == design.end() || *kind != "lhs";
     const auto base = particleParametersOf(canonicalLab);
+    const auto fill = [&](const char* key, double value) {
+        if (!design.contains(key))
+            design[key] = grid ? json::array({value}) : json::array({value, value});
+    };
+    fill("friction_deg", base.frictionDeg);
+    fill("E_MPa", base.youngModulusPa / 1e6);
+    fill("poisson", base.poissonRatio);
+    fill("rolling_resistance", base.rollingResistance);
+    if (!design.contains("seeds"))
+        design["seeds"] = json::array({double(canonicalLab["sample"]["seed"])});
+    return design;
+}
+
+std::vector<double> numbersAt(const json& canonical, const char* key, double scale = 1.0) {
+    std::vector<double> values;
+    for (const auto& v : canonical.at(key))
+        values.push_back(v.get<double>() * scale);
+    return values;
+}
+
+void readPair(const json& canonical, const char* key, double scale, double (&out)[2]) {
+    out[0] = canonical.at(key)[0].get<double>() * scale;
+    out[1] = canonical.at(key)[1].get<double>() * scale;
+}
+
+/// The design's points, in SI.
+std::vector<optimizer::ParticleParameters> designPoints(const json& design) {
+    if (design.at("kind") == "grid") {
+        optimizer::ParameterLists lists;
+        lists.frictionDeg = numbersAt(design, "friction_deg");
+        lists.youngModulusPa = numbersAt(design, "E_MPa", 1e6);
+        lists.poissonRatio = numbersAt(design, "poisson");
+        lists.rollingResistance = numbersAt(design, "rolling_resistance");
+        return optimizer::gridDesign(lists);
+    }
+    optimizer::ParameterBounds bounds;
+    readPair(design, "friction_deg", 1, bounds.frictionDeg);
+    readPair(design, "E_MPa", 1e6, bounds.youngModulusPa);
+    readPair(design, "poisson", 1, bounds.poissonRatio);
+    readPair(design, "rolling_resistance", 1, bounds.rollingResistance);
+    return optimizer::latinHypercube(design.at("runs").get<int>(), bounds,
+                                     design.at("seed").get<std::uint64_t>());
+}
+
+}  // namespace
+
+SweepPlan readSweepSpec(const json& spec) {
+    const auto& requestTable = detail::sweepRequestTable();
+    const json request =
+        detail::canonicalise(requestTable, spec, chosenVariant(requestTable, spec, "test"));
+    json lab = request;
+    lab.erase("design");
+    // The lab spec's own cross-field checks, and its canonical form as every run's is.
+    const json canonicalLab = canonicalLabSpec(lab);
+
+    const auto& designTable = detail::sweepDesignTable();
+    const json given = designWithLabValues(request.at("design"), canonicalLab);
+    const json design =
+        detail::canonicalise(designTable, given, chosenVariant(designTable, given, "kind"));
+    std::vector<optimizer::ParticleParameters> points;
     try {
-        if (kind == "grid") {
-            optimizer::ParameterLists lists;
-            lists.frictionDeg =
-                design.numbers("friction_deg", {base.frictionDeg}, {0, 90, false, true}, "deg");
-            for (const double e :
-                 design.numbers("E_MPa", {base.youngModulusPa / 1e6}, {0, 1e7, true}, "MPa"))
-                lists.youngModulusPa.push_back(e * 1e6);
-            lists.poissonRatio =
-                design.numbers("poisson", {base.poissonRatio}, {-1, 0.5, true, true});
-            lists.rollingResistance =
-                design.numbers("rolling_resistance", {base.rollingResistance}, {0, 1});
-            points = optimizer::gridDesign(lists);
-        } else {
-            optimizer::ParameterBounds bounds;
-            auto pair = [&](const char* key, double value, const detail::Range& range,
-                            double(&out)[2], double scale) {
-                const auto v = design.numbers(key, {value, value}, range);
-                if (v.size() != 2 || v[0] > v[1])
-                    throw SpecError(design.pointerTo(key), "must be [lower, upper]");
-                out[0] = v[0] * scale;
-                out[1] = v[1] * scale;
-            };
-            pair("friction_deg", base.frictionDeg, {0, 90, false, true}, bounds.frictionDeg, 1);
-            pair("E_MPa", base.youngModulusPa / 1e6, {0, 1e7, true}, bounds.youngModulusPa, 1e6);
-            pair("poisson", base.poissonRatio, {-1, 0.5, true, true}, bounds.poissonRatio, 1);
-            pair("rolling_resistance", base.rollingResistance, {0, 1}, bounds.rollingResistance, 1);
-            const int runs = int(design.integer("runs", 20, 1, 10000));
-            const auto seed = std::uint64_t(design.integer("seed", 1, 0, std::int64_t(1) << 53));
-            points = optimizer::latinHypercube(runs, bounds, seed);
-        }
+        points = designPoints(design);
     } catch (const std::invalid_argument& e) {
-        if (dynamic_cast<const SpecError*>(&e)) throw;
         throw SpecError("/design", e.what());
     }
     std::vector<std::uint64_t> seeds;
-    for (const double s : design.numbers("seeds", {double(canonicalLab["sample"]["seed"])},
-                                         {0, double(std::int64_t(1) << 53)}))
+    for (const double s : numbersAt(design, "seeds"))
         seeds.push_back(std::uint64_t(s));
-    json canonicalDesign = design.finish();
+    const std::vector<double> confining = numbersAt(canonicalLab, "confining_kPa", 1e3);
     if (points.size() * seeds.size() * confining.size() > 5000)
         throw SpecError("/design", "asks for more than 5000 runs");
+
+    SweepPlan plan;
     plan.requests = optimizer::sweepRequests(points, confining, seeds);
     plan.baseSpec = canonicalLab;
     plan.canonical = canonicalLab;
-    plan.canonical["design"] = canonicalDesign;
+    plan.canonical["design"] = design;
     return plan;
 }
 

@@ -82,6 +82,13 @@ std::string choiceList(const std::vector<std::string>& choices) {
 json readObject(const SpecTable& table, const json* object, const std::string& pointer,
                 const Variant& variant);
 
+/// Whether a row of the variant declares `pointer` (another row may declare it elsewhere).
+bool declaredIn(const SpecTable& table, const std::string& pointer, const Variant& variant) {
+    return std::ranges::any_of(table.rows, [&](const FieldRow& row) {
+        return row.pointer == pointer && row.where.covers(variant);
+    });
+}
+
 void readField(const SpecTable& table, Fields& fields, const FieldRow& row,
                const Variant& variant) {
     const std::string key = keyOf(row.pointer);
@@ -152,7 +159,8 @@ json readObject(const SpecTable& table, const json* object, const std::string& p
         const std::string key = keyOf(row.pointer);
         const bool present = object && object->is_object() && object->contains(key);
         if (!row.where.covers(variant)) {
-            if (present) throw SpecError(row.pointer, refusal(table, row, variant));
+            if (present && !declaredIn(table, row.pointer, variant))
+                throw SpecError(row.pointer, refusal(table, row, variant));
             continue;
         }
         // null means "derived" or "off", and only where the table says so: elsewhere it is
@@ -184,8 +192,13 @@ const FieldRow& SpecTable::row(std::string_view pointer) const {
 }
 
 json canonicalise(const SpecTable& table, const json& spec, const Variant& variant) {
-    if (!spec.is_object()) throw SpecError("/", "a " + table.name + " must be a JSON object");
-    return readObject(table, &spec, "", variant);
+    try {
+        if (!spec.is_object()) throw SpecError("/", "a " + table.name + " must be a JSON object");
+        return readObject(table, &spec, "", variant);
+    } catch (const SpecError& e) {
+        if (table.at.empty()) throw;
+        throw SpecError(table.at + (e.field() == "/" ? "" : e.field()), e.message());
+    }
 }
 
 const json& canonicalValue(const SpecTable& table, const json& canonical,

@@ -9,6 +9,7 @@
 #include "graincal/contract/field_table.hpp"
 #include "graincal/contract/lab_spec_table.hpp"
 #include "graincal/contract/openapi_document.hpp"
+#include "graincal/contract/sweep_request_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -137,7 +138,8 @@ json propertySchema(const SpecTable& table, const FieldRow& row, const Variant& 
     }
     if (const json* fallback = row.fallback.at(variant); fallback && !row.required)
         schema["default"] = *fallback;
-    if (!row.example.is_null()) schema["examples"] = json::array({row.example});
+    if (const json* example = row.example.at(variant); example && !example->is_null())
+        schema["examples"] = json::array({*example});
     return schema;
 }
 
@@ -391,7 +393,7 @@ json fieldListing(const SpecTable& table) {
             property.erase("required");
             variants[variantName(table, v)] = property;
         }
-        rows.push_back({{"pointer", row.pointer},
+        rows.push_back({{"pointer", table.at + row.pointer},
                         {"type", typeName(row.type)},
                         {"unit", row.unit},
                         {"nullable", row.nullable},
@@ -414,7 +416,7 @@ std::string markdownListing(const SpecTable& table) {
             return f ? showValue(*f) : "";
         });
         text.append("| `")
-            .append(row.pointer)
+            .append(table.at + row.pointer)
             .append("` | ")
             .append(row.unit)
             .append(" | ")
@@ -442,13 +444,16 @@ nlohmann::json specSchemaDocument() {
                 {"fields", detail::fieldListing(table)}};
     };
     return {{"lab_spec", entry(detail::labSpecTable())},
-            {"calibration_request", entry(detail::calibrationRequestTable())}};
+            {"calibration_request", entry(detail::calibrationRequestTable())},
+            {"sweep_request", entry(detail::sweepRequestTable())},
+            {"sweep_design", entry(detail::sweepDesignTable())}};
 }
 
 nlohmann::ordered_json openApiFromTables() {
     auto document = nlohmann::ordered_json::parse(server::openApiSource());
     auto& schemas = document["components"]["schemas"];
-    for (const auto* table : {&detail::labSpecTable(), &detail::calibrationRequestTable()}) {
+    for (const auto* table : {&detail::labSpecTable(), &detail::calibrationRequestTable(),
+                              &detail::sweepRequestTable(), &detail::sweepDesignTable()}) {
         const nlohmann::json components = detail::schemaComponents(*table);
         for (const auto& [name, schema] : components.items())
             schemas[name] = nlohmann::ordered_json::parse(schema.dump());
@@ -460,7 +465,10 @@ nlohmann::ordered_json openApiFromTables() {
 std::vector<std::pair<std::string, std::string>> readmeListings() {
     return {
         {"lab-spec-fields", labSpecMarkdown()},
-        {"calibration-request-fields", detail::markdownListing(detail::calibrationRequestTable())}};
+        {"calibration-request-fields", detail::markdownListing(detail::calibrationRequestTable())},
+        // The design's own table follows the request's: its rows are the request's /design.
+        {"sweep-request-fields", detail::markdownListing(detail::sweepRequestTable()) + "\n" +
+                                     detail::markdownListing(detail::sweepDesignTable())}};
 }
 
 std::string labSpecMarkdown() {

@@ -82,6 +82,8 @@ enum class FieldType {
     embedded,
 };
 
+/// A field whose type differs between variants (a list in one, a pair in another) is two rows
+/// with the same pointer and disjoint `where`s: each variant reads the row it has.
 struct FieldRow {
     std::string pointer{};  ///< "/material/E_MPa"
     FieldType type = FieldType::number;
@@ -96,9 +98,10 @@ struct FieldRow {
     std::string doc{};      ///< one line
     /// Why a variant without the field refuses it; empty: said from `where`.
     std::string elsewhere{};
-    /// A typical value where there is no default (a target): what a form starts from, shown
-    /// to clients as the schema's `examples`; never filled in by the server.
-    nlohmann::json example{};
+    /// A typical value where there is no default (a target) or where a form starts elsewhere
+    /// than the default, per variant: shown to clients as the schema's `examples`; never
+    /// filled in by the server.
+    PerVariant<nlohmann::json> example{};
     /// For an embedded field: the OpenAPI component that declares it ("LabSpec.walls"), per
     /// variant.
     PerVariant<std::string> reference{};
@@ -112,6 +115,9 @@ struct SpecTable {
     /// The fields that choose the variant ("/test", "/mode"; empty when there is none).
     std::string testPointer;
     std::string modePointer;
+    /// Where the table's object sits in the request that holds it ("/design" for a sweep's
+    /// design, "" for a whole request): errors and listings name its fields from there.
+    std::string at;
     std::vector<FieldRow> rows;
     /// What the server checks beyond the rows (several fields at once), said in the schema.
     std::vector<std::string> crossChecks;

@@ -26,8 +26,8 @@ std::string labSpecMarkdown();
 
 /// The whole OpenAPI document: the hand-kept parts (contract/openapi_source.json: paths,
 /// responses, the result schemas) with every table's components added to components.schemas
-/// (LabSpec, CalibrationRequest, CurveColumns). contract/openapi.json is this, written by
-/// `graincal schema --openapi`; a test holds them equal.
+/// (LabSpec, CalibrationRequest, SweepRequest with SweepRequest.design, CurveColumns).
+/// contract/openapi.json is this, written by `graincal schema --openapi`; a test holds them equal.
 nlohmann::ordered_json openApiFromTables();
 
 /// The README's generated listings: the marker name ("lab-spec-fields", between

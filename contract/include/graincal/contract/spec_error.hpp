@@ -11,11 +11,17 @@ namespace graincal::service {
 class SpecError : public std::invalid_argument {
   public:
     SpecError(std::string field, const std::string& message)
-        : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
+        : std::invalid_argument(field + ": " + message),
+          field_(std::move(field)),
+          message_(message) {}
     const std::string& field() const { return field_; }
+    /// What is wrong, without the field: to say it again from where the object sits in a
+    /// larger document.
+    const std::string& message() const { return message_; }
 
   private:
     std::string field_;
+    std::string message_;
 };
 
 }  // namespace graincal::service
