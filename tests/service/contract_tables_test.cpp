@@ -9,6 +9,7 @@
 #include "graincal/contract/openapi_document.hpp"
 #include "graincal/contract/schema.hpp"
 #include "graincal/contract/spec_error.hpp"
+#include "graincal/contract/sweep_request_table.hpp"
 
 #include <fstream>
 #include <functional>
@@ -35,11 +36,15 @@ struct TableCase {
 };
 
 std::vector<TableCase> tableCases() {
-    return {{&labSpecTable(), {{"test", "biaxial"}}, "/numerics", "LabSpec.numerics"},
-            {&calibrationRequestTable(),
-             {{"targets", {{"friction_deg", 30}}}},
-             "/budget",
-             "CalibrationRequest.budget"}};
+    return {
+        {&labSpecTable(), {{"test", "biaxial"}}, "/numerics", "LabSpec.numerics"},
+        {&calibrationRequestTable(),
+         {{"targets", {{"friction_deg", 30}}}},
+         "/budget",
+         "CalibrationRequest.budget"},
+        {&sweepRequestTable(), {{"design", json::object()}}, "/material", "SweepRequest.material"},
+        // The design's rows sit at its root; a grid is its first variant.
+        {&sweepDesignTable(), json::object(), "", "SweepRequest.design.grid"}};
 }
 
 /// Refuses the request, naming `field`.
@@ -65,14 +70,15 @@ TEST(ContractTables, AFieldAddedToATableIsValidatedSchemedAndListed) {
         EXPECT_EQ(canonical.at(json::json_pointer(pointer)), 2.0) << table.name;
         json tooMany = c.minimal;
         tooMany[json::json_pointer(pointer)] = 11;
-        expectRefused(table, tooMany, pointer);
+        expectRefused(table, tooMany, table.at + pointer);
         const json property = schemaComponents(table)[c.component]["properties"]["spare_hours"];
         EXPECT_EQ(property["default"], 2.0) << table.name;
         EXPECT_EQ(property["maximum"], 10.0) << table.name;
         EXPECT_EQ(property["exclusiveMinimum"], 0.0) << table.name;
         EXPECT_EQ(property["x-unit"], "h") << table.name;
-        EXPECT_NE(markdownListing(table).find("| `" + pointer + "` | h | 2 | (0, 10] h |"),
-                  std::string::npos)
+        EXPECT_NE(
+            markdownListing(table).find("| `" + table.at + pointer + "` | h | 2 | (0, 10] h |"),
+            std::string::npos)
             << markdownListing(table);
     }
 }
@@ -91,9 +97,10 @@ TEST(ContractTables, AFieldTakenFromATableIsRefusedAndNoLongerSchemedOrListed) {
         given[json::json_pointer(pointer)] = *taken->fallback.at(table.variants.front());
         EXPECT_NO_THROW(canonicalise(*c.table, given, table.variants.front())) << pointer;
         table.rows.erase(taken);
-        expectRefused(table, given, pointer);
+        expectRefused(table, given, table.at + pointer);
         EXPECT_FALSE(schemaComponents(table)[c.component]["properties"].contains(key)) << pointer;
-        EXPECT_EQ(markdownListing(table).find("| `" + pointer + "` |"), std::string::npos)
+        EXPECT_EQ(markdownListing(table).find("| `" + table.at + pointer + "` |"),
+                  std::string::npos)
             << pointer;
     }
 }

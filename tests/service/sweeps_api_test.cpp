@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "graincal/contract/sweep_request_table.hpp"
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
 
@@ -235,6 +238,65 @@ TEST_F(SweepsApi, SweepInterruptedByAStopFinishesAfterTheRestart) {
     EXPECT_EQ(sweep["status"], "ok");
     EXPECT_EQ(sweep["progress"]["ok"], 12);
     EXPECT_FALSE(sweep["correlations"].empty());
+}
+
+/// The schema the served components declare at `pointer` under the component `root`, through
+/// the $refs on the way; null where there is none.
+json declaredAt(const json& schemas, const std::string& root, const std::string& pointer) {
+    json schema = schemas.value(root, json());
+    for (std::size_t from = 1; from < pointer.size() && schema.is_object();) {
+        const auto slash = std::min(pointer.find('/', from), pointer.size());
+        schema = schema["properties"].value(pointer.substr(from, slash - from), json());
+        while (schema.is_object() && schema.contains("$ref")) {
+            const std::string ref = schema["$ref"];
+            schema = schemas.value(ref.substr(ref.rfind('/') + 1), json());
+        }
+        from = slash + 1;
+    }
+    return schema;
+}
+
+/// Every field of `table` in `variant` that `given` leaves out is stored with the served
+/// default; one without a default is not filled in. Returns how many were compared.
+int expectServedDefaults(const json& given, const json& stored, const json& schemas,
+                         const service::detail::SpecTable& table,
+                         const service::detail::Variant& variant, const std::string& root) {
+    int checked = 0;
+    for (const auto& row : table.rows) {
+        using service::detail::FieldType;
+        if (row.type == FieldType::object || row.type == FieldType::embedded ||
+            !row.where.covers(variant))
+            continue;
+        const json::json_pointer at(row.pointer);
+        if (given.contains(at)) continue;
+        const json declared = declaredAt(schemas, root, row.pointer);
+        if (!declared.contains("default")) {
+            EXPECT_FALSE(stored.contains(at)) << row.pointer << " has no default but was stored";
+            continue;
+        }
+        EXPECT_EQ(stored.at(at), declared["default"]) << table.at + row.pointer;
+        ++checked;
+    }
+    return checked;
+}
+
+TEST_F(SweepsApi, AFieldLeftOutIsStoredWithTheSchemasDefault) {
+    const json schemas = get(port(), "/api/openapi.json").json()["components"]["schemas"];
+    const auto& request = service::detail::sweepRequestTable();
+    const auto& design = service::detail::sweepDesignTable();
+    for (const std::string kind : {"grid", "lhs"}) {
+        // A grid left to its defaults is one run; a hypercube is its default number of points.
+        const json given = {{"design", {{"kind", kind}}}};
+        const std::int64_t id = submit(given);
+        const json stored = finished(id)["spec"];
+        const int labFields = expectServedDefaults(
+            given, stored, schemas, request, request.variants.front(), "SweepRequest.biaxial");
+        EXPECT_GT(labFields, 30) << kind;
+        const int designFields =
+            expectServedDefaults(given["design"], stored["design"], schemas, design, {kind, ""},
+                                 "SweepRequest.design." + kind);
+        EXPECT_EQ(designFields, kind == "grid" ? 5 : 7) << stored["design"];
+    }
 }
 
 }  // namespace
