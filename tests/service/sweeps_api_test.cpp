@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "graincal/calibration/sweep_spec.hpp"
 #include "graincal/contract/sweep_request_table.hpp"
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
@@ -296,6 +297,20 @@ TEST_F(SweepsApi, AFieldLeftOutIsStoredWithTheSchemasDefault) {
             expectServedDefaults(given["design"], stored["design"], schemas, design, {kind, ""},
                                  "SweepRequest.design." + kind);
         EXPECT_EQ(designFields, kind == "grid" ? 5 : 7) << stored["design"];
+    }
+}
+
+// The table's design defaults are the lab spec's; a request that sets the material or the
+// sample's seed moves them, as the server has always done.
+TEST(SweepRequest, ADesignParameterLeftOutIsTheMaterialsValue) {
+    for (const std::string kind : {"grid", "lhs"}) {
+        const auto plan = service::readSweepSpec({{"material", {{"friction_deg", 25}}},
+                                                  {"sample", {{"seed", 3}}},
+                                                  {"design", {{"kind", kind}}}});
+        const json& design = plan.canonical["design"];
+        EXPECT_EQ(design["friction_deg"], kind == "grid" ? json({25.0}) : json({25.0, 25.0}));
+        EXPECT_EQ(design["E_MPa"], kind == "grid" ? json({800.0}) : json({800.0, 800.0}));
+        EXPECT_EQ(design["seeds"], json({3.0}));
     }
 }
 
