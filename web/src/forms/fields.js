@@ -40,7 +40,7 @@ export function resolveFields(entries, schemaOf) {
       unit: unitText(facts.unit) ?? entry.unitNote ?? null,
       choices: (facts.enum ?? []).map((value) => [value, entry.labels?.[value] ?? value]),
       start:
-        kind === "toggle" ? false : (entry.suggested ?? facts.default ?? facts.example ?? null),
+        kind === "toggle" ? false : (entry.suggested ?? facts.example ?? facts.default ?? null),
     });
   }
   return fields;

@@ -143,12 +143,18 @@ describe("the sweep request", () => {
     expect(request.design).not.toHaveProperty("runs");
   });
 
-  it("starts from the sample the contract declares, and blank where today's document has none", () => {
-    const today = buildSweepRequest(defaultSweepValues()).request;
-    expect(today.design.kind).toBe("grid");
-    expect(today.design).not.toHaveProperty("friction_deg");
-    const generated = buildSweepRequest(defaultSweepValues(schemas), schemas).request;
-    expect(generated.sample).toEqual({ width_mm: 20, height_mm: 40, porosity: 0.18 });
+  it("starts from what the served contract says a form starts from", () => {
+    // The document compiled into the page: a sweep's examples (a small, quick sample and a
+    // design worth sweeping) where it has them, else the server's defaults.
+    const { request } = buildSweepRequest(defaultSweepValues());
+    expect(request.design).toEqual({
+      kind: "grid",
+      friction_deg: [10, 20, 30, 45],
+      E_MPa: [800],
+      seeds: [1],
+    });
+    expect(request.sample).toEqual({ width_mm: 20, height_mm: 40, porosity: 0.18 });
+    expect(request.confining_kPa).toEqual([50, 100, 200]);
   });
 });
 
