@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sets up graincal and runs every test: the C++ suites (engine physics, laboratory, optimizer,
+# Sets up graincal and runs every test: the C++ suites (engine physics, laboratory, interpretation,
 # store, service) built optimised with debug info, then the web page's unit tests and its
 # end-to-end test in a headless Chromium against `graincal serve`.
 set -euo pipefail
