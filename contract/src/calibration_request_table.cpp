@@ -19,21 +19,6 @@ namespace {
 using nlohmann::json;
 using enum FieldType;
 
-/// (low, high]
-Range above(double low, double high) {
-    return {low, high, true, false};
-}
-/// [low, high)
-Range fromBelow(double low, double high) {
-    return {low, high, false, true};
-}
-Range open(double low, double high) {
-    return {low, high, true, true};
-}
-Range closed(double low, double high) {
-    return {low, high, false, false};
-}
-
 const Range kFrictionAngle = fromBelow(0, 90);
 const Range kPoissonRatio = open(-1, 0.5);
 

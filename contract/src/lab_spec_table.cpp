@@ -19,21 +19,6 @@ using enum FieldType;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-/// (low, high]: the usual range of a positive physical quantity with a sanity cap.
-Range above(double low, double high) {
-    return {low, high, true, false};
-}
-/// [low, high)
-Range fromBelow(double low, double high) {
-    return {low, high, false, true};
-}
-Range open(double low, double high) {
-    return {low, high, true, true};
-}
-Range closed(double low, double high) {
-    return {low, high, false, false};
-}
-
 const Where shearTests{{"biaxial", "triaxial"}, {}};
 const Where oedometer{{"oedometer"}, {}};
 

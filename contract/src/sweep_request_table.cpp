@@ -20,20 +20,6 @@ namespace {
 using nlohmann::json;
 using enum FieldType;
 
-Range fromBelow(double low, double high) {
-    return {low, high, false, true};
-}
-Range open(double low, double high) {
-    return {low, high, true, true};
-}
-Range closed(double low, double high) {
-    return {low, high, false, false};
-}
-/// (low, high]
-Range above(double low, double high) {
-    return {low, high, true, false};
-}
-
 /// Seeds are whole numbers a double holds exactly.
 constexpr double kLargestSeed = 9007199254740992.0;  // 2^53
 

@@ -24,6 +24,24 @@ struct Range {
     bool contains(double value) const;
 };
 
+/// The intervals the tables declare, by which ends are open.
+/// (low, high]: the usual range of a positive physical quantity with a sanity cap.
+inline Range above(double low, double high) {
+    return {low, high, true, false};
+}
+/// [low, high)
+inline Range fromBelow(double low, double high) {
+    return {low, high, false, true};
+}
+/// (low, high)
+inline Range open(double low, double high) {
+    return {low, high, true, true};
+}
+/// [low, high]
+inline Range closed(double low, double high) {
+    return {low, high, false, false};
+}
+
 /// A number as messages show it (shortest form; infinities as inf).
 std::string showNumber(double value);
 
