@@ -1,11 +1,6 @@
-// The contract as the server is to generate it (test/fixtures/openapi_generated.json): the
-// CalibrationRequest, SweepRequest and CurveColumns declared from tables like LabSpec, every
-// leaf with its type, unit, default and bounds, over the rest of today's document.
-import { readFileSync } from "node:fs";
+// The contract the page is built with: contract/openapi.json, generated from the server's
+// tables (a test on the C++ side checks it equals what they make), so the page's tests read the
+// same document the page does.
 import { SCHEMAS } from "../src/contract/openapi.js";
 
-const fixture = JSON.parse(
-  readFileSync(new URL("./fixtures/openapi_generated.json", import.meta.url), "utf8"),
-);
-
-export const generatedSchemas = { ...SCHEMAS, ...fixture.components.schemas };
+export const generatedSchemas = SCHEMAS;

@@ -17,7 +17,8 @@ describe("the contract reader", () => {
       { "/design/kind": "lhs" },
       generatedSchemas,
     );
-    expect(lhs).toMatchObject({ type: "integer", default: 12, minimum: 1 });
+    // The server's default, and the smaller design a form starts from.
+    expect(lhs).toMatchObject({ type: "integer", default: 20, examples: [12], minimum: 1 });
     const grid = { "/design/kind": "grid" };
     expect(schemaAt(generatedSchemas.SweepRequest, "/design/runs", grid, generatedSchemas)).toBe(
       null,
@@ -41,7 +42,8 @@ describe("the contract reader", () => {
     const poisson = fieldFacts(
       schemaAt(generatedSchemas.CalibrationRequest, "/targets/poisson", {}, generatedSchemas),
     );
-    expect(poisson).toMatchObject({ example: 0.3, exclusiveMaximum: 0.5, default: undefined });
+    // null: not a target, unless the form asks for one (from 0.3).
+    expect(poisson).toMatchObject({ example: 0.3, exclusiveMaximum: 0.5, default: null });
     const grains = fieldFacts(requestFieldSchema("CalibrationRequest", "/material/E_MPa"));
     expect(grains).toMatchObject({ unit: "MPa", default: 800, exclusiveMinimum: 0 });
   });

@@ -30,7 +30,8 @@ export function withCalibrationTest(values, test, schemas = SCHEMAS) {
 export function buildCalibrationRequest(values, schemas = SCHEMAS) {
   const fields = calibrationFieldsFor(values.fields["/test"], schemas);
   const { request, errors } = buildRequest(fields, values);
-  if (!TARGETS.some((name) => name in (request.targets ?? {})))
+  // A target is one with a value: null is the contract's "not a target".
+  if (!TARGETS.some((name) => (request.targets ?? {})[name] != null))
     errors.push({ pointer: "/targets", message: "give at least one target" });
   return { request, errors };
 }

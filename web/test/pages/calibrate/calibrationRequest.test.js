@@ -24,6 +24,8 @@ describe("the calibration request builder", () => {
       E_definition: "E50",
       reference_confining_kPa: 100,
       poisson: 0.3,
+      // A target the form leaves blank is sent as the contract's null: not a target.
+      residual_friction_deg: null,
       // The definitions the server declares, with its defaults.
       friction_definition: "fitted_peak",
       poisson_definition: "unload_reload",
@@ -39,22 +41,22 @@ describe("the calibration request builder", () => {
     expect(request.sample).toMatchObject({ width_mm: 50, height_mm: 100, porosity: 0.16 });
     expect(request.sample.grading.diameters_mm).toEqual([0.6, 0.9, 1.2, 1.5, 1.8, 2.1, 2.4]);
     expect(request.sample).not.toHaveProperty("depth_mm");
-    expect(request).not.toHaveProperty("axial_strain_max");
+    // null: the server's choice (0.10, or 0.25 with a residual target), as the contract says.
+    expect(request.axial_strain_max).toBeNull();
   });
 
-  it("leaves out the targets left blank and refuses a request with none", () => {
+  it("sends the targets left blank as not targets and refuses a request with none", () => {
     const values = edited(defaultCalibrationValues("biaxial", schemas), {
       "/targets/E_MPa": "",
       "/targets/poisson": " ",
     });
     const { request } = buildCalibrationRequest(values, schemas);
-    expect(Object.keys(request.targets).sort()).toEqual([
-      "E_definition",
-      "friction_definition",
-      "friction_deg",
-      "poisson_definition",
-      "reference_confining_kPa",
-    ]);
+    expect(request.targets).toMatchObject({
+      friction_deg: 32,
+      E_MPa: null,
+      poisson: null,
+      residual_friction_deg: null,
+    });
     const none = edited(values, { "/targets/friction_deg": "" });
     expect(buildCalibrationRequest(none, schemas).errors).toContainEqual({
       pointer: "/targets",
@@ -121,6 +123,9 @@ describe("the calibration request builder", () => {
     // What was stored, and the declared definitions it left to their defaults.
     expect(again.targets).toEqual({
       ...stored.targets,
+      friction_deg: null,
+      residual_friction_deg: null,
+      poisson: null,
       friction_definition: "fitted_peak",
       poisson_definition: "unload_reload",
     });
