@@ -98,9 +98,17 @@ template <int D, class Model>
     }
 }
 
+// Both loops are flattened: everything they call (the law, the slider, the contact-plane carry,
+// Eigen's small-vector assignments, the rolling torque) is inlined whatever GCC's unit-growth
+// budget says. simulation.cpp instantiates them for every law x tangential model x rolling x
+// stiffness; since the tangential models came in (4x the instantiations), the budget
+// (--param inline-unit-growth) ran out part-way through the unit and the 3D kernel called
+// carryWithContactPlane, resetContact and Eigen's call_dense_assignment_loop out of line per
+// contact (30 -> 42 ns per contact, issue 24).
 template <int D, class Law, class Model, class Rolling, bool Stiffness>
-void particleContacts(Particles<D>& p, std::vector<ContactState<D>>& pairs,
-                      const ContactTables<D, Law>& tables, double dt, StiffnessSums<D>* sums) {
+[[gnu::flatten]] void particleContacts(Particles<D>& p, std::vector<ContactState<D>>& pairs,
+                                       const ContactTables<D, Law>& tables, double dt,
+                                       StiffnessSums<D>* sums) {
     using S = Space<D>;
     using Vec = typename S::Vec;
     using Ang = typename S::Ang;
@@ -161,8 +169,10 @@ void particleContacts(Particles<D>& p, std::vector<ContactState<D>>& pairs,
 }
 
 template <int D, class Law, class Model, class Rolling, bool Stiffness>
-void wallContacts(Particles<D>& p, std::vector<Wall<D>>& walls, std::vector<ContactState<D>>& pairs,
-                  const ContactTables<D, Law>& tables, double dt, StiffnessSums<D>* sums) {
+[[gnu::flatten]] void wallContacts(Particles<D>& p, std::vector<Wall<D>>& walls,
+                                   std::vector<ContactState<D>>& pairs,
+                                   const ContactTables<D, Law>& tables, double dt,
+                                   StiffnessSums<D>* sums) {
     using S = Space<D>;
     using Vec = typename S::Vec;
     using Ang = typename S::Ang;
