@@ -12,6 +12,7 @@
 #include "graincal/bench/scatter_bench.hpp"
 #include "graincal/bench/scheduling_bench.hpp"
 #include "graincal/bench/study_lab_bench.hpp"
+#include "graincal/engine/contact_laws/profiles.hpp"
 #include "graincal/lab/runner.hpp"
 #include "graincal/store/store.hpp"
 #include "subcommand.hpp"
@@ -168,6 +169,11 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     command->add_option("--only", options.engine.only, "plane_strain or 3d")
         ->check(CLI::IsMember({"plane_strain", "3d"}));
+    command
+        ->add_option("--profile", options.engine.profile,
+                     "The engine's beds under this contact-law profile")
+        ->check(CLI::IsMember(contactProfileNames()))
+        ->capture_default_str();
     command->add_option("--db", options.database, "SQLite store that caches packings (empty: none)")
         ->capture_default_str();
 }

@@ -1,11 +1,15 @@
 // graincal bench: the engine's particle-steps per second and ns per contact on two beds. The
 // contacts are counted every twentieth of the timed steps, so ns per contact is per contact that
-// touches, not per Verlet entry.
+// touches, not per Verlet entry. Beside it, the plain reference kernel's ns per contact on the
+// bed's frozen contacts (reference_kernel.hpp) and the ratio of the two, which does not depend
+// on the machine the way the absolute figures do.
 #include "graincal/bench/engine_throughput_bench.hpp"
+#include "graincal/engine/contact_laws/profiles.hpp"
 #include "graincal/lab/sample.hpp"
 #include "graincal/lab/shear_test_setup.hpp"
 #include "graincal/lab/stored_packings.hpp"
 #include "graincal/store/store.hpp"
+#include "reference_kernel.hpp"
 
 #include <sys/resource.h>
 
@@ -25,6 +29,20 @@ double peakResidentMegabytes() {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return double(usage.ru_maxrss) / 1024.0;
+}
+
+/// ns per contact of the reference kernel on the contacts `sim` has now, over as many passes as
+/// the engine was timed for steps.
+template <int D>
+double referenceNanosecondsPerContact(Simulation<D>& sim, std::int64_t passes) {
+    ReferenceKernel<D> kernel(sim);
+    if (kernel.contacts() == 0) return 0.0;
+    kernel.pass();
+    const auto start = Clock::now();
+    for (std::int64_t k = 0; k < passes; ++k)
+        kernel.pass();
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return seconds * 1e9 / (double(kernel.contacts()) * double(passes));
 }
 
 template <int D>
@@ -49,14 +67,20 @@ json timeSteps(Simulation<D>& sim, std::int64_t warmup, std::int64_t steps) {
     const double contacts = contactSum / double(samples);
     const double n = double(sim.particleCount());
     const auto state = sim.summary();
+    const double nsPerContact = seconds * 1e9 / (contacts * double(steps));
+    const double referenceNs = referenceNanosecondsPerContact(sim, steps);
+    const auto rebuilds = sim.verletRebuilds() - rebuildsBefore;
     return {{"particles", sim.particleCount()},
             {"steps", steps},
             {"wall_seconds", seconds},
             {"particle_steps_per_s", n * double(steps) / seconds},
-            {"ns_per_contact", seconds * 1e9 / (contacts * double(steps))},
+            {"ns_per_contact", nsPerContact},
+            {"reference_ns_per_contact", referenceNs},
+            {"ratio_to_reference", referenceNs > 0.0 ? nsPerContact / referenceNs : 0.0},
             {"contacts_per_particle", state.coordinationNumber},
             {"verlet_entries_per_particle", double(sim.pairContacts().size()) / n},
-            {"verlet_rebuilds", sim.verletRebuilds() - rebuildsBefore},
+            {"verlet_rebuilds", rebuilds},
+            {"verlet_rebuilds_per_1000_steps", 1000.0 * double(rebuilds) / double(steps)},
             {"dt_s", sim.timeStep()},
             {"failed", sim.failed()},
             {"peak_rss_mb", peakResidentMegabytes()}};
@@ -65,7 +89,8 @@ json timeSteps(Simulation<D>& sim, std::int64_t warmup, std::int64_t steps) {
 json planeStrainBench(const EngineThroughputOptions& options, db::Store* store) {
     service::LabHooks hooks;
     if (store) service::usePackingStore(hooks, *store);
-    const auto setup = service::shearTestSetup({{"test", "biaxial"}}, hooks);
+    const auto setup = service::shearTestSetup(
+        {{"test", "biaxial"}, {"numerics", {{"profile", options.profile}}}}, hooks);
     auto sample = lab::buildSample<2>(setup.packing, setup.conditions, Eigen::Vector2d::Zero());
     for (int a = 0; a < 2; ++a) {
         sample.sim.setWallStressGoal(sample.lower[a], 100e3);
@@ -82,6 +107,9 @@ json planeStrainBench(const EngineThroughputOptions& options, db::Store* store) 
 json threeDBench(const EngineThroughputOptions& options) {
     SimulationSettings<3> settings;
     settings.gravity = {0, 0, -9.81};
+    const ContactProfile& profile = contactProfileNamed(options.profile);
+    settings.tangentialModel = profile.tangentialModel;
+    settings.lawOptions = profile.options;
     Simulation<3> sim(settings);
     Material grains;  // E 800 MPa, ν 0.25, e 0.5, ρ 2600
     grains.frictionAngle = radians(30);
@@ -119,6 +147,7 @@ json threeDBench(const EngineThroughputOptions& options) {
 
 json engineThroughputBench(const EngineThroughputOptions& options, db::Store* store) {
     json out = json::object();
+    out["profile"] = contactProfileNamed(options.profile).name;
     if (options.only.empty() || options.only == "plane_strain")
         out["plane_strain"] = planeStrainBench(options, store);
     if (options.only.empty() || options.only == "3d") out["3d"] = threeDBench(options);

@@ -16,14 +16,16 @@ class Store;
 namespace graincal::bench {
 
 struct EngineThroughputOptions {
-    std::int64_t steps = 20000;  ///< timed
-    std::int64_t warmup = 2000;  ///< run before timing
-    std::string only;            ///< "plane_strain" or "3d"; empty: both beds
+    std::int64_t steps = 20000;        ///< timed
+    std::int64_t warmup = 2000;        ///< run before timing
+    std::string only;                  ///< "plane_strain" or "3d"; empty: both beds
+    std::string profile = "graincal";  ///< the contact-law profile (contact_laws/profiles.hpp)
 };
 
 /// {"plane_strain": figures, "3d": figures}, for the beds asked for: particle-steps per second,
-/// ns per contact, contacts and Verlet entries per particle, peak memory. The plane-strain
-/// packing is cached in `store` when there is one.
+/// ns per contact, the plain reference kernel's ns per contact on the same contacts and the
+/// ratio of the two, contacts and Verlet entries per particle, Verlet rebuilds (and per 1000
+/// steps), peak memory. The plane-strain packing is cached in `store` when there is one.
 nlohmann::json engineThroughputBench(const EngineThroughputOptions& options, db::Store* store);
 
 }  // namespace graincal::bench
