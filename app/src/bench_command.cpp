@@ -135,7 +135,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     const auto added = addSubcommand<BenchOptions>(
         app, exitCode, "bench",
         "Benchmarks; prints figures, asserts nothing. By default the engine's throughput "
-        "(particle-steps per second, ns per contact) on a plane-strain and a 3D bed; the flags "
+        "(particle-steps per second, ns per contact and its ratio to a plain reference kernel "
+        "timed in the same run) on a plane-strain and a 3D bed; the flags "
         "below choose another. The server's latency under load is build/bench/server_bench, the "
         "MPI figures bench/bench-cluster.sh",
         runBench);
