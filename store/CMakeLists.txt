@@ -8,6 +8,8 @@ graincal_stage_library(graincal_store
   src/connection_pool.cpp
   src/curve_encoding.cpp
   src/job_status.cpp
+  src/maintenance.cpp
+  src/kept_outcomes.cpp
   src/migrations.cpp
   src/packings.cpp
   src/run_queries.cpp

@@ -4,13 +4,22 @@
 // at a time for a read transaction (a consistent snapshot across the queries of one call).
 // A failure anywhere in the work rolls its transaction back and is reported as
 // "<action>: <cause>".
+//
+// Faults. A write that finds the file locked by another connection past the busy timeout is
+// tried again, whole, with growing pauses until the retry budget is spent: the work is a pure
+// function of the connection, so running it twice after a rollback is safe. Each write's verdict
+// (ok, or the condition SQLite's code means) is kept for health(). Before each write the pool
+// runs the store's pending work (kept run outcomes), so what waits goes in as soon as writes do.
 
+#include <chrono>
 #include <condition_variable>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -23,13 +32,25 @@ class ConnectionPool {
   public:
     // Takes the writer (already migrated) and opens readerCount readers on the same file.
     ConnectionPool(sqlite::Connection writer, const std::filesystem::path& path,
-                   std::chrono::milliseconds busyTimeout, int readerCount);
+                   std::chrono::milliseconds busyTimeout, int readerCount,
+                   std::chrono::milliseconds busyRetryBudget);
 
     template <class Work>
     auto write(std::string_view action, Work&& work) {
         std::lock_guard lock(writerMutex_);
-        return inTransaction(writer_, sqlite::Transaction::Mode::write, action, work);
+        if (beforeWrite_) beforeWrite_(writer_);
+        return withBusyRetries(
+            [&] { return inTransaction(writer_, sqlite::Transaction::Mode::write, action, work); });
     }
+
+    // Runs under the writer lock before every write, on the writer; it opens its own
+    // transactions and must not throw.
+    void setBeforeWrite(std::function<void(sqlite::Connection&)> work) {
+        beforeWrite_ = std::move(work);
+    }
+    // What the last write met; a StoreError without an SQLite code changes nothing.
+    void noteWrite(const StoreError* failure);
+    StoreHealth lastWrite() const;
 
     template <class Work>
     auto read(std::string_view action, Work&& work) {
@@ -67,12 +88,45 @@ class ConnectionPool {
                 return result;
             }
         } catch (const StoreError& error) {
-            throw StoreError(std::string(action) + ": " + error.what());
+            throw StoreError(std::string(action) + ": " + error.what(), error.sqliteCode());
+        }
+    }
+
+    template <class Attempt>
+    auto withBusyRetries(Attempt&& attempt) {
+        using Clock = std::chrono::steady_clock;
+        const Clock::time_point deadline = Clock::now() + busyRetryBudget_;
+        std::chrono::milliseconds pause{25};
+        while (true) {
+            try {
+                if constexpr (std::is_void_v<std::invoke_result_t<Attempt&>>) {
+                    attempt();
+                    noteWrite(nullptr);
+                    return;
+                } else {
+                    auto result = attempt();
+                    noteWrite(nullptr);
+                    return result;
+                }
+            } catch (const StoreError& error) {
+                if (conditionOf(error.sqliteCode()) != StoreCondition::busy ||
+                    Clock::now() + pause > deadline) {
+                    noteWrite(&error);
+                    throw;
+                }
+            }
+            std::this_thread::sleep_for(pause);
+            pause = std::min(pause * 2, std::chrono::milliseconds(1000));
         }
     }
 
     std::mutex writerMutex_;
     sqlite::Connection writer_;
+    std::chrono::milliseconds busyRetryBudget_;
+    std::function<void(sqlite::Connection&)> beforeWrite_;
+
+    mutable std::mutex healthMutex_;
+    StoreHealth lastWrite_;
 
     int readerCount_;
     std::mutex readersMutex_;

@@ -1,7 +1,10 @@
-// Status names as stored in the database; the schema's CHECK constraints list the same five.
+// Status names as stored in the database (the schema's CHECK constraints list the same five),
+// and the names of what a write can meet.
 
 #include <array>
 #include <utility>
+
+#include <sqlite3.h>
 
 #include "graincal/store/store.hpp"
 
@@ -34,6 +37,45 @@ std::optional<JobStatus> parseJobStatus(std::string_view name) {
 
 bool isFinished(JobStatus status) {
     return status == JobStatus::ok || status == JobStatus::failed || status == JobStatus::cancelled;
+}
+
+std::string_view conditionName(StoreCondition condition) {
+    switch (condition) {
+        case StoreCondition::ok:
+            return "ok";
+        case StoreCondition::full:
+            return "full";
+        case StoreCondition::readOnly:
+            return "read_only";
+        case StoreCondition::busy:
+            return "busy";
+        case StoreCondition::ioError:
+            return "io_error";
+        case StoreCondition::corrupt:
+            return "corrupt";
+    }
+    throw StoreError("unknown store condition " + std::to_string(static_cast<int>(condition)));
+}
+
+StoreCondition conditionOf(int sqliteCode) {
+    switch (sqliteCode & 0xff) {  // the primary code under the extended one
+        case SQLITE_FULL:
+            return StoreCondition::full;
+        case SQLITE_READONLY:
+        case SQLITE_CANTOPEN:
+        case SQLITE_PERM:
+            return StoreCondition::readOnly;
+        case SQLITE_BUSY:
+        case SQLITE_LOCKED:
+            return StoreCondition::busy;
+        case SQLITE_IOERR:
+            return StoreCondition::ioError;
+        case SQLITE_CORRUPT:
+        case SQLITE_NOTADB:
+            return StoreCondition::corrupt;
+        default:
+            return StoreCondition::ok;
+    }
 }
 
 }  // namespace graincal::db

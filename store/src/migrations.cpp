@@ -19,13 +19,17 @@ void checkNumbering(std::span<const Migration> migrations) {
 
 void refuseNewer(int fileVersion, int newestKnown) {
     if (fileVersion > newestKnown) {
-        throw StoreError("the database has schema version " + std::to_string(fileVersion) +
-                         ", newer than version " + std::to_string(newestKnown) +
-                         ", the newest this graincal knows; open it with a newer graincal");
+        throw NewerSchemaError("the database has schema version " + std::to_string(fileVersion) +
+                               ", newer than version " + std::to_string(newestKnown) +
+                               ", the newest this graincal knows; open it with a newer graincal");
     }
 }
 
 }  // namespace
+
+void refuseNewerSchema(sqlite::Connection& connection, std::span<const Migration> migrations) {
+    refuseNewer(schemaVersion(connection), static_cast<int>(migrations.size()));
+}
 
 int schemaVersion(sqlite::Connection& connection) {
     return std::stoi(sqlite::pragmaValue(connection, "user_version"));
@@ -51,7 +55,8 @@ void applyMigrations(sqlite::Connection& connection, std::span<const Migration> 
             transaction.commit();
         } catch (const StoreError& error) {
             throw StoreError("applying migration " + std::to_string(migration.version) + " (" +
-                             migration.description + "): " + error.what());
+                                 migration.description + "): " + error.what(),
+                             error.sqliteCode());
         }
     }
 }

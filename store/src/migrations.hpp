@@ -21,6 +21,8 @@ struct Migration {
 std::span<const Migration> schemaMigrations();
 
 int schemaVersion(sqlite::Connection& connection);
+// Throws NewerSchemaError when the file's version is past the newest of `migrations`.
+void refuseNewerSchema(sqlite::Connection& connection, std::span<const Migration> migrations);
 
 // Applies, each in its own write transaction, the migrations newer than the file's version.
 // Throws StoreError if the file's version is newer than the newest migration given (a newer

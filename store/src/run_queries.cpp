@@ -30,17 +30,21 @@ std::optional<RunRecord> Store::findCachedRun(const RunRequest& request) {
 }
 
 std::optional<RunRecord> Store::getRun(std::int64_t runId) {
-    return impl_->pool.read("reading run " + std::to_string(runId),
-                            [&](sqlite::Connection& connection) -> std::optional<RunRecord> {
-                                static const std::string sql = selectRuns("WHERE id = ?1");
-                                sqlite::Statement statement(connection, sql);
-                                statement.bindInteger(1, runId);
-                                if (!statement.step()) return std::nullopt;
-                                return readRun(statement);
-                            });
+    std::optional<RunRecord> run =
+        impl_->pool.read("reading run " + std::to_string(runId),
+                         [&](sqlite::Connection& connection) -> std::optional<RunRecord> {
+                             static const std::string sql = selectRuns("WHERE id = ?1");
+                             sqlite::Statement statement(connection, sql);
+                             statement.bindInteger(1, runId);
+                             if (!statement.step()) return std::nullopt;
+                             return readRun(statement);
+                         });
+    if (run) impl_->kept.overlay(*run);
+    return run;
 }
 
 std::vector<Curve> Store::getRunCurves(std::int64_t runId) {
+    if (auto kept = impl_->kept.curves(runId)) return std::move(*kept);
     return impl_->pool.read(
         "reading the curves of run " + std::to_string(runId), [&](sqlite::Connection& connection) {
             sqlite::Statement statement(connection,
@@ -58,7 +62,7 @@ std::vector<Curve> Store::getRunCurves(std::int64_t runId) {
 
 Page<RunRecord> Store::listRuns(const RunFilter& filter) {
     checkPaging(filter.paging);
-    return impl_->pool.read("listing runs", [&](sqlite::Connection& connection) {
+    Page<RunRecord> listed = impl_->pool.read("listing runs", [&](sqlite::Connection& connection) {
         static const std::string pageSql =
             selectRuns(std::string(kRunFilter) + "ORDER BY id DESC LIMIT ?3 OFFSET ?4");
         static const std::string countSql = "SELECT COUNT(*) FROM runs " + std::string(kRunFilter);
@@ -74,6 +78,9 @@ Page<RunRecord> Store::listRuns(const RunFilter& filter) {
         page.total = count.integer(0);
         return page;
     });
+    for (RunRecord& run : listed.items)
+        impl_->kept.overlay(run);
+    return listed;
 }
 
 }  // namespace graincal::db

@@ -5,6 +5,7 @@
 
 #include "clock.hpp"
 #include "curve_encoding.hpp"
+#include "kept_outcomes.hpp"
 #include "run_rows.hpp"
 #include "store_impl.hpp"
 
@@ -64,6 +65,26 @@ std::string describeRun(std::string_view doing, std::int64_t runId) {
 
 }  // namespace
 
+void finishRunIn(sqlite::Connection& connection, std::int64_t runId, const RunOutcome& outcome,
+                 std::int64_t finishedAtMs, bool alsoFromQueued) {
+    sqlite::Statement statement(
+        connection,
+        "UPDATE runs SET status = ?1, result_json = ?2, failure_reason = ?3, "
+        "wall_seconds = ?4, finished_at = ?5, "
+        "progress = CASE WHEN ?1 = 'ok' THEN 100 ELSE progress END "
+        "WHERE id = ?6 AND (status = 'running' OR (?7 AND status = 'queued'))");
+    statement.bindText(1, statusName(outcome.status))
+        .bindOptionalText(2, outcome.resultJson)
+        .bindOptionalText(3, outcome.failureReason)
+        .bindOptionalReal(4, outcome.wallSeconds)
+        .bindInteger(5, finishedAtMs)
+        .bindInteger(6, runId)
+        .bindInteger(7, alsoFromQueued ? 1 : 0);
+    statement.run();
+    if (connection.changes() != 1) refuseTransition(connection, runId);
+    insertCurves(connection, runId, outcome.curves);
+}
+
 RunSubmission Store::submitRun(const RunRequest& request) {
     const std::string specHash = impl_->options.specHasher(request.specJson);
     return impl_->pool.write(
@@ -105,25 +126,36 @@ bool Store::updateRunProgress(std::int64_t runId, double percent, std::string_vi
         });
 }
 
-void Store::finishRun(std::int64_t runId, const RunOutcome& outcome) {
-    impl_->pool.write(describeRun("finishing", runId), [&](sqlite::Connection& connection) {
+RunRecording Store::finishRun(std::int64_t runId, const RunOutcome& outcome) {
+    const std::string action = describeRun("finishing", runId);
+    try {
         checkOutcome(outcome);
-        sqlite::Statement statement(
-            connection,
-            "UPDATE runs SET status = ?1, result_json = ?2, failure_reason = ?3, "
-            "wall_seconds = ?4, finished_at = ?5, "
-            "progress = CASE WHEN ?1 = 'ok' THEN 100 ELSE progress END "
-            "WHERE id = ?6 AND status = 'running'");
-        statement.bindText(1, statusName(outcome.status))
-            .bindOptionalText(2, outcome.resultJson)
-            .bindOptionalText(3, outcome.failureReason)
-            .bindOptionalReal(4, outcome.wallSeconds)
-            .bindInteger(5, nowMs())
-            .bindInteger(6, runId);
-        statement.run();
-        if (connection.changes() != 1) refuseTransition(connection, runId);
-        insertCurves(connection, runId, outcome.curves);
-    });
+    } catch (const StoreError& error) {
+        throw StoreError(action + ": " + error.what());
+    }
+    const std::int64_t finishedAtMs = nowMs();
+    try {
+        impl_->pool.write(action, [&](sqlite::Connection& connection) {
+            finishRunIn(connection, runId, outcome, finishedAtMs, false);
+        });
+        return {};
+    } catch (const StoreError& error) {
+        const StoreCondition condition = conditionOf(error.sqliteCode());
+        // A refused transition (the run is not running) is the caller's mistake: nothing to keep.
+        if (condition == StoreCondition::ok) throw;
+        RunRecording kept{.recorded = false,
+                          .spilled = impl_->kept.keep(runId, {outcome, finishedAtMs}),
+                          .condition = condition,
+                          .sqliteCode = error.sqliteCode(),
+                          .cause = error.what()};
+        return kept;
+    }
+}
+
+std::int64_t Store::recordKeptOutcomes() {
+    // An empty write: the pool commits what is kept before it, and notes whether it could.
+    impl_->pool.write("recording kept outcomes", [](sqlite::Connection&) {});
+    return impl_->kept.size();
 }
 
 CancelOutcome Store::cancelRun(std::int64_t runId) {
@@ -154,9 +186,14 @@ std::int64_t Store::requeueInterruptedRuns() {
                                  "WHERE status = 'running' AND cancel_requested = 1");
         cancel.bindInteger(1, nowMs());
         cancel.run();
-        sqlite::Statement requeue(connection,
-                                  "UPDATE runs SET status = 'queued', started_at = NULL, "
-                                  "progress = 0, phase = '' WHERE status = 'running'");
+        sqlite::Statement requeue(
+            connection,
+            "UPDATE runs SET status = 'queued', started_at = NULL, progress = 0, phase = '', "
+            "requeue_reason = 'the process running attempt ' || attempts || "
+            "' stopped before the run ended; re-queued at ' || "
+            "strftime('%Y-%m-%dT%H:%M:%fZ', ?1 / 1000.0, 'unixepoch') "
+            "WHERE status = 'running'");
+        requeue.bindInteger(1, nowMs());
         requeue.run();
         return connection.changes();
     });

@@ -75,6 +75,7 @@ RunRecord readRun(const sqlite::Statement& statement) {
     run.resultJson = statement.optionalText(14);
     run.failureReason = statement.optionalText(15);
     run.interpretationVersion = statement.text(16);
+    run.requeueReason = statement.optionalText(17);
     return run;
 }
 

@@ -16,7 +16,7 @@ namespace graincal::db {
 inline constexpr std::string_view kRunColumns =
     "id, spec_json, spec_hash, engine_version, kind, status, progress, phase, cancel_requested, "
     "attempts, created_at, started_at, finished_at, wall_seconds, result_json, failure_reason, "
-    "interpretation_version";
+    "interpretation_version, requeue_reason";
 
 // "SELECT <run columns> FROM runs " followed by tail.
 std::string selectRuns(std::string_view tail);

@@ -143,11 +143,18 @@ CREATE TABLE packing_trials (
 CREATE INDEX packing_trials_by_relation ON packing_trials (relation_key, id);
 )sql";
 
+// A run put back in the queue because the process running it stopped says so, with when and on
+// which attempt: otherwise a user sees a run that was running start over with no word on why.
+constexpr const char* kRequeueReason = R"sql(
+ALTER TABLE runs ADD COLUMN requeue_reason TEXT;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "initial schema: packings, runs, curves, sweeps, correlations, calibrations",
      kInitialSchema},
     {2, "runs record the interpretation version", kInterpretationVersion},
     {3, "packing_trials: what the generation friction search learns", kPackingTrials},
+    {4, "runs say why they were re-queued", kRequeueReason},
 };
 
 }  // namespace

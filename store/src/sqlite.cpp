@@ -36,7 +36,7 @@ Connection::Connection(const std::filesystem::path& path, Access access,
         const std::string message = describe(handle_, resultCode);
         sqlite3_close_v2(handle_);
         handle_ = nullptr;
-        throw StoreError("opening " + path.string() + ": " + message);
+        throw StoreError("opening " + path.string() + ": " + message, resultCode);
     }
     try {
         const auto timeout = std::min<std::chrono::milliseconds::rep>(
@@ -70,8 +70,8 @@ std::int64_t Connection::changes() const {
 }
 
 void Connection::fail(std::string_view doing) const {
-    throw StoreError(std::string(doing) + ": " +
-                     describe(handle_, sqlite3_extended_errcode(handle_)));
+    const int code = sqlite3_extended_errcode(handle_);
+    throw StoreError(std::string(doing) + ": " + describe(handle_, code), code);
 }
 
 Statement::Statement(Connection& connection, std::string_view sql) : connection_(connection) {

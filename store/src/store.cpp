@@ -8,6 +8,22 @@
 namespace graincal::db {
 namespace {
 
+// A damaged file is refused before anything writes to it: switching the journal mode or
+// migrating would write pages into a file whose structure is already wrong and make an
+// operator's recovery (a backup, `.recover`) harder. quick_check reads every page once but skips
+// the index cross-checks of integrity_check, so it costs about one read of the file.
+void refuseDamaged(sqlite::Connection& writer) {
+    sqlite::Statement check(writer, "PRAGMA quick_check");
+    std::string problems;
+    while (check.step()) {
+        const std::string line = check.text(0);
+        if (line == "ok") return;
+        if (!problems.empty()) problems += "; ";
+        problems += line;
+    }
+    throw StoreError("the database is damaged (quick_check: " + problems + ")", SQLITE_CORRUPT);
+}
+
 // The writer sets the file's journal mode; WAL is what lets the readers run beside it.
 // synchronous = NORMAL is safe from corruption in WAL mode; a power cut may lose the last
 // commits, which costs at most re-running a test.
@@ -21,6 +37,8 @@ sqlite::Connection openWriter(const std::filesystem::path& path, const StoreOpti
         }
     }
     sqlite::Connection writer(path, sqlite::Connection::Access::readWrite, options.busyTimeout);
+    if (options.checkOnOpen) refuseDamaged(writer);
+    refuseNewerSchema(writer, schemaMigrations());
     const std::string journalMode = sqlite::pragmaValue(writer, "journal_mode = WAL");
     if (journalMode != "wal") {
         throw StoreError("the database refused WAL mode (journal mode is '" + journalMode + "')");
@@ -34,16 +52,29 @@ ConnectionPool openPool(const std::filesystem::path& path, const StoreOptions& o
     try {
         if (!options.specHasher) throw StoreError("the spec hasher is empty");
         return ConnectionPool(openWriter(path, options), path, options.busyTimeout,
-                              options.readerConnections);
+                              options.readerConnections, options.busyRetryBudget);
+    } catch (const NewerSchemaError& error) {
+        throw NewerSchemaError("opening the store " + path.string() + ": " + error.what());
     } catch (const StoreError& error) {
-        throw StoreError("opening the store " + path.string() + ": " + error.what());
+        throw StoreError("opening the store " + path.string() + ": " + error.what(),
+                         error.sqliteCode());
     }
 }
 
 }  // namespace
 
+std::filesystem::path spillFileOf(const std::filesystem::path& databasePath) {
+    return databasePath.string() + ".unrecorded";
+}
+
 Store::Impl::Impl(const std::filesystem::path& path, StoreOptions storeOptions)
-    : options(std::move(storeOptions)), pool(openPool(path, options)) {}
+    : options(std::move(storeOptions)), pool(openPool(path, options)), kept(spillFileOf(path)) {
+    kept.load();
+    pool.setBeforeWrite([this](sqlite::Connection& writer) {
+        if (const std::optional<StoreError> refused = kept.commit(writer))
+            pool.noteWrite(&*refused);
+    });
+}
 
 Store::Store(std::filesystem::path path, StoreOptions options)
     : impl_(std::make_unique<Impl>(path, std::move(options))) {}
@@ -73,6 +104,13 @@ bool Store::integrityCheck() {
         sqlite::Statement foreignKeys(connection, "PRAGMA foreign_key_check");
         return !foreignKeys.step();
     });
+}
+
+StoreHealth Store::health() {
+    StoreHealth health = impl_->pool.lastWrite();
+    health.unrecordedRuns = impl_->kept.size();
+    health.spillFile = impl_->kept.spillFile();
+    return health;
 }
 
 StoreDiagnostics Store::diagnostics() {

@@ -6,6 +6,7 @@
 
 #include "connection_pool.hpp"
 #include "graincal/store/store.hpp"
+#include "kept_outcomes.hpp"
 
 namespace graincal::db {
 
@@ -14,7 +15,11 @@ struct Store::Impl {
 
     StoreOptions options;
     ConnectionPool pool;
+    KeptOutcomes kept;
 };
+
+// Where the outcomes the database refused are kept (kept_outcomes.hpp): beside the database.
+std::filesystem::path spillFileOf(const std::filesystem::path& databasePath);
 
 // Reads a status column, which the schema's CHECK keeps to the five known names.
 JobStatus readStatus(const sqlite::Statement& statement, int column);

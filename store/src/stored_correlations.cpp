@@ -54,7 +54,8 @@ std::vector<CorrelationRecord> Store::putCorrelations(
                 statement.reset();
             } catch (const StoreError& error) {
                 throw StoreError("'" + correlation.name + "' of sweep " +
-                                 std::to_string(correlation.sweepId) + ": " + error.what());
+                                     std::to_string(correlation.sweepId) + ": " + error.what(),
+                                 error.sqliteCode());
             }
         }
         return records;

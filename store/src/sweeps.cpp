@@ -88,7 +88,8 @@ SweepDetail Store::createSweep(const SweepRequest& request) {
                 link.run();
                 link.reset();
             } catch (const StoreError& error) {
-                throw StoreError("point " + std::to_string(position) + ": " + error.what());
+                throw StoreError("point " + std::to_string(position) + ": " + error.what(),
+                                 error.sqliteCode());
             }
         }
         return *selectSweep(connection, sweepId);

@@ -33,10 +33,36 @@
 
 namespace graincal::db {
 
+// sqliteCode is SQLite's extended result code when SQLite refused (SQLITE_FULL = 13, ...) and 0
+// when the store itself refused (a wrong transition, a bad argument): what the service answers
+// with (507, 503, 500) is decided on the code, never on the wording.
 class StoreError : public std::runtime_error {
   public:
-    using std::runtime_error::runtime_error;
+    explicit StoreError(const std::string& message, int sqliteCode = 0)
+        : std::runtime_error(message), sqliteCode_(sqliteCode) {}
+    int sqliteCode() const { return sqliteCode_; }
+
+  private:
+    int sqliteCode_;
 };
+
+// The file was written by a newer graincal (its schema version is past the newest migration
+// this one knows): opening it would misread it, so it is refused untouched.
+class NewerSchemaError : public StoreError {
+  public:
+    using StoreError::StoreError;
+};
+
+// What the store's last write met: ok, or why it cannot write now. full: the disk or the file's
+// size limit (SQLITE_FULL); read_only: the file or its folder refuses writes (SQLITE_READONLY,
+// SQLITE_CANTOPEN); busy: another connection kept the write lock past the retries
+// (SQLITE_BUSY, SQLITE_LOCKED); io_error: the disk failed a read or write (SQLITE_IOERR);
+// corrupt: the file is damaged (SQLITE_CORRUPT, SQLITE_NOTADB).
+enum class StoreCondition { ok, full, readOnly, busy, ioError, corrupt };
+std::string_view conditionName(StoreCondition condition);
+// The condition an SQLite result code means; ok for codes that say nothing about the file
+// (a constraint, a misuse), which leave the store able to write.
+StoreCondition conditionOf(int sqliteCode);
 
 // The life cycle shared by runs, sweeps and calibrations.
 enum class JobStatus { queued, running, ok, failed, cancelled };
@@ -53,8 +79,15 @@ inline constexpr std::string_view kDefaultDatabasePath = "data/graincal.sqlite";
 
 struct StoreOptions {
     std::chrono::milliseconds busyTimeout{5000};
+    // How long a write that found the file locked by another connection (SQLITE_BUSY after the
+    // busy timeout) is tried again before its caller is told: a CLI sweep or an operator's
+    // `sqlite3` holding the lock for seconds delays writes instead of failing them.
+    std::chrono::milliseconds busyRetryBudget{30000};
     int readerConnections = 4;
     SpecHasher specHasher = hashSpec;  // replaceable so tests can force hash collisions
+    // PRAGMA quick_check before anything is written: a damaged file is refused (StoreError with
+    // SQLITE_CORRUPT) instead of being migrated. It reads the whole file once.
+    bool checkOnOpen = true;
 };
 
 struct Paging {
@@ -105,6 +138,11 @@ struct RunRecord {
     std::optional<double> wallSeconds;
     std::optional<std::string> resultJson;
     std::optional<std::string> failureReason;
+    // Why the run went back to the queue the last time it did (the process running it stopped).
+    std::optional<std::string> requeueReason;
+    // False while the run's outcome is finished but kept outside the database, waiting for the
+    // store to accept writes (see finishRun): the record then shows that outcome.
+    bool outcomeRecorded = true;
 };
 
 // How submitRun satisfied a request: a new queued run, a finished ok run from the cache, or an
@@ -234,6 +272,28 @@ struct PackingTrial {
     double porosity = 0;
 };
 
+// finishRun's answer. recorded: the outcome is in the database. Otherwise the store could not
+// write (`cause` says why, `condition` and `sqliteCode` what): the outcome is kept in memory and,
+// when spilled, in the spill file beside the database, and is committed before the next write
+// that goes through or at the next open.
+struct RunRecording {
+    bool recorded = true;
+    bool spilled = false;
+    StoreCondition condition = StoreCondition::ok;
+    int sqliteCode = 0;
+    std::string cause;
+};
+
+// Whether the store can write, from its last write (a success or SQLite's refusal), and the
+// finished runs whose outcomes wait for it.
+struct StoreHealth {
+    StoreCondition condition = StoreCondition::ok;
+    int sqliteCode = 0;  // of the refusal; 0 when ok
+    std::string message;
+    std::int64_t unrecordedRuns = 0;
+    std::filesystem::path spillFile;
+};
+
 struct StoreDiagnostics {
     std::string journalMode;
     bool foreignKeys = false;
@@ -241,6 +301,21 @@ struct StoreDiagnostics {
     int schemaVersion = 0;
     int readerConnections = 0;
 };
+
+// For operators (`graincal store check|backup`): both open the file read-only and never write
+// to it, so they are safe on a damaged file and beside a running server.
+struct StoreCheck {
+    bool intact = false;                // integrity_check and foreign_key_check are clean
+    std::vector<std::string> problems;  // what they reported, or why the file cannot be read
+    int schemaVersion = -1;             // -1 when it cannot be read
+    int newestKnownVersion = 0;         // the newest this graincal can open
+    std::int64_t keptOutcomes = 0;      // lines in the spill file beside it, not yet committed
+};
+StoreCheck checkStoreFile(const std::filesystem::path& path);
+// Copies a consistent snapshot of `from` to `to` with SQLite's online backup (a server may keep
+// writing meanwhile) and checks the copy; refuses to overwrite an existing `to`. Returns the
+// pages copied.
+std::int64_t backupStore(const std::filesystem::path& from, const std::filesystem::path& to);
 
 class Store {
   public:
@@ -257,10 +332,17 @@ class Store {
     std::optional<RunRecord> claimNextRun();  // oldest queued -> running; no run claimed twice
     // Returns whether cancellation was requested, so the worker can stop.
     bool updateRunProgress(std::int64_t runId, double percent, std::string_view phase);
-    void finishRun(std::int64_t runId, const RunOutcome& outcome);
+    // Throws StoreError for a malformed outcome or a run that is not running; when the database
+    // refuses the write itself (full, read only, I/O error, busy past the retries) the outcome
+    // is kept instead, and the run reads as finished with outcomeRecorded false.
+    RunRecording finishRun(std::int64_t runId, const RunOutcome& outcome);
+    // Commits the kept outcomes now (every write does it first anyway); returns how many wait.
+    std::int64_t recordKeptOutcomes();
     CancelOutcome cancelRun(std::int64_t runId);
     // For startup: runs left running by a crash go back to the queue (those with a cancel
-    // request become cancelled). Returns how many were re-queued. Only call it while no worker
+    // request become cancelled), each with its requeueReason. Outcomes kept in the spill file
+    // by the last process are committed first, so their runs are not run again. Returns how
+    // many were re-queued. Only call it while no worker
     // of any process is running.
     std::int64_t requeueInterruptedRuns();
     std::optional<RunRecord> getRun(std::int64_t runId);  // without its curves
@@ -301,6 +383,7 @@ class Store {
     // True when both PRAGMA integrity_check and PRAGMA foreign_key_check are clean.
     bool integrityCheck();
     StoreDiagnostics diagnostics();
+    StoreHealth health();
 
   private:
     struct Impl;
