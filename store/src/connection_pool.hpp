@@ -97,15 +97,20 @@ class ConnectionPool {
         using Clock = std::chrono::steady_clock;
         const Clock::time_point deadline = Clock::now() + busyRetryBudget_;
         std::chrono::milliseconds pause{25};
+        // Only a write that changed rows shows the file takes writes: a claim that finds no
+        // queued run commits nothing and would pass on a full disk.
+        const auto noteIfWritten = [this, before = sqlite3_total_changes64(writer_.handle())] {
+            if (sqlite3_total_changes64(writer_.handle()) != before) noteWrite(nullptr);
+        };
         while (true) {
             try {
                 if constexpr (std::is_void_v<std::invoke_result_t<Attempt&>>) {
                     attempt();
-                    noteWrite(nullptr);
+                    noteIfWritten();
                     return;
                 } else {
                     auto result = attempt();
-                    noteWrite(nullptr);
+                    noteIfWritten();
                     return result;
                 }
             } catch (const StoreError& error) {

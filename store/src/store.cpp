@@ -71,8 +71,9 @@ Store::Impl::Impl(const std::filesystem::path& path, StoreOptions storeOptions)
     : options(std::move(storeOptions)), pool(openPool(path, options)), kept(spillFileOf(path)) {
     kept.load();
     pool.setBeforeWrite([this](sqlite::Connection& writer) {
-        if (const std::optional<StoreError> refused = kept.commit(writer))
-            pool.noteWrite(&*refused);
+        if (kept.size() == 0) return;
+        const std::optional<StoreError> refused = kept.commit(writer);
+        pool.noteWrite(refused ? &*refused : nullptr);
     });
 }
 

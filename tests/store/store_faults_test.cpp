@@ -72,6 +72,10 @@ TEST_F(StoreFaults, FullDiskKeepsTheFinishedOutcomeAndCommitsItWhenThereIsRoom) 
         EXPECT_EQ(error.sqliteCode(), SQLITE_FULL);
     }
     EXPECT_EQ(store.recordKeptOutcomes(), 1);
+    // A write that changes nothing (no run to claim) lands on a full disk too: it is no sign the
+    // disk has room again.
+    EXPECT_FALSE(store.claimNextRun());
+    EXPECT_EQ(store.health().condition, StoreCondition::full);
 
     disk.heal();
     EXPECT_EQ(store.recordKeptOutcomes(), 0);
