@@ -1,4 +1,4 @@
-# The graincal command: run, serve, sweep, calibrate, schema and bench.
+# The graincal command: run, serve, sweep, calibrate, schema, store and bench.
 find_package(CLI11 REQUIRED)
 
 # sweep and calibrate, apart so that tests can run them with a laboratory of their own.
@@ -14,6 +14,7 @@ add_executable(graincal
   src/main.cpp
   src/run_command.cpp
   src/schema_command.cpp
+  src/store_command.cpp
 )
 target_link_libraries(graincal PRIVATE graincal_study_commands graincal_bench graincal_http
                                        CLI11::CLI11)

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     graincal::cli::addSweepCommand(app, exitCode);
     graincal::cli::addCalibrateCommand(app, exitCode);
     graincal::cli::addSchemaCommand(app, exitCode);
+    graincal::cli::addStoreCommand(app, exitCode);
     graincal::server::addServeCommand(app);
     CLI11_PARSE(app, argc, argv);
     return exitCode;

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "graincal/jobs/cluster.hpp"
 #include "graincal/jobs/run_backend.hpp"
+#include "graincal/jobs/store_refusal.hpp"
 #include "graincal/jobs/studies.hpp"
 #include "graincal/lab/runner.hpp"
 #include "subcommand.hpp"
@@ -28,7 +29,8 @@ struct StudyOptions {
     std::string out;
     std::string database = "data/graincal.sqlite";
     int workers = int(std::max(1u, std::thread::hardware_concurrency()));
-    double runTimeoutSeconds = 60;
+    double rankSilenceSeconds = 60;
+    double runTimeoutSeconds = 0;  // 0: the laboratory's own limit, from the spec's step budget
 };
 
 void addStudyOptions(CLI::App* command, StudyOptions& options, const std::string& what) {
@@ -40,11 +42,16 @@ void addStudyOptions(CLI::App* command, StudyOptions& options, const std::string
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     command
-        ->add_option("--run-timeout", options.runTimeoutSeconds,
+        ->add_option("--rank-silence", options.rankSilenceSeconds,
                      "Under mpirun: a rank silent this long with a run is given up and its run "
                      "handed out again (seconds)")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    command
+        ->add_option("--run-timeout", options.runTimeoutSeconds,
+                     "Most wall time one run may take before it is stopped and fails with "
+                     "reason_code timeout (seconds; default: from the spec's step budget)")
+        ->check(CLI::PositiveNumber);
 }
 
 // The study's process: alone, or one rank of an MPI job. Only rank 0 goes on with the study
@@ -67,7 +74,7 @@ int runStudy(const StudyOptions& options, const server::RunBackend& laboratory, 
     server::RemoteWorkers remote;
     if (cluster) {
         remote = cluster->remoteWorkers(
-            std::chrono::milliseconds(static_cast<long long>(options.runTimeoutSeconds * 1000)),
+            std::chrono::milliseconds(static_cast<long long>(options.rankSilenceSeconds * 1000)),
             laboratory.run);
     }
     const int exitCode = study(std::move(remote));
@@ -106,17 +113,29 @@ auto readRequest(const std::string& path, Read read, const char* command)
 }
 
 // The store, which the study owns while it runs: runs a crash left running go back in the queue.
-db::Store openStudyStore(const StudyOptions& options) {
-    db::Store store(options.database);
-    store.requeueInterruptedRuns();
-    return store;
+// A store refused (damaged, newer, unwritable) is said on stderr, with its exit code in refusal.
+std::optional<db::Store> openStudyStore(const StudyOptions& options, const char* command,
+                                        int& refusal) {
+    try {
+        db::Store store(options.database);
+        store.requeueInterruptedRuns();
+        return store;
+    } catch (const db::StoreError& error) {
+        std::cerr << "graincal " << command << ": "
+                  << server::storeRefusalMessage(error, options.database) << "\n";
+        refusal = server::storeRefusalExitCode(error);
+        return std::nullopt;
+    }
 }
 
 int sweep(const StudyOptions& options, const server::RunBackend& laboratory,
           server::RemoteWorkers remote) {
     const auto plan = readRequest(options.request, service::readSweepSpec, "sweep");
     if (!plan) return 2;
-    db::Store store = openStudyStore(options);
+    int refusal = 1;
+    std::optional<db::Store> opened = openStudyStore(options, "sweep", refusal);
+    if (!opened) return refusal;
+    db::Store& store = *opened;
     const std::string workers = workersText(options, remote);
     auto broker =
         server::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
@@ -153,7 +172,10 @@ int calibrate(const StudyOptions& options, const server::RunBackend& laboratory,
               server::RemoteWorkers remote) {
     const auto plan = readRequest(options.request, service::readCalibrationSpec, "calibrate");
     if (!plan) return 2;
-    db::Store store = openStudyStore(options);
+    int refusal = 1;
+    std::optional<db::Store> opened = openStudyStore(options, "calibrate", refusal);
+    if (!opened) return refusal;
+    db::Store& store = *opened;
     if (remote.count > 0) {
         std::cerr << "graincal calibrate: on " << workersText(options, remote) << "\n";
     }
@@ -193,8 +215,14 @@ void addStudyCommand(CLI::App& app, int& exitCode, const server::RunBackend& lab
                                   server::RemoteWorkers)) {
     const auto added = addSubcommand<StudyOptions>(
         app, exitCode, name, description, [laboratory, name, study](const StudyOptions& options) {
-            return runStudy(options, laboratory, name.c_str(), [&](server::RemoteWorkers remote) {
-                return study(options, laboratory, std::move(remote));
+            const server::RunBackend limited =
+                options.runTimeoutSeconds > 0
+                    ? server::withWallTimeLimit(
+                          laboratory, std::chrono::milliseconds(
+                                          static_cast<long long>(options.runTimeoutSeconds * 1000)))
+                    : laboratory;
+            return runStudy(options, limited, name.c_str(), [&](server::RemoteWorkers remote) {
+                return study(options, limited, std::move(remote));
             });
         });
     addStudyOptions(added.command, *added.options, request);

@@ -9,6 +9,7 @@ graincal_stage_library(graincal_jobs
   src/log.cpp
   src/run_broker.cpp
   src/run_execution.cpp
+  src/store_refusal.cpp
   src/studies.cpp
   src/study_queue.cpp
   src/worker_pool.cpp

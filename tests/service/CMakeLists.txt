@@ -41,14 +41,16 @@ add_executable(server_tests
   contract_tables_test.cpp
   schema_api_test.cpp
   static_files_test.cpp
+  store_faults_api_test.cpp
   sweep_measurements_test.cpp
   sweeps_api_test.cpp
 )
-target_link_libraries(server_tests PRIVATE server_test_support GTest::gtest_main)
+target_link_libraries(server_tests PRIVATE server_test_support faulty_disk GTest::gtest_main)
 target_compile_definitions(server_tests
   PRIVATE GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>"
+          GRAINCAL_HOLD_WRITE_LOCK="$<TARGET_FILE:hold_write_lock>"
           GRAINCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(server_tests server_test_main)
+add_dependencies(server_tests server_test_main hold_write_lock)
 gtest_discover_tests(server_tests TEST_PREFIX "server.")
 
 # The commands under mpirun -np 3 --oversubscribe (CI runs as root, hence

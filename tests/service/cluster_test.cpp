@@ -140,7 +140,7 @@ class ClusterTest : public ::testing::Test {
                                                 database.string(),
                                                 "--workers",
                                                 "1",
-                                                "--run-timeout",
+                                                "--rank-silence",
                                                 "3",
                                                 "--out",
                                                 database.string() + ".out.json"};

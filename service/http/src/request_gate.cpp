@@ -6,6 +6,55 @@
 #include "json_response.hpp"
 
 namespace graincal::server {
+namespace {
+
+// A write the database refused for a reason of its own (its disk, its lock) is neither the
+// request's fault nor a bug: 507 when the disk is full, 503 with Retry-After while another
+// connection holds the lock or the file refuses writes, each with a reason_code beside the
+// sentence so a client can decide without reading it.
+void answerStoreRefusal(const db::StoreError& error, httplib::Response& response) {
+    const db::StoreCondition condition = db::conditionOf(error.sqliteCode());
+    int status = 500;
+    std::string what = "the database failed";
+    std::optional<int> retryAfterSeconds;
+    switch (condition) {
+        case db::StoreCondition::full:
+            status = 507;
+            what =
+                "the database's disk is full; finished runs are kept and recorded once there "
+                "is room, new work is refused until then";
+            break;
+        case db::StoreCondition::busy:
+            status = 503;
+            what = "another connection holds the database's write lock; submit again shortly";
+            retryAfterSeconds = 5;
+            break;
+        case db::StoreCondition::readOnly:
+            status = 503;
+            what = "the database refuses writes (a read-only file or folder)";
+            retryAfterSeconds = 60;
+            break;
+        case db::StoreCondition::ioError:
+            status = 503;
+            what = "the database's disk failed a read or write";
+            retryAfterSeconds = 10;
+            break;
+        case db::StoreCondition::corrupt:
+            what = "the database is damaged; see `graincal store check`";
+            break;
+        case db::StoreCondition::ok:
+            break;
+    }
+    nlohmann::json body = {{"error", what + ": " + error.what()}};
+    if (condition != db::StoreCondition::ok) {
+        body["reason_code"] = "database_" + std::string(db::conditionName(condition));
+        body["sqlite_code"] = error.sqliteCode();
+    }
+    if (retryAfterSeconds) response.set_header("Retry-After", std::to_string(*retryAfterSeconds));
+    sendJson(response, status, body);
+}
+
+}  // namespace
 
 RequestGate::RequestGate(const Router& router, bool onLoopback, std::optional<std::string> token)
     : router_(router), onLoopback_(onLoopback), token_(std::move(token)) {}
@@ -33,7 +82,7 @@ void RequestGate::handle(const httplib::Request& request,
             sendError(response, error.status(), error.what(), error.field());
         } catch (const db::StoreError& error) {
             logLine(request.method + " " + request.path + ": " + error.what());
-            sendError(response, 500, std::string("the database failed: ") + error.what());
+            answerStoreRefusal(error, response);
         } catch (const std::exception& error) {
             logLine(request.method + " " + request.path + ": " + error.what());
             sendError(response, 500, std::string("internal error: ") + error.what());

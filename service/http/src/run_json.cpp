@@ -46,6 +46,9 @@ nlohmann::json runToJson(const db::RunRecord& run, RunView view, const RunBacken
         {"finished_at", optionalTimestamp(run.finishedAtMs)},
         {"wall_seconds", optionalJson(run.wallSeconds, [](double value) { return value; })},
         {"reason", optionalJson(run.failureReason, [](const std::string& text) { return text; })},
+        {"outcome_recorded", run.outcomeRecorded},
+        {"requeue_reason",
+         optionalJson(run.requeueReason, [](const std::string& text) { return text; })},
         {"spec", nlohmann::json::parse(run.specJson)},
     };
     if (view == RunView::full) {

@@ -13,6 +13,7 @@
 #include "graincal/http/server.hpp"
 #include "graincal/jobs/cluster.hpp"
 #include "graincal/jobs/log.hpp"
+#include "graincal/jobs/store_refusal.hpp"
 
 namespace graincal::server {
 namespace {
@@ -57,7 +58,7 @@ class ShutdownSignals {
 // ranks' slots in its pool. The signals are blocked first, so that MPI's own threads inherit the
 // mask and a SIGTERM reaches the drain instead of ending the process.
 void serve(ServerOptions options, const RunBackend& laboratory,
-           std::chrono::milliseconds runTimeout) {
+           std::chrono::milliseconds rankSilence) {
     const ShutdownSignals signals;
     std::unique_ptr<Cluster> cluster;
     try {
@@ -73,11 +74,16 @@ void serve(ServerOptions options, const RunBackend& laboratory,
                                : int(std::max(1u, std::thread::hardware_concurrency())));
         return;
     }
-    if (cluster) options.remoteWorkers = cluster->remoteWorkers(runTimeout, laboratory.run);
+    if (cluster) options.remoteWorkers = cluster->remoteWorkers(rankSilence, laboratory.run);
     const int remoteSlots = options.remoteWorkers.count;
+    const std::string databasePath = options.databasePath.string();
     Server server(std::move(options), laboratory);
     try {
         server.start();
+    } catch (const db::StoreError& error) {
+        std::cerr << "graincal serve: " << storeRefusalMessage(error, databasePath) << "\n";
+        if (cluster) cluster->finish(storeRefusalExitCode(error));
+        throw CLI::RuntimeError(storeRefusalExitCode(error));
     } catch (const std::exception& error) {
         std::cerr << "graincal serve: " << error.what() << "\n";
         throw CLI::RuntimeError(1);
@@ -107,7 +113,8 @@ void addServeCommand(CLI::App& app, RunBackend laboratory) {
     auto options = std::make_shared<ServerOptions>();
     auto token = std::make_shared<std::string>();
     auto graceSeconds = std::make_shared<double>(30.0);
-    auto runTimeoutSeconds = std::make_shared<double>(60.0);
+    auto rankSilenceSeconds = std::make_shared<double>(60.0);
+    auto runTimeoutSeconds = std::make_shared<double>(0.0);
     auto webRoot = std::make_shared<std::string>();
     options->databasePath = "./" + std::string(db::kDefaultDatabasePath);
 
@@ -133,13 +140,18 @@ void addServeCommand(CLI::App& app, RunBackend laboratory) {
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
     command
-        ->add_option("--run-timeout", *runTimeoutSeconds,
+        ->add_option("--rank-silence", *rankSilenceSeconds,
                      "Under mpirun: a rank silent this long with a run is given up and its run "
                      "handed out again (seconds)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    command
+        ->add_option("--run-timeout", *runTimeoutSeconds,
+                     "Most wall time one run may take before it is stopped and fails with "
+                     "reason_code timeout (seconds; default: from the spec's step budget)")
+        ->check(CLI::PositiveNumber);
 
-    command->callback([options, token, graceSeconds, runTimeoutSeconds, webRoot,
+    command->callback([options, token, graceSeconds, rankSilenceSeconds, runTimeoutSeconds, webRoot,
                        laboratory = std::move(laboratory)] {
         ServerOptions chosen = *options;
         if (!token->empty()) chosen.token = *token;
@@ -150,8 +162,12 @@ void addServeCommand(CLI::App& app, RunBackend laboratory) {
         } else if (std::filesystem::is_directory("./web/dist")) {
             chosen.webRoot = "./web/dist";
         }
-        serve(std::move(chosen), laboratory,
-              std::chrono::milliseconds(static_cast<long long>(*runTimeoutSeconds * 1000)));
+        serve(std::move(chosen),
+              *runTimeoutSeconds > 0
+                  ? withWallTimeLimit(laboratory, std::chrono::milliseconds(static_cast<long long>(
+                                                      *runTimeoutSeconds * 1000)))
+                  : laboratory,
+              std::chrono::milliseconds(static_cast<long long>(*rankSilenceSeconds * 1000)));
     });
 }
 

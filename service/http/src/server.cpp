@@ -193,9 +193,22 @@ int Server::start() {
     impl.workers = impl.options.workers > 0 ? impl.options.workers : hardwareCores();
     impl.staticFiles = std::make_unique<StaticFiles>(impl.options.webRoot);
     impl.store = std::make_unique<db::Store>(
-        impl.options.databasePath, db::StoreOptions{.readerConnections = kReaderConnections});
+        impl.options.databasePath,
+        db::StoreOptions{.busyTimeout = impl.options.storeBusyTimeout,
+                         .busyRetryBudget = impl.options.storeBusyRetryBudget,
+                         .readerConnections = kReaderConnections});
+    // Outcomes the last process could not record are committed by the first write, before the
+    // re-queueing, so their runs are not run again.
+    const std::int64_t keptAtOpen = impl.store->health().unrecordedRuns;
     if (const std::int64_t requeued = impl.store->requeueInterruptedRuns(); requeued > 0) {
-        logLine("runs interrupted earlier, back in the queue: " + std::to_string(requeued));
+        logLine("runs interrupted earlier, back in the queue (each says so in requeue_reason): " +
+                std::to_string(requeued));
+    }
+    if (keptAtOpen > 0) {
+        const std::int64_t left = impl.store->health().unrecordedRuns;
+        logLine("outcomes the last process kept in " + impl.store->health().spillFile.string() +
+                ": " + std::to_string(keptAtOpen - left) + " recorded now, " +
+                std::to_string(left) + " still waiting for the store to accept writes");
     }
     impl.pool =
         std::make_unique<WorkerPool>(*impl.store, impl.laboratory, impl.options.progressInterval);
@@ -242,6 +255,12 @@ void Server::stop() {
     } catch (const std::exception& error) {
         // The next start re-queues them instead.
         logLine(std::string("re-queueing unfinished runs failed: ") + error.what());
+    }
+    if (const db::StoreHealth health = impl.store->health(); health.unrecordedRuns > 0) {
+        logLine("stopping with " + std::to_string(health.unrecordedRuns) +
+                " finished runs not recorded (" + health.message + "); they are in " +
+                health.spillFile.string() +
+                " where the disk allowed, recorded at the next start, and re-queued otherwise");
     }
 }
 

@@ -51,11 +51,28 @@ bool SystemApi::databaseIntact() {
     return integrityOk_;
 }
 
+// The database's word is the last write's verdict (full, busy, ...) unless the integrity check
+// failed, which outranks it. Only a damaged file answers 503: a full or locked store still
+// serves every read and keeps what finishes, and a monitor that restarted the server for it
+// would only make the runs in progress start over.
 void SystemApi::health(httplib::Response& response) {
     const bool intact = databaseIntact();
+    const db::StoreHealth store = store_.health();
+    const db::StoreCondition condition = intact ? store.condition : db::StoreCondition::corrupt;
+    const bool ok = condition == db::StoreCondition::ok && store.unrecordedRuns == 0;
+    nlohmann::json reason = nullptr;
+    if (!intact) {
+        reason = "PRAGMA integrity_check or foreign_key_check found problems";
+    } else if (!store.message.empty()) {
+        reason = store.message;
+    }
     sendJson(response, intact ? 200 : 503,
-             {{"status", intact ? "ok" : "degraded"},
-              {"database", intact ? "ok" : "integrity check failed"},
+             {{"status", ok ? "ok" : "degraded"},
+              {"database", std::string(db::conditionName(condition))},
+              {"database_code",
+               store.sqliteCode != 0 ? nlohmann::json(store.sqliteCode) : nlohmann::json(nullptr)},
+              {"database_reason", reason},
+              {"unrecorded_runs", store.unrecordedRuns},
               {"queue_length", countRuns(store_, db::JobStatus::queued)},
               {"running", countRuns(store_, db::JobStatus::running)},
               {"workers", workers_.size()},

@@ -121,9 +121,10 @@ json Coordinator::run(const json& spec, const service::LabHooks& hooks) {
         outgoing_.push_back({rank, Tag::run, encode({{"ticket", id}, {"spec", spec}})});
         Rank& state = ranks_[static_cast<std::size_t>(rank)];
         std::optional<json> answer;
-        bool cancelSent = false;
+        std::optional<Clock::time_point> cancelSentAt;
+        bool givenUp = false;
         try {
-            while (!answer && !state.lost) {
+            while (!answer && !state.lost && !givenUp) {
                 changed_.wait_for(lock, kCancelPoll,
                                   [&] { return !ticket.inbox.empty() || state.lost; });
                 auto inbox = std::exchange(ticket.inbox, {});
@@ -145,10 +146,15 @@ json Coordinator::run(const json& spec, const service::LabHooks& hooks) {
                         answer = std::move(message);
                     }
                 }
-                if (!answer && !cancelSent && hooks.cancelled && hooks.cancelled()) {
+                if (!answer && !cancelSentAt && hooks.cancelled && hooks.cancelled()) {
                     post(rank, Tag::cancel, {{"ticket", id}});
-                    cancelSent = true;
+                    cancelSentAt = Clock::now();
                 }
+                // A live rank whose run ignores the stop (an endless loop between two looks
+                // at the hook) keeps sending heartbeats, so silence never gives it up: the run
+                // is, once the rank has had the silence limit to stop it. The rank's slot stays
+                // taken, since its thread is still in the run.
+                givenUp = !answer && cancelSentAt && Clock::now() - *cancelSentAt > runTimeout_;
                 lock.lock();
             }
         } catch (...) {
@@ -159,6 +165,15 @@ json Coordinator::run(const json& spec, const service::LabHooks& hooks) {
             throw;
         }
         tickets_.erase(id);
+        if (givenUp) {
+            lock.unlock();
+            logLine("rank " + std::to_string(rank) + " did not stop a run within " +
+                    std::to_string(runTimeout_.count()) + " ms of being asked; giving the run up");
+            return {{"status", "failed"},
+                    {"reason", "rank " + std::to_string(rank) +
+                                   " did not stop the run when asked; its slot is given up"},
+                    {"reason_code", "timeout"}};
+        }
         if (answer) {
             --state.busy;
             changed_.notify_all();

@@ -54,15 +54,39 @@ bool reportsOk(const std::optional<nlohmann::json>& result) {
     return result && result->is_object() && result->value("status", nlohmann::json()) == "ok";
 }
 
+std::string dumpResult(const nlohmann::json& result) {
+    return result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// What the run reached, marked as given up at its limit: reason and reason_code as the lab's
+// own refusals carry them, so a client tells a timeout from a physical failure by the code.
+db::RunOutcome timedOutOutcome(const std::optional<nlohmann::json>& result,
+                               std::chrono::milliseconds limit) {
+    nlohmann::json marked = result && result->is_object() ? *result : nlohmann::json::object();
+    const std::string reason = "the run passed its wall-time limit of " +
+                               std::to_string(static_cast<double>(limit.count()) / 1000.0) +
+                               " s and was stopped";
+    marked["status"] = "failed";
+    marked["reason"] = reason;
+    marked["reason_code"] = "timeout";
+    marked["wall_time_limit_s"] = static_cast<double>(limit.count()) / 1000.0;
+    db::RunOutcome outcome;
+    outcome.status = db::JobStatus::failed;
+    outcome.resultJson = dumpResult(marked);
+    outcome.failureReason = reason;
+    return outcome;
+}
+
 // nullopt: leave the run running for re-queueing.
 std::optional<db::RunOutcome> decideOutcome(const std::optional<nlohmann::json>& result,
-                                            const std::string& thrown, const RunSignals& signals) {
+                                            const std::string& thrown, const RunSignals& signals,
+                                            std::optional<std::chrono::milliseconds> limit) {
     db::RunOutcome outcome;
-    if (result) {
-        outcome.resultJson = result->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    }
+    if (result) outcome.resultJson = dumpResult(*result);
     if (reportsOk(result)) {
         outcome.status = db::JobStatus::ok;
+    } else if (signals.timedOut && limit && !signals.cancelRequested) {
+        return timedOutOutcome(result, *limit);
     } else if (signals.cancelRequested) {
         outcome.status = db::JobStatus::cancelled;
         outcome.failureReason = "cancelled on request";
@@ -83,7 +107,20 @@ void executeRun(db::Store& store, const RunBackend& laboratory, const db::RunRec
     ThrottledProgress progress(store, run.id, progressInterval, signals);
     service::LabHooks hooks;
     hooks.progress = [&progress](const service::LabProgress& update) { progress.report(update); };
-    hooks.cancelled = [&signals] { return signals.cancelRequested || signals.interrupted; };
+    std::optional<std::chrono::milliseconds> limit;
+    if (laboratory.wallTimeLimit) {
+        try {
+            limit = laboratory.wallTimeLimit(nlohmann::json::parse(run.specJson));
+        } catch (const std::exception& error) {
+            logLine("run " + std::to_string(run.id) + ": no wall-time limit: " + error.what());
+        }
+    }
+    const std::optional<Clock::time_point> deadline =
+        limit ? std::optional(started + *limit) : std::nullopt;
+    hooks.cancelled = [&signals, deadline] {
+        if (deadline && !signals.timedOut && Clock::now() > *deadline) signals.timedOut = true;
+        return signals.cancelRequested || signals.interrupted || signals.timedOut;
+    };
     // Packings are shared through the store by every run that needs the same one.
     service::usePackingStore(hooks, store, laboratory.engineVersion, logLine);
 
@@ -98,14 +135,25 @@ void executeRun(db::Store& store, const RunBackend& laboratory, const db::RunRec
     }
 
     try {
-        std::optional<db::RunOutcome> outcome = decideOutcome(result, thrown, signals);
+        std::optional<db::RunOutcome> outcome = decideOutcome(result, thrown, signals, limit);
+        if (signals.timedOut && outcome && outcome->status == db::JobStatus::failed) {
+            logLine("run " + std::to_string(run.id) + " stopped at its wall-time limit");
+        }
         if (!outcome) {
             logLine("run " + std::to_string(run.id) + " interrupted by the shutdown; it stays " +
                     "for the next start");
             return;
         }
         outcome->wallSeconds = std::chrono::duration<double>(Clock::now() - started).count();
-        store.finishRun(run.id, *outcome);
+        const db::RunRecording recording = store.finishRun(run.id, *outcome);
+        if (!recording.recorded) {
+            logLine("run " + std::to_string(run.id) + " finished " +
+                    std::string(db::statusName(outcome->status)) +
+                    "; the store cannot write now, so its outcome is kept " +
+                    (recording.spilled ? "in memory and in " + store.health().spillFile.string()
+                                       : std::string("in memory only")) +
+                    " and recorded once it can: " + recording.cause);
+        }
     } catch (const std::exception& error) {
         logLine("run " + std::to_string(run.id) + ": outcome not recorded: " + error.what());
     }

@@ -75,6 +75,8 @@ bool WorkerPool::waitForWork(std::uint64_t submissionsSeen, std::chrono::millise
 }
 
 void WorkerPool::work(const RunBackend& laboratory) {
+    // A store that cannot write refuses every claim; saying so once per change is enough.
+    std::string lastClaimFailure;
     while (true) {
         std::uint64_t submissionsSeen = 0;
         {
@@ -86,10 +88,14 @@ void WorkerPool::work(const RunBackend& laboratory) {
         try {
             run = store_.claimNextRun();
         } catch (const std::exception& error) {
-            logLine(std::string("claiming a run failed: ") + error.what());
+            if (error.what() != lastClaimFailure) {
+                lastClaimFailure = error.what();
+                logLine("claiming a run failed (retried every second): " + lastClaimFailure);
+            }
             if (!waitForWork(submissionsSeen, kStoreBackoff)) return;
             continue;
         }
+        lastClaimFailure.clear();
         if (!run) {
             if (!waitForWork(submissionsSeen, kIdleLook)) return;
             continue;

@@ -49,6 +49,10 @@ struct ServerOptions {
     std::size_t maxBodyBytes = 1 << 20;               ///< larger request bodies get 413
     std::chrono::milliseconds progressInterval{500};  ///< least time between progress writes
     std::chrono::milliseconds shutdownGrace{30000};   ///< how long stop() lets runs finish
+    /// How long a write waits for another connection's lock, in SQLite and then in the store's
+    /// retries (db::StoreOptions); past both a POST answers 503 with Retry-After.
+    std::chrono::milliseconds storeBusyTimeout{5000};
+    std::chrono::milliseconds storeBusyRetryBudget{30000};
     /// Connections served at once; 0 means 4 per hardware core, at least 8. Each kept-alive
     /// connection holds one while it idles (2 s at most); more threads than cores only add
     /// contention to the latency tail.

@@ -8,7 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "graincal/lab/runner.hpp"
@@ -29,10 +31,17 @@ struct RunBackend {
     std::string engineVersion;
     std::string interpretationVersion;
     LabRunner run;
+    /// The most wall time a run of this spec may take before its worker stops it and it fails
+    /// with reason_code "timeout" (run_execution.hpp); nullopt or empty: no limit.
+    std::function<std::optional<std::chrono::milliseconds>(const nlohmann::json& canonicalSpec)>
+        wallTimeLimit = {};
 };
 
+/// The laboratory with every run limited to `limit` (`--run-timeout`), whatever its spec says.
+RunBackend withWallTimeLimit(RunBackend laboratory, std::chrono::milliseconds limit);
+
 /// The DEM laboratory as a backend: canonicalLabSpec, testKind, engineVersion(),
-/// interpretationVersion() and runLab.
+/// interpretationVersion() and runLab, its wall-time limit from the spec's step budget.
 RunBackend demRunBackend();
 
 }  // namespace graincal::server

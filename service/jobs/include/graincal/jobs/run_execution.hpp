@@ -8,6 +8,10 @@
 // How a run ends:
 //   the lab returns "status": "ok"          -> ok, with its result (even if a stop came late);
 //   a cancel was requested                  -> cancelled, with what the run had reached;
+//   the run passed its wall-time limit      -> failed, reason_code "timeout" in its result: the
+//                                              cancellation hook turns true at the limit (for a
+//                                              run on another rank it is sent there as a cancel),
+//                                              and a failed run is never claimed again;
 //   the server is shutting down             -> left running; the server re-queues it after the
 //                                              workers stop, so the next start runs it again;
 //   the lab returns "failed" or anything    -> failed, with the lab's reason;
@@ -25,6 +29,7 @@ namespace graincal::server {
 struct RunSignals {
     std::atomic<bool> cancelRequested{false};  ///< DELETE /api/runs/{id}
     std::atomic<bool> interrupted{false};      ///< the server drains and the grace has passed
+    std::atomic<bool> timedOut{false};  ///< set by the hook once the wall-time limit has passed
 };
 
 /// Never throws: a store that refuses the outcome is logged and the run is left to re-queueing.

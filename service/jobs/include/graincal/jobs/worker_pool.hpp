@@ -10,6 +10,10 @@
 // Draining: drain() stops new claims, waits up to the grace period for running runs, then
 // raises `interrupted` on the rest and joins the threads. Interrupted runs stay `running` in the
 // store; the server re-queues them once no worker is left (Store::requeueInterruptedRuns).
+//
+// Every look is a write, and every write first commits the outcomes the store kept while it could
+// not write (Store::finishRun): the idle look, and the backoff after a failed claim, are the timer
+// that records them once the disk has room or the lock is free.
 
 #include <chrono>
 #include <condition_variable>
