@@ -1,6 +1,7 @@
 // The commands under mpirun (-np 3 --oversubscribe, one worker per rank): server_test_main's
 // sweep with the synthetic laboratory and serve with the test laboratory, as graincal runs them.
-// A sweep on three ranks stores what one process stores; a rank killed or hung in the middle of
+// A sweep on three ranks stores what one process stores, and a calibration gives the answer one
+// process gives; a rank killed or hung in the middle of
 // a run loses only that run, which another rank runs; a job killed whole resumes with the same
 // command, keeping what finished and running nothing twice; serve answers the API and its runs
 // execute on the ranks. Each run writes "RANK PID SPEC-HASH" to a log as it starts, which is how
@@ -20,6 +21,7 @@
 #include <thread>
 
 #include "server_test_support.hpp"
+#include "study_test_support.hpp"
 
 namespace graincal::server::testing {
 namespace {
@@ -290,6 +292,54 @@ TEST_F(ClusterTest, AKilledJobResumesWithTheSameCommandRunningNothingTwice) {
     // What had finished was not run again: the second job ran exactly the rest.
     const auto runs = readRunLog(log_);
     EXPECT_EQ(runs.size() - runsBefore, kSweepRuns - finishedBefore.size());
+}
+
+// The answer without what depends on the clock: durations, and the explanation, whose sentence
+// quotes one ("6 new DEM runs in 0.22 s").
+json withoutTimings(json answer) {
+    if (answer.is_object()) {
+        for (auto item = answer.begin(); item != answer.end();) {
+            if (item.key().find("seconds") != std::string::npos || item.key() == "explanation") {
+                item = answer.erase(item);
+            } else {
+                *item = withoutTimings(*item);
+                ++item;
+            }
+        }
+    } else if (answer.is_array()) {
+        for (json& element : answer)
+            element = withoutTimings(element);
+    }
+    return answer;
+}
+
+TEST_F(ClusterTest, CalibrateOnThreeRanksGivesTheAnswerOfOneProcess) {
+    const auto request = directory_.path() / "calibration.json";
+    std::ofstream(request) << calibrationRequest().dump();
+    const auto calibrate = [&](const std::string& name, int ranks) {
+        std::vector<std::string> command;
+        if (ranks > 0) {
+            command = {GRAINCAL_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np",
+                       std::to_string(ranks)};
+        }
+        const auto database = directory_.path() / (name + ".sqlite");
+        const auto answer = directory_.path() / (name + ".json");
+        for (const std::string& argument :
+             {std::string(GRAINCAL_SERVER_TEST_MAIN), std::string("calibrate"), request.string(),
+              std::string("--db"), database.string(), std::string("--workers"), std::string("1"),
+              std::string("--out"), answer.string()})
+            command.push_back(argument);
+        const auto output = directory_.path() / (name + ".log");
+        Job job(command, {{"GRAINCAL_TEST_RUN_MS", "0"}}, output);
+        EXPECT_EQ(job.wait(seconds(120)), 0) << fileText(output);
+        return json::parse(fileText(answer), nullptr, false);
+    };
+    const json alone = calibrate("alone", 0);
+    const json ranks = calibrate("ranks", 3);
+    ASSERT_TRUE(alone.is_object()) << alone;
+    EXPECT_EQ(alone.value("status", ""), "converged");
+    EXPECT_EQ(ranks.value("runs_used", 0), alone.value("runs_used", -1));
+    EXPECT_EQ(withoutTimings(ranks), withoutTimings(alone));
 }
 
 TEST_F(ClusterTest, ServeUnderMpirunAnswersTheApiAndRunsOnTheRanks) {
