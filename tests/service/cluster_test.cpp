@@ -414,5 +414,49 @@ TEST_F(ClusterTest, ServeUnderMpirunAnswersTheApiAndRunsOnTheRanks) {
               std::vector<std::string>{"4"});
 }
 
+// Three runs that never end, one on each rank: the wall-time limit stops each where it runs (on
+// another rank through a cancel message) and each fails with reason_code timeout, once.
+TEST_F(ClusterTest, RunsThatNeverEndFailAtTheirWallTimeLimitOnEveryRank) {
+    const auto database = directory_.path() / "timeout.sqlite";
+    const RunHold neverReleased(directory_.path());
+    const auto output = directory_.path() / "timeout.log";
+    Job job({GRAINCAL_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
+             GRAINCAL_SERVER_TEST_MAIN, "serve", "--port", "0", "--db", database.string(),
+             "--workers", "1", "--run-timeout", "1"},
+            {{"GRAINCAL_TEST_RUN_LOG", log_.string()}}, output);
+    int port = 0;
+    const auto deadline = std::chrono::steady_clock::now() + seconds(30);
+    constexpr std::string_view prefix = "graincal serving on http://127.0.0.1:";
+    while (port == 0 && std::chrono::steady_clock::now() < deadline) {
+        const std::string text = fileText(output);
+        if (const auto at = text.find(prefix); at != std::string::npos)
+            port = std::atoi(text.c_str() + at + prefix.size());
+        std::this_thread::sleep_for(milliseconds(10));
+    }
+    ASSERT_NE(port, 0) << fileText(output);
+    std::vector<std::int64_t> ids;
+    for (const char* label : {"a", "b", "c"}) {
+        const Reply reply = postJson(port, "/api/runs",
+                                     json{{"test", "triaxial"},
+                                          {"steps", 2},
+                                          {"label", label},
+                                          {"hold_until_file", neverReleased.path()}}
+                                         .dump());
+        ASSERT_EQ(reply.status, 202) << reply.body;
+        ids.push_back(reply.json()["id"].get<std::int64_t>());
+    }
+    for (std::int64_t id : ids) {
+        const json run = waitForRunStatus(port, id, {"failed"}, seconds(15));
+        EXPECT_EQ(run["result"]["reason_code"], "timeout") << run;
+        EXPECT_EQ(run["attempts"], 1);
+    }
+    const auto runs = readRunLog(log_);
+    EXPECT_EQ(runs.size(), 3u) << "each run started once, none again";
+    EXPECT_EQ(processes(runs).size(), 3u) << "one on each rank";
+
+    job.signal(SIGTERM);
+    EXPECT_NE(job.wait(seconds(20)), -1) << fileText(output);
+}
+
 }  // namespace
 }  // namespace graincal::server::testing
