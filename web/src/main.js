@@ -3,6 +3,7 @@
 
 import "./styles.css";
 import { getHealth } from "./api/client.js";
+import { describeHealth } from "./ui/health.js";
 import { createCalibrateHome } from "./pages/calibrate/calibrateHome.js";
 import { createCalibrationForm } from "./pages/calibrate/calibrationForm.js";
 import { createCalibrationDetail } from "./pages/calibrate/calibrationDetail.js";
@@ -78,11 +79,9 @@ function route() {
 
 async function showHealth() {
   try {
-    const health = await getHealth();
-    healthLine.textContent =
-      `engine ${health.engine_version} · ${health.running} running · ` +
-      `${health.queue_length} queued · ${health.workers} workers · database ${health.database}`;
-    healthLine.dataset.status = health.status;
+    const line = describeHealth(await getHealth());
+    healthLine.textContent = line.text;
+    healthLine.dataset.status = line.status;
   } catch (error) {
     healthLine.textContent = `server unreachable: ${error.message}`;
     healthLine.dataset.status = "down";
