@@ -1,6 +1,7 @@
 // The commands under mpirun (-np 3 --oversubscribe, one worker per rank): server_test_main's
 // sweep with the synthetic laboratory and serve with the test laboratory, as graincal runs them.
-// A sweep on three ranks stores what one process stores; a rank killed or hung in the middle of
+// A sweep on three ranks stores what one process stores, and a calibration gives the answer one
+// process gives; a rank killed or hung in the middle of
 // a run loses only that run, which another rank runs; a job killed whole resumes with the same
 // command, keeping what finished and running nothing twice; serve answers the API and its runs
 // execute on the ranks. Each run writes "RANK PID SPEC-HASH" to a log as it starts, which is how
@@ -20,6 +21,7 @@
 #include <thread>
 
 #include "server_test_support.hpp"
+#include "study_test_support.hpp"
 
 namespace graincal::server::testing {
 namespace {
@@ -140,7 +142,7 @@ class ClusterTest : public ::testing::Test {
                                                 database.string(),
                                                 "--workers",
                                                 "1",
-                                                "--run-timeout",
+                                                "--rank-silence",
                                                 "3",
                                                 "--out",
                                                 database.string() + ".out.json"};
@@ -292,6 +294,54 @@ TEST_F(ClusterTest, AKilledJobResumesWithTheSameCommandRunningNothingTwice) {
     EXPECT_EQ(runs.size() - runsBefore, kSweepRuns - finishedBefore.size());
 }
 
+// The answer without what depends on the clock: durations, and the explanation, whose sentence
+// quotes one ("6 new DEM runs in 0.22 s").
+json withoutTimings(json answer) {
+    if (answer.is_object()) {
+        for (auto item = answer.begin(); item != answer.end();) {
+            if (item.key().find("seconds") != std::string::npos || item.key() == "explanation") {
+                item = answer.erase(item);
+            } else {
+                *item = withoutTimings(*item);
+                ++item;
+            }
+        }
+    } else if (answer.is_array()) {
+        for (json& element : answer)
+            element = withoutTimings(element);
+    }
+    return answer;
+}
+
+TEST_F(ClusterTest, CalibrateOnThreeRanksGivesTheAnswerOfOneProcess) {
+    const auto request = directory_.path() / "calibration.json";
+    std::ofstream(request) << calibrationRequest().dump();
+    const auto calibrate = [&](const std::string& name, int ranks) {
+        std::vector<std::string> command;
+        if (ranks > 0) {
+            command = {GRAINCAL_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np",
+                       std::to_string(ranks)};
+        }
+        const auto database = directory_.path() / (name + ".sqlite");
+        const auto answer = directory_.path() / (name + ".json");
+        for (const std::string& argument :
+             {std::string(GRAINCAL_SERVER_TEST_MAIN), std::string("calibrate"), request.string(),
+              std::string("--db"), database.string(), std::string("--workers"), std::string("1"),
+              std::string("--out"), answer.string()})
+            command.push_back(argument);
+        const auto output = directory_.path() / (name + ".log");
+        Job job(command, {{"GRAINCAL_TEST_RUN_MS", "0"}}, output);
+        EXPECT_EQ(job.wait(seconds(120)), 0) << fileText(output);
+        return json::parse(fileText(answer), nullptr, false);
+    };
+    const json alone = calibrate("alone", 0);
+    const json ranks = calibrate("ranks", 3);
+    ASSERT_TRUE(alone.is_object()) << alone;
+    EXPECT_EQ(alone.value("status", ""), "converged");
+    EXPECT_EQ(ranks.value("runs_used", 0), alone.value("runs_used", -1));
+    EXPECT_EQ(withoutTimings(ranks), withoutTimings(alone));
+}
+
 TEST_F(ClusterTest, ServeUnderMpirunAnswersTheApiAndRunsOnTheRanks) {
     const auto database = directory_.path() / "serve.sqlite";
     const RunHold hold(directory_.path());
@@ -362,6 +412,50 @@ TEST_F(ClusterTest, ServeUnderMpirunAnswersTheApiAndRunsOnTheRanks) {
     EXPECT_NE(job.wait(seconds(20)), -1) << fileText(output);
     EXPECT_EQ(queryRows(database, "SELECT COUNT(*) FROM runs WHERE status = 'ok'"),
               std::vector<std::string>{"4"});
+}
+
+// Three runs that never end, one on each rank: the wall-time limit stops each where it runs (on
+// another rank through a cancel message) and each fails with reason_code timeout, once.
+TEST_F(ClusterTest, RunsThatNeverEndFailAtTheirWallTimeLimitOnEveryRank) {
+    const auto database = directory_.path() / "timeout.sqlite";
+    const RunHold neverReleased(directory_.path());
+    const auto output = directory_.path() / "timeout.log";
+    Job job({GRAINCAL_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
+             GRAINCAL_SERVER_TEST_MAIN, "serve", "--port", "0", "--db", database.string(),
+             "--workers", "1", "--run-timeout", "1"},
+            {{"GRAINCAL_TEST_RUN_LOG", log_.string()}}, output);
+    int port = 0;
+    const auto deadline = std::chrono::steady_clock::now() + seconds(30);
+    constexpr std::string_view prefix = "graincal serving on http://127.0.0.1:";
+    while (port == 0 && std::chrono::steady_clock::now() < deadline) {
+        const std::string text = fileText(output);
+        if (const auto at = text.find(prefix); at != std::string::npos)
+            port = std::atoi(text.c_str() + at + prefix.size());
+        std::this_thread::sleep_for(milliseconds(10));
+    }
+    ASSERT_NE(port, 0) << fileText(output);
+    std::vector<std::int64_t> ids;
+    for (const char* label : {"a", "b", "c"}) {
+        const Reply reply = postJson(port, "/api/runs",
+                                     json{{"test", "triaxial"},
+                                          {"steps", 2},
+                                          {"label", label},
+                                          {"hold_until_file", neverReleased.path()}}
+                                         .dump());
+        ASSERT_EQ(reply.status, 202) << reply.body;
+        ids.push_back(reply.json()["id"].get<std::int64_t>());
+    }
+    for (std::int64_t id : ids) {
+        const json run = waitForRunStatus(port, id, {"failed"}, seconds(15));
+        EXPECT_EQ(run["result"]["reason_code"], "timeout") << run;
+        EXPECT_EQ(run["attempts"], 1);
+    }
+    const auto runs = readRunLog(log_);
+    EXPECT_EQ(runs.size(), 3u) << "each run started once, none again";
+    EXPECT_EQ(processes(runs).size(), 3u) << "one on each rank";
+
+    job.signal(SIGTERM);
+    EXPECT_NE(job.wait(seconds(20)), -1) << fileText(output);
 }
 
 }  // namespace
