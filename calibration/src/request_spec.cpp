@@ -1,6 +1,7 @@
 #include "graincal/calibration/request_spec.hpp"
 
 #include "graincal/contract/calibration_request_table.hpp"
+#include "graincal/contract/lab_spec_table.hpp"
 #include "graincal/lab/runner.hpp"
 
 #include <algorithm>
@@ -112,7 +113,8 @@ CalibrationPlan readCalibrationSpec(const json& spec) {
     const auto& table = detail::calibrationRequestTable();
     if (!spec.is_object()) throw SpecError("/", "a calibration request must be a JSON object");
     CalibrationPlan plan;
-    plan.canonical = detail::canonicalise(table, spec, calibrationVariant(table, spec));
+    plan.canonical =
+        detail::canonicalise(table, detail::withOneDensity(spec), calibrationVariant(table, spec));
     plan.request = bindRequest(plan.canonical);
     checkTargets(plan.request.targets);
 

@@ -3,6 +3,7 @@
 #include "graincal/calibration/design.hpp"
 #include "graincal/calibration/report_measurements.hpp"
 #include "graincal/contract/field_table.hpp"
+#include "graincal/contract/lab_spec_table.hpp"
 #include "graincal/contract/sweep_request_table.hpp"
 #include "graincal/lab/runner.hpp"
 
@@ -80,7 +81,8 @@ std::vector<optimizer::ParticleParameters> designPoints(const json& design) {
 SweepPlan readSweepSpec(const json& spec) {
     const auto& requestTable = detail::sweepRequestTable();
     const json request =
-        detail::canonicalise(requestTable, spec, chosenVariant(requestTable, spec, "test"));
+        detail::canonicalise(requestTable, detail::withOneDensity(spec),
+                             chosenVariant(requestTable, spec, "test"));
     json lab = request;
     lab.erase("design");
     // The lab spec's own cross-field checks, and its canonical form as every run's is.

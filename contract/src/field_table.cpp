@@ -111,7 +111,9 @@ void readField(const SpecTable& table, Fields& fields, const FieldRow& row,
             return;
         }
         case FieldType::number:
-            if (row.nullable || !fallback || fallback->is_null())
+            if (row.nullable && fallback && !fallback->is_null())
+                fields.nullableNumber(key, fallback->get<double>(), range, row.unit);
+            else if (row.nullable || !fallback || fallback->is_null())
                 fields.optionalNumber(key, range, row.unit);
             else
                 fields.number(key, fallback->get<double>(), range, row.unit);

@@ -71,6 +71,16 @@ double Fields::number(const std::string& key, double fallback, const Range& rang
     return v;
 }
 
+std::optional<double> Fields::nullableNumber(const std::string& key, double fallback,
+                                             const Range& range, const std::string& unit) {
+    if (object_ && object_->contains(key) && (*object_)[key].is_null()) {
+        read_.insert(key);
+        canonical_[key] = nullptr;
+        return std::nullopt;
+    }
+    return number(key, fallback, range, unit);
+}
+
 std::optional<double> Fields::optionalNumber(const std::string& key, const Range& range,
                                              const std::string& unit) {
     const auto* v = find(key);

@@ -48,6 +48,8 @@ SpecTable makeLabSpecTable() {
         "one passing value per diameter",
         "sample: at least 4 of the largest grains across its width, height (and depth)",
         "record_every_strain at most axial_strain_max",
+        "sample: porosity or relative_density, not both (porosity given: relative_density is "
+        "null)",
         "unload_reload: to_kPa below from_kPa, from_kPa one of stages_kPa",
     };
     t.variants = {{"packing", "plane_strain"},   {"packing", "3d"},
@@ -133,11 +135,21 @@ SpecTable makeLabSpecTable() {
          .where = {{}, {"3d"}},
          .doc = "sample depth",
          .elsewhere = "is for 3D samples; plane strain has thickness_mm"},
+        {.pointer = "/sample/relative_density",
+         .fallback = 0.9,
+         .range = closed(0, 1),
+         .nullable = true,
+         .doc = "relative density D_r (ASTM D4253/D4254, on void ratios) between the loosest (0) "
+                "and densest (1) states this grading packs to in this sample, measured on each "
+                "seed; null when porosity is given"},
         {.pointer = "/sample/porosity",
-         .fallback = byMode<json>(0.16, 0.40),
+         .fallback = nullptr,
          .range = byMode(closed(0.12, 0.30), closed(0.33, 0.48)),
-         .doc = "target porosity (plane strain: by area, random disk packings hold 0.12-0.30; 3D: "
-                "by volume, random sphere packings 0.33-0.48)"},
+         .nullable = true,
+         .doc = "target porosity instead of relative_density (plane strain: by area, random disk "
+                "packings hold 0.12-0.30; 3D: by volume, random sphere packings 0.33-0.48; what "
+                "packs depends on the grading, the sample size and the seed); null: set by "
+                "relative_density"},
         {.pointer = "/sample/grading", .type = object, .doc = "the grain size distribution"},
         {.pointer = "/sample/grading/diameters_mm",
          .type = numberList,
@@ -336,6 +348,24 @@ SpecTable makeLabSpecTable() {
 }
 
 }  // namespace
+
+json withOneDensity(json spec) {
+    if (!spec.is_object() || !spec.contains("sample") || !spec["sample"].is_object()) return spec;
+    json& sample = spec["sample"];
+    const bool porosity = sample.contains("porosity") && sample["porosity"].is_number();
+    const bool dr = sample.contains("relative_density");
+    if (porosity && dr && sample["relative_density"].is_number())
+        throw SpecError("/sample/relative_density",
+                        "and porosity are both given: ask for the density one way (a porosity "
+                        "means something else at every sample size and grading; relative_density "
+                        "does not)");
+    if (porosity && !dr) sample["relative_density"] = nullptr;
+    if (!porosity && dr && sample["relative_density"].is_null())
+        throw SpecError("/sample/relative_density",
+                        "is null and no porosity is given: give relative_density in [0, 1] or a "
+                        "porosity");
+    return spec;
+}
 
 const SpecTable& labSpecTable() {
     static const SpecTable table = makeLabSpecTable();

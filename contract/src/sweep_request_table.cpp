@@ -98,7 +98,6 @@ SpecTable makeSweepRequestTable() {
         if (row.pointer == "/axial_strain_max") row.example = 0.1;
         if (row.pointer == "/sample/width_mm") row.example = biaxialExample(20.0);
         if (row.pointer == "/sample/height_mm") row.example = biaxialExample(40.0);
-        if (row.pointer == "/sample/porosity") row.example = biaxialExample(0.18);
         t.rows.push_back(std::move(row));
     }
     t.rows.push_back(labPart("/walls", "the walls, as a lab spec's"));

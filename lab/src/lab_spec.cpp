@@ -76,7 +76,10 @@ void readPacking(const CanonicalSpec& c, bool threeD, LabPlan& plan) {
     p.width = c.number("/sample/width_mm") * mm;
     p.height = c.number("/sample/height_mm") * mm;
     if (threeD) p.depth = c.number("/sample/depth_mm") * mm;
-    p.porosity = c.number("/sample/porosity");
+    if (const auto dr = c.optionalNumber("/sample/relative_density"))
+        p.relativeDensity = *dr;
+    else
+        p.porosity = c.number("/sample/porosity");
     p.grading = readGrading(c);
     p.seed = c.at("/sample/seed").get<std::uint64_t>();
     const json& file = c.at("/sample/packing_file");
@@ -173,8 +176,9 @@ Variant labSpecVariant(const json& spec) {
     return variant;
 }
 
-LabPlan readLabSpec(const json& spec) {
-    const Variant variant = labSpecVariant(spec);
+LabPlan readLabSpec(const json& given) {
+    const Variant variant = labSpecVariant(given);
+    const json spec = withOneDensity(given);
     LabPlan plan;
     plan.test = variant.test;
     plan.mode = variant.mode == "3d" ? lab::Mode::ThreeD : lab::Mode::PlaneStrain;
@@ -210,7 +214,8 @@ LabPlan readLabSpec(const json& spec) {
                        {"engine_version", engineVersion()}};
     plan.relationKey = plan.packingKey;
     for (const char* varies :
-         {"seed", "porosity", "porosity_tolerance", "generation_friction_deg", "packing_file"})
+         {"seed", "porosity", "relative_density", "porosity_tolerance", "generation_friction_deg",
+          "packing_file"})
         plan.relationKey["sample"].erase(varies);
     return plan;
 }

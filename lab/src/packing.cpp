@@ -21,6 +21,10 @@ constexpr double growthShare = 0.15;  ///< of the packing's progress
 constexpr double startPorosity2D = 0.30, startPorosity3D = 0.50;
 // Rougher than this, grains jam no looser (measured on the study grading; see the README).
 constexpr double loosestFrictionDeg = 60.0;
+// The study grading's densest and loosest porosities at the page's sample sizes (a typical range:
+// only the number of grains a relative-density packing draws depends on it).
+constexpr double densestTypical2D = 0.165, loosestTypical2D = 0.205;
+constexpr double densestTypical3D = 0.365, loosestTypical3D = 0.44;
 // Porosity per radian of generation friction where nothing is known yet: the first step only.
 constexpr double defaultSlope = 0.1;
 constexpr int maxTrials = 12;
@@ -110,7 +114,7 @@ struct Gas {
 };
 
 template <int D>
-Gas<D> growGas(const PackingSpec& spec, const RunControl& control) {
+Gas<D> growGas(const PackingSpec& spec, double fillPorosity, const RunControl& control) {
     Gas<D> gas;
     auto& size = gas.size;
     size[0] = spec.width;
@@ -128,7 +132,7 @@ Gas<D> growGas(const PackingSpec& spec, const RunControl& control) {
     GradingSampler sampler(spec.grading, spec.seed);
     auto& radii = gas.radii;
     double solid = 0.0;
-    const double wanted = (1.0 - spec.porosity) * boxMeasure;
+    const double wanted = (1.0 - fillPorosity) * boxMeasure;
     while (solid < wanted) {
         const double r = 0.5 * sampler.next();
         radii.push_back(r);
@@ -147,7 +151,7 @@ Gas<D> growGas(const PackingSpec& spec, const RunControl& control) {
     // The gas is the same box stretched alike on every axis: isotropic compression brings a packing
     // at the target back to the proportions asked.
     const double start = D == 2 ? startPorosity2D : startPorosity3D;
-    const double stretch = std::pow((1.0 - spec.porosity) / (1.0 - start), 1.0 / D);
+    const double stretch = std::pow((1.0 - fillPorosity) / (1.0 - start), 1.0 / D);
     for (auto& s : size)
         s *= stretch;
 
@@ -415,33 +419,73 @@ std::optional<double> nextFriction(double target, const std::vector<GenerationTr
 
 template <int D>
 Packing generate(const PackingSpec& spec, const RunControl& control) {
-    const Gas<D> gas = growGas<D>(spec, control);
-    const double target = spec.porosity, tolerance = spec.porosityTolerance;
+    const Mode mode = D == 2 ? Mode::PlaneStrain : Mode::ThreeD;
+    const double top = radians(loosestFrictionDeg);
+    const Gas<D> gas = growGas<D>(
+        spec, spec.relativeDensity ? nominalPorosity(mode, *spec.relativeDensity) : spec.porosity,
+        control);
+    std::vector<GenerationTrial> trials;
+    double target = spec.porosity;
+    std::vector<Packing> ends;  // of a relative-density target: its first two trials
+    if (spec.relativeDensity) {
+        // The ends first: they define the target. Each is a trial of the search as well.
+        for (const double end : {0.0, top}) {
+            const double from = ends.empty() ? 0.0 : 0.2;
+            ends.push_back(compress<D>(gas, spec, end, control,
+                                       end == 0.0 ? "packing: the densest state (no friction)"
+                                                  : "packing: the loosest state",
+                                       growthShare + (1.0 - growthShare) * from,
+                                       growthShare + (1.0 - growthShare) * (from + 0.2)));
+            trials.push_back({end, ends.back().porosity});
+        }
+        const auto [densest, loosest] = std::minmax(trials[0].porosity, trials[1].porosity);
+        target = porosityAtRelativeDensity(*spec.relativeDensity, densest, loosest);
+    }
+    const double tolerance = spec.porosityTolerance;
+    auto withRange = [&](Packing packing) {
+        packing.trials = trials;
+        setRangeFromTrials(packing);
+        if (spec.relativeDensity) packing.targetRelativeDensity = *spec.relativeDensity;
+        packing.targetPorosity = target;
+        return packing;
+    };
     auto within = [&](const Packing& p) { return std::abs(p.porosity - target) <= tolerance; };
     const std::string aim =
-        "the target " + formatNumber(target, 4) + " +- " + formatNumber(tolerance, 4);
+        "the target " + formatNumber(target, 4) + " +- " + formatNumber(tolerance, 4) +
+        (spec.relativeDensity
+             ? " (relative density " + formatNumber(*spec.relativeDensity, 3) + " of this seed's " +
+                   formatNumber(trials[0].porosity, 4) + "-" + formatNumber(trials[1].porosity, 4) +
+                   ")"
+             : std::string());
 
     if (spec.generationFriction) {
         Packing packing = compress<D>(gas, spec, *spec.generationFriction, control,
                                       "packing: compressing", growthShare, 1.0);
-        packing.trials.push_back({*spec.generationFriction, packing.porosity});
+        trials.push_back({*spec.generationFriction, packing.porosity});
+        packing.trials = trials;
         if (!within(packing)) {
             throw LabError("the packing reached porosity " + formatNumber(packing.porosity, 4) +
                            " with the generation friction fixed at " +
                            formatNumber(degrees(*spec.generationFriction), 1) + " deg, outside " +
                            aim + "; leave generation_friction_deg out (null) to have it searched");
         }
-        return packing;
+        return withRange(std::move(packing));
     }
 
     const Relation relation(spec.learned);
-    std::vector<GenerationTrial> trials;
     auto measured = [&](double friction) -> std::optional<double> {
         for (const auto& t : trials)
             if (std::abs(t.friction - friction) < 1e-9) return t.porosity;
         return std::nullopt;
     };
     for (int k = 0; k < maxTrials; ++k) {
+        // A relative-density target may already lie at one of its ends.
+        if (k == 0)
+            for (auto& end : ends)
+                if (within(end)) {
+                    end.frictionSearched = true;
+                    return withRange(std::move(end));
+                }
         const auto friction = nextFriction(target, trials, relation);
         if (!friction) break;
         const double from = growthShare + (1.0 - growthShare) * std::min(1.0, k / 6.0);
@@ -454,13 +498,11 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
         trials.push_back({*friction, packing.porosity});
         if (within(packing)) {
             packing.frictionSearched = true;
-            packing.trials = trials;
-            return packing;
+            return withRange(std::move(packing));
         }
     }
 
     // The ends of the range on this seed, measured if the search had no need of them yet.
-    const double top = radians(loosestFrictionDeg);
     for (const double end : {0.0, top})
         if (!measured(end))
             trials.push_back({end, compress<D>(gas, spec, end, control,
@@ -492,6 +534,38 @@ double loosestFriction() {
     return radians(loosestFrictionDeg);
 }
 
+void setRangeFromTrials(Packing& packing) {
+    const GenerationTrial* dense = nullptr;
+    const GenerationTrial* loose = nullptr;
+    for (const auto& t : packing.trials) {
+        // Trials read back from text went through degrees: compare loosely.
+        if (std::abs(t.friction) < 1e-9) dense = &t;
+        if (std::abs(t.friction - loosestFriction()) < 1e-9) loose = &t;
+    }
+    if (!dense || !loose) return;
+    packing.densestPorosity = std::min(dense->porosity, loose->porosity);
+    packing.loosestPorosity = std::max(dense->porosity, loose->porosity);
+}
+
+double relativeDensityOf(double n, double densest, double loosest) {
+    const auto voids = [](double p) { return p / (1.0 - p); };
+    if (!(loosest > densest)) return std::numeric_limits<double>::quiet_NaN();
+    return (voids(loosest) - voids(n)) / (voids(loosest) - voids(densest));
+}
+
+double porosityAtRelativeDensity(double dr, double densest, double loosest) {
+    const auto voids = [](double p) { return p / (1.0 - p); };
+    const double e = voids(loosest) - dr * (voids(loosest) - voids(densest));
+    return e / (1.0 + e);
+}
+
+double nominalPorosity(Mode mode, double relativeDensity) {
+    // The study grading's range at study size, seeds 1-3 (bench --packings prints it per size).
+    const double densest = mode == Mode::PlaneStrain ? densestTypical2D : densestTypical3D;
+    const double loosest = mode == Mode::PlaneStrain ? loosestTypical2D : loosestTypical3D;
+    return porosityAtRelativeDensity(relativeDensity, densest, loosest);
+}
+
 double Packing::meanDiameter() const {
     double sum = 0;
     for (const double r : radii)
@@ -513,7 +587,10 @@ void PackingSpec::validate() const {
         require(depth > 0 && std::isfinite(depth), "sample.depth_mm", "(0, inf) mm", depth * 1e3);
     // Random packings of spheres: plane-strain disk areas jam near 0.16 (polydisperse) and hold
     // up to ~0.30 with friction; 3D sphere volumes near 0.36, up to ~0.46.
-    if (mode == Mode::PlaneStrain)
+    if (relativeDensity)
+        require(*relativeDensity >= 0 && *relativeDensity <= 1, "sample.relative_density",
+                "[0, 1] (0: the loosest state, 1: the densest)", *relativeDensity);
+    else if (mode == Mode::PlaneStrain)
         require(porosity >= 0.12 && porosity <= 0.30, "sample.porosity",
                 "[0.12, 0.30] (random packings of disks in plane strain)", porosity);
     else

@@ -48,6 +48,11 @@ Packing readPackingText(std::istream& in, Mode mode) {
                 generation.frictionSearched = searched != 0;
             }
         }
+        if (line.rfind("# generation relative_density ", 0) == 0) {
+            std::istringstream words(line.substr(30));
+            double dr;
+            if (words >> dr) generation.targetRelativeDensity = dr;
+        }
         if (line.rfind("# generation trials", 0) == 0 && line.find(')') != std::string::npos) {
             std::istringstream words(line.substr(line.find(')') + 1));
             double friction, porosity;
@@ -122,6 +127,8 @@ Packing readPackingText(std::istream& in, Mode mode) {
     packing.generationFriction = generation.generationFriction;
     packing.frictionSearched = generation.frictionSearched;
     packing.trials = std::move(generation.trials);
+    packing.targetRelativeDensity = generation.targetRelativeDensity;
+    setRangeFromTrials(packing);
     double solid = 0, box = 1;
     for (const double r : packing.radii)
         solid += dim == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -146,6 +153,8 @@ void writePackingText(std::ostream& out, const Packing& packing) {
             << packing.porosityTolerance << " friction_deg "
             << packing.generationFriction * 180 / std::numbers::pi << " searched "
             << (packing.frictionSearched ? 1 : 0) << "\n";
+        if (std::isfinite(packing.targetRelativeDensity))
+            out << "# generation relative_density " << packing.targetRelativeDensity << "\n";
         out << "# generation trials (friction_deg porosity)";
         for (const auto& t : packing.trials)
             out << " " << t.friction * 180 / std::numbers::pi << " " << t.porosity;

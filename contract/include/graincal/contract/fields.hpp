@@ -57,6 +57,10 @@ class Fields {
 
     double number(const std::string& key, double fallback, const Range& range,
                   const std::string& unit = "");
+    /// A number whose default is not null but that may be set to null (absent: the default;
+    /// null: null), so that one field can stand aside for another.
+    std::optional<double> nullableNumber(const std::string& key, double fallback,
+                                         const Range& range, const std::string& unit = "");
     std::optional<double> optionalNumber(const std::string& key, const Range& range,
                                          const std::string& unit = "");
     std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t low,

@@ -9,4 +9,10 @@ namespace graincal::service::detail {
 
 const SpecTable& labSpecTable();
 
+/// A spec (a lab spec, or a request that holds one's `sample`) with its density asked one way:
+/// a `sample.porosity` given without `relative_density` sets it to null (the table's default
+/// would otherwise ask for both). Throws SpecError when both are given as numbers, or when both
+/// are null. Everything else is left to the table.
+nlohmann::json withOneDensity(nlohmann::json spec);
+
 }  // namespace graincal::service::detail

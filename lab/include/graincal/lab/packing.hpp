@@ -20,6 +20,16 @@
 // from where earlier packings of the same grading and size say it lies) until the porosity is
 // within the tolerance of the target. A target outside the range this seed packs to is refused
 // with PorosityOutOfRange, which carries the range as measured.
+//
+// Density may instead be asked as a relative density D_r (ASTM D4253/D4254's index on void
+// ratios, e = n / (1 − n)): D_r = (e_max − e) / (e_max − e_min), where e_min is the densest state
+// this seed's grains pack to (no generation friction) and e_max the loosest (`loosestFriction`).
+// Both ends are measured first on the same gas, so a D_r in [0, 1] is inside the range on every
+// seed and at every sample size by construction; the porosity it means is then searched as
+// above. Since the range is only known once the grains are drawn, the number of grains comes
+// from a nominal porosity (`nominalPorosity`, a fixed function of D_r and the mode, never of
+// what the store holds, so that a spec always makes the same packing); the box the packing ends
+// in differs from the one asked by the difference, a percent or two, and is reported.
 // Axes: plane strain x (width), y (height); 3D x (width), y (depth), z (height).
 
 #include "graincal/engine/material.hpp"
@@ -69,6 +79,12 @@ class PorosityOutOfRange : public LabError {
     std::vector<GenerationTrial> trials;  ///< every trial the refusal rests on
 };
 
+/// ASTM's relative density of porosity `n` between the densest and loosest porosities
+/// (computed on void ratios); 1 at the densest, 0 at the loosest.
+double relativeDensityOf(double n, double densest, double loosest);
+/// The porosity at relative density `dr` between the densest and loosest porosities.
+double porosityAtRelativeDensity(double dr, double densest, double loosest);
+
 struct Box {
     std::array<double, 3> lower{0, 0, 0};
     std::array<double, 3> upper{0, 0, 0};
@@ -88,6 +104,15 @@ struct Packing {
     double porosityTolerance = std::numeric_limits<double>::quiet_NaN();
     double generationFriction = std::numeric_limits<double>::quiet_NaN();  ///< rad
     bool frictionSearched = false;        ///< false: the spec fixed the generation friction
+    /// This seed's densest and loosest porosities (no generation friction, `loosestFriction`),
+    /// when the packing measured them (always for a relative-density target); NaN otherwise.
+    double densestPorosity = std::numeric_limits<double>::quiet_NaN();
+    double loosestPorosity = std::numeric_limits<double>::quiet_NaN();
+    double targetRelativeDensity = std::numeric_limits<double>::quiet_NaN();  ///< when asked
+    /// Where `porosity` lies between them; NaN when the range was not measured.
+    double relativeDensity() const {
+        return relativeDensityOf(porosity, densestPorosity, loosestPorosity);
+    }
     std::vector<GenerationTrial> trials;  ///< this seed's, in the order made; the last is this one
     std::size_t size() const { return radii.size(); }
     double meanDiameter() const;
@@ -99,7 +124,10 @@ struct PackingSpec {
     double width = 0.05;   ///< m, x
     double height = 0.10;  ///< m, the axial direction (y in plane strain, z in 3D)
     double depth = 0.0;    ///< m, y in 3D
-    double porosity = 0.16;
+    double porosity = 0.16;  ///< the target when relativeDensity is empty
+    /// ASTM D_r in [0, 1] instead of a porosity: the target is where D_r lies in this seed's
+    /// measured range; `porosity` is then ignored.
+    std::optional<double> relativeDensity;
     Grading grading = Grading::study();
     std::uint64_t seed = 1;
     Material material;  ///< density, stiffness, restitution of the grains
@@ -120,7 +148,16 @@ struct PackingSpec {
 /// The generation friction of the loosest state the search tries: rougher grains jam no looser.
 double loosestFriction();
 
+/// The porosity whose grains a relative-density packing draws: D_r placed in a typical range
+/// of the mode (measured on the study grading), so that the box it ends in is near the one asked.
+double nominalPorosity(Mode mode, double relativeDensity);
+
 Packing generatePacking(const PackingSpec& spec, const RunControl& control = {});
+
+/// Sets the densest and loosest porosities from the packing's trials when they hold both ends
+/// (no generation friction and `loosestFriction`), so that a packing read back from the store
+/// reports the range it was made in.
+void setRangeFromTrials(Packing& packing);
 
 /// Reads "x y z r" rows; in plane strain the coordinate that is constant (to 1e-9 of the spread)
 /// is the out-of-plane axis and the other two become (x, y) in order. The walls go at the
