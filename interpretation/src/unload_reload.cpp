@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "graincal/interpretation/argument_checks.hpp"
+#include "graincal/interpretation/linear_regression.hpp"
 #include "graincal/interpretation/volumetric_fit.hpp"
 
 namespace graincal::optimizer {
@@ -18,23 +19,42 @@ UnloadReloadElasticity unloadReloadElasticity(std::span<const double> axialStrai
     if (bottom == 0 || bottom + 1 >= n)
         throw std::invalid_argument("bottom = " + std::to_string(bottom) +
                                     " must lie strictly between the loop's first and last point");
-    auto top = [&](std::span<const double> v) { return 0.5 * (v[0] + v[n - 1]); };
-    const double de1 = top(axialStrain) - axialStrain[bottom];
-    const double dev = top(volumetricStrain) - volumetricStrain[bottom];
-    const double dq = top(deviatorPa) - deviatorPa[bottom];
     UnloadReloadElasticity out;
-    if (!(de1 > 0) || !(dq > 0)) {
-        out.message = "the loop's top is not above its bottom in axial strain and q";
+    auto top = [&](std::span<const double> v) { return 0.5 * (v[0] + v[n - 1]); };
+    const double chordStrain = top(axialStrain) - axialStrain[bottom];
+    if (chordStrain > 0) {
+        out.chordSlopePa = (top(deviatorPa) - deviatorPa[bottom]) / chordStrain;
+        out.chordVolumetricSlope = (top(volumetricStrain) - volumetricStrain[bottom]) / chordStrain;
+    }
+    // The unloading's first half: A and the points after it down to q_A − (q_A − q_B) / 2.
+    const double half = deviatorPa[0] - 0.5 * (deviatorPa[0] - deviatorPa[bottom]);
+    std::size_t last = 0;
+    while (last + 1 <= bottom && deviatorPa[last + 1] >= half)
+        ++last;
+    last = std::max<std::size_t>(last, 1);  // bottom >= 1: at least A and the point after it
+    const std::span<const double> e1 = axialStrain.subspan(0, last + 1);
+    const std::span<const double> ev = volumetricStrain.subspan(0, last + 1);
+    const std::span<const double> q = deviatorPa.subspan(0, last + 1);
+    out.points = e1.size();
+    if (!(e1.front() > e1.back()) || !(q.front() > q.back())) {
+        out.message = "the loop's unloading does not fall in both axial strain and q";
         return out;
     }
-    out.loadingSlopePa = dq / de1;
-    out.volumetricSlope = dev / de1;
+    const LinearFit stiffness = fitLine(e1, q);
+    const LinearFit volume = fitLine(e1, ev);
+    out.loadingSlopePa = stiffness.slope;
+    out.volumetricSlope = volume.slope;
+    if (!(out.loadingSlopePa > 0)) {
+        out.message = "the loop's unloading gives a non-positive slope dq/de1";
+        return out;
+    }
     const double nu = planeStrain ? poissonRatioFromPlaneStrainSlope(out.volumetricSlope)
                                   : poissonRatioFromTriaxialSlope(out.volumetricSlope);
     out.poissonRatio = nu;
     if (!(nu > -1.0 && nu < 0.5)) {
-        out.message = "the loop's volumetric slope " + detail::formatNumber(out.volumetricSlope) +
-                      " gives nu = " + detail::formatNumber(nu) + ", outside (-1, 0.5)";
+        out.message = "the unloading's volumetric slope " +
+                      detail::formatNumber(out.volumetricSlope) + " gives nu = " +
+                      detail::formatNumber(nu) + ", outside (-1, 0.5)";
         return out;
     }
     out.youngModulusPa = planeStrain ? out.loadingSlopePa * (1.0 - nu * nu) : out.loadingSlopePa;

@@ -86,7 +86,10 @@ json unloadReloadReport(const lab::UnloadReloadLoop& loop, bool planeStrain) {
         {"curve",
          {{"axial_strain", e1}, {"lateral_strain", e3}, {"volumetric_strain", ev}, {"q_kPa", q}}},
         {"bottom_index", loop.bottom}};
-    if (!loop.done) return out;
+    if (!loop.done) {
+        out["reason_code"] = "loop_not_completed";
+        return out;
+    }
     std::vector<double> qPa(q.size());
     for (std::size_t k = 0; k < q.size(); ++k)
         qPa[k] = q[k] * kPa;
@@ -95,9 +98,15 @@ json unloadReloadReport(const lab::UnloadReloadLoop& loop, bool planeStrain) {
     out["bottom_q_kPa"] = q[loop.bottom];
     out["loading_slope_MPa"] = finite(e.loadingSlopePa / MPa);
     out["volumetric_slope"] = finite(e.volumetricSlope);
+    out["elastic_points"] = e.points;
+    out["chord_slope_MPa"] = finite(e.chordSlopePa / MPa);
+    out["chord_volumetric_slope"] = finite(e.chordVolumetricSlope);
     out["E_ur_MPa"] = e.ok ? finite(e.youngModulusPa / MPa) : json(nullptr);
     out["poisson_ratio"] = e.ok ? finite(e.poissonRatio) : json(nullptr);
-    if (!e.ok) out["message"] = e.message;
+    if (!e.ok) {
+        out["message"] = e.message;
+        out["reason_code"] = "loop_not_elastic";
+    }
     return out;
 }
 

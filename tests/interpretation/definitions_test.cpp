@@ -52,25 +52,73 @@ TEST(MeasuredPeak, IsTheLargestRunningMeanOfSigma1OverSigma3) {
     EXPECT_THROW(measuredPeakFriction(e, s1, std::vector<double>{1.0}, 0.0), std::invalid_argument);
 }
 
-TEST(UnloadReload, TheLoopsChordGivesPlaneStrainAndTriaxialElasticity) {
-    // A (0.01, 0.004, 120 kPa) down to B (0.0095, 0.0037, 60 kPa) and back to C (0.0101,
-    // 0.00405, 120 kPa), points between them ignored. Top = mean of A and C: Δε1 = 0.00055,
-    // Δε_v = 0.000325, Δq = 60 kPa: M = 109.0909 MPa, s = 0.590909.
-    const std::vector<double> e{0.01, 0.0098, 0.0095, 0.0099, 0.0101};
-    const std::vector<double> v{0.004, 0.0039, 0.0037, 0.0039, 0.00405};
-    const std::vector<double> q{120e3, 100e3, 60e3, 100e3, 120e3};
-    const auto plane = unloadReloadElasticity(e, v, q, 2, true);
+/// A loop of a dense sample: elastic unloading from A (120 kPa) to B (60 kPa) with E and ν, then
+/// reloading that is elastic up to 100 kPa and plastic above it, the plastic part dilating
+/// (dε_v^p = −1.5 dε1^p) as a dense sand near its yield surface does.
+struct DenseLoop {
+    std::vector<double> e, v, q;
+    std::size_t bottom = 0;
+    DenseLoop(double young, double nu, bool planeStrain) {
+        const double m = planeStrain ? young / (1 - nu * nu) : young;
+        const double s = planeStrain ? (1 - 2 * nu) / (1 - nu) : 1 - 2 * nu;
+        double e1 = 0.01, ev = 0.004;
+        for (double stress = 120e3; stress >= 60e3 - 1; stress -= 5e3) {
+            if (stress < 120e3) {
+                e1 -= 5e3 / m;
+                ev -= s * 5e3 / m;
+            }
+            e.push_back(e1), v.push_back(ev), q.push_back(stress);
+        }
+        bottom = q.size() - 1;
+        for (double stress = 65e3; stress <= 120e3 + 1; stress += 5e3) {
+            e1 += 5e3 / m;
+            ev += s * 5e3 / m;
+            if (stress > 100e3) {
+                const double plastic = 4e-4;  // per 5 kPa: the sample flows again
+                e1 += plastic;
+                ev -= 1.5 * plastic;
+            }
+            e.push_back(e1), v.push_back(ev), q.push_back(stress);
+        }
+    }
+};
+
+TEST(UnloadReload, TheUnloadingsFirstHalfGivesTheElasticityWhereTheChordReadsDilation) {
+    for (const bool planeStrain : {true, false}) {
+        const DenseLoop loop(100e6, 0.25, planeStrain);
+        const auto r = unloadReloadElasticity(loop.e, loop.v, loop.q, loop.bottom, planeStrain);
+        ASSERT_TRUE(r.ok) << r.message;
+        EXPECT_NEAR(r.poissonRatio, 0.25, 1e-9);
+        EXPECT_NEAR(r.youngModulusPa, 100e6, 1e-3);
+        // A, and q down to 90 kPa: the first half of the 60 kPa the loop unloads.
+        EXPECT_EQ(r.points, 7u);
+        // The chord from B to the mean of A and C takes in half the reload's dilation: its
+        // volumetric slope is no elastic solid's (ν ≥ 0.5).
+        const double s = r.chordVolumetricSlope;
+        const double chordNu = planeStrain ? (1 - s) / (2 - s) : (1 - s) / 2;
+        EXPECT_GT(chordNu, 0.5) << "s = " << s;
+    }
+}
+
+TEST(UnloadReload, AnUnloadingWithTwoPointsIsReadAsItsChord) {
+    // A (0.01, 0.004, 120 kPa), then (0.0095, 0.0037, 60 kPa) = B, then C: the first half holds
+    // A alone, so A and the next point give M = 60 kPa / 0.0005 = 120 MPa, s = 0.6.
+    const std::vector<double> e{0.01, 0.0095, 0.0101};
+    const std::vector<double> v{0.004, 0.0037, 0.00405};
+    const std::vector<double> q{120e3, 60e3, 120e3};
+    const auto plane = unloadReloadElasticity(e, v, q, 1, true);
     ASSERT_TRUE(plane.ok) << plane.message;
-    EXPECT_NEAR(plane.loadingSlopePa, 60e3 / 0.00055, 1e-3);
-    EXPECT_NEAR(plane.volumetricSlope, 0.000325 / 0.00055, 1e-12);
-    // Plane strain: ν = (1 − s)/(2 − s) = 0.290323, E = M (1 − ν²) = 99.8959 MPa.
-    EXPECT_NEAR(plane.poissonRatio, 0.290323, 1e-6);
-    EXPECT_NEAR(plane.youngModulusPa, 99.89594e6, 10.0);
-    // Triaxial: ν = (1 − s)/2 = 0.204545, E = M.
-    const auto triaxial = unloadReloadElasticity(e, v, q, 2, false);
+    EXPECT_EQ(plane.points, 2u);
+    EXPECT_NEAR(plane.loadingSlopePa, 120e6, 1e-3);
+    EXPECT_NEAR(plane.volumetricSlope, 0.6, 1e-12);
+    // Plane strain: ν = (1 − s)/(2 − s) = 0.285714, E = M (1 − ν²) = 110.2041 MPa.
+    EXPECT_NEAR(plane.poissonRatio, 0.4 / 1.4, 1e-12);
+    EXPECT_NEAR(plane.youngModulusPa, 120e6 * (1 - std::pow(0.4 / 1.4, 2)), 1e-3);
+    // Triaxial: ν = (1 − s)/2 = 0.2, E = M.
+    const auto triaxial = unloadReloadElasticity(e, v, q, 1, false);
     ASSERT_TRUE(triaxial.ok);
-    EXPECT_NEAR(triaxial.poissonRatio, 0.204545, 1e-6);
-    EXPECT_NEAR(triaxial.youngModulusPa, 109.0909e6, 100.0);
+    EXPECT_NEAR(triaxial.poissonRatio, 0.2, 1e-12);
+    EXPECT_NEAR(triaxial.youngModulusPa, 120e6, 1e-3);
 }
 
 TEST(UnloadReload, ALoopThatDoesNotCloseUpwardIsNotOkAndBadIndicesThrow) {

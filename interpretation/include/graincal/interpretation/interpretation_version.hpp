@@ -8,6 +8,6 @@
 
 namespace graincal::optimizer {
 
-inline constexpr const char* kInterpretationVersion = "4";
+inline constexpr const char* kInterpretationVersion = "5";
 
 }  // namespace graincal::optimizer
