@@ -30,7 +30,9 @@ TEST(LabSpec, DefaultsAreTheStudysAndCanonicalFormIsStable) {
     EXPECT_EQ(canonical["material"]["friction_deg"], 30.0);
     EXPECT_EQ(canonical["material"]["E_MPa"], 800.0);
     EXPECT_EQ(canonical["sample"]["width_mm"], 50.0);
-    EXPECT_EQ(canonical["sample"]["porosity"], 0.16);
+    // Density as a relative density (a dense sand, as the study's were), measured on each seed.
+    EXPECT_EQ(canonical["sample"]["relative_density"], 0.9);
+    EXPECT_TRUE(canonical["sample"]["porosity"].is_null());
     EXPECT_EQ(canonical["confining_kPa"], json::array({100.0}));
     EXPECT_EQ(canonical["axial_strain_max"], 0.25);
     EXPECT_EQ(canonical["sample"]["grading"]["diameters_mm"].size(), 7u);
@@ -128,12 +130,12 @@ TEST(LabSpec, NumbersAreStoredAsTheUserWroteThem) {
 
 TEST(LabSpec, TheThreeDimensionalDefaultsAreTheTables) {
     const json triaxial = canonicalLabSpec({{"test", "triaxial"}});
-    EXPECT_EQ(triaxial["sample"]["porosity"], 0.40);
+    EXPECT_EQ(triaxial["sample"]["relative_density"], 0.9);
     EXPECT_EQ(triaxial["sample"]["width_mm"], 15.0);
     EXPECT_EQ(triaxial["sample"]["depth_mm"], 15.0);
     EXPECT_FALSE(triaxial["sample"].contains("thickness_mm"));
     const json oedometer = canonicalLabSpec({{"test", "oedometer"}, {"mode", "3d"}});
-    EXPECT_EQ(oedometer["sample"]["porosity"], 0.40);
+    EXPECT_EQ(oedometer["sample"]["relative_density"], 0.9);
     EXPECT_EQ(oedometer["stages_kPa"].size(), 16u);
     EXPECT_EQ(oedometer["stages_kPa"].back(), 32768.0);
 }
