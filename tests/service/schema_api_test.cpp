@@ -57,10 +57,17 @@ TEST_F(SchemaApi, TheSchemaRouteGivesEveryFieldItsDefaultAndBoundsPerTest) {
     for (const auto& field : lab["fields"])
         if (field["pointer"] == "/sample/porosity") porosity = field;
     ASSERT_TRUE(porosity.is_object());
-    EXPECT_EQ(porosity["variants"]["triaxial"]["default"], 0.40);
+    // Porosity stands aside for the relative density, which has the default; its bounds per mode.
+    EXPECT_TRUE(porosity["variants"]["triaxial"]["default"].is_null());
     EXPECT_EQ(porosity["variants"]["triaxial"]["minimum"], 0.33);
-    EXPECT_EQ(porosity["variants"]["biaxial"]["default"], 0.16);
+    EXPECT_TRUE(porosity["variants"]["biaxial"]["default"].is_null());
     EXPECT_EQ(porosity["variants"]["biaxial"]["maximum"], 0.30);
+    json density;
+    for (const auto& field : lab["fields"])
+        if (field["pointer"] == "/sample/relative_density") density = field;
+    ASSERT_TRUE(density.is_object());
+    EXPECT_EQ(density["variants"]["biaxial"]["default"], 0.9);
+    EXPECT_EQ(density["variants"]["triaxial"]["maximum"], 1.0);
     const json& biaxial = lab["json_schema"]["oneOf"][4];
     EXPECT_EQ(biaxial["properties"]["test"]["const"], "biaxial");
     EXPECT_EQ(biaxial["properties"]["material"]["properties"]["E_MPa"]["exclusiveMinimum"], 0.0);
