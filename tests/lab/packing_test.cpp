@@ -123,6 +123,62 @@ TEST(Packing, AFixedGenerationFrictionIsKeptAndFailsOutsideTheTolerance) {
     }
 }
 
+TEST(RelativeDensity, IsAstmsIndexOnVoidRatios) {
+    // n 0.16 and 0.20: e_min = 0.16/0.84 = 0.190476, e_max = 0.25. At n = 0.18, e = 0.219512 and
+    // D_r = (0.25 − 0.219512) / (0.25 − 0.190476) = 0.512195; linear in porosity it would be 0.5.
+    EXPECT_NEAR(relativeDensityOf(0.18, 0.16, 0.20), (0.25 - 0.18 / 0.82) / (0.25 - 0.16 / 0.84),
+                1e-12);
+    EXPECT_NEAR(relativeDensityOf(0.18, 0.16, 0.20), 0.512195, 1e-6);
+    EXPECT_DOUBLE_EQ(relativeDensityOf(0.16, 0.16, 0.20), 1.0);
+    EXPECT_DOUBLE_EQ(relativeDensityOf(0.20, 0.16, 0.20), 0.0);
+    for (const double dr : {0.0, 0.3, 0.9, 1.0})
+        EXPECT_NEAR(relativeDensityOf(porosityAtRelativeDensity(dr, 0.16, 0.20), 0.16, 0.20), dr,
+                    1e-12);
+    EXPECT_TRUE(std::isnan(relativeDensityOf(0.18, 0.2, 0.2)));
+}
+
+TEST(RelativeDensity, EachSeedPacksWhereItsOwnRangeSays) {
+    // The ends are measured on the seed's own grains, so that D_r 1 is its densest state and
+    // D_r 0 its loosest; between them the porosity falls as D_r rises.
+    for (const std::uint64_t seed : {1u, 2u}) {
+        std::map<double, Packing> made;
+        for (const double dr : seed == 1 ? std::vector<double>{0.0, 0.5, 1.0}
+                                         : std::vector<double>{0.5}) {
+            PackingSpec spec = smallSpec();
+            spec.seed = seed;
+            spec.relativeDensity = dr;
+            spec.porosity = 0.5;  // ignored: the relative density is the target
+            const Packing p = generatePacking(spec);
+            ASSERT_TRUE(std::isfinite(p.densestPorosity) && std::isfinite(p.loosestPorosity));
+            EXPECT_LT(p.densestPorosity + 0.02, p.loosestPorosity) << "a range to place D_r in";
+            const double target = porosityAtRelativeDensity(dr, p.densestPorosity,
+                                                            p.loosestPorosity);
+            EXPECT_NEAR(p.targetPorosity, target, 1e-12);
+            EXPECT_LE(std::abs(p.porosity - target), spec.porosityTolerance);
+            EXPECT_NEAR(porosityFrom(p), p.porosity, 1e-12);
+            EXPECT_EQ(p.targetRelativeDensity, dr);
+            // The first two trials are the ends, at no friction and the loosest friction.
+            ASSERT_GE(p.trials.size(), 2u);
+            EXPECT_EQ(p.trials[0].friction, 0.0);
+            EXPECT_EQ(p.trials[1].friction, loosestFriction());
+            made.emplace(dr, p);
+        }
+        if (seed == 1) {
+            EXPECT_EQ(made.at(1.0).generationFriction, 0.0);
+            EXPECT_EQ(made.at(0.0).generationFriction, loosestFriction());
+            EXPECT_GT(made.at(0.0).porosity, made.at(0.5).porosity);
+            EXPECT_GT(made.at(0.5).porosity, made.at(1.0).porosity);
+        }
+        // A packing read back from its text reports the range it was made in.
+        std::stringstream text;
+        writePackingText(text, made.at(0.5));
+        const Packing back = readPackingText(text, Mode::PlaneStrain);
+        EXPECT_EQ(back.densestPorosity, made.at(0.5).densestPorosity);
+        EXPECT_EQ(back.loosestPorosity, made.at(0.5).loosestPorosity);
+        EXPECT_EQ(back.targetRelativeDensity, 0.5);
+    }
+}
+
 TEST(Grading, DrawnGrainsFollowTheCurveByMass) {
     // Mass fraction of each sieve size (sphere mass ∝ d³) against the steps of the curve, over
     // many draws.
