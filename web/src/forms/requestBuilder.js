@@ -146,8 +146,18 @@ export function valuesFromRequest(fields, request, start) {
     const value = valueAt(request, field.pointer);
     if (value !== undefined || field.kind === "toggle")
       values.fields[field.key] = formText(field, value);
-    else if (field.optional) values.fields[field.key] = "";
+    // Left out: blank where the contract's default is null (or there is none), else the start.
+    else if (field.optional && (field.facts.default ?? null) === null) values.fields[field.key] = "";
   }
+  // The contract's rule for density: a porosity given without a relative density asks for none.
+  const sample = request?.sample;
+  if (
+    sample &&
+    typeof sample.porosity === "number" &&
+    sample.relative_density === undefined &&
+    "/sample/relative_density" in values.fields
+  )
+    values.fields["/sample/relative_density"] = "";
   const diameters = valueAt(request, GRADING_DIAMETER_POINTER);
   const passing = valueAt(request, GRADING_PASSING_POINTER);
   if (values.grading && Array.isArray(diameters) && Array.isArray(passing))

@@ -15,7 +15,9 @@ export function summariseSpec(spec) {
       sample.depth_mm !== undefined && sample.depth_mm !== null ? ` × ${sample.depth_mm}` : "";
     parts.push(`${sample.width_mm} × ${sample.height_mm}${depth} mm`);
   }
-  if (sample.porosity !== undefined) parts.push(`n ${sample.porosity}`);
+  if (sample.porosity !== undefined && sample.porosity !== null) parts.push(`n ${sample.porosity}`);
+  else if (sample.relative_density !== undefined && sample.relative_density !== null)
+    parts.push(`D_r ${sample.relative_density}`);
   if (spec.confining_kPa !== undefined) parts.push(`σ₃ ${list(spec.confining_kPa)} kPa`);
   if (Array.isArray(spec.stages_kPa) && spec.stages_kPa.length > 0) {
     const stages = spec.stages_kPa;

@@ -56,7 +56,13 @@ describe("the contract reader", () => {
       "/test": "triaxial",
     });
     expect(biaxial).toBe(null);
-    expect(triaxial.default).toBe(0.4);
+    // Porosity stands aside for the relative density, which has the default.
+    expect(triaxial.default).toBe(null);
+    expect(triaxial.minimum).toBe(0.33);
+    const density = requestFieldSchema("CalibrationRequest", "/sample/relative_density", {
+      "/test": "triaxial",
+    });
+    expect(density.default).toBe(0.9);
   });
 
   it.each([

@@ -139,10 +139,16 @@ export const CALIBRATION_ENTRIES = [
   { pointer: "/sample/height_mm", group: "sample", label: "Height" },
   { pointer: "/sample/depth_mm", group: "sample", label: "Depth" },
   {
+    pointer: "/sample/relative_density",
+    group: "sample",
+    label: "Relative density D_r",
+    hint: "0 loosest – 1 densest, measured on each packing; blank it to give a porosity",
+  },
+  {
     pointer: "/sample/porosity",
     group: "sample",
     label: "Porosity n",
-    hint: "the study's 0.16 (plane strain)",
+    hint: "instead of D_r: what packs depends on the sample size and seed",
   },
   {
     pointer: "/axial_strain_max",

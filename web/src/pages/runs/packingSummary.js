@@ -11,6 +11,15 @@ export function packingSummary(packing) {
   const facts = [
     ["Particles", Number.isFinite(packing.particles) ? String(packing.particles) : "—"],
     ["Porosity n", formatFixed(packing.porosity, 4)],
+    Number.isFinite(packing.relative_density)
+      ? ["Relative density D_r", formatFixed(packing.relative_density, 2)]
+      : null,
+    Number.isFinite(packing.densest_porosity) && Number.isFinite(packing.loosest_porosity)
+      ? [
+          "This seed's range n",
+          `${formatFixed(packing.densest_porosity, 4)} – ${formatFixed(packing.loosest_porosity, 4)}`,
+        ]
+      : null,
     ["Coordination number Z", formatFixed(packing.coordination_number, 2)],
     box ? ["Box (mm)", box] : null,
     ["Mean diameter (mm)", formatFixed(packing.mean_diameter_mm, 3)],

@@ -119,11 +119,18 @@ export const SPEC_FIELDS = [
     label: "Depth",
   },
   {
+    pointer: "/sample/relative_density",
+    group: "sample",
+    label: "Relative density D_r",
+    unitNote: "–",
+    hint: "0 loosest – 1 densest, measured on this seed; blank it to give a porosity",
+  },
+  {
     pointer: "/sample/porosity",
     group: "sample",
     label: "Porosity n",
     unitNote: "–",
-    hint: "plane strain: by area; 3D: by volume",
+    hint: "instead of D_r; plane strain: by area; 3D: by volume",
   },
   {
     pointer: "/sample/seed",

@@ -41,7 +41,8 @@ export const SWEEP_ENTRIES = [
   { pointer: "/axial_strain_max", label: "Axial strain at the end", unitNote: "fraction" },
   { pointer: "/sample/width_mm", label: "Width" },
   { pointer: "/sample/height_mm", label: "Height" },
-  { pointer: "/sample/porosity", label: "Porosity n" },
+  { pointer: "/sample/relative_density", label: "Relative density D_r" },
+  { pointer: "/sample/porosity", label: "Porosity n (instead of D_r)" },
 ].map((entry) => ({ group: "design", ...entry }));
 
 export const SWEEP_GROUPS = [{ id: "design", title: "Design and test" }];

@@ -38,7 +38,7 @@ describe("the calibration request builder", () => {
       rolling_resistance: [0, 0],
     });
     expect(request.budget).toEqual({ max_runs: 60, max_minutes: 15, replicates: 3 });
-    expect(request.sample).toMatchObject({ width_mm: 50, height_mm: 100, porosity: 0.16 });
+    expect(request.sample).toMatchObject({ width_mm: 50, height_mm: 100, relative_density: 0.9 });
     expect(request.sample.grading.diameters_mm).toEqual([0.6, 0.9, 1.2, 1.5, 1.8, 2.1, 2.4]);
     expect(request.sample).not.toHaveProperty("depth_mm");
     // null: the server's choice (0.10, or 0.25 with a residual target), as the contract says.
@@ -93,7 +93,7 @@ describe("the calibration request builder", () => {
       width_mm: 15,
       height_mm: 80,
       depth_mm: 15,
-      porosity: 0.4,
+      relative_density: 0.9,
     });
   });
 
@@ -131,6 +131,9 @@ describe("the calibration request builder", () => {
     });
     expect(again.budget).toEqual(stored.budget);
     expect(again.sample.grading).toEqual(stored.sample.grading);
+    // A porosity given without a relative density asked for none: the request says so again.
+    expect(again.sample.porosity).toBe(0.18);
+    expect(again.sample.relative_density).toBe(null);
   });
 
   it("says when a friction target needs rolling resistance", () => {

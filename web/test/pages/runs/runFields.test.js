@@ -75,7 +75,8 @@ describe("the form's fields", () => {
       ["hertz_mindlin", "Hertz–Mindlin"],
       ["linear_spring_dashpot", "Linear spring–dashpot"],
     ]);
-    expect(fieldSchema("/sample/porosity", "triaxial", "3d").default).toBe(0.4);
+    expect(fieldSchema("/sample/porosity", "triaxial", "3d").maximum).toBe(0.48);
+    expect(fieldSchema("/sample/relative_density", "triaxial", "3d").default).toBe(0.9);
     const test = fields.find((field) => field.pointer === "/test");
     expect(test.choices.map(([value]) => value)).toEqual(["biaxial", "triaxial", "oedometer"]);
   });

@@ -29,7 +29,8 @@ describe("the spec builder", () => {
       sample: {
         width_mm: 50,
         height_mm: 100,
-        porosity: 0.16,
+        porosity: null,
+        relative_density: 0.9,
         seed: 1,
         // null is the declared default: the grains' friction.
         generation_friction_deg: null,
@@ -65,7 +66,7 @@ describe("the spec builder", () => {
       width_mm: 15,
       height_mm: 30,
       depth_mm: 15,
-      porosity: 0.4,
+      relative_density: 0.9,
     });
   });
 
@@ -146,7 +147,7 @@ describe("the spec builder", () => {
   it("moves the sample to the new mode's defaults unless the user changed it", () => {
     const untouched = withTest(defaultFormValues("biaxial"), "triaxial");
     expect(untouched.fields["/sample/width_mm"]).toBe("15");
-    expect(untouched.fields["/sample/porosity"]).toBe("0.4");
+    expect(untouched.fields["/sample/relative_density"]).toBe("0.9");
     const changed = withTest(
       edited(defaultFormValues("biaxial"), { "/sample/width_mm": "20" }),
       "triaxial",

@@ -153,7 +153,12 @@ describe("the sweep request", () => {
       E_MPa: [800],
       seeds: [1],
     });
-    expect(request.sample).toEqual({ width_mm: 20, height_mm: 40, porosity: 0.18 });
+    expect(request.sample).toEqual({
+      width_mm: 20,
+      height_mm: 40,
+      porosity: null,
+      relative_density: 0.9,
+    });
     expect(request.confining_kPa).toEqual([50, 100, 200]);
   });
 });
