@@ -80,9 +80,8 @@ std::vector<optimizer::ParticleParameters> designPoints(const json& design) {
 
 SweepPlan readSweepSpec(const json& spec) {
     const auto& requestTable = detail::sweepRequestTable();
-    const json request =
-        detail::canonicalise(requestTable, detail::withOneDensity(spec),
-                             chosenVariant(requestTable, spec, "test"));
+    const json request = detail::canonicalise(requestTable, detail::withOneDensity(spec),
+                                              chosenVariant(requestTable, spec, "test"));
     json lab = request;
     lab.erase("design");
     // The lab spec's own cross-field checks, and its canonical form as every run's is.

@@ -53,8 +53,8 @@ UnloadReloadElasticity unloadReloadElasticity(std::span<const double> axialStrai
     out.poissonRatio = nu;
     if (!(nu > -1.0 && nu < 0.5)) {
         out.message = "the unloading's volumetric slope " +
-                      detail::formatNumber(out.volumetricSlope) + " gives nu = " +
-                      detail::formatNumber(nu) + ", outside (-1, 0.5)";
+                      detail::formatNumber(out.volumetricSlope) +
+                      " gives nu = " + detail::formatNumber(nu) + ", outside (-1, 0.5)";
         return out;
     }
     out.youngModulusPa = planeStrain ? out.loadingSlopePa * (1.0 - nu * nu) : out.loadingSlopePa;

@@ -213,9 +213,8 @@ LabPlan readLabSpec(const json& given) {
                        {"walls_stiffness_factor", plan.packing.wallStiffnessFactor},
                        {"engine_version", engineVersion()}};
     plan.relationKey = plan.packingKey;
-    for (const char* varies :
-         {"seed", "porosity", "relative_density", "porosity_tolerance", "generation_friction_deg",
-          "packing_file"})
+    for (const char* varies : {"seed", "porosity", "relative_density", "porosity_tolerance",
+                               "generation_friction_deg", "packing_file"})
         plan.relationKey["sample"].erase(varies);
     return plan;
 }

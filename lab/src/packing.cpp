@@ -452,11 +452,10 @@ Packing generate(const PackingSpec& spec, const RunControl& control) {
     auto within = [&](const Packing& p) { return std::abs(p.porosity - target) <= tolerance; };
     const std::string aim =
         "the target " + formatNumber(target, 4) + " +- " + formatNumber(tolerance, 4) +
-        (spec.relativeDensity
-             ? " (relative density " + formatNumber(*spec.relativeDensity, 3) + " of this seed's " +
-                   formatNumber(trials[0].porosity, 4) + "-" + formatNumber(trials[1].porosity, 4) +
-                   ")"
-             : std::string());
+        (spec.relativeDensity ? " (relative density " + formatNumber(*spec.relativeDensity, 3) +
+                                    " of this seed's " + formatNumber(trials[0].porosity, 4) + "-" +
+                                    formatNumber(trials[1].porosity, 4) + ")"
+                              : std::string());
 
     if (spec.generationFriction) {
         Packing packing = compress<D>(gas, spec, *spec.generationFriction, control,

@@ -142,8 +142,8 @@ TEST(RelativeDensity, EachSeedPacksWhereItsOwnRangeSays) {
     // D_r 0 its loosest; between them the porosity falls as D_r rises.
     for (const std::uint64_t seed : {1u, 2u}) {
         std::map<double, Packing> made;
-        for (const double dr : seed == 1 ? std::vector<double>{0.0, 0.5, 1.0}
-                                         : std::vector<double>{0.5}) {
+        for (const double dr :
+             seed == 1 ? std::vector<double>{0.0, 0.5, 1.0} : std::vector<double>{0.5}) {
             PackingSpec spec = smallSpec();
             spec.seed = seed;
             spec.relativeDensity = dr;
@@ -151,8 +151,8 @@ TEST(RelativeDensity, EachSeedPacksWhereItsOwnRangeSays) {
             const Packing p = generatePacking(spec);
             ASSERT_TRUE(std::isfinite(p.densestPorosity) && std::isfinite(p.loosestPorosity));
             EXPECT_LT(p.densestPorosity + 0.02, p.loosestPorosity) << "a range to place D_r in";
-            const double target = porosityAtRelativeDensity(dr, p.densestPorosity,
-                                                            p.loosestPorosity);
+            const double target =
+                porosityAtRelativeDensity(dr, p.densestPorosity, p.loosestPorosity);
             EXPECT_NEAR(p.targetPorosity, target, 1e-12);
             EXPECT_LE(std::abs(p.porosity - target), spec.porosityTolerance);
             EXPECT_NEAR(porosityFrom(p), p.porosity, 1e-12);

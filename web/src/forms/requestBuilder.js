@@ -147,7 +147,8 @@ export function valuesFromRequest(fields, request, start) {
     if (value !== undefined || field.kind === "toggle")
       values.fields[field.key] = formText(field, value);
     // Left out: blank where the contract's default is null (or there is none), else the start.
-    else if (field.optional && (field.facts.default ?? null) === null) values.fields[field.key] = "";
+    else if (field.optional && (field.facts.default ?? null) === null)
+      values.fields[field.key] = "";
   }
   // The contract's rule for density: a porosity given without a relative density asks for none.
   const sample = request?.sample;

@@ -29,7 +29,7 @@ struct UnloadReloadElasticity {
     double poissonRatio = std::numeric_limits<double>::quiet_NaN();     ///< ν_ur
     double youngModulusPa = std::numeric_limits<double>::quiet_NaN();   ///< E_ur
     std::size_t points = 0;  ///< on the unloading branch's first half, A included
-    double chordSlopePa = std::numeric_limits<double>::quiet_NaN();       ///< B to mean(A, C)
+    double chordSlopePa = std::numeric_limits<double>::quiet_NaN();  ///< B to mean(A, C)
     double chordVolumetricSlope = std::numeric_limits<double>::quiet_NaN();
 };
 

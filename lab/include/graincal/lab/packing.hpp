@@ -103,7 +103,7 @@ struct Packing {
     double targetPorosity = std::numeric_limits<double>::quiet_NaN();
     double porosityTolerance = std::numeric_limits<double>::quiet_NaN();
     double generationFriction = std::numeric_limits<double>::quiet_NaN();  ///< rad
-    bool frictionSearched = false;        ///< false: the spec fixed the generation friction
+    bool frictionSearched = false;  ///< false: the spec fixed the generation friction
     /// This seed's densest and loosest porosities (no generation friction, `loosestFriction`),
     /// when the packing measured them (always for a relative-density target); NaN otherwise.
     double densestPorosity = std::numeric_limits<double>::quiet_NaN();
@@ -121,9 +121,9 @@ struct Packing {
 
 struct PackingSpec {
     Mode mode = Mode::PlaneStrain;
-    double width = 0.05;   ///< m, x
-    double height = 0.10;  ///< m, the axial direction (y in plane strain, z in 3D)
-    double depth = 0.0;    ///< m, y in 3D
+    double width = 0.05;     ///< m, x
+    double height = 0.10;    ///< m, the axial direction (y in plane strain, z in 3D)
+    double depth = 0.0;      ///< m, y in 3D
     double porosity = 0.16;  ///< the target when relativeDensity is empty
     /// ASTM D_r in [0, 1] instead of a porosity: the target is where D_r lies in this seed's
     /// measured range; `porosity` is then ignored.
