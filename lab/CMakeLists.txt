@@ -8,6 +8,7 @@ graincal_stage_library(graincal_lab
   src/lab_spec.cpp
   src/oedometer.cpp
   src/outputs.cpp
+  src/packability.cpp
   src/packing.cpp
   src/packing_source.cpp
   src/packing_text.cpp

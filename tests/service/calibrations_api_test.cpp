@@ -8,6 +8,7 @@
 
 #include "graincal/calibration/request_spec.hpp"
 #include "graincal/contract/calibration_request_table.hpp"
+#include "graincal/lab/lab_spec.hpp"
 #include "graincal/store/store.hpp"
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
@@ -193,6 +194,37 @@ TEST_F(CalibrationsApi, CalibrationIsRefusedWhileTooManyStudiesWait) {
     const Reply refused = postJson(port(), "/api/calibrations", calibrationRequest().dump());
     EXPECT_EQ(refused.status, 429) << refused.body;
     EXPECT_EQ(get(port(), "/api/calibrations").json()["total"], 2);
+}
+
+TEST_F(CalibrationsApi, APorosityTheStoreSawASeedRefuseIsRefusedBeforeAnyRun) {
+    start();
+    json request = calibrationRequest();
+    request["sample"] = {{"width_mm", 25}, {"height_mm", 50}, {"porosity", 0.16}};
+    // What a first packing of seed 2 left in the store: its densest and loosest states.
+    const auto plan = service::readCalibrationSpec(request);
+    const std::string relation =
+        db::hashSpec(service::detail::readLabSpec(plan.baseSpec).relationKey.dump());
+    {
+        db::Store store(database());
+        store.addPackingTrials({{relation, 2, 0.16, 0.0, 0.1684},
+                                {relation, 2, 0.16, 60.0, 0.2101},
+                                {relation, 1, 0.16, 0.0, 0.1590}});
+    }
+    const Reply refused = postJson(port(), "/api/calibrations", request.dump());
+    EXPECT_EQ(refused.status, 422) << refused.body;
+    EXPECT_EQ(refused.json().value("field", ""), "/sample/porosity") << refused.body;
+    const std::string message = refused.json().value("error", "");
+    EXPECT_NE(message.find("seed 2"), std::string::npos) << message;
+    EXPECT_NE(message.find("0.1684 to 0.2101"), std::string::npos) << message;
+    EXPECT_NE(message.find("relative_density"), std::string::npos) << message;
+    EXPECT_EQ(get(port(), "/api/calibrations").json()["total"], 0) << "nothing stored";
+    EXPECT_EQ(control_->runs.load(), 0);
+    // Inside seed 2's range (within the tolerance), or by relative density: accepted.
+    request["sample"]["porosity"] = 0.166;
+    submit(request);
+    request["sample"].erase("porosity");
+    request["sample"]["relative_density"] = 0.9;
+    submit(request);
 }
 
 TEST_F(CalibrationsApi, CalibrationStartsOnAFreeStudyThreadWhileASweepIsFollowed) {

@@ -6,6 +6,7 @@
 
 #include "graincal/jobs/log.hpp"
 #include "graincal/jobs/studies.hpp"
+#include "graincal/lab/packability.hpp"
 #include "json_response.hpp"
 #include "request_body.hpp"
 #include "request_parameters.hpp"
@@ -79,6 +80,12 @@ void CalibrationsApi::submit(const httplib::Request& request, httplib::Response&
     const json body = parseJsonObjectBody(request);
     checkQueryParameters(request, {});
     auto plan = std::make_shared<const service::CalibrationPlan>(readPlan(body));
+    // A sample the store has seen refuse this porosity is refused before any design run.
+    std::vector<std::uint64_t> seeds;
+    for (int seed = 1; seed <= plan->request.budget.replicates; ++seed)
+        seeds.push_back(std::uint64_t(seed));
+    if (const auto refused = service::knownUnpackable(plan->baseSpec, seeds, store_))
+        throw ApiError(422, refused->message, "/sample/porosity");
     std::lock_guard lock(submission_);
     if (!studies_.acceptsMore()) {
         throw ApiError(429, "too many sweeps and calibrations are waiting; submit again later");

@@ -5,6 +5,7 @@
 
 #include "graincal/jobs/log.hpp"
 #include "graincal/jobs/studies.hpp"
+#include "graincal/lab/packability.hpp"
 #include "json_response.hpp"
 #include "request_body.hpp"
 #include "request_parameters.hpp"
@@ -56,6 +57,11 @@ void SweepsApi::submit(const httplib::Request& request, httplib::Response& respo
     const json body = parseJsonObjectBody(request);
     checkQueryParameters(request, {});
     const service::SweepPlan plan = refusingBadSpecs([&] { return service::readSweepSpec(body); });
+    std::vector<std::uint64_t> seeds;
+    for (const auto& r : plan.requests)
+        if (std::ranges::find(seeds, r.seed) == seeds.end()) seeds.push_back(r.seed);
+    if (const auto refused = service::knownUnpackable(plan.baseSpec, seeds, store_))
+        throw ApiError(422, refused->message, "/sample/porosity");
     if (!studies_.acceptsMore()) {
         throw ApiError(429, "too many sweeps and calibrations are waiting; submit again later");
     }
