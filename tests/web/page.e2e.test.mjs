@@ -46,10 +46,13 @@ const { chromium } = createRequire(path.join(repoRoot, "web/package.json"))(
 // The first series' colour (web/src/charts/lineChart.js PALETTE[0]), as RGB.
 const FIRST_SERIES_RGB = [0x1f, 0x77, 0xb4];
 
-// A small sample: about 300 grains, sheared to 5 %, so that a run takes seconds.
+// A small sample: about 300 grains, sheared to 5 %, so that a run takes seconds. Its density as
+// a porosity, the relative density blanked (the way the form asks for it): a porosity target
+// packs in fewer trials than a relative density, whose ends are measured first.
 const SMALL_SAMPLE = {
   "/sample/width_mm": "15",
   "/sample/height_mm": "30",
+  "/sample/relative_density": "",
   "/sample/porosity": "0.185",
   "/axial_strain_max": "0.05",
 };
@@ -430,8 +433,8 @@ test("a small sweep draws its fitted friction law over its points", async () => 
       "/axial_strain_max": "0.05",
       "/sample/width_mm": "15",
       "/sample/height_mm": "30",
-      // The form starts from the server's declared sample (the study's porosity, which a
-      // 15 x 30 mm sample cannot pack to): a quick sweep names a porosity this size reaches.
+      // A quick sweep names a porosity this size reaches, instead of the relative density.
+      "/sample/relative_density": "",
       "/sample/porosity": "0.18",
     },
     form,
