@@ -57,20 +57,35 @@ int includedCount(const UncertaintyInput& in) {
     return static_cast<int>(std::count(in.include.begin(), in.include.end(), true));
 }
 
+/// The one-sided level per target: Bonferroni over the targets the region answers for.
 double zFor(const UncertaintyInput& in) {
     const int count = std::max(1, includedCount(in));
-    return normalQuantile(1.0 - (1.0 - in.level) / count);
+    return 1.0 - (1.0 - in.level) / count;
 }
 
-bool plausibleWith(const UncertaintyInput& in, double z, const ParticleParameters& p) {
+/// The `level` quantile of the model's Student t (its degrees of freedom are the same
+/// everywhere for one model: the runs plus the scale's prior).
+double quantileOf(double level, double degrees) {
+    thread_local double lastLevel = -1.0;
+    thread_local double lastDegrees = -1.0;
+    thread_local double last = 0.0;
+    if (level != lastLevel || degrees != lastDegrees) {
+        last = studentQuantile(level, degrees);
+        lastLevel = level;
+        lastDegrees = degrees;
+    }
+    return last;
+}
+
+bool plausibleWith(const UncertaintyInput& in, double level, const ParticleParameters& p) {
     for (std::size_t t = 0; t < in.targets.size(); ++t) {
         if (!in.include[t]) continue;
         const TargetSurrogate& model = in.surrogate->target(t);
         const auto [low, high] = band(in.targets[t], p);
-        const double mean = model.posterior(p, in.confiningPa).mean;
-        if (mean >= low && mean <= high) continue;
-        const double spread = z * std::sqrt(model.posterior(p, in.confiningPa).variance);
-        if (mean < low - spread || mean > high + spread) return false;
+        const KrigingPrediction post = model.posterior(p, in.confiningPa);
+        if (post.mean >= low && post.mean <= high) continue;
+        const double spread = quantileOf(level, post.degreesOfFreedom) * std::sqrt(post.variance);
+        if (post.mean < low - spread || post.mean > high + spread) return false;
     }
     return true;
 }
@@ -86,7 +101,8 @@ double probability(const UncertaintyInput& in, const ParticleParameters& p) {
         if (s <= 0.0) {
             product *= post.mean >= low && post.mean <= high ? 1.0 : 0.0;
         } else {
-            product *= normalCdf((high - post.mean) / s) - normalCdf((low - post.mean) / s);
+            product *= studentCdf((high - post.mean) / s, post.degreesOfFreedom) -
+                       studentCdf((low - post.mean) / s, post.degreesOfFreedom);
         }
     }
     return product;
@@ -149,7 +165,7 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
         if (in.include[t]) out.targets.push_back(in.targets[t].name);
     }
     const SearchSpace& space = *in.space;
-    const double z = zFor(in);
+    const double z = zFor(in);  // the per-target level
     const std::size_t d = space.size();
     const int n = kGridPoints[std::min<std::size_t>(d, 4)];
 

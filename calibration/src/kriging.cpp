@@ -19,7 +19,8 @@ double Kriging::kernel(const Location& a, const Location& b) const {
 }
 
 Kriging::Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMean,
-                 const TrendFeatures& trendVariance, double signalVariance, double length)
+                 const TrendFeatures& trendVariance, double signalVariance, double length,
+                 double scaleDegrees)
     : points_(std::move(points)), signalVariance_(signalVariance), length_(length) {
     const auto n = static_cast<Eigen::Index>(points_.size());
     Eigen::MatrixXd c(n, n);
@@ -28,7 +29,10 @@ Kriging::Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMea
     for (Eigen::Index i = 0; i < n; ++i) {
         const KrigingPoint& p = points_[static_cast<std::size_t>(i)];
         for (Eigen::Index j = 0; j <= i; ++j) {
-            c(i, j) = kernel(p.z, points_[static_cast<std::size_t>(j)].z);
+            const KrigingPoint& q = points_[static_cast<std::size_t>(j)];
+            c(i, j) = kernel(p.z, q.z);
+            if (p.packing >= 0 && p.packing == q.packing)
+                c(i, j) += p.packingDeviation * q.packingDeviation;
             c(j, i) = c(i, j);
         }
         c(i, i) += p.meanVariance;
@@ -59,8 +63,8 @@ Kriging::Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMea
     trend_ = trendPrecision_.solve(rhs);
     weights_ = n > 0 ? Eigen::VectorXd(covariance_.solve(y - f * trend_)) : Eigen::VectorXd();
 
-    // log N(ȳ; F b, C + F B Fᵀ) by Woodbury: the quadratic form |e|² − (Gᵀe)ᵀ A⁻¹ (Gᵀe) with
-    // e = L⁻¹ (ȳ − F b), and log det = log det C + log det B + log det A.
+    // Q = (y − F b)ᵀ Σ⁻¹ (y − F b) by Woodbury: |e|² − (Gᵀe)ᵀ A⁻¹ (Gᵀe) with e = L⁻¹ (y − F b),
+    // and log det Σ = log det C + log det B + log det A.
     double quadratic = 0.0;
     double logDeterminant = 0.0;
     if (n > 0) {
@@ -76,8 +80,20 @@ Kriging::Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMea
     const auto& la = trendPrecision_.matrixLLT();
     for (int j = 0; j < 5; ++j)
         logDeterminant += 2.0 * std::log(la(j, j));
-    logMarginalLikelihood_ = -0.5 * (quadratic + logDeterminant +
-                                     static_cast<double>(n) * std::log(2.0 * std::numbers::pi));
+    const double count = static_cast<double>(n);
+    if (scaleDegrees > 0.0) {
+        // The multivariate t of ν₀ degrees of freedom, and the scale's posterior.
+        const double nu = scaleDegrees;
+        logMarginalLikelihood_ = std::lgamma(0.5 * (nu + count)) - std::lgamma(0.5 * nu) -
+                                 0.5 * count * std::log(nu * std::numbers::pi) -
+                                 0.5 * logDeterminant -
+                                 0.5 * (nu + count) * std::log1p(quadratic / nu);
+        scale_ = (nu + quadratic) / (nu + count);
+        degrees_ = nu + count;
+    } else {
+        logMarginalLikelihood_ =
+            -0.5 * (quadratic + logDeterminant + count * std::log(2.0 * std::numbers::pi));
+    }
 }
 
 KrigingPrediction Kriging::predict(const Location& z, const TrendFeatures& f,
@@ -85,6 +101,7 @@ KrigingPrediction Kriging::predict(const Location& z, const TrendFeatures& f,
     const auto n = static_cast<Eigen::Index>(points_.size());
     KrigingPrediction out;
     out.mean = f.dot(trend_);
+    out.degreesOfFreedom = degrees_;
     Eigen::VectorXd r(n);
     for (Eigen::Index i = 0; i < n; ++i) {
         r[i] = kernel(z, points_[static_cast<std::size_t>(i)].z);
@@ -98,7 +115,57 @@ KrigingPrediction Kriging::predict(const Location& z, const TrendFeatures& f,
         explained = w.squaredNorm();
         u -= whitenedTrend_.transpose() * w;
     }
-    out.variance = std::max(0.0, signalVariance_ - explained + u.dot(trendPrecision_.solve(u)));
+    out.variance =
+        scale_ * std::max(0.0, signalVariance_ - explained + u.dot(trendPrecision_.solve(u)));
+    return out;
+}
+
+Kriging::Whitened Kriging::whiten(const Location& z, const TrendFeatures& f) const {
+    const auto n = static_cast<Eigen::Index>(points_.size());
+    Whitened out;
+    out.z = z;
+    Eigen::VectorXd r(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+        r[i] = kernel(z, points_[static_cast<std::size_t>(i)].z);
+    out.u = f;
+    if (n > 0) {
+        out.w = covariance_.matrixL().solve(r);
+        out.u -= whitenedTrend_.transpose() * out.w;
+    } else {
+        out.w.resize(0);
+    }
+    return out;
+}
+
+Kriging::RunInfluence Kriging::influence(const std::vector<Whitened>& at,
+                                         const KrigingRun& run) const {
+    const auto n = static_cast<Eigen::Index>(points_.size());
+    // The run's covariance with the data: the correction's, and its packing's where shared.
+    Eigen::VectorXd r(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const KrigingPoint& p = points_[static_cast<std::size_t>(i)];
+        r[i] = kernel(run.z, p.z);
+        if (run.packing >= 0 && run.packing == p.packing)
+            r[i] += run.packingDeviation * p.packingDeviation;
+    }
+    TrendFeatures u = run.f;
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+    if (n > 0) {
+        w = covariance_.matrixL().solve(r);
+        u -= whitenedTrend_.transpose() * w;
+    }
+    const TrendFeatures au = trendPrecision_.solve(u);
+    RunInfluence out;
+    out.runVariance =
+        scale_ * std::max(1e-300, signalVariance_ + run.packingDeviation * run.packingDeviation +
+                                      run.noiseVariance - w.squaredNorm() + u.dot(au));
+    out.covariance.resize(static_cast<Eigen::Index>(at.size()));
+    for (std::size_t k = 0; k < at.size(); ++k) {
+        const Whitened& a = at[k];
+        const double prior = kernel(a.z, run.z);  // the expected response has no packing term
+        out.covariance[static_cast<Eigen::Index>(k)] =
+            scale_ * (prior - (n > 0 ? a.w.dot(w) : 0.0) + a.u.dot(au));
+    }
     return out;
 }
 

@@ -1,21 +1,35 @@
 #pragma once
-// Stochastic kriging with a Bayesian linear trend: the calibration surrogate's mathematics.
+// Stochastic kriging with a Bayesian linear trend, a random effect per packing and an unknown
+// overall scale: the calibration model's mathematics.
 //
-// Observations are replicate means ȳ_i at locations z_i with known, point-specific variances
-// N_i = V(x_i)/n_i (stochastic kriging: Ankenman, Nelson & Staum 2010, "Stochastic kriging for
-// simulation metamodeling", Oper. Res. 58(2)), and the response is
-//     y(x) = f(x)ᵀβ + g(x),   β ~ N(b, B),   g ~ GP(0, σ_f² exp(−|z − z'|² / (2ℓ²)))
-// with B diagonal (the trend's prior). Integrating β out gives the predictive mean and the
-// variance of the *expected* response (Rasmussen & Williams 2006, §2.7, eq. 2.41–2.42):
-//     C = σ_f² K + diag(N),   A = B⁻¹ + Fᵀ C⁻¹ F,   β̂ = A⁻¹ (Fᵀ C⁻¹ ȳ + B⁻¹ b)
-//     m(x) = f(x)ᵀ β̂ + r(x)ᵀ C⁻¹ (ȳ − F β̂),   r(x) = σ_f² k(z, Z)
-//     v(x) = σ_f² − rᵀ C⁻¹ r + uᵀ A⁻¹ u,        u = f(x) − Fᵀ C⁻¹ r
-// so v carries both the correction's uncertainty and the trend's (large where the data never
-// went: extrapolating in E_p with the stiffness exponent only known to its prior, say). The log
-// marginal likelihood of ȳ ~ N(F b, C + F B Fᵀ), by Woodbury's identity, picks σ_f and ℓ.
+// Observations are single DEM runs y_i at locations z_i, each on a packing p_i (its seed: the
+// same packing geometry is built for any particle parameters, so it is a common random number
+// across the parameter space):
+//     y_i = f(z_i)ᵀβ + g(z_i) + a_i u_{p_i} + e_i,
+//     β ~ N(b, s² B),  g ~ GP(0, s² σ_f² k),  k = exp(−|z − z'|²/(2ℓ²)),
+//     u_p ~ N(0, s²) per packing (a_i² = ρ V_i),  e_i ~ N(0, s² (1 − ρ) V_i),
+// V_i the heteroscedastic replicate variance at z_i (noise.hpp) and ρ the share of it that the
+// packing carries. So C = σ_f² K + P + diag(N), P_ij = a_i a_j [p_i = p_j], and two candidates
+// run on the same packings differ by much less than their scatter: the model learns u_p and
+// takes it out of the paired difference (ρ is chosen by marginal likelihood, 0 when the data
+// show no packing effect). The quantity of interest is the expected response f(z)ᵀβ + g(z)
+// over all packings; its covariance with the data is σ_f² k(z, Z) (no packing term).
+//
+// The overall scale s² has the conjugate prior s² ~ Inv-Gamma(ν₀/2, ν₀/2) (prior mean ≈ 1: the
+// noise model and σ_f are right on average); integrating it out (O'Hagan 1978; Rasmussen &
+// Williams 2006 §2.7 for the trend) makes
+//     y ~ multivariate t_ν₀(F b, Σ),  Σ = C + F B Fᵀ,   Q = (y − F b)ᵀ Σ⁻¹ (y − F b),
+// and the expected response's predictive a Student t on ν₀ + n degrees of freedom with
+//     location  m(z) = f(z)ᵀ β̂ + r(z)ᵀ C⁻¹ (y − F β̂),   A = B⁻¹ + Fᵀ C⁻¹ F,
+//     scale²    ŝ² v(z),  ŝ² = (ν₀ + Q)/(ν₀ + n),  v = σ_f² − rᵀ C⁻¹ r + uᵀ A⁻¹ u,
+//     u = f(z) − Fᵀ C⁻¹ r.
+// So the noise level the data show (too scattered for the noise model: ŝ² > 1) widens every
+// interval, and its own uncertainty (few runs: few degrees of freedom) fattens the tails. With
+// ν₀ = 0 the scale is taken as known (ŝ² = 1, a normal predictive).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 namespace graincal::optimizer::detail {
@@ -26,29 +40,62 @@ using TrendFeatures = Eigen::Matrix<double, 5, 1>;
 struct KrigingPoint {
     Location z;
     TrendFeatures f;
-    double mean = 0.0;          ///< ȳ_i
-    double meanVariance = 0.0;  ///< N_i = V(x_i)/n_i
+    double mean = 0.0;              ///< y_i (a run, or a mean of runs without a packing)
+    double meanVariance = 0.0;      ///< N_i: the part of its noise no other point shares
+    int packing = -1;               ///< the packing it ran on; −1: none shared
+    double packingDeviation = 0.0;  ///< a_i: the packing effect's standard deviation there
+};
+
+/// A run not yet made: where, on which packing, and its noise (as KrigingPoint's).
+struct KrigingRun {
+    Location z;
+    TrendFeatures f;
+    int packing = -1;
+    double packingDeviation = 0.0;
+    double noiseVariance = 0.0;
 };
 
 struct KrigingPrediction {
     double mean = 0.0;
-    double variance = 0.0;  ///< of the expected response, not of one more replicate
+    double variance = 0.0;  ///< of the expected response (the t's scale²), not of one more run
+    /// The Student t's degrees of freedom (∞: normal).
+    double degreesOfFreedom = std::numeric_limits<double>::infinity();
 };
 
 class Kriging {
   public:
     Kriging() = default;
-    /// `trendMean` b and `trendVariance` diag(B); `signalVariance` σ_f², `length` ℓ.
+    /// `trendMean` b and `trendVariance` diag(B); `signalVariance` σ_f², `length` ℓ;
+    /// `scaleDegrees` ν₀ of the scale's prior (0: the scale is known, s² = 1).
     Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMean,
-            const TrendFeatures& trendVariance, double signalVariance, double length);
+            const TrendFeatures& trendVariance, double signalVariance, double length,
+            double scaleDegrees = 0.0);
 
-    /// log p(ȳ | σ_f, ℓ, b, B).
+    /// log p(y | σ_f, ℓ, ρ, b, B), the scale integrated out.
     double logMarginalLikelihood() const { return logMarginalLikelihood_; }
     /// β̂, the trend's posterior mean.
     const TrendFeatures& trend() const { return trend_; }
+    /// ŝ², the scale's posterior estimate (1 when known).
+    double scale() const { return scale_; }
 
     KrigingPrediction predict(const Location& z, const TrendFeatures& f,
                               bool withVariance = true) const;
+
+    /// What a run at `run` would teach about the expected response at each of `at`: the
+    /// posterior covariances cov(m(at_k), y_run) and the run's own predictive variance
+    /// (both times ŝ²). The knowledge-gradient's ingredients.
+    struct RunInfluence {
+        Eigen::VectorXd covariance;
+        double runVariance = 0.0;
+    };
+    struct Whitened {
+        Eigen::VectorXd w;  ///< L⁻¹ r
+        TrendFeatures u;    ///< f − Gᵀ w
+        Location z;
+    };
+    /// L⁻¹ r(z) and u(z) of the expected response at z (reused across runs).
+    Whitened whiten(const Location& z, const TrendFeatures& f) const;
+    RunInfluence influence(const std::vector<Whitened>& at, const KrigingRun& run) const;
 
   private:
     double kernel(const Location& a, const Location& b) const;
@@ -56,11 +103,13 @@ class Kriging {
     std::vector<KrigingPoint> points_;
     double signalVariance_ = 0.0;
     double length_ = 1.0;
+    double scale_ = 1.0;
+    double degrees_ = std::numeric_limits<double>::infinity();
     Eigen::LLT<Eigen::MatrixXd> covariance_;                  ///< of C
     Eigen::Matrix<double, Eigen::Dynamic, 5> whitenedTrend_;  ///< G = L⁻¹ F
     Eigen::LLT<Eigen::Matrix<double, 5, 5>> trendPrecision_;  ///< of A
     TrendFeatures trend_ = TrendFeatures::Zero();
-    Eigen::VectorXd weights_;  ///< C⁻¹ (ȳ − F β̂)
+    Eigen::VectorXd weights_;  ///< C⁻¹ (y − F β̂)
     double logMarginalLikelihood_ = 0.0;
 };
 

@@ -29,9 +29,10 @@ std::vector<MeasuredPoint> groupByPoint(const TargetSpec& target,
         const Key key{p.frictionDeg, p.youngModulusPa, p.poissonRatio, p.rollingResistance,
                       m.request.confiningPa};
         auto [it, fresh] = index.emplace(key, points.size());
-        if (fresh) points.push_back({p, m.request.confiningPa, {}, i});
+        if (fresh) points.push_back({p, m.request.confiningPa, {}, {}, i});
         MeasuredPoint& point = points[it->second];
         point.values.push_back(modelVariable(target, *value, p));
+        point.seeds.push_back(m.request.seed);
         point.latest = i;
     }
     return points;

@@ -13,6 +13,7 @@
 // Σ_j w_j d_j effective degrees of freedom, which the verdicts' t-tests use.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -31,7 +32,8 @@ struct MeasuredPoint {
     ParticleParameters parameters;
     double confiningPa = 0.0;
     std::vector<double> values;
-    std::size_t latest = 0;  ///< index of the point's last measurement in the data
+    std::vector<std::uint64_t> seeds;  ///< the packing of each value
+    std::size_t latest = 0;            ///< index of the point's last measurement in the data
 };
 
 /// The data's usable values of a target grouped by parameters and stress, in data order of first

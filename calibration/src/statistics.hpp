@@ -9,7 +9,9 @@ namespace graincal::optimizer::detail {
 double normalCdf(double x);
 /// Φ⁻¹(p), 0 < p < 1.
 double normalQuantile(double p);
-/// The p-quantile of Student's t with `degrees` > 0 degrees of freedom.
+/// The p-quantile of Student's t with `degrees` > 0 degrees of freedom (∞: the normal's).
 double studentQuantile(double p, double degrees);
+/// P(T ≤ x) for Student's t with `degrees` > 0 degrees of freedom (∞: the normal's).
+double studentCdf(double x, double degrees);
 
 }  // namespace graincal::optimizer::detail

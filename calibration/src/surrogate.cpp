@@ -60,6 +60,9 @@ Prior priorFor(TargetKind kind) {
 // Pseudo degrees of freedom of the noise prior: half a replicate pair's worth, so that the first
 // replicated point (two degrees of freedom) already weighs four times the guess.
 constexpr double kNoisePriorDegrees = 0.5;
+// Pseudo degrees of freedom of the overall scale's prior (kriging.hpp): the noise model and σ_f
+// are believed about as much as four runs' worth; the data soon decide.
+constexpr double kScaleDegrees = 4.0;
 // A floor on V(x), as a fraction of the typical variance: keeps C well conditioned when
 // replicates agree exactly.
 constexpr double kNoiseFloorFraction = 1e-6;
@@ -71,8 +74,12 @@ constexpr double kLengthLogSpread = 0.5;
 constexpr double kSaturationMinDeg = 1.0;
 constexpr double kSaturationMaxDeg = 300.0;
 constexpr int kSaturationGrid = 41;
-constexpr int kCorrectionGrid = 9;  // σ_f = correction · e^{(k − 4)/2}, k = 0..8
-constexpr double kLengths[] = {0.5, 0.71, 1.0, 1.41, 2.0};
+constexpr int kCorrectionGrid = 11;  // σ_f = correction · e^{(k − 5)/2}, k = 0..10
+// Down to a quarter: a response that flattens within 10° of φ_μ (peak friction above ~35° on a
+// small sample) is a short-range departure from any saturating trend.
+constexpr double kLengths[] = {0.25, 0.35, 0.5, 0.71, 1.0, 1.41, 2.0};
+// The packing's share of a run's scatter (ρ), flat prior over the grid.
+constexpr double kPackingShares[] = {0.0, 0.25, 0.5, 0.7, 0.85};
 // Distinct φ_μ needed before h is fitted rather than taken from the study.
 constexpr std::size_t kPointsToFitSaturation = 4;
 constexpr double kRollingScale = 0.1;
@@ -98,11 +105,12 @@ TrendFeatures TargetSurrogate::features(const ParticleParameters& p, double conf
 }
 
 TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measurement> data,
-                                 double focusConfiningPa)
+                                 double focusConfiningPa, const ModelHyperparameters* reuse)
     : kind_(target.kind) {
     const Prior prior = priorFor(kind_);
     saturationDeg_ = prior.saturationDeg;
     signalVariance_ = square(prior.correction);
+    double share = 0.0;
 
     std::vector<MeasuredPoint> groups = groupByPoint(target, data);
     for (const MeasuredPoint& g : groups)
@@ -136,24 +144,40 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
     noise_ = NoiseModel(replicates, square(prior.noise), kNoisePriorDegrees);
     const double noiseFloor = kNoiseFloorFraction * square(prior.noise);
 
-    auto pointsFor = [&](double saturationDeg, std::size_t limit) {
+    // Packings by seed, in order of first appearance.
+    auto packingOf = [&](std::uint64_t seed) {
+        const auto it = std::find(packings_.begin(), packings_.end(), seed);
+        if (it != packings_.end()) return static_cast<int>(it - packings_.begin());
+        packings_.push_back(seed);
+        return static_cast<int>(packings_.size() - 1);
+    };
+    for (const MeasuredPoint& g : groups) {
+        for (const std::uint64_t seed : g.seeds)
+            packingOf(seed);
+    }
+
+    auto pointsFor = [&](double saturationDeg, double packingShare, std::size_t limit) {
         std::vector<KrigingPoint> points;
-        for (std::size_t k = 0; k < std::min(limit, groups.size()); ++k) {
+        for (std::size_t k = 0; k < groups.size() && points.size() < limit; ++k) {
             const MeasuredPoint& g = groups[k];
-            KrigingPoint p;
-            p.z = replicates[k].z;
-            p.f = features(g.parameters, g.confiningPa, saturationDeg);
-            p.mean = replicates[k].mean;
-            p.meanVariance =
-                std::max(noise_.variance(p.z), noiseFloor) / static_cast<double>(g.values.size());
-            points.push_back(p);
+            const double v = std::max(noise_.variance(replicates[k].z), noiseFloor);
+            for (std::size_t r = 0; r < g.values.size() && points.size() < limit; ++r) {
+                KrigingPoint p;
+                p.z = replicates[k].z;
+                p.f = features(g.parameters, g.confiningPa, saturationDeg);
+                p.mean = g.values[r];
+                p.meanVariance = (1.0 - packingShare) * v;
+                p.packing = packingOf(g.seeds[r]);
+                p.packingDeviation = std::sqrt(packingShare * v);
+                points.push_back(p);
+            }
         }
         return points;
     };
     const TrendFeatures trendVariance = prior.spread.cwiseProduct(prior.spread);
-    auto score = [&](double saturationDeg, double correction, double length) {
-        const Kriging k(pointsFor(saturationDeg, kHyperparameterPoints), prior.mean, trendVariance,
-                        square(correction), length);
+    auto score = [&](double saturationDeg, double correction, double length, double packingShare) {
+        const Kriging k(pointsFor(saturationDeg, packingShare, kHyperparameterPoints), prior.mean,
+                        trendVariance, square(correction), length, kScaleDegrees);
         return k.logMarginalLikelihood() -
                0.5 * square(std::log(saturationDeg / prior.saturationDeg) / kSaturationLogSpread) -
                0.5 * square(std::log(correction / prior.correction) / kCorrectionLogSpread) -
@@ -173,7 +197,7 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
         for (int k = 0; k < kSaturationGrid; ++k) {
             const double h = kSaturationMinDeg * std::pow(kSaturationMaxDeg / kSaturationMinDeg,
                                                           double(k) / (kSaturationGrid - 1));
-            const double s = score(h, std::sqrt(signalVariance_), length_);
+            const double s = score(h, std::sqrt(signalVariance_), length_, share);
             if (s > best) {
                 best = s;
                 saturationDeg_ = h;
@@ -185,7 +209,7 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
         for (int k = 0; k < kCorrectionGrid; ++k) {
             const double correction = prior.correction * std::exp(0.5 * (k - kCorrectionGrid / 2));
             for (const double length : kLengths) {
-                const double s = score(saturationDeg_, correction, length);
+                const double s = score(saturationDeg_, correction, length, share);
                 if (s > best) {
                     best = s;
                     signalVariance_ = square(correction);
@@ -194,13 +218,49 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
             }
         }
     };
-    if (!groups.empty()) {
+    auto chooseShare = [&] {
+        // The packing effect is seen only where one packing ran at two points or more.
+        if (packings_.size() >= pointCount_) return;
+        double best = -std::numeric_limits<double>::infinity();
+        for (const double rho : kPackingShares) {
+            const double s = score(saturationDeg_, std::sqrt(signalVariance_), length_, rho);
+            if (s > best) {
+                best = s;
+                share = rho;
+            }
+        }
+    };
+    if (reuse && reuse->fittedOn > 0) {
+        saturationDeg_ = reuse->saturationDeg;
+        signalVariance_ = reuse->signalVariance;
+        length_ = reuse->length;
+        share = reuse->packingShare;
+        hyper_ = *reuse;
+    } else if (!groups.empty()) {
         chooseSaturation();
         chooseCorrection();
+        chooseShare();
         chooseSaturation();
+        chooseCorrection();
+        hyper_ = {saturationDeg_, signalVariance_, length_, share, pointCount_};
+    } else {
+        hyper_ = {saturationDeg_, signalVariance_, length_, share, 0};
     }
-    kriging_ = Kriging(pointsFor(saturationDeg_, kModelPoints), prior.mean, trendVariance,
-                       signalVariance_, length_);
+    kriging_ = Kriging(pointsFor(saturationDeg_, share, kModelPoints), prior.mean, trendVariance,
+                       signalVariance_, length_, groups.empty() ? 0.0 : kScaleDegrees);
+}
+
+KrigingRun TargetSurrogate::prospectiveRun(const ParticleParameters& parameters, double confiningPa,
+                                           std::uint64_t seed) const {
+    KrigingRun run;
+    run.z = surrogateLocation(parameters, confiningPa);
+    run.f = features(parameters, confiningPa, saturationDeg_);
+    const double v = noise_.variance(run.z);
+    const auto it = std::find(packings_.begin(), packings_.end(), seed);
+    run.packing = it == packings_.end() ? -1 : static_cast<int>(it - packings_.begin());
+    run.packingDeviation = std::sqrt(hyper_.packingShare * v);
+    run.noiseVariance = (1.0 - hyper_.packingShare) * v;
+    return run;
 }
 
 KrigingPrediction TargetSurrogate::posterior(const ParticleParameters& parameters,
@@ -228,10 +288,11 @@ PooledVariance TargetSurrogate::pooledScatter(const ParticleParameters& paramete
 }
 
 Surrogate::Surrogate(std::span<const TargetSpec> targets, std::span<const Measurement> data,
-                     double focusConfiningPa) {
+                     double focusConfiningPa, std::span<const ModelHyperparameters> reuse) {
     models_.reserve(targets.size());
-    for (const TargetSpec& t : targets)
-        models_.emplace_back(t, data, focusConfiningPa);
+    for (std::size_t t = 0; t < targets.size(); ++t)
+        models_.emplace_back(targets[t], data, focusConfiningPa,
+                             t < reuse.size() ? &reuse[t] : nullptr);
 }
 
 std::vector<double> Surrogate::predict(const ParticleParameters& parameters,

@@ -16,20 +16,25 @@
 // σ_c/E_p). h is chosen by marginal likelihood, with a log-normal prior around the study's
 // value, once four distinct φ_μ are in the data.
 //
-// Noise. Replicate packings are averaged per point; the mean's variance is V(x)/n with V the
-// heteroscedastic noise model of noise.hpp (a kernel pool of the replicate variances
-// nearby, with a prior of one pseudo degree of freedom at a typical DEM scatter).
+// Noise and packings. Every run is its own observation (kriging.hpp): its noise is V(x), the
+// heteroscedastic noise model of noise.hpp (a kernel pool of the replicate variances nearby,
+// with a prior of half a degree of freedom at a typical DEM scatter), of which a share ρ is the
+// packing's (seed's) own effect, shared by every run on that packing whatever its parameters.
+// The calibration's laboratory builds one sample size, so a packing is its seed.
 //
 // Correction and uncertainty. A Gaussian process with a squared-exponential kernel in
-// z = (φ_μ/30°, L/ln 10, ν_p/0.25, μ_r/0.1) on top of the trend, the trend's coefficients
-// integrated out: stochastic kriging with a Bayesian trend (kriging.hpp). Its
-// variance σ_f² and length ℓ (and h) maximise the marginal likelihood times log-normal priors. The
-// posterior gives the expected response's mean and variance anywhere: small near replicated
-// points, growing with distance and with extrapolation of the trend. The mean is what the search
-// minimises on; mean and variance together make the calibration's intervals.
+// z = (φ_μ/30°, L/ln 10, ν_p/0.25, μ_r/0.1) on top of the trend, the trend's coefficients and
+// the overall scale integrated out (a Student t predictive, kriging.hpp). Its variance σ_f²,
+// length ℓ, packing share ρ (and h) maximise the marginal likelihood times log-normal priors
+// (a grid, coordinate-wise; reused while the data grow by less than a quarter). The posterior
+// gives the expected response's location, scale and degrees of freedom anywhere: it follows the
+// runs where they are dense (the correction may be as large as the trend's misfit) and falls
+// back on the trend, with a growing variance, where they are not. The location is what the
+// search minimises on; location, scale and degrees of freedom make the verdicts and intervals.
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -44,18 +49,27 @@ namespace graincal::optimizer::detail {
 /// scatter between packings, for when the data have none to tell.
 double typicalReplicateVariance(TargetKind kind);
 
+/// The model's chosen hyperparameters, to reuse while the data grow a little.
+struct ModelHyperparameters {
+    double saturationDeg = 0.0;
+    double signalVariance = 0.0;
+    double length = 1.0;
+    double packingShare = 0.0;  ///< ρ
+    std::size_t fittedOn = 0;   ///< the runs they were chosen on
+};
+
 class TargetSurrogate {
   public:
-    /// The most distinct points the model holds (its cost grows as their cube): those at the
-    /// focus stress first, then the others, the latest first.
+    /// The most runs the model holds (its cost grows as their cube): those at the focus stress
+    /// first, then the others, the latest point first.
     static constexpr std::size_t kModelPoints = 400;
-    /// The most points the hyperparameters are chosen on (the same order).
+    /// The most runs the hyperparameters are chosen on (the same order).
     static constexpr std::size_t kHyperparameterPoints = 120;
 
     /// Fits to the measurements that report this target (failed runs and unusable fields are
     /// skipped). With no usable data the model is the prior trend.
     TargetSurrogate(const TargetSpec& target, std::span<const Measurement> data,
-                    double focusConfiningPa);
+                    double focusConfiningPa, const ModelHyperparameters* reuse = nullptr);
 
     /// The target in its own units (Pa for a modulus: E_p exp(mean)).
     double predict(const ParticleParameters& parameters, double confiningPa) const;
@@ -66,6 +80,18 @@ class TargetSurrogate {
     double replicateVariance(const ParticleParameters& parameters, double confiningPa) const;
     /// The data's own pooled replicate variance there and its effective degrees of freedom.
     PooledVariance pooledScatter(const ParticleParameters& parameters, double confiningPa) const;
+    /// A run not yet made at these parameters on `seed`, for the model's influence().
+    KrigingRun prospectiveRun(const ParticleParameters& parameters, double confiningPa,
+                              std::uint64_t seed) const;
+    const Kriging& kriging() const { return kriging_; }
+    TrendFeatures trendFeatures(const ParticleParameters& parameters, double confiningPa) const {
+        return features(parameters, confiningPa, saturationDeg_);
+    }
+    const ModelHyperparameters& hyperparameters() const { return hyper_; }
+    /// ρ: the share of a run's scatter that is its packing's, shared across parameters.
+    double packingShare() const { return hyper_.packingShare; }
+    /// ŝ: the scale the data put on the noise model and σ_f.
+    double scale() const { return std::sqrt(kriging_.scale()); }
 
     /// β̂2: m for a modulus (d ln E / d ln σ_c at fixed E_p), the σ_c/E_p sensitivity otherwise.
     double stressExponent() const { return kriging_.trend()[2]; }
@@ -84,6 +110,8 @@ class TargetSurrogate {
                            double saturationDeg) const;
 
     TargetKind kind_;
+    ModelHyperparameters hyper_;
+    std::vector<std::uint64_t> packings_;  ///< seed of each packing index
     double saturationDeg_ = 0.0;
     double signalVariance_ = 0.0;
     double length_ = 1.0;
@@ -96,8 +124,9 @@ class TargetSurrogate {
 
 class Surrogate {
   public:
+    /// `reuse`: per target, hyperparameters to keep instead of choosing them (empty: choose).
     Surrogate(std::span<const TargetSpec> targets, std::span<const Measurement> data,
-              double focusConfiningPa);
+              double focusConfiningPa, std::span<const ModelHyperparameters> reuse = {});
 
     /// Every target's prediction, in target order.
     std::vector<double> predict(const ParticleParameters& parameters, double confiningPa) const;
