@@ -7,6 +7,7 @@ find_package(Boost REQUIRED)
 
 graincal_stage_library(graincal_calibration
   SOURCES
+  src/allocation.cpp
   src/campaign.cpp
   src/campaign_policy.cpp
   src/candidates.cpp

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "campaign.hpp"
 
@@ -43,127 +44,207 @@ void Campaign::report(const std::string& phase) const {
     progress_(p);
 }
 
-const Verification& Campaign::verify(const SurrogateAnswer& answer) {
-    std::vector<MeasurementRequest> requests;
-    for (int seed = 1; seed <= request_.budget.replicates; ++seed)
-        requests.push_back({answer.parameters, reference(), static_cast<std::uint64_t>(seed)});
-    verifications_.push_back(
-        summarise(targets_, answer.parameters, answer.predicted, measure(requests)));
-    ++iterations_;
-    consider(verifications_.size() - 1);
-    return verifications_.back();
+void Campaign::refit() {
+    // Choosing the hyperparameters costs a few hundred factorisations; between choices the
+    // model is refitted on the same ones, so one run at a time stays cheap.
+    std::size_t runs = 0;
+    for (const Measurement& m : data_)
+        runs += m.response.ok ? 1 : 0;
+    const bool choose = hyperparameters_.empty() ||
+                        static_cast<double>(runs) >=
+                            1.25 * static_cast<double>(hyperparameters_.front().fittedOn) + 1.0;
+    model_.emplace(targets_, data_, reference(),
+                   choose ? std::span<const ModelHyperparameters>{}
+                          : std::span<const ModelHyperparameters>(hyperparameters_));
+    if (choose) {
+        hyperparameters_.clear();
+        for (std::size_t t = 0; t < model_->size(); ++t) {
+            ModelHyperparameters h = model_->target(t).hyperparameters();
+            h.fittedOn = runs;
+            hyperparameters_.push_back(h);
+        }
+    }
 }
 
-void Campaign::addPackings(std::size_t index, int count) {
-    const Verification& v = verifications_[index];
-    std::uint64_t lastSeed = 0;
-    for (const Measurement& m : v.runs)
-        lastSeed = std::max(lastSeed, m.request.seed);
-    std::vector<MeasurementRequest> requests;
-    for (int k = 1; k <= count; ++k)
-        requests.push_back({v.parameters, reference(), lastSeed + static_cast<std::uint64_t>(k)});
-    std::vector<Measurement> runs = v.runs;
-    for (Measurement& m : measure(requests))
-        runs.push_back(std::move(m));
-    verifications_[index] = summarise(targets_, v.parameters, v.predicted, std::move(runs));
-    best_.reset();
-    for (std::size_t i = 0; i < verifications_.size(); ++i)
-        consider(i);
+bool Campaign::timeForABatch() const {
+    const double estimate = batches_ > 0 ? batchSeconds_ / batches_ : 0.0;
+    return seconds() + estimate <= request_.budget.maxSeconds;
+}
+
+Verification Campaign::verificationAt(const ParticleParameters& parameters,
+                                      std::vector<double> predicted) const {
+    std::vector<Measurement> runs;
+    for (const Measurement& m : data_) {
+        if (sameParameters(m.request.parameters, parameters) &&
+            std::abs(m.request.confiningPa / reference() - 1.0) <= kSameStress)
+            runs.push_back(m);
+    }
+    return summarise(targets_, parameters, std::move(predicted), std::move(runs));
+}
+
+void Campaign::refreshVerifications() {
+    for (Verification& v : verifications_)
+        v = verificationAt(v.parameters, v.predicted);
+}
+
+std::uint64_t Campaign::nextSeed(const ParticleParameters& parameters,
+                                 const std::vector<MeasurementRequest>& planned) const {
+    for (std::uint64_t seed = 1;; ++seed) {
+        const MeasurementRequest r{parameters, reference(), seed};
+        const auto same = [&](const auto& x) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(x)>, Measurement>) {
+                return sameRequest(x.request, r);
+            } else {
+                return sameRequest(x, r);
+            }
+        };
+        if (std::none_of(data_.begin(), data_.end(), same) &&
+            std::none_of(planned.begin(), planned.end(), same))
+            return seed;
+    }
+}
+
+std::size_t Campaign::answerPoint(const SurrogateAnswer& candidate) {
+    const auto all = [&](const ParticleParameters& p) {
+        double product = 1.0;
+        for (std::size_t t = 0; t < targets_.size(); ++t) {
+            if (calibrated(judged_[t])) product *= probabilityWithin(t, p);
+        }
+        return product;
+    };
+    const double fresh = all(candidate.parameters);
+    const std::vector<double> there = model_->predict(candidate.parameters, reference());
+    std::optional<std::size_t> snap;
+    double snapProbability = -1.0;
+    for (std::size_t i = 0; i < verifications_.size(); ++i) {
+        const Verification& v = verifications_[i];
+        if (!space_.contains(v.parameters, 1e-6)) continue;
+        const double p = all(v.parameters);
+        bool close = true;
+        const std::vector<double> here = model_->predict(v.parameters, reference());
+        for (std::size_t t = 0; t < targets_.size(); ++t) {
+            if (!calibrated(judged_[t])) continue;
+            const double change =
+                targets_[t].kind == TargetKind::Modulus
+                    ? std::abs(std::log(here[t] / there[t])) / std::log1p(targets_[t].tolerance)
+                    : std::abs(here[t] - there[t]) / targets_[t].tolerance;
+            close = close && change < kSettledFraction;
+        }
+        if ((close || p >= fresh - kSnapProbability) && p > snapProbability) {
+            snap = i;
+            snapProbability = p;
+        }
+    }
+    if (snap) return *snap;
+    verifications_.push_back(verificationAt(candidate.parameters, candidate.predicted));
+    return verifications_.size() - 1;
 }
 
 CalibrationResult Campaign::run() {
     if (cancelled()) return verdict(StopReason::Cancelled, std::nullopt);
     adoptKnownVerifications();
-    if (best_ && settledWithin(verifications_[*best_])) {
+    if (best_) {
+        refit();
+        if (settledWithin(verifications_[*best_])) {
+            report("done");
+            return verdict(StopReason::Converged, std::nullopt);
+        }
+    }
+    if (!timeForABatch()) {
         report("done");
-        return verdict(StopReason::Converged, std::nullopt);
+        return verdict(StopReason::TimeBudget, std::nullopt);
     }
     runInitialDesign();
 
     std::optional<SurrogateAnswer> last;
     StopReason stop = StopReason::IterationLimit;
-    for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+    const std::size_t slots = std::max<std::size_t>(1, laboratory_.parallelism());
+    int idle = 0;
+    for (;;) {
         if (cancelled()) {
             stop = StopReason::Cancelled;
-            break;
-        }
-        if (seconds() >= request_.budget.maxSeconds) {
-            stop = StopReason::TimeBudget;
             break;
         }
         report("surrogate search");
-        const Surrogate surrogate(targets_, data_, reference());
-        last = searchAnswer(surrogate, targets_, weights_, space_, reference(), searchStarts());
-        relaxConflictingTargets(surrogate, *last);
-        const std::optional<std::size_t> settled = settledOn(surrogate, last->parameters);
-        const int packings = settled ? packingsToAdd(verifications_[*settled]) : 0;
-        if (packings > 0) {
-            report("verification");
-            addPackings(*settled, packings);
-            ++iterations_;
-            if (settledWithin(verifications_[*settled])) {
-                stop = StopReason::Converged;
-                break;
-            }
-            if (settledWithin(verifications_[*settled], true)) {
-                if (challenged_ || remainingRuns() <= 0) {
-                    stop = StopReason::Converged;
-                    break;
-                }
-                challengeNext_ = *settled;
-            }
-            continue;
-        }
-        const std::optional<std::size_t> challenge = challengeNext_ ? challengeNext_ : settled;
-        challengeNext_.reset();
-        if (challenge && !challenged_ && remainingRuns() > 0 &&
-            !settledWithin(verifications_[*challenge])) {
-            // Settled on a miss, or met only the kept targets: before conceding the rest, DEM at
-            // the other end of the trade-off.
-            challenged_ = true;
-            if (const std::optional<SurrogateAnswer> other =
-                    otherEndOfTradeOff(surrogate, verifications_[*challenge])) {
-                report("verification");
-                if (settledWithin(verify(*other))) {
-                    stop = StopReason::Converged;
-                    break;
-                }
-                continue;
-            }
-        }
-        if (settled) {
-            const Verification& there = verifications_[*settled];
-            const bool failedThere = !there.failure.empty() && !std::isfinite(there.error);
-            stop = failedThere ? StopReason::LaboratoryFailed : StopReason::Settled;
-            break;
-        }
-        if (remainingRuns() <= 0) {
-            stop = StopReason::RunBudget;
-            break;
-        }
-        if (cancelled()) {
-            stop = StopReason::Cancelled;
-            break;
-        }
-        const Verification& v = verify(*last);
+        refit();
+        last = searchAnswer(*model_, targets_, weights_, space_, reference(), searchStarts());
+        relaxConflictingTargets(*model_, *last);
+        const std::size_t answer = pinned_ ? *pinned_ : answerPoint(*last);
+        best_ = answer;
+        const Verification& v = verifications_[answer];
         if (settledWithin(v)) {
             stop = StopReason::Converged;
             break;
         }
-        if (settledWithin(v, true)) {
-            // The kept targets are met; the relaxed ones are conceded only once the other end
-            // of the trade-off has been verified too (on the refitted surrogate, next round).
-            if (challenged_ || remainingRuns() <= 0) {
-                stop = StopReason::Converged;
-                break;
+        if (!pinned_ && settledWithin(v, true) && (challenged_ || remainingRuns() <= 0)) {
+            // The kept targets are met; the relaxed ones are conceded once the other end of the
+            // trade-off has been verified too.
+            stop = StopReason::Converged;
+            break;
+        }
+        // The clock and the run budget, before every batch is handed out.
+        if (remainingRuns() <= 0) {
+            stop = StopReason::RunBudget;
+            break;
+        }
+        if (!timeForABatch()) {
+            stop = StopReason::TimeBudget;
+            break;
+        }
+        double gain = 0.0;
+        std::vector<MeasurementRequest> batch = nextRuns(
+            answer, std::min<std::size_t>(slots, static_cast<std::size_t>(remainingRuns())), gain);
+        if (batch.empty() && !challenged_ && !settledWithin(v)) {
+            // Nothing the model could run would raise the answer's chance: before conceding the
+            // targets it misses, DEM at the other end of the trade-off.
+            challenged_ = true;
+            if (const std::optional<SurrogateAnswer> other = otherEndOfTradeOff(*model_, v)) {
+                verifications_.push_back(verificationAt(other->parameters, other->predicted));
+                pinned_ = verifications_.size() - 1;
+                continue;
             }
-            challengeNext_ = verifications_.size() - 1;
+        }
+        if (batch.empty()) {
+            const bool failedThere = !v.failure.empty() && !std::isfinite(v.error);
+            stop = failedThere ? StopReason::LaboratoryFailed : StopReason::Settled;
+            break;
+        }
+        if (cancelled()) {
+            stop = StopReason::Cancelled;
+            break;
+        }
+        report("verification");
+        const int before = runsUsed_;
+        const auto started = std::chrono::steady_clock::now();
+        measure(batch);
+        if (runsUsed_ > before) {
+            batchSeconds_ +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            ++batches_;
+            idle = 0;
+        } else if (++idle > kMaxIdleBatches) {
+            break;
+        }
+        ++iterations_;
+        refreshVerifications();
+        if (pinned_ &&
+            *std::min_element(verifications_[*pinned_].count.begin(),
+                              verifications_[*pinned_].count.end()) >= request_.budget.replicates)
+            pinned_.reset();
+        const Verification& failed = verifications_[answer];
+        if (!failed.runs.empty() &&
+            std::none_of(failed.runs.begin(), failed.runs.end(),
+                         [](const Measurement& m) { return m.response.ok; }) &&
+            static_cast<int>(failed.runs.size()) >= request_.budget.replicates) {
+            stop = StopReason::LaboratoryFailed;
+            break;
         }
     }
     if (stop != StopReason::Converged && stop != StopReason::Cancelled && remainingRuns() <= 0 &&
         stop != StopReason::Settled)
         stop = StopReason::RunBudget;
     report("done");
+    refit();
     return verdict(stop, last);
 }
 

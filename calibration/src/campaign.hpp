@@ -23,10 +23,14 @@
 
 namespace graincal::optimizer::detail {
 
-// A verification loop that has not converged in this many steps is not going to.
-constexpr int kMaxIterations = 40;
-// The answer has stopped moving when the next one would change no target by more than this
-// fraction of its tolerance from a point already verified.
+// The loop hands out runs in batches of the laboratory's parallelism; it ends after this many
+// batches beyond the run budget's worth (a laboratory that answers only from its cache).
+constexpr int kMaxIdleBatches = 40;
+// The answer moves to a point already run when that point's probability of meeting every
+// target is within this much of the search's new answer (or every target's prediction there is
+// within kSettledFraction of a tolerance of it): runs at the answer accumulate, instead of each
+// new candidate paying its replicates again.
+constexpr double kSnapProbability = 0.05;
 constexpr double kSettledFraction = 0.25;
 // Maximin Latin hypercubes tried for the initial design.
 constexpr std::uint64_t kDesignCandidates = 32;
@@ -35,13 +39,15 @@ constexpr double kSameStress = 1e-6;
 // Targets conflict when the surrogate's best compromise misses one by more than its tolerance
 // plus this many standard errors of a replicate mean: closer misses may be noise.
 constexpr double kConflictStandardErrors = 2.0;
-// The one-sided level of the verdicts' t-tests (Settlement) and of the intervals.
+// The verdict's level: the model's probability that every calibrated target's expected response
+// at the answer lies within its tolerance, Bonferroni over the targets (each at
+// 1 − (1 − level)/T); the intervals' level, Bonferroni the same way.
 constexpr double kVerdictLevel = 0.9;
 constexpr double kIntervalLevel = 0.9;
-// When the answer has settled on a verified point that the t-tests cannot settle (and no target
-// is settled outside), more packings are run there: blocks of the requested replicates up to
-// this many, then what would settle it if the budget allows.
-constexpr int kMaxReplicateBlocks = 3;
+// A run whose expected gain (allocation.cpp) is below this fraction of the uncertainty P(1 − P)
+// left at the best answer decides nothing: when no run would gain more, the calibration has
+// settled.
+constexpr double kNegligibleGain = 1e-3;
 // Infeasibility rests on the DEM at this many of the best verified candidates.
 constexpr std::size_t kEvidenceCandidates = 2;
 // When the targets conflict, the ones given up keep this fraction of their weight in the
@@ -59,7 +65,8 @@ class Campaign {
              const std::function<void(const CalibrationProgress&)>& progress,
              const std::function<bool()>& cancelled);
 
-    /// Design, search and verify until converged, settled, out of budget or cancelled.
+    /// Design, then model, choose and run one batch of runs at a time until converged, settled,
+    /// out of budget or cancelled.
     CalibrationResult run();
 
   private:
@@ -78,19 +85,39 @@ class Campaign {
     void consider(std::size_t verification);
     void runInitialDesign();
     std::vector<ParticleParameters> searchStarts() const;
-    std::optional<std::size_t> settledOn(const Surrogate& surrogate,
-                                         const ParticleParameters& answer) const;
-    /// How many more packings a settled verification deserves: none when a kept target is
-    /// settled outside or none is unsettled; a block of `replicates` while it has had fewer
-    /// than kMaxReplicateBlocks blocks; then as many as would settle every target, if the
-    /// budget has them.
-    int packingsToAdd(const Verification& v) const;
-    /// Per target, the t-tests at a verification, its scatter pooled from every measurement held.
+    /// Refits the model to every run held (the hyperparameters chosen again once the runs have
+    /// grown by a quarter since they last were).
+    void refit();
+    /// Whether a batch started now is expected to end within max_seconds (its length estimated
+    /// from the batches so far).
+    bool timeForABatch() const;
+    /// The verification (point with runs) the answer is: `candidate`, or a point already run
+    /// that is as good (kSnapProbability); added when new.
+    std::size_t answerPoint(const SurrogateAnswer& candidate);
+    /// The verification of `parameters` rebuilt from every run held there at the reference
+    /// stress.
+    Verification verificationAt(const ParticleParameters& parameters,
+                                std::vector<double> predicted) const;
+    void refreshVerifications();
+    /// The lowest packing seed not yet run (nor planned) at these parameters.
+    std::uint64_t nextSeed(const ParticleParameters& parameters,
+                           const std::vector<MeasurementRequest>& planned) const;
+    /// The next batch (allocation.cpp): the answer first up to `replicates` runs, then the runs
+    /// of the largest expected gain in the probability that the answer meets every target, per
+    /// run; `gain` says the first's. Empty when no run gains kNegligibleGain.
+    std::vector<MeasurementRequest> nextRuns(std::size_t answer, std::size_t slots,
+                                             double& gain) const;
+    /// The model's probability that target t's expected response at `p` is within tolerance.
+    double probabilityWithin(std::size_t t, const ParticleParameters& p) const;
+    /// The one-sided level each target is held to: 1 − (1 − kVerdictLevel)/T over the T
+    /// calibrated (kept, with `keptOnly`) targets.
+    double targetLevel(bool keptOnly) const;
+    /// Per target, the model's verdict at a verification (see judgeByModel).
     std::vector<TargetVerdict> judge(const Verification& v) const;
-    /// Every calibrated target (not given up, with `keptOnly`) is settled within tolerance.
+    /// Converged at `v`: every calibrated target (not given up, with `keptOnly`) has its
+    /// model probability ≥ targetLevel() and at least `replicates` runs at `v` whose mean is
+    /// within its tolerance.
     bool settledWithin(const Verification& v, bool keptOnly = false) const;
-    /// Runs `count` more packings (the next seeds) at a verified point and re-judges it.
-    void addPackings(std::size_t verification, int count);
     std::vector<TargetRange> reachableRanges(const Surrogate& surrogate) const;
     /// How far beyond its tolerance the surrogate may miss a target at `at` before that reads
     /// as a conflict rather than noise (in tolerances): two standard errors of a replicate mean,
@@ -117,8 +144,6 @@ class Campaign {
     /// The surrogate meets every calibrated target not given up, within tolerance.
     bool meetsTheRest(const SurrogateAnswer& answer, const std::vector<bool>& givenUp) const;
     void setRelaxed(std::vector<bool> relaxed);
-    /// DEM at `answer` on the first `replicates` seeds, judged and considered for best.
-    const Verification& verify(const SurrogateAnswer& answer);
     /// Where the surrogate meets the targets missed at `there`, giving up the fewest of those
     /// met there (nothing when it cannot, or the answer is `there` itself).
     std::optional<SurrogateAnswer> otherEndOfTradeOff(const Surrogate& surrogate,
@@ -146,13 +171,18 @@ class Campaign {
     std::vector<TargetSpec> judged_;     ///< targets_, the relaxed ones monitored (weight 0)
     SearchSpace space_;
     std::vector<Measurement> data_;
+    std::optional<Surrogate> model_;
+    std::vector<ModelHyperparameters> hyperparameters_;
+    double batchSeconds_ = 0.0;  ///< wall time of the batches of new runs so far
+    int batches_ = 0;
     std::vector<Verification> verifications_;
     int runsUsed_ = 0;
     int runsFromCache_ = 0;
     int iterations_ = 0;
     bool challenged_ = false;  ///< the other end of a trade-off was verified once
-    /// A verification that met only the kept targets: the next round challenges it.
-    std::optional<std::size_t> challengeNext_;
+    /// The other end of a trade-off, being verified: it gets `replicates` runs before the
+    /// model chooses again.
+    std::optional<std::size_t> pinned_;
     std::optional<std::size_t> best_;
 };
 

@@ -1,6 +1,7 @@
-// The campaign's policy (campaign.hpp): when a verified point is settled and the loop may stop,
-// how many more packings a point deserves, which verification is the best answer, which
-// targets to give up when they conflict, and the other end of a trade-off to verify next.
+// The campaign's policy (campaign.hpp): when the answer is settled and the loop may stop (the
+// model's verdict, checked by the DEM runs at the answer), which verification is the best
+// answer, which targets to give up when they conflict, and the other end of a trade-off to
+// verify next. Where the next runs go is allocation.cpp.
 
 #include "graincal/calibration/calibration.hpp"
 
@@ -10,10 +11,32 @@
 #include <tuple>
 
 #include "campaign.hpp"
+#include "statistics.hpp"
 
 namespace graincal::optimizer {
 
 namespace detail {
+
+namespace {
+
+double square(double x) {
+    return x * x;
+}
+
+}  // namespace
+
+double Campaign::targetLevel(bool keptOnly) const {
+    int count = 0;
+    for (std::size_t t = 0; t < targets_.size(); ++t)
+        count += calibrated(keptOnly ? judged_[t] : targets_[t]) ? 1 : 0;
+    return 1.0 - (1.0 - kVerdictLevel) / std::max(1, count);
+}
+
+double Campaign::probabilityWithin(std::size_t t, const ParticleParameters& p) const {
+    const KrigingPrediction post = model_->target(t).posterior(p, reference());
+    const auto [low, high] = toleranceBand(targets_[t], p);
+    return probabilityBetween(post, low, high);
+}
 
 bool Campaign::settledWithin(const Verification& v, bool keptOnly) const {
     if (!std::isfinite(v.error)) return false;
@@ -22,65 +45,30 @@ bool Campaign::settledWithin(const Verification& v, bool keptOnly) const {
     for (std::size_t t = 0; t < targets_.size(); ++t) {
         if (!calibrated(keptOnly ? judged_[t] : targets_[t])) continue;
         if (verdicts[t].settled != Settlement::Within) return false;
+        if (keptOnly && relaxed_[t]) continue;
         any = true;
     }
     return any;
 }
 
 std::vector<TargetVerdict> Campaign::judge(const Verification& v) const {
+    // Judged against the level of every calibrated target: a target given up is still judged
+    // (and reported) as the others are.
+    const double level = targetLevel(false);
     std::vector<TargetVerdict> verdicts;
     for (std::size_t t = 0; t < targets_.size(); ++t) {
-        const NoiseModel scatter(targets_[t], data_);
-        verdicts.push_back(judgeTarget(targets_[t], v.mean[t], v.count[t],
-                                       scatter.pooled(surrogateLocation(v.parameters, reference())),
-                                       typicalReplicateVariance(targets_[t].kind), kVerdictLevel));
+        const TargetSurrogate& model = model_->target(t);
+        ModelJudgement j;
+        j.posterior = model.posterior(v.parameters, reference());
+        j.band = toleranceBand(targets_[t], v.parameters);
+        j.replicateVariance =
+            model.replicateVariance(v.parameters, reference()) * square(model.scale());
+        j.demMean = v.mean[t];
+        j.demCount = v.count[t];
+        j.replicates = request_.budget.replicates;
+        verdicts.push_back(judgeByModel(targets_[t], j, level));
     }
     return verdicts;
-}
-
-int Campaign::packingsToAdd(const Verification& v) const {
-    if (!std::isfinite(v.error) || remainingRuns() <= 0) return 0;
-    const std::vector<TargetVerdict> verdicts = judge(v);
-    int needed = 0;
-    for (std::size_t t = 0; t < targets_.size(); ++t) {
-        if (!calibrated(judged_[t])) continue;
-        if (verdicts[t].settled == Settlement::Outside) return 0;
-        if (verdicts[t].settled != Settlement::Unsettled) continue;
-        // A mean on the tolerance's edge: no number settles it there, but more packings move
-        // the mean.
-        needed =
-            std::max(needed, verdicts[t].replicatesToSettle < 0 ? std::numeric_limits<int>::max()
-                                                                : verdicts[t].replicatesToSettle);
-    }
-    if (needed == 0) return 0;
-    const int runs = *std::min_element(v.count.begin(), v.count.end());
-    // Blocks of `replicates` first (the mean of three packings is too rough to say how many
-    // would settle it), then at once as many as would settle every target if the budget has
-    // them.
-    if (runs < kMaxReplicateBlocks * request_.budget.replicates)
-        return std::min(request_.budget.replicates, remainingRuns());
-    if (needed == std::numeric_limits<int>::max() || needed - runs > remainingRuns()) return 0;
-    return needed - runs;
-}
-
-std::optional<std::size_t> Campaign::settledOn(const Surrogate& surrogate,
-                                               const ParticleParameters& answer) const {
-    const std::vector<double> next = surrogate.predict(answer, reference());
-    for (std::size_t i = 0; i < verifications_.size(); ++i) {
-        const Verification& v = verifications_[i];
-        const std::vector<double> there = surrogate.predict(v.parameters, reference());
-        bool close = true;
-        for (std::size_t t = 0; t < targets_.size(); ++t) {
-            if (!calibrated(judged_[t])) continue;
-            const double change =
-                targets_[t].kind == TargetKind::Modulus
-                    ? std::abs(std::log(next[t] / there[t])) / std::log1p(targets_[t].tolerance)
-                    : std::abs(next[t] - there[t]) / targets_[t].tolerance;
-            close = close && change < kSettledFraction;
-        }
-        if (close) return i;
-    }
-    return std::nullopt;
 }
 
 double Campaign::score(const Verification& v) const {

@@ -180,9 +180,17 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
     bool found = false;
     std::vector<int> index(d, 0);
     std::vector<double> u(d);
+    std::size_t extra = 0;
     for (bool more = true; more;) {
-        for (std::size_t k = 0; k < d; ++k)
-            u[k] = n > 1 ? double(index[k]) / (n - 1) : 0.5;
+        bool fromGrid = extra == 0;
+        if (fromGrid) {
+            for (std::size_t k = 0; k < d; ++k)
+                u[k] = n > 1 ? double(index[k]) / (n - 1) : 0.5;
+        } else {
+            u = space.unit(in.extra[extra - 1]);
+            for (double& x : u)
+                x = std::clamp(x, 0.0, 1.0);
+        }
         const ParticleParameters p = space.parameters(u);
         if (plausibleWith(in, z, p)) {
             for (std::size_t k = 0; k < d; ++k) {
@@ -206,12 +214,19 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
             }
         }
         more = false;
-        for (std::size_t k = 0; k < d; ++k) {
-            if (++index[k] < n) {
-                more = true;
-                break;
+        if (fromGrid) {
+            for (std::size_t k = 0; k < d; ++k) {
+                if (++index[k] < n) {
+                    more = true;
+                    break;
+                }
+                index[k] = 0;
             }
-            index[k] = 0;
+        }
+        // Then the extra points, one by one.
+        if (!more && extra < in.extra.size()) {
+            ++extra;
+            more = true;
         }
     }
     out.regionEmpty = !found;

@@ -27,6 +27,9 @@ struct UncertaintyInput {
     double confiningPa = 0.0;
     double level = 0.9;
     ParticleParameters answer;
+    /// Points looked at besides the grid (the search's answer, the verified one): a region
+    /// narrower than the grid's spacing is still found.
+    std::vector<ParticleParameters> extra;
 };
 
 CalibrationUncertainty computeUncertainty(const UncertaintyInput& input);

@@ -64,7 +64,8 @@ std::vector<CandidateEvidence> Campaign::nearestCandidates() const {
 }
 
 CalibrationResult Campaign::verdict(StopReason stop, const std::optional<SurrogateAnswer>& last) {
-    const Surrogate surrogate(targets_, data_, reference());
+    if (!model_) refit();
+    const Surrogate& surrogate = *model_;
     const std::vector<TargetRange> ranges = reachableRanges(surrogate);
     const SurrogateAnswer final =
         searchAnswer(surrogate, targets_, weights_, space_, reference(), searchStarts());
@@ -155,7 +156,9 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
             o.error = reportedError(targets_[t], o.verified);
             o.withinTolerance = withinTolerance(targets_[t], o.verified);
         } else {
-            o.verdict = judgeTarget(targets_[t], o.verified, 0, {}, 0.0, kVerdictLevel);
+            o.verdict.standardError = std::numeric_limits<double>::quiet_NaN();
+            o.verdict.replicatesToSettle = -1;
+            o.verdict.grainsFactorToSettle = std::numeric_limits<double>::quiet_NaN();
         }
         o.reachable = reachable(targets_[t], ranges[t]);
         o.reachableMin = ranges[t].min;
@@ -174,6 +177,7 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
     region.confiningPa = reference();
     region.level = kIntervalLevel;
     region.answer = result.parameters;
+    region.extra = {final.parameters, result.parameters};
     for (const TargetSpec& t : targets_)
         region.include.push_back(calibrated(t));
     result.uncertainty = computeUncertainty(region);

@@ -127,4 +127,70 @@ TargetVerdict judgeTarget(const TargetSpec& target, double mean, int count,
     return verdict;
 }
 
+std::pair<double, double> toleranceBand(const TargetSpec& t, const ParticleParameters& p) {
+    if (t.kind == TargetKind::Modulus) {
+        const double low = t.value * (1.0 - t.tolerance);
+        return {
+            low > 0.0 ? std::log(low / p.youngModulusPa) : -std::numeric_limits<double>::infinity(),
+            std::log(t.value * (1.0 + t.tolerance) / p.youngModulusPa)};
+    }
+    return {t.value - t.tolerance, t.value + t.tolerance};
+}
+
+double probabilityBetween(const KrigingPrediction& post, double low, double high) {
+    const double s = std::sqrt(post.variance);
+    if (!(s > 0.0)) return post.mean >= low && post.mean <= high ? 1.0 : 0.0;
+    return std::max(0.0, studentCdf((high - post.mean) / s, post.degreesOfFreedom) -
+                             studentCdf((low - post.mean) / s, post.degreesOfFreedom));
+}
+
+TargetVerdict judgeByModel(const TargetSpec& target, const ModelJudgement& j, double level) {
+    TargetVerdict verdict;
+    const double s = std::sqrt(j.posterior.variance);
+    verdict.standardError = s;  // the model variable's scale: relative for E (ln)
+    verdict.degreesOfFreedom = j.posterior.degreesOfFreedom;
+    const double p = probabilityBetween(j.posterior, j.band.first, j.band.second);
+    const bool demWithin = j.demCount >= j.replicates && std::isfinite(j.demMean) &&
+                           withinTolerance(target, j.demMean);
+    const bool demOutside =
+        j.demCount == 0 || (std::isfinite(j.demMean) && !withinTolerance(target, j.demMean));
+    // Outside: the model is as sure that the expected response is beyond one edge (not merely
+    // that it misses a band too narrow for the scatter to settle).
+    const double above =
+        probabilityBetween(j.posterior, j.band.second, std::numeric_limits<double>::infinity());
+    const double below =
+        probabilityBetween(j.posterior, -std::numeric_limits<double>::infinity(), j.band.first);
+    if (p >= level && demWithin) {
+        verdict.settled = Settlement::Within;
+    } else if (std::max(above, below) >= level && demOutside && j.demCount > 0) {
+        verdict.settled = Settlement::Outside;
+    }
+    verdict.replicatesToSettle = 0;
+    verdict.grainsFactorToSettle = 1.0;
+    if (verdict.settled != Settlement::Unsettled) return verdict;
+
+    // The location's distance to the nearer edge, and the scale that would settle it there.
+    const double m = j.posterior.mean;
+    const double margin = std::min(std::abs(m - j.band.first), std::abs(j.band.second - m));
+    const double t = studentQuantile(level, j.posterior.degreesOfFreedom);
+    if (!(margin > 1e-12) || !(s > 0.0) || !(j.replicateVariance > 0.0)) {
+        verdict.replicatesToSettle = -1;
+        verdict.grainsFactorToSettle = std::numeric_limits<double>::quiet_NaN();
+        return verdict;
+    }
+    const double wanted = margin / t;  // the scale that settles it
+    // s² ≈ V / n_eff: the runs' worth the location already rests on, and what it would need.
+    const double have = j.replicateVariance / (s * s);
+    const double need = j.replicateVariance / (wanted * wanted);
+    const double more = std::max(0.0, need - have);
+    constexpr double kMostReplicates = 10000.0;
+    verdict.replicatesToSettle =
+        j.demCount + more > kMostReplicates
+            ? -1
+            : std::max(j.replicates, j.demCount + std::max(1, static_cast<int>(std::ceil(more))));
+    const double ratio = s / wanted;
+    verdict.grainsFactorToSettle = ratio * ratio;
+    return verdict;
+}
+
 }  // namespace graincal::optimizer::detail

@@ -12,9 +12,11 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "graincal/calibration/calibration.hpp"
+#include "kriging.hpp"
 #include "noise.hpp"
 #include "objective.hpp"
 
@@ -44,5 +46,30 @@ Verification summarise(std::span<const TargetSpec> targets, const ParticleParame
 /// scatter) stands in, on one.
 TargetVerdict judgeTarget(const TargetSpec& target, double mean, int count,
                           const PooledVariance& scatter, double fallbackVariance, double level);
+
+/// A target's tolerance band in the model variable at these parameters (ln(E/E_p) for E).
+std::pair<double, double> toleranceBand(const TargetSpec& target,
+                                        const ParticleParameters& parameters);
+/// P(low ≤ expected response ≤ high) under the model's Student t.
+double probabilityBetween(const KrigingPrediction& posterior, double low, double high);
+
+/// What the model and the DEM say of one target at a point.
+struct ModelJudgement {
+    KrigingPrediction posterior;     ///< of the expected response (model variable)
+    std::pair<double, double> band;  ///< the tolerance, model variable
+    double replicateVariance = 0.0;  ///< one run's, scaled (model variable)
+    double demMean = 0.0;            ///< the runs' mean there (NaN without)
+    int demCount = 0;
+    int replicates = 3;  ///< the runs the answer needs
+};
+
+/// The model's verdict on a target at a point, at the one-sided `level` (the Bonferroni share
+/// of the verdict's): Within when P(expected response within tolerance) ≥ level, at least
+/// `replicates` runs there and their mean within tolerance; Outside when that probability is
+/// ≤ 1 − level and the runs' mean (if any) is outside too; else Unsettled. standardError is the
+/// posterior scale (relative for E), degreesOfFreedom the t's; replicatesToSettle the runs there
+/// that would make the scale small enough on the side the location is on, if location and
+/// scatter stayed (the location's own uncertainty shrinks as one run's variance over the runs).
+TargetVerdict judgeByModel(const TargetSpec& target, const ModelJudgement& judgement, double level);
 
 }  // namespace graincal::optimizer::detail

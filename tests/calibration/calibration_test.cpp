@@ -143,11 +143,16 @@ TEST(Calibration, AMissWithinTheScatterIsSettledOnMorePackings) {
     request.bounds.frictionDeg[0] = request.bounds.frictionDeg[1] = truth().frictionDeg;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = truth().youngModulusPa;
     const CalibrationResult result = calibrate(request, lab);
+    // The first three packings' mean (0.012 high) misses; the model's probability that the
+    // expected ν is within 0.01 settles only once the low packings have pulled it back: more
+    // than the 3 replicates, every run at the answer, and a mean within tolerance.
     EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
-    EXPECT_EQ(result.verification.size(), 6u);
-    EXPECT_EQ(outcome(result, "poisson").verifiedRuns, 6);
-    EXPECT_NEAR(outcome(result, "poisson").error, 0.0, 1e-12);
-    EXPECT_EQ(result.runsUsed, 6);
+    EXPECT_GT(outcome(result, "poisson").verifiedRuns, 3);
+    EXPECT_EQ(result.verification.size(),
+              static_cast<std::size_t>(outcome(result, "poisson").verifiedRuns));
+    EXPECT_LE(std::abs(outcome(result, "poisson").error), request.tolerances.poisson);
+    EXPECT_EQ(result.runsUsed, outcome(result, "poisson").verifiedRuns);
+    EXPECT_LE(result.runsUsed, request.budget.maxRuns);
 }
 
 TEST(Calibration, ConvergesWhenTheModelIsNotTheSurrogatesTrend) {
@@ -389,11 +394,16 @@ TEST(Calibration, RunOutOfBudgetReportsItAndTheBestVerifiedAnswer) {
     noisy.frictionNoiseDeg = 0.5;
     SyntheticMeasurements noisyLab(noisy);
     const CalibrationResult result = calibrate(request, noisyLab);
+    // Tolerances far below the scatter: no verdict either way, and the best answer with its
+    // runs. The loop ends on the run budget, or before it once no run could change the answer's
+    // (nil) chance of meeting them.
     EXPECT_EQ(result.status, CalibrationStatus::BudgetExhausted) << result.explanation;
     EXPECT_FALSE(result.verification.empty());
     EXPECT_TRUE(std::isfinite(result.weightedError));
-    EXPECT_EQ(result.stop, StopReason::RunBudget);
-    EXPECT_EQ(result.runsUsed, 8);
+    EXPECT_TRUE(result.stop == StopReason::RunBudget || result.stop == StopReason::Settled)
+        << toString(result.stop);
+    EXPECT_LE(result.runsUsed, 8);
+    EXPECT_GE(result.runsUsed, request.budget.replicates);
 }
 
 TEST(Calibration, TimeBudgetIsHonouredBetweenSteps) {

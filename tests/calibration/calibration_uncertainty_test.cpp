@@ -176,8 +176,8 @@ TEST(CalibrationUncertainty, AReachableTargetIsNeverInfeasibleAndAnUnreachableOn
 }
 
 TEST(CalibrationUncertainty, AnUnsettledTargetSaysWhatWouldSettleIt) {
-    // ν scatters by 0.06 between packings and its tolerance is 0.03: three packings cannot
-    // settle it, and the budget does not allow the dozens that would.
+    // ν scatters by 0.06 between packings and its tolerance is 0.03: ten runs cannot settle it
+    // (the model's scale at the answer stays near 0.06/√n), and the budget has no more.
     CoupledModel model;
     model.poissonNoise = 4.0;
     ParticleParameters truth;
@@ -188,7 +188,7 @@ TEST(CalibrationUncertainty, AnUnsettledTargetSaysWhatWouldSettleIt) {
     request.targets.poissonDefinition =
         PoissonDefinition::Initial;  // what the synthetic model measures
     request.tolerances.poisson = 0.03;
-    request.budget.maxRuns = 20;
+    request.budget.maxRuns = 10;
     CoupledMeasurements lab(model);
     const CalibrationResult result = calibrate(request, lab);
     ASSERT_EQ(result.status, CalibrationStatus::Unsettled) << result.explanation;
@@ -196,23 +196,18 @@ TEST(CalibrationUncertainty, AnUnsettledTargetSaysWhatWouldSettleIt) {
     EXPECT_EQ(nu.verdict.settled, Settlement::Unsettled);
     EXPECT_GT(nu.verdict.replicatesToSettle, nu.verifiedRuns);
     EXPECT_LE(result.runsUsed, request.budget.maxRuns);
-    // The count is the smallest at which the one-sided t-test would pass with the mean and
-    // scatter as they are: t(0.9, dof + extra) · s / √n below the margin to the tolerance.
-    const double deviation = nu.verdict.standardError * std::sqrt(double(nu.verifiedRuns));
-    const double margin = std::abs(request.tolerances.poisson - std::abs(nu.error));
-    auto passes = [&](int n) {
-        const double dof = nu.verdict.degreesOfFreedom + (n - nu.verifiedRuns);
-        const boost::math::students_t_distribution<double> t(dof);
-        return boost::math::quantile(t, result.verdictLevel) * deviation / std::sqrt(double(n)) <
-               margin;
-    };
-    EXPECT_TRUE(passes(nu.verdict.replicatesToSettle));
-    EXPECT_FALSE(passes(nu.verdict.replicatesToSettle - 1));
-    // Or a sample with more grains, the scatter falling as 1/√grains.
+    // The count: runs enough that the model's scale, falling as one run's scatter over the
+    // runs, puts t · scale inside the margin from the location to the nearer edge. At least
+    // what the packings' own scatter says: (t s / margin)² with s the sample SD.
+    const double level = 1.0 - (1.0 - result.verdictLevel) / 3.0;
     const boost::math::students_t_distribution<double> t(nu.verdict.degreesOfFreedom);
-    const double settlingError = margin / boost::math::quantile(t, result.verdictLevel);
-    EXPECT_NEAR(nu.verdict.grainsFactorToSettle,
-                std::pow(nu.verdict.standardError / settlingError, 2.0), 1e-9);
+    const double margin = request.tolerances.poisson - std::abs(nu.error);
+    if (margin > 0.0) {
+        const double byScatter = std::pow(boost::math::quantile(t, level) * nu.scatter / margin, 2);
+        EXPECT_GT(nu.verdict.replicatesToSettle, 0.3 * byScatter);
+        EXPECT_LT(nu.verdict.replicatesToSettle, 3.0 * byScatter + 3.0);
+    }
+    // Or a sample with more grains, the scatter falling as 1/√grains.
     EXPECT_GT(nu.verdict.grainsFactorToSettle, 1.0);
     // Friction and E50 scatter little: they are settled.
     EXPECT_EQ(outcome(result, "friction_deg").verdict.settled, Settlement::Within);

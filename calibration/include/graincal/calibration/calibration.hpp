@@ -125,6 +125,9 @@ class MeasurementSource {
     /// Measurements already available for this laboratory's sample (any parameters), to start
     /// the surrogate from what earlier calibrations and sweeps paid for.
     virtual std::vector<Measurement> known() = 0;
+    /// How many runs it runs at once (its workers): calibrate() hands out runs in batches of
+    /// this many, one per worker, so that none waits on another's block.
+    virtual std::size_t parallelism() const { return 1; }
 };
 
 /// The definitions a target names, as a laboratory report does (SPEC §4).
