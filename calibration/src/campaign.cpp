@@ -245,6 +245,24 @@ CalibrationResult Campaign::run() {
         stop = StopReason::RunBudget;
     report("done");
     refit();
+    // An answer chosen but never run (the budget ended first) is no answer: the most probable
+    // point that has runs stands in.
+    if (best_ && stop != StopReason::Converged && verifications_[*best_].runs.empty()) {
+        std::optional<std::size_t> ran;
+        double most = -1.0;
+        for (std::size_t i = 0; i < verifications_.size(); ++i) {
+            if (!std::isfinite(verifications_[i].error)) continue;
+            double p = 1.0;
+            for (std::size_t t = 0; t < targets_.size(); ++t) {
+                if (calibrated(judged_[t])) p *= probabilityWithin(t, verifications_[i].parameters);
+            }
+            if (p > most) {
+                most = p;
+                ran = i;
+            }
+        }
+        if (ran) best_ = ran;
+    }
     return verdict(stop, last);
 }
 

@@ -73,12 +73,28 @@ std::string intervalsSentence(const ExplanationInput& in) {
         std::string part = parameterSymbol(interval.parameter) + " " +
                            parameterText(interval.parameter, interval.lower) + " to " +
                            parameterText(interval.parameter, interval.upper);
-        if (interval.atLowerBound || interval.atUpperBound)
-            part += std::string(" (cut by the ") +
+        part += interval.parameter == Parameter::Modulus
+                    ? " (a factor of " + format("%.2g", interval.ratio) + ")"
+                    : " (" + parameterText(interval.parameter, interval.width) + " wide)";
+        if (interval.atLowerBound || interval.atUpperBound) {
+            part += std::string(", cut by the ") +
                     (interval.atLowerBound && interval.atUpperBound ? "bounds"
                      : interval.atLowerBound                        ? "lower bound"
                                                                     : "upper bound") +
-                    ")";
+                    ": not identified by these targets " +
+                    (interval.atLowerBound && interval.atUpperBound ? "anywhere in the bounds"
+                     : interval.atLowerBound
+                         ? "below " + parameterText(interval.parameter, interval.upper)
+                         : "above " + parameterText(interval.parameter, interval.lower));
+            if (!interval.wouldPin.empty()) {
+                part += " (";
+                for (std::size_t k = 0; k < interval.wouldPin.size(); ++k) {
+                    if (k > 0) part += k + 1 == interval.wouldPin.size() ? " or " : ", ";
+                    part += interval.wouldPin[k];
+                }
+                part += " as a target would pin it)";
+            }
+        }
         if (const TargetSpec* t = specNamed(in, interval.pinnedBy)) {
             for (const Sensitivity& s : u.sensitivities) {
                 if (s.parameter != interval.parameter || s.target != interval.pinnedBy) continue;

@@ -152,6 +152,39 @@ std::vector<Sensitivity> sensitivities(const UncertaintyInput& in) {
     return out;
 }
 
+/// Targets not among these that respond to a parameter where peak friction and E50 go flat.
+std::vector<std::string> pinningTargets(const UncertaintyInput& in, Parameter parameter) {
+    auto has = [&](TargetKind kind) {
+        for (std::size_t t = 0; t < in.targets.size(); ++t) {
+            if (in.include[t] && in.targets[t].kind == kind) return true;
+        }
+        return false;
+    };
+    std::vector<std::string> out;
+    switch (parameter) {
+        case Parameter::Friction:
+            // Residual friction and dilatancy keep rising with φ_μ where the peak saturates; E50
+            // at a second stress separates φ_μ's effect from E_p's.
+            if (!has(TargetKind::ResidualFriction)) out.push_back("residual friction");
+            out.push_back("dilatancy");
+            out.push_back("E50 at a second confining stress");
+            break;
+        case Parameter::Modulus:
+            out.push_back("E50 at a second confining stress");
+            if (!has(TargetKind::Modulus)) out.insert(out.begin(), "E50");
+            break;
+        case Parameter::Poisson:
+            if (!has(TargetKind::Poisson)) out.push_back("Poisson's ratio (ν_ur)");
+            out.push_back("E_ur");
+            break;
+        case Parameter::Rolling:
+            if (!has(TargetKind::ResidualFriction)) out.push_back("residual friction");
+            out.push_back("dilatancy");
+            break;
+    }
+    return out;
+}
+
 }  // namespace
 
 bool plausible(const UncertaintyInput& in, const ParticleParameters& parameters) {
@@ -279,6 +312,17 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
     if (!out.regionEmpty) {
         out.best = space.parameters(bestUnit);
         out.bestProbability = std::max(0.0, bestProbability);
+    }
+    for (ParameterInterval& interval : out.intervals) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const int dimension = static_cast<int>(interval.parameter);
+        interval.mostProbable = out.regionEmpty ? nan : parameterValue(dimension, out.best);
+        interval.width = out.regionEmpty ? nan : interval.upper - interval.lower;
+        interval.ratio =
+            out.regionEmpty || !(interval.lower > 0.0) ? nan : interval.upper / interval.lower;
+        interval.identified = !interval.free || (!out.regionEmpty && !interval.atLowerBound &&
+                                                 !interval.atUpperBound);
+        if (!interval.identified) interval.wouldPin = pinningTargets(in, interval.parameter);
     }
     out.answerInside = plausibleWith(in, z, in.answer);
     out.sensitivities = sensitivities(in);

@@ -24,9 +24,11 @@ struct TargetSpec {
     double value = 0.0;
     double tolerance = 0.0;
     double weight = 1.0;
-    ModulusDefinition modulus = ModulusDefinition::Secant50;
-    FrictionDefinition friction = FrictionDefinition::FittedPeak;
-    PoissonDefinition poisson = PoissonDefinition::Initial;
+    // The definitions' defaults are the request's (CalibrationTargets, itself held equal to the
+    // calibration request table): one declaration, so the optimizer and the service agree.
+    ModulusDefinition modulus = CalibrationTargets{}.modulusDefinition;
+    FrictionDefinition friction = CalibrationTargets{}.frictionDefinition;
+    PoissonDefinition poisson = CalibrationTargets{}.poissonDefinition;
 };
 
 /// A target with weight 0 is monitored: reported and verified, but neither searched for nor

@@ -214,7 +214,12 @@ json intervalsJson(const optimizer::CalibrationUncertainty& u) {
             {"upper", finiteOrNull(i.upper * scale)},
             {"at_lower_bound", i.atLowerBound},
             {"at_upper_bound", i.atUpperBound},
-            {"pinned_by", i.pinnedBy.empty() ? json(nullptr) : json(i.pinnedBy)}};
+            {"pinned_by", i.pinnedBy.empty() ? json(nullptr) : json(i.pinnedBy)},
+            {"width", finiteOrNull(i.width * scale)},
+            {"ratio", finiteOrNull(i.ratio)},
+            {"most_probable", finiteOrNull(i.mostProbable * scale)},
+            {"identified", i.identified},
+            {"would_pin", i.wouldPin}};
     }
     return intervals;
 }

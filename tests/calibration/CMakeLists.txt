@@ -1,6 +1,7 @@
 add_executable(calibration_tests
   calibration_candidates_test.cpp
   calibration_definitions_test.cpp
+  calibration_hard_lab_test.cpp
   calibration_request_test.cpp
   calibration_test.cpp
   calibration_uncertainty_test.cpp
@@ -9,7 +10,9 @@ add_executable(calibration_tests
 )
 # Boost.Math: the calibration tests check the t-tests' numbers against Student's t.
 find_package(Boost REQUIRED)
-target_include_directories(calibration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/interpretation)
+# calibration/src: the model's own test (calibration_hard_lab_test.cpp) fits it directly.
+target_include_directories(calibration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/interpretation
+                                                     ${PROJECT_SOURCE_DIR}/calibration/src)
 target_link_libraries(calibration_tests PRIVATE graincal_calibration Boost::headers
                                                 GTest::gtest_main)
 gtest_discover_tests(calibration_tests TEST_PREFIX "calibration.")

@@ -191,6 +191,64 @@ struct CoupledModel {
     }
 };
 
+/// A laboratory as hard as DEM (issue 19), outside the surrogate's family in every term:
+///  - peak friction 16° + 17° tanh(φ_μ/13°) + 0.8° log10(E_p/1 GPa): it hardly rises above
+///    φ_μ ≈ 35° (0.8° from 35° to 60°), as DEM's does on small samples;
+///  - E50 = 1.1 E_p^0.55 σ_c^0.45 (1 − 0.8 exp(−φ_μ/9°))^1.5 (m = 0.45, not Hertz's 1/3);
+///  - ν_ur = 0.16 + 0.08 exp(−φ_μ/20°) + 0.02 log10(E_p/1 GPa);
+///  - scatter between packings at DEM's size: on a small sample (25 × 50 mm) SD 2.2° of peak
+///    friction, 18 % of E50, 0.05 of ν_ur; at the study's size 0.5°, 9 %, 0.05;
+///  - a share `packingShare` of that variance is the packing's (the seed's) own effect,
+///    the same under any parameters (seed 3 of a DEM study was always lowest).
+struct HardModel {
+    bool smallSample = true;
+    double packingShare = 0.5;
+    std::uint64_t noiseStream = 0;
+
+    double peakFriction(const ParticleParameters& p) const {
+        return 16.0 + 17.0 * std::tanh(p.frictionDeg / 13.0) +
+               0.8 * std::log10(p.youngModulusPa / 1e9);
+    }
+    double secantModulus(const ParticleParameters& p, double confiningPa) const {
+        return 1.1 * std::pow(p.youngModulusPa, 0.55) * std::pow(confiningPa, 0.45) *
+               std::pow(1.0 - 0.8 * std::exp(-p.frictionDeg / 9.0), 1.5);
+    }
+    double poissonUnloadReload(const ParticleParameters& p) const {
+        return 0.16 + 0.08 * std::exp(-p.frictionDeg / 20.0) +
+               0.02 * std::log10(p.youngModulusPa / 1e9);
+    }
+    double frictionScatterDeg() const { return smallSample ? 2.2 : 0.5; }
+    double modulusScatter() const { return smallSample ? 0.18 : 0.09; }  ///< relative (log)
+    double poissonScatter() const { return 0.05; }
+
+    MacroResponse respond(const MeasurementRequest& r) const {
+        const ParticleParameters& p = r.parameters;
+        // The packing's effect: a function of the seed (and the stream) alone.
+        MeasurementRequest packingOnly;
+        packingOnly.seed = r.seed;
+        packingOnly.confiningPa = 0.0;
+        packingOnly.parameters = {0.0, 0.0, 0.0, 0.0};
+        std::uint64_t shared = PackingNoise::hash(packingOnly, noiseStream + 7777);
+        std::uint64_t own = PackingNoise::hash(r, noiseStream);
+        const double a = std::sqrt(packingShare);
+        const double b = std::sqrt(1.0 - packingShare);
+        auto draw = [&] {
+            return a * PackingNoise::normal(shared) + b * PackingNoise::normal(own);
+        };
+        MacroResponse out;
+        out.ok = true;
+        out.peakFrictionDeg = peakFriction(p) + frictionScatterDeg() * draw();
+        out.residualFrictionDeg = out.peakFrictionDeg - 4.0;
+        const double e50 = secantModulus(p, r.confiningPa) * std::exp(modulusScatter() * draw());
+        out.secantModulus50Pa = e50;
+        out.initialModulusPa = 1.7 * e50;
+        out.poissonUnloadReload = poissonUnloadReload(p) + poissonScatter() * draw();
+        out.poissonRatio = out.poissonUnloadReload + 0.1;
+        out.porosity = 0.18;
+        return out;
+    }
+};
+
 template <typename Model>
 class ModelMeasurements : public MeasurementSource {
   public:
@@ -252,5 +310,6 @@ class ModelMeasurements : public MeasurementSource {
 
 using SyntheticMeasurements = ModelMeasurements<SyntheticModel>;
 using CoupledMeasurements = ModelMeasurements<CoupledModel>;
+using HardMeasurements = ModelMeasurements<HardModel>;
 
 }  // namespace graincal::optimizer::testing

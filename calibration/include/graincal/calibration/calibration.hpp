@@ -291,6 +291,19 @@ struct ParameterInterval {
     /// The calibrated target that moves most per step of this parameter at the answer (the
     /// one that pins it); empty for a fixed parameter.
     std::string pinnedBy;
+    /// upper − lower (SI), and upper / lower (E_p's interval reads as a factor); NaN when the
+    /// region is empty.
+    double width = 0.0;
+    double ratio = 0.0;
+    /// This parameter's value at the region's most probable point (CalibrationUncertainty::best).
+    double mostProbable = 0.0;
+    /// false: the interval runs to a search bound, so these targets do not bound the parameter
+    /// on that side (a flat response: peak friction hardly rises above φ_μ ≈ 35°); the
+    /// explanation says "not identified by these targets".
+    bool identified = true;
+    /// When not identified: targets, in words, that respond to this parameter where these do not
+    /// and would pin it ("residual friction", "dilatancy", "E50 at a second confining stress").
+    std::vector<std::string> wouldPin;
 };
 
 /// How a target responds to a parameter at the answer, on the surrogate.

@@ -1,0 +1,240 @@
+// Calibrations against a laboratory as hard as DEM (HardModel: laws outside the model's trend
+// family, peak friction that flattens above φ_μ ≈ 35°, scatter at DEM's size on small and
+// study-sized samples, a per-packing effect shared across parameters). Over many independent
+// truths and noise streams: the truth lies inside its 90 % intervals at ≥ 85 %, a `converged`
+// answer truly meets every target (on the noise-free laws) in ≥ 90 % of cases, a reachable
+// target is never called infeasible, and the runs and interval widths stay bounded. And the
+// model itself: it follows dense runs (its location at a point with 12 packings within their
+// standard error), and where friction is flat the φ_μ interval runs to the bound and says
+// "not identified".
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "graincal/calibration/calibration.hpp"
+#include "result_lookups.hpp"
+#include "surrogate.hpp"
+#include "synthetic_measurements.hpp"
+
+namespace graincal::optimizer {
+namespace {
+
+using testing::HardMeasurements;
+using testing::HardModel;
+using testing::interval;
+
+constexpr double kReferencePa = 100e3;
+
+struct Case {
+    CalibrationRequest request;
+    ParticleParameters truth;
+    HardModel model;
+};
+
+Case drawCase(int k, std::mt19937_64& random) {
+    Case c;
+    c.model.smallSample = k % 2 == 0;
+    c.model.noiseStream = static_cast<std::uint64_t>(k) + 101;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    c.truth.frictionDeg = 15.0 + 40.0 * unit(random);
+    c.truth.youngModulusPa = std::pow(10.0, 8.7 + 1.6 * unit(random));
+    CalibrationRequest& r = c.request;
+    r.tolerances.frictionDeg = c.model.smallSample ? 1.5 : 1.0;
+    r.tolerances.modulusRelative = 0.15;
+    r.tolerances.poisson = 0.03;
+    // The truth meets the targets anywhere inside the tolerance, not only at its centre.
+    const auto offset = [&] { return unit(random) - 0.5; };
+    r.targets.peakFrictionDeg = c.model.peakFriction(c.truth) + offset() * r.tolerances.frictionDeg;
+    r.targets.youngModulusPa = c.model.secantModulus(c.truth, kReferencePa) *
+                               (1.0 + offset() * r.tolerances.modulusRelative);
+    if (k % 3 == 0) {
+        r.targets.poissonRatio =
+            c.model.poissonUnloadReload(c.truth) + offset() * r.tolerances.poisson;
+        r.targets.poissonDefinition = PoissonDefinition::UnloadReload;
+    }
+    r.targets.referenceConfiningPa = kReferencePa;
+    r.bounds.frictionDeg[0] = 0.0;
+    r.bounds.frictionDeg[1] = 70.0;
+    r.bounds.youngModulusPa[0] = 100e6;
+    r.bounds.youngModulusPa[1] = 100e9;
+    r.budget.maxRuns = 40;
+    r.budget.replicates = 3;
+    return c;
+}
+
+/// Whether the noise-free laws at `p` meet every target of the request.
+bool trulyWithin(const Case& c, const ParticleParameters& p) {
+    const CalibrationRequest& r = c.request;
+    bool ok =
+        std::abs(c.model.peakFriction(p) - *r.targets.peakFrictionDeg) <= r.tolerances.frictionDeg;
+    ok = ok && std::abs(c.model.secantModulus(p, kReferencePa) / *r.targets.youngModulusPa - 1.0) <=
+                   r.tolerances.modulusRelative;
+    if (r.targets.poissonRatio)
+        ok = ok && std::abs(c.model.poissonUnloadReload(p) - *r.targets.poissonRatio) <=
+                       r.tolerances.poisson;
+    return ok;
+}
+
+/// The true projections on φ_μ and ln E_p of the parameters whose noise-free responses meet
+/// every target: what a perfect calibration's intervals would be.
+struct TrueBox {
+    double frictionWidth = 0.0;
+    double modulusRatio = 1.0;
+};
+TrueBox trueBox(const Case& c) {
+    const CalibrationRequest& r = c.request;
+    double fLow = 1e300, fHigh = -1e300, eLow = 1e300, eHigh = -1e300;
+    for (int i = 0; i <= 350; ++i) {
+        for (int j = 0; j <= 300; ++j) {
+            ParticleParameters p;
+            p.frictionDeg = r.bounds.frictionDeg[1] * i / 350.0;
+            p.youngModulusPa =
+                r.bounds.youngModulusPa[0] *
+                std::pow(r.bounds.youngModulusPa[1] / r.bounds.youngModulusPa[0], j / 300.0);
+            if (!trulyWithin(c, p)) continue;
+            fLow = std::min(fLow, p.frictionDeg);
+            fHigh = std::max(fHigh, p.frictionDeg);
+            eLow = std::min(eLow, p.youngModulusPa);
+            eHigh = std::max(eHigh, p.youngModulusPa);
+        }
+    }
+    return {std::max(fHigh - fLow, 0.2), std::max(eHigh / eLow, 1.02)};
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? std::nan("") : v[v.size() / 2];
+}
+
+TEST(CalibrationHardLab, CoversTheTruthConvergesOnlyWhenTrueAndNeverCallsReachableInfeasible) {
+    constexpr int kCases = 54;
+    std::mt19937_64 random(1919);
+    int covered = 0;
+    int converged = 0;
+    int convergedTrue = 0;
+    int infeasible = 0;
+    std::vector<double> runs;
+    std::vector<double> frictionWidths;
+    std::vector<double> modulusFactors;
+    std::vector<double> frictionRatios;  ///< φ_μ width / the true set's
+    std::vector<double> modulusRatios;   ///< ln(upper/lower) of E_p / the true set's
+    for (int k = 0; k < kCases; ++k) {
+        const Case c = drawCase(k, random);
+        HardMeasurements lab(c.model);
+        const CalibrationResult result = calibrate(c.request, lab);
+        const ParameterInterval& f = interval(result, Parameter::Friction);
+        const ParameterInterval& e = interval(result, Parameter::Modulus);
+        const bool inside = !result.uncertainty.regionEmpty && f.lower <= c.truth.frictionDeg &&
+                            c.truth.frictionDeg <= f.upper && e.lower <= c.truth.youngModulusPa &&
+                            c.truth.youngModulusPa <= e.upper;
+        covered += inside ? 1 : 0;
+        if (result.status == CalibrationStatus::Converged) {
+            ++converged;
+            convergedTrue += trulyWithin(c, result.parameters) ? 1 : 0;
+        }
+        infeasible += result.status == CalibrationStatus::Infeasible ? 1 : 0;
+        runs.push_back(result.runsUsed);
+        if (!result.uncertainty.regionEmpty) {
+            const TrueBox box = trueBox(c);
+            frictionWidths.push_back(f.upper - f.lower);
+            modulusFactors.push_back(e.upper / e.lower);
+            frictionRatios.push_back((f.upper - f.lower) / box.frictionWidth);
+            modulusRatios.push_back(std::log(e.upper / e.lower) / std::log(box.modulusRatio));
+        }
+    }
+    const double coverage = double(covered) / kCases;
+    const double truthRate = converged > 0 ? double(convergedTrue) / converged : 0.0;
+    std::printf(
+        "[ hard lab ] %d calibrations: truth inside its 90 %% intervals %d (%.0f %%); converged "
+        "%d, truly within tolerance %d (%.0f %%); infeasible %d; median runs %.0f; median "
+        "φ_μ width %.1f° (%.2f of the true set's), median E_p interval ×%.2f (%.2f of the true "
+        "set's log width)\n",
+        kCases, covered, 100.0 * coverage, converged, convergedTrue, 100.0 * truthRate, infeasible,
+        median(runs), median(frictionWidths), median(frictionRatios), median(modulusFactors),
+        median(modulusRatios));
+    EXPECT_GE(coverage, 0.85);
+    EXPECT_GE(truthRate, 0.90);
+    // Not vacuous: a good share of them converge at all.
+    EXPECT_GE(converged, kCases / 3);
+    EXPECT_EQ(infeasible, 0);
+    EXPECT_LE(median(runs), 40.0);
+    // Bounded widths: friction flattens above 35°, so φ_μ is often not pinned and the true set
+    // itself is wide; the intervals are held to a small multiple of the true set's widths.
+    EXPECT_LE(median(frictionRatios), 2.0);
+    EXPECT_LE(median(modulusRatios), 2.0);
+}
+
+TEST(CalibrationModel, FollowsDenseRunsWithinTheirStandardError) {
+    // Twelve packings at one point where the friction law is flat, single runs elsewhere: the
+    // model's location there is the twelve's mean within its standard error, not the trend's.
+    HardModel model;
+    model.smallSample = true;
+    model.noiseStream = 5;
+    HardMeasurements lab(model);
+    const ParticleParameters dense{45.0, 2e9, 0.25, 0.0};
+    std::vector<MeasurementRequest> requests;
+    for (std::uint64_t seed = 1; seed <= 12; ++seed)
+        requests.push_back({dense, kReferencePa, seed});
+    const double frictions[] = {5, 12, 20, 28, 36, 52, 60, 68};
+    for (int i = 0; i < 8; ++i)
+        requests.push_back({{frictions[i], std::pow(10.0, 8.8 + 0.18 * ((i * 5) % 8)), 0.25, 0.0},
+                            kReferencePa,
+                            1});
+    const std::vector<Measurement> data = lab.measure(requests);
+    double mean = 0.0;
+    for (int i = 0; i < 12; ++i)
+        mean += data[i].response.peakFrictionDeg / 12.0;
+    double ss = 0.0;
+    for (int i = 0; i < 12; ++i)
+        ss += std::pow(data[i].response.peakFrictionDeg - mean, 2);
+    const double standardError = std::sqrt(ss / 11.0 / 12.0);
+
+    detail::TargetSpec friction;
+    friction.kind = detail::TargetKind::PeakFriction;
+    friction.name = "friction_deg";
+    friction.value = 33.0;
+    friction.tolerance = 1.5;
+    const detail::TargetSurrogate surrogate(friction, data, kReferencePa);
+    const detail::KrigingPrediction at = surrogate.posterior(dense, kReferencePa);
+    std::printf(
+        "[ dense    ] 12 packings: mean %.2f° ± %.2f°; model %.2f° (scale %.2f°, %.0f "
+        "dof); law %.2f°\n",
+        mean, standardError, at.mean, std::sqrt(at.variance), at.degreesOfFreedom,
+        model.peakFriction(dense));
+    EXPECT_LE(std::abs(at.mean - mean), standardError);
+    // The model's scale there is the twelve's, not the trend's.
+    EXPECT_LE(std::sqrt(at.variance), 2.0 * standardError);
+}
+
+TEST(CalibrationHardLab, FlatFrictionIsNotIdentifiedAndTheIntervalSaysSo) {
+    // φ_μ = 50°: peak friction is flat there (within 0.8° from 35° to 60°), so friction and E50
+    // targets cannot pin φ_μ from above; the interval covers the truth and runs to the bound.
+    HardModel model;
+    model.smallSample = false;
+    model.noiseStream = 9;
+    const ParticleParameters truth{50.0, 3e9, 0.25, 0.0};
+    CalibrationRequest r;
+    r.targets.peakFrictionDeg = model.peakFriction(truth);
+    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
+    r.tolerances.frictionDeg = 1.0;
+    r.tolerances.modulusRelative = 0.15;
+    r.bounds.frictionDeg[1] = 70.0;
+    r.budget.maxRuns = 30;
+    HardMeasurements lab(model);
+    const CalibrationResult result = calibrate(r, lab);
+    const ParameterInterval& f = interval(result, Parameter::Friction);
+    EXPECT_LE(f.lower, truth.frictionDeg) << result.explanation;
+    EXPECT_GE(f.upper, truth.frictionDeg) << result.explanation;
+    EXPECT_TRUE(f.atUpperBound) << f.lower << "–" << f.upper;
+    EXPECT_FALSE(f.identified);
+    EXPECT_NE(result.explanation.find("not identified by these targets"), std::string::npos)
+        << result.explanation;
+}
+
+}  // namespace
+}  // namespace graincal::optimizer
