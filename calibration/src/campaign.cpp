@@ -1,8 +1,8 @@
-// calibrate(): the campaign's loop of initial design, surrogate search and DEM verification,
-// until the answer converges, settles, runs out of budget or is cancelled. What it decides on
-// the way — when to stop, how many packings a point deserves, which targets to give up and what
-// to verify next — is its policy (campaign_policy.cpp); the models and searches it drives are in
-// surrogate.cpp, search.cpp and objective.cpp; its dealings with the laboratory in
+// calibrate(): the campaign's loop of initial design, then model, search and one batch of DEM
+// runs at a time, until the answer converges, settles, runs out of budget or is cancelled. What
+// it decides on the way — when to stop and which targets to give up — is its policy
+// (campaign_policy.cpp), where the runs go is allocation.cpp; the models and searches it drives are
+// in surrogate.cpp, search.cpp and objective.cpp; its dealings with the laboratory in
 // measurements.cpp; the result and its words in verdict.cpp and explanation.cpp.
 
 #include "graincal/calibration/calibration.hpp"

@@ -1,9 +1,10 @@
 #pragma once
 // The state of one calibration while it runs: the request, the laboratory, every measurement
-// (known and new), the verifications and the run ledger. campaign.cpp drives the loop;
-// campaign_policy.cpp decides when it stops, how many packings a point deserves and what to
-// verify next; measurements.cpp asks the laboratory (initial design, cache look-ups, adopting
-// what earlier calibrations verified); verdict.cpp turns the end state into the result.
+// (known and new), the verifications (points with runs that were an answer) and the run ledger.
+// campaign.cpp drives the loop; campaign_policy.cpp decides when it stops (the model's verdict)
+// and which targets to give up; allocation.cpp where the next runs go; measurements.cpp asks the
+// laboratory (initial design, cache look-ups, adopting what earlier calibrations verified);
+// verdict.cpp turns the end state into the result.
 
 #include <chrono>
 #include <cstddef>

@@ -11,36 +11,39 @@
 // Method (surrogate-assisted inverse design, verified by DEM, with its uncertainty):
 //  1. Data: what the laboratory already knows (known()) — a point it knows on `replicates` seeds
 //     at the reference stress counts as verified, and ends the calibration at once if it settles
-//     every target (step 4) — plus, when that is too little to fit (fewer than
+//     every target (step 6) — plus, when that is too little to fit (fewer than
 //     clamp(d + 2, 3, 5) distinct parameter points inside the bounds for d free parameters, or
 //     no spread in a free parameter), a small maximin Latin hypercube over the bounds (E_p in log
 //     space), one packing seed, at the reference confining stress.
-//  2. Surrogate, one per target, that knows the noise. Dimensional analysis of Hertzian contacts
-//     says every dimensionless response (friction, ν, E/E_p) depends on the particle parameters
-//     and on σ_c/E_p only; the trend of each target is linear in
+//  2. Model, one per target, of every run (surrogate.hpp, kriging.hpp). Dimensional analysis of
+//     Hertzian contacts says every dimensionless response (friction, ν, E/E_p) depends on the
+//     particle parameters and on σ_c/E_p only; the trend of each target is linear in
 //         1,  s = φ_μ/(φ_μ + h),  L = ln(σ_c/E_p),  ν_p − 0.25,  t = μ_r/(μ_r + 0.1)
 //     with a Gaussian prior on its coefficients from the study (SPEC §3): peak friction
 //     saturates like its eq. 4.17 (h = 29.07°, gain 47.3°), residual friction like eq. 4.18
 //     (h = 4.27°); ln(E/E_p) = … + m L, i.e. E ∝ E_p^(1−m) σ_c^m, with prior m = 1/3 ± 0.15
 //     (Hertz); ν falls with φ_μ. On top, a Gaussian process (squared-exponential kernel in
-//     φ_μ/30°, log10(σ_c/E_p), ν_p/0.25, μ_r/0.1), the trend's coefficients integrated out, fitted
-//     to the replicate means with their own variance — stochastic kriging (Ankenman, Nelson &
-//     Staum 2010): the packings' scatter is heteroscedastic, pooled per point from the replicates
-//     nearby. Its scale, length and h maximise the marginal likelihood. The posterior gives the
-//     mean of each target's expected response and its variance anywhere.
+//     φ_μ/30°, log10(σ_c/E_p), ν_p/0.25, μ_r/0.1), the trend's coefficients integrated out.
+//     Each run is an observation with its own noise: a heteroscedastic variance pooled from
+//     the replicates nearby, a share ρ of which is a random effect of its packing (the seed:
+//     the same packing under other parameters is a common random number, so candidates run on
+//     the same seeds are compared in pairs). The overall scale is integrated out under a
+//     conjugate prior, so the predictive of each target's expected response is a Student t
+//     (runs + 4 degrees of freedom). Scale, length, ρ and h maximise the marginal likelihood.
 //  3. Search: the weighted normalised error J = Σ w_t ρ(e_t) (e_t = error / tolerance, for E
 //     ln(E/E_target)/ln(1 + tol); ρ(e) = e², linear beyond three tolerances so that a target out
 //     of reach cannot drag the others far) is minimised over the posterior mean with NLopt,
 //     DIRECT-L over the bounds (φ_μ, ln E_p, ν_p, μ_r scaled to [0, 1]) then BOBYQA
 //     (Nelder–Mead in 1-D) from the global best and the best points seen so far. A tiny penalty
-//     prefers μ_r small and the centre of the bounds for parameters no target pins down.
-//  4. Verification: DEM at the answer on `replicates` seeds; the results join the data, the
-//     surrogate is refitted and the search repeated. Each target's verified mean is judged by
-//     two one-sided t-tests at 90 % (Settlement): converged when every target is settled
-//     within tolerance. When the answer stops moving (the next would change no target by more
-//     than a quarter of its tolerance from a point already verified) on a point that no target
-//     misses beyond its scatter but some cannot be settled, more packings are run there —
-//     blocks of `replicates` up to three, then as many as would settle it if the budget allows.
+//     prefers μ_r small and the centre of the bounds for parameters no target pins down. The
+//     answer is that point, or a point already run that the model finds as probable to meet
+//     every target (so the runs at the answer accumulate).
+//  4. Runs, one batch of the laboratory's parallelism at a time, the clock (a batch is started
+//     only if the batches so far say it ends within max_seconds) and the run budget checked
+//     before each: first `replicates` runs at the answer, then the (parameters, seed) of the
+//     largest expected gain in the squared probability that the best answer meets every target
+//     (a knowledge gradient, allocation.cpp), per run. When no run gains anything worth a run,
+//     the calibration has settled.
 //  5. Conflicts: targets reachable one by one conflict when the surrogate's best compromise
 //     misses one by more than its tolerance plus two standard errors of a replicate mean. Then
 //     the search gives up the fewest targets that lets it meet the others (the least weight
@@ -48,15 +51,23 @@
 //     1 % of their weight, and the other end of the trade-off is verified by DEM before they are
 //     conceded. A target out of reach by more than three tolerances (where ρ turns linear) is
 //     given up the same way, so that its pull does not take the reachable ones out of tolerance.
-//  6. Verdict and uncertainty: the plausible region (CalibrationUncertainty) of parameters no
-//     target rules out at 90 % on the final posterior, its projection per parameter (the
-//     intervals), its most probable point, and each target's sensitivity to each parameter.
+//  6. Verdict and uncertainty, from the same model. Converged when the model's probability that
+//     each calibrated target's expected response at the answer lies within its tolerance is
+//     ≥ 1 − 0.1/T (Bonferroni over the T targets, so every target at once at ≥ 90 %), and at
+//     least `replicates` DEM runs at the answer have a mean within every tolerance. Repeated
+//     looks (the verdict is asked after every batch) are not corrected for: a posterior
+//     probability stays valid under optional stopping when the model holds, and the DEM check at
+//     the answer guards against a model that does not; the tests measure the rate at which a
+//     `converged` answer truly meets its targets. The plausible region (CalibrationUncertainty)
+//     of parameters no target rules out at 90 % (Bonferroni again), its projection per parameter
+//     (the intervals, with their width, whether the bounds cut them, "not identified" where
+//     they do), its most probable point, and each target's sensitivity to each parameter.
 //     Infeasible only when that region is empty and DEM at the nearest verified candidates
-//     misses some target by more than its scatter allows (the evidence is in the result);
-//     Unsettled when the answer's means may meet every target but the budget cannot settle one
-//     (the result says how many replicates, or grains, would); the explanation is made from
-//     these fields: what was found, what each target alone would need, what would reach an
-//     unreachable one.
+//     misses some target with the model as sure (≥ 1 − 0.1/T) that it is beyond the tolerance
+//     (the evidence is in the result); Unsettled when the answer's means may meet every target
+//     but the budget cannot settle one (the result says how many runs, or grains, would); the
+//     explanation is made from these fields: what was found, what each target alone would
+//     need, what would reach an unreachable one.
 //
 // Units: SI, angles in degrees where the name says Deg.
 
@@ -112,8 +123,8 @@ struct Measurement {
 /// "Run or fetch these tests." Implementations may run requests in parallel; they return the
 /// measurements in request order, failed ones with ok = false and a reason.
 ///
-/// calibrate() sends each step's runs in one call (the initial design, then the replicates of
-/// each verification), never more new runs in a call than its budget has left, and never a
+/// calibrate() sends each step's runs in one call (the initial design, then batches of at most
+/// parallelism() runs), never more new runs in a call than its budget has left, and never a
 /// request it already holds (from known() or an earlier call). A response needs ok, and the
 /// fields of the targets asked for: peakFrictionDeg, residualFrictionDeg, initialModulusPa or
 /// secantModulus50Pa (by the target's definition), poissonRatio; non-finite values (and moduli
@@ -177,7 +188,7 @@ struct ParameterBounds {
 struct CalibrationBudget {
     int maxRuns = 60;         ///< new DEM runs (cached answers are free)
     double maxSeconds = 900;  ///< wall time
-    int replicates = 3;       ///< packings (seeds) each verification runs on
+    int replicates = 3;       ///< DEM runs (packings) at the answer before it may converge
 };
 
 struct CalibrationRequest {
@@ -198,10 +209,11 @@ enum class CalibrationStatus { Converged, Infeasible, Unsettled, BudgetExhausted
 /// "converged", "infeasible", "unsettled", "budget_exhausted", "cancelled".
 std::string_view toString(CalibrationStatus status);
 
-/// Whether a verified mean meets its target, by two one-sided t-tests at the result's
-/// verdictLevel (Schuirmann 1987): Within when the mean is inside the tolerance band by more
-/// than t·SE on either side, Outside when it is beyond it by more than t·SE, Unsettled when
-/// neither: the packings scatter too much to tell at this sample size and number of replicates.
+/// Whether the answer meets a target, by the model (see the method, step 6) at the one-sided
+/// level 1 − (1 − verdictLevel)/T: Within when the model's probability that the expected
+/// response is within tolerance reaches it and ≥ `replicates` runs there have a mean within
+/// tolerance; Outside when the model is as sure it is beyond one edge and the runs' mean is
+/// outside; Unsettled when neither: the packings scatter too much to tell with these runs.
 enum class Settlement { Within, Outside, Unsettled };
 
 /// "within", "outside", "unsettled".
@@ -210,13 +222,14 @@ std::string_view toString(Settlement settlement);
 /// One target's statistical verdict at a verified point.
 struct TargetVerdict {
     Settlement settled = Settlement::Unsettled;
-    /// The standard error of the verified mean (relative for E): the scatter at the point,
-    /// pooled with that of verified points nearby, over √(replicates); NaN when not verified.
+    /// The model's standard error of the expected response at the point (its Student t's
+    /// scale; relative for E); NaN when not verified.
     double standardError = 0.0;
-    /// The effective degrees of freedom of that scatter (the t-test's).
+    /// The Student t's degrees of freedom (the runs plus the scale prior's).
     double degreesOfFreedom = 0.0;
-    /// Replicates in all that would settle the target if its mean and scatter stayed as they
-    /// are (0 when settled; −1 when no number would: the mean sits on the tolerance's edge).
+    /// Runs at the point in all that would settle the target if the model's location and the
+    /// scatter stayed as they are (0 when settled; −1 when no number would: the location sits
+    /// on the tolerance's edge).
     int replicatesToSettle = 0;
     /// Or: the factor on the number of grains per sample that would settle it with the
     /// replicates run, the packings' scatter falling as 1/√(grains) (NaN when none would).
@@ -357,8 +370,8 @@ enum class StopReason {
     Converged,         ///< every target kept (not given up) settled within tolerance
     RunBudget,         ///< budget.maxRuns spent
     TimeBudget,        ///< budget.maxSeconds spent
-    Settled,           ///< the answer stopped moving (see the method, step 4)
-    IterationLimit,    ///< the verification loop ran its most steps
+    Settled,           ///< no run would gain anything worth a run (see the method, step 4)
+    IterationLimit,    ///< the laboratory answered every run from its cache, many times over
     Cancelled,         ///< the caller cancelled
     LaboratoryFailed,  ///< the laboratory could not run the answer
 };
@@ -389,7 +402,7 @@ struct CalibrationResult {
     /// m of E ∝ E_p^(1−m) σ_c^m in the final surrogate (fitted, or the prior 1/3 when the data
     /// had no spread in σ_c/E_p); NaN without a modulus target.
     double stiffnessExponent = 0.0;
-    /// The one-sided level of the verdicts' t-tests (see Settlement).
+    /// The verdict's level: every target at once (each at 1 − (1 − level)/T, see Settlement).
     double verdictLevel = 0.9;
     /// Intervals, the best point and the sensitivities.
     CalibrationUncertainty uncertainty;
