@@ -48,7 +48,7 @@ constexpr double kIntervalLevel = 0.9;
 // A run whose expected gain (allocation.cpp) is below this fraction of the uncertainty P(1 − P)
 // left at the best answer decides nothing: when no run would gain more, the calibration has
 // settled.
-constexpr double kNegligibleGain = 1e-3;
+constexpr double kNegligibleGain = 1e-4;
 // Infeasibility rests on the DEM at this many of the best verified candidates.
 constexpr std::size_t kEvidenceCandidates = 2;
 // When the targets conflict, the ones given up keep this fraction of their weight in the
