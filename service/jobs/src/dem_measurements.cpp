@@ -1,6 +1,8 @@
 #include "graincal/jobs/dem_measurements.hpp"
 
+#include <algorithm>
 #include <optional>
+#include <thread>
 
 #include "graincal/calibration/report_measurements.hpp"
 
@@ -61,6 +63,10 @@ std::vector<optimizer::Measurement> DemMeasurements::measure(
         measurements_.push_back(m);
     }
     return out;
+}
+
+std::size_t DemMeasurements::parallelism() const {
+    return std::max(1u, std::thread::hardware_concurrency());
 }
 
 std::vector<optimizer::Measurement> DemMeasurements::known() {

@@ -26,6 +26,9 @@ class DemMeasurements : public optimizer::MeasurementSource {
     std::vector<optimizer::Measurement> measure(
         const std::vector<optimizer::MeasurementRequest>& requests) override;
     std::vector<optimizer::Measurement> known() override;
+    /// The runs handed out at once: one per worker, as the service and the command line size
+    /// their pools (a core each), so that none waits on another's batch.
+    std::size_t parallelism() const override;
 
     /// The runs measure() went through, in order (for the answer's "verification_runs").
     const std::vector<std::int64_t>& runIds() const { return runIds_; }
