@@ -200,7 +200,7 @@ SpecTable makeCalibrationRequestTable() {
          .type = integer,
          .fallback = 3,
          .range = closed(1, 10),
-         .doc = "packings (seeds) each verification runs on: its scatter"},
+         .doc = "DEM runs (packings) at the answer before it may be converged"},
 
         {.pointer = "/axial_strain_max",
          .fallback = nullptr,
