@@ -5,10 +5,11 @@
 // at the truth on a packing no calibration uses (seed 101) gives the targets, as one laboratory
 // sample would: its peak friction and E50 at 100 kPa. Each is then calibrated from a cold store
 // (a new one), with tolerances of 1.5° and 15 % (about what one 25 × 50 mm sample's scatter
-// allows) and three replicates per verification. Per truth it prints whether the truth lies in
-// the answer's intervals, their widths, the status, the runs and the wall time; then the share
-// of truths inside and the median runs. It asserts nothing: the figures are for the README and
-// the lead.
+// allows) and three replicates at the answer. Per truth it prints whether the truth lies in
+// the answer's intervals, their widths beside what the tolerance alone implies (2 · tolerance /
+// |sensitivity| at the answer), whether the targets identify each parameter, the status, the
+// runs and the wall time; then the share of truths inside and the median runs. It asserts nothing:
+// the figures are for the README and the lead.
 
 #include "graincal/bench/recovery_bench.hpp"
 #include "cold_store_calibration.hpp"
@@ -112,6 +113,27 @@ json recoverOne(const Truth& truth, bool quiet) {
         } else {
             row["inside"] = {{"friction_deg", false}, {"E_MPa", false}, {"both", false}};
         }
+        // Beside each width, what the tolerance alone implies at the answer: 2 tolerances over
+        // the pinning target's sensitivity (tolerances per step: 1° of φ_μ, 10 % of E_p), i.e.
+        // 2 · tolerance / |sensitivity|; and whether the targets identify the parameter at all.
+        const auto implied = [&](const char* parameter, double step) {
+            double strongest = 0.0;
+            for (const auto& [target, perParameter] :
+                 answer["uncertainty"]["sensitivities"].items()) {
+                if (!perParameter.contains(parameter)) continue;
+                const json& tps = perParameter[parameter]["tolerances_per_step"];
+                if (tps.is_number()) strongest = std::max(strongest, std::abs(tps.get<double>()));
+            }
+            return strongest > 0.0 ? json(2.0 * step / strongest) : json();
+        };
+        row["implied_width_friction_deg"] = implied("friction_deg", 1.0);
+        const json lnWidth = implied("E_MPa", std::log(1.1));
+        row["implied_E_ratio"] =
+            lnWidth.is_number() ? json(std::exp(lnWidth.get<double>())) : json();
+        row["identified"] = {{"friction_deg", friction.value("identified", true)},
+                             {"E_MPa", modulus.value("identified", true)}};
+        row["most_probable"] = {{"friction_deg", friction["most_probable"]},
+                                {"E_MPa", modulus["most_probable"]}};
     }
     return row;
 }
