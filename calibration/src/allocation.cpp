@@ -21,7 +21,8 @@
 // settled (a target far out of reach gives P ≈ 0 everywhere, and no run changes that).
 //
 // A batch of k runs (the laboratory's parallelism) takes the k best candidates, one run per
-// point and seed; the model is refitted between batches.
+// point and seed (below the negligible gain too, once one is worth a run: an idle worker costs
+// the batch's time all the same); the model is refitted between batches.
 
 #include <algorithm>
 #include <cmath>
@@ -185,12 +186,16 @@ std::vector<MeasurementRequest> Campaign::nextRuns(std::size_t answer, std::size
     // Negligible: against the uncertainty left at the best answer, P(1 − P) (a verdict that is
     // nearly sure either way has little to gain, and a hopeless one nothing).
     const double negligible = std::max(1e-9, kNegligibleGain * now * (1.0 - now));
-    for (const Scored& s : scored) {
-        if (batch.size() >= slots) break;
-        if (s.gain < negligible) break;
-        if (batch.empty() || gain == 0.0) gain = std::max(gain, s.gain);
-        batch.push_back(s.run);
+    std::size_t next = 0;
+    for (; next < scored.size() && batch.size() < slots; ++next) {
+        if (scored[next].gain < negligible) break;
+        if (batch.empty() || gain == 0.0) gain = std::max(gain, scored[next].gain);
+        batch.push_back(scored[next].run);
     }
+    // A worker left idle costs the batch's wall time all the same: once one run is worth
+    // making, the others get the next best ones.
+    for (; !batch.empty() && next < scored.size() && batch.size() < slots; ++next)
+        batch.push_back(scored[next].run);
     return batch;
 }
 

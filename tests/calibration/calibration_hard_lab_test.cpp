@@ -11,9 +11,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "graincal/calibration/calibration.hpp"
@@ -234,6 +236,50 @@ TEST(CalibrationHardLab, FlatFrictionIsNotIdentifiedAndTheIntervalSaysSo) {
     EXPECT_FALSE(f.identified);
     EXPECT_NE(result.explanation.find("not identified by these targets"), std::string::npos)
         << result.explanation;
+}
+
+/// Two workers: each call runs its requests two at a time, a run lasting `runSeconds`.
+class TwoWorkers : public HardMeasurements {
+  public:
+    TwoWorkers(HardModel model, double runSeconds)
+        : HardMeasurements(model), runSeconds_(runSeconds) {}
+    std::size_t parallelism() const override { return 2; }
+    std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests) override {
+        batches.push_back(requests.size());
+        const auto rounds = static_cast<long>((requests.size() + 1) / 2);
+        std::this_thread::sleep_for(std::chrono::duration<double>(runSeconds_ * rounds));
+        return HardMeasurements::measure(requests);
+    }
+    std::vector<std::size_t> batches;
+
+  private:
+    double runSeconds_;
+};
+
+TEST(CalibrationHardLab, KeepsBothWorkersBusyAndEndsWithinARunOfItsTime) {
+    // Tolerances too tight to converge: only the clock ends it. Runs last 40 ms on two workers.
+    HardModel model;
+    model.smallSample = true;
+    model.noiseStream = 3;
+    const ParticleParameters truth{30.0, 2e9, 0.25, 0.0};
+    CalibrationRequest r;
+    r.targets.peakFrictionDeg = model.peakFriction(truth);
+    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
+    r.tolerances.frictionDeg = 0.3;
+    r.tolerances.modulusRelative = 0.03;
+    r.budget.maxRuns = 1000;
+    r.budget.maxSeconds = 1.0;
+    constexpr double kRunSeconds = 0.04;
+    TwoWorkers lab(model, kRunSeconds);
+    const CalibrationResult result = calibrate(r, lab);
+    EXPECT_EQ(result.stop, StopReason::TimeBudget) << toString(result.stop);
+    // Ends within one run length of its time (and a little for the model between batches).
+    EXPECT_LE(result.wallSeconds, r.budget.maxSeconds + kRunSeconds + 0.1);
+    EXPECT_GE(result.wallSeconds, r.budget.maxSeconds - 2 * kRunSeconds - 0.1);
+    // After the design, every batch gives both workers a run.
+    ASSERT_GE(lab.batches.size(), 3u);
+    for (std::size_t i = 1; i < lab.batches.size(); ++i)
+        EXPECT_EQ(lab.batches[i], 2u) << "batch " << i;
 }
 
 }  // namespace
