@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -236,6 +237,48 @@ TEST(CalibrationHardLab, FlatFrictionIsNotIdentifiedAndTheIntervalSaysSo) {
     EXPECT_FALSE(f.identified);
     EXPECT_NE(result.explanation.find("not identified by these targets"), std::string::npos)
         << result.explanation;
+}
+
+// DISABLED: it fails today, and says what is left of issue 19. Here the second calibration's
+// E_p interval is 1.7–100 GPa against the first's 1.08–4.78 GPa (and φ_μ 2.3–70° against
+// 17–70°): with more runs the model's hyperparameters are chosen again and its variance far from
+// the runs grows, so the region widens instead of narrowing. Enable it once the hyperparameters
+// are integrated over (or held once the data are many) rather than re-chosen.
+TEST(CalibrationHardLab, DISABLED_ASecondCalibrationFromTheFirstsRunsNarrowsAndDoesNotContradict) {
+    // The same targets again, starting from every run the first paid for, with a budget of
+    // its own: its intervals are no wider and overlap the first's, and its answer lies inside
+    // the first's intervals.
+    HardModel model;
+    model.smallSample = true;
+    model.noiseStream = 21;
+    const ParticleParameters truth{25.0, 4e9, 0.25, 0.0};
+    CalibrationRequest r;
+    r.targets.peakFrictionDeg = model.peakFriction(truth);
+    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
+    r.tolerances.frictionDeg = 1.5;
+    r.tolerances.modulusRelative = 0.15;
+    r.bounds.frictionDeg[1] = 70.0;
+    r.budget.maxRuns = 12;
+    HardMeasurements first(model);
+    const CalibrationResult a = calibrate(r, first);
+    HardMeasurements second(model, first.everything());
+    r.budget.maxRuns = 20;
+    const CalibrationResult b = calibrate(r, second);
+    for (const Parameter p : {Parameter::Friction, Parameter::Modulus}) {
+        const ParameterInterval& x = interval(a, p);
+        const ParameterInterval& y = interval(b, p);
+        std::printf("[ again    ] %s: first %.4g–%.4g (%d runs), second %.4g–%.4g (%d more)\n",
+                    std::string(toString(p)).c_str(), x.lower, x.upper, a.runsUsed, y.lower,
+                    y.upper, b.runsUsed);
+        const double slack = p == Parameter::Friction ? 0.5 : 0.02 * x.upper;
+        EXPECT_LE(y.upper - y.lower, x.upper - x.lower + slack);
+        EXPECT_LE(y.lower, x.upper);
+        EXPECT_GE(y.upper, x.lower);
+    }
+    EXPECT_GE(b.parameters.frictionDeg, interval(a, Parameter::Friction).lower - 0.5);
+    EXPECT_LE(b.parameters.frictionDeg, interval(a, Parameter::Friction).upper + 0.5);
+    EXPECT_GE(b.parameters.youngModulusPa, 0.98 * interval(a, Parameter::Modulus).lower);
+    EXPECT_LE(b.parameters.youngModulusPa, 1.02 * interval(a, Parameter::Modulus).upper);
 }
 
 /// Two workers: each call runs its requests two at a time, a run lasting `runSeconds`.
