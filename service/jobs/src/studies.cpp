@@ -132,7 +132,8 @@ std::optional<json> earlierAnswer(db::Store& store, const RunBackend& laboratory
     if (!earlier || !earlier->answerJson) return std::nullopt;
     json answer = json::parse(*earlier->answerJson, nullptr, false);
     if (!answer.is_object() || answer.value("engine_version", "") != laboratory.engineVersion ||
-        answer.value("interpretation_version", "") != laboratory.interpretationVersion)
+        answer.value("interpretation_version", "") != laboratory.interpretationVersion ||
+        answer.value("calibration_version", "") != optimizer::kCalibrationMethodVersion)
         return std::nullopt;
     const std::string status = answer.value("status", "");
     if (status != "converged" && status != "infeasible") return std::nullopt;
@@ -216,6 +217,7 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
         }
         answer["engine_version"] = broker.laboratory().engineVersion;
         answer["interpretation_version"] = broker.laboratory().interpretationVersion;
+        answer["calibration_version"] = optimizer::kCalibrationMethodVersion;
         answer["best_error"] =
             std::isfinite(result.weightedError) ? json(result.weightedError) : json();
         const auto status = result.status == optimizer::CalibrationStatus::Cancelled

@@ -81,6 +81,11 @@
 
 namespace graincal::optimizer {
 
+/// The calibration method's version: an earlier calibration's answer is reused only when it was
+/// made by the same method (its verdict and intervals are the method's). 2: one model of every
+/// run with a packing effect, runs one batch at a time, the model's verdict checked by DEM.
+inline constexpr const char* kCalibrationMethodVersion = "2";
+
 /// The particle parameters a calibration searches.
 struct ParticleParameters {
     double frictionDeg = 30.0;       ///< φ_μ
