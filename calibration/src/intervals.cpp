@@ -57,20 +57,35 @@ int includedCount(const UncertaintyInput& in) {
     return static_cast<int>(std::count(in.include.begin(), in.include.end(), true));
 }
 
+/// The one-sided level per target: Bonferroni over the targets the region answers for.
 double zFor(const UncertaintyInput& in) {
     const int count = std::max(1, includedCount(in));
-    return normalQuantile(1.0 - (1.0 - in.level) / count);
+    return 1.0 - (1.0 - in.level) / count;
 }
 
-bool plausibleWith(const UncertaintyInput& in, double z, const ParticleParameters& p) {
+/// The `level` quantile of the model's Student t (its degrees of freedom are the same
+/// everywhere for one model: the runs plus the scale's prior).
+double quantileOf(double level, double degrees) {
+    thread_local double lastLevel = -1.0;
+    thread_local double lastDegrees = -1.0;
+    thread_local double last = 0.0;
+    if (level != lastLevel || degrees != lastDegrees) {
+        last = studentQuantile(level, degrees);
+        lastLevel = level;
+        lastDegrees = degrees;
+    }
+    return last;
+}
+
+bool plausibleWith(const UncertaintyInput& in, double level, const ParticleParameters& p) {
     for (std::size_t t = 0; t < in.targets.size(); ++t) {
         if (!in.include[t]) continue;
         const TargetSurrogate& model = in.surrogate->target(t);
         const auto [low, high] = band(in.targets[t], p);
-        const double mean = model.posterior(p, in.confiningPa).mean;
-        if (mean >= low && mean <= high) continue;
-        const double spread = z * std::sqrt(model.posterior(p, in.confiningPa).variance);
-        if (mean < low - spread || mean > high + spread) return false;
+        const KrigingPrediction post = model.posterior(p, in.confiningPa);
+        if (post.mean >= low && post.mean <= high) continue;
+        const double spread = quantileOf(level, post.degreesOfFreedom) * std::sqrt(post.variance);
+        if (post.mean < low - spread || post.mean > high + spread) return false;
     }
     return true;
 }
@@ -86,7 +101,8 @@ double probability(const UncertaintyInput& in, const ParticleParameters& p) {
         if (s <= 0.0) {
             product *= post.mean >= low && post.mean <= high ? 1.0 : 0.0;
         } else {
-            product *= normalCdf((high - post.mean) / s) - normalCdf((low - post.mean) / s);
+            product *= studentCdf((high - post.mean) / s, post.degreesOfFreedom) -
+                       studentCdf((low - post.mean) / s, post.degreesOfFreedom);
         }
     }
     return product;
@@ -136,6 +152,39 @@ std::vector<Sensitivity> sensitivities(const UncertaintyInput& in) {
     return out;
 }
 
+/// Targets not among these that respond to a parameter where peak friction and E50 go flat.
+std::vector<std::string> pinningTargets(const UncertaintyInput& in, Parameter parameter) {
+    auto has = [&](TargetKind kind) {
+        for (std::size_t t = 0; t < in.targets.size(); ++t) {
+            if (in.include[t] && in.targets[t].kind == kind) return true;
+        }
+        return false;
+    };
+    std::vector<std::string> out;
+    switch (parameter) {
+        case Parameter::Friction:
+            // Residual friction and dilatancy keep rising with φ_μ where the peak saturates; E50
+            // at a second stress separates φ_μ's effect from E_p's.
+            if (!has(TargetKind::ResidualFriction)) out.push_back("residual friction");
+            out.push_back("dilatancy");
+            out.push_back("E50 at a second confining stress");
+            break;
+        case Parameter::Modulus:
+            out.push_back("E50 at a second confining stress");
+            if (!has(TargetKind::Modulus)) out.insert(out.begin(), "E50");
+            break;
+        case Parameter::Poisson:
+            if (!has(TargetKind::Poisson)) out.push_back("Poisson's ratio (ν_ur)");
+            out.push_back("E_ur");
+            break;
+        case Parameter::Rolling:
+            if (!has(TargetKind::ResidualFriction)) out.push_back("residual friction");
+            out.push_back("dilatancy");
+            break;
+    }
+    return out;
+}
+
 }  // namespace
 
 bool plausible(const UncertaintyInput& in, const ParticleParameters& parameters) {
@@ -149,7 +198,7 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
         if (in.include[t]) out.targets.push_back(in.targets[t].name);
     }
     const SearchSpace& space = *in.space;
-    const double z = zFor(in);
+    const double z = zFor(in);  // the per-target level
     const std::size_t d = space.size();
     const int n = kGridPoints[std::min<std::size_t>(d, 4)];
 
@@ -164,9 +213,17 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
     bool found = false;
     std::vector<int> index(d, 0);
     std::vector<double> u(d);
+    std::size_t extra = 0;
     for (bool more = true; more;) {
-        for (std::size_t k = 0; k < d; ++k)
-            u[k] = n > 1 ? double(index[k]) / (n - 1) : 0.5;
+        bool fromGrid = extra == 0;
+        if (fromGrid) {
+            for (std::size_t k = 0; k < d; ++k)
+                u[k] = n > 1 ? double(index[k]) / (n - 1) : 0.5;
+        } else {
+            u = space.unit(in.extra[extra - 1]);
+            for (double& x : u)
+                x = std::clamp(x, 0.0, 1.0);
+        }
         const ParticleParameters p = space.parameters(u);
         if (plausibleWith(in, z, p)) {
             for (std::size_t k = 0; k < d; ++k) {
@@ -190,12 +247,19 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
             }
         }
         more = false;
-        for (std::size_t k = 0; k < d; ++k) {
-            if (++index[k] < n) {
-                more = true;
-                break;
+        if (fromGrid) {
+            for (std::size_t k = 0; k < d; ++k) {
+                if (++index[k] < n) {
+                    more = true;
+                    break;
+                }
+                index[k] = 0;
             }
-            index[k] = 0;
+        }
+        // Then the extra points, one by one.
+        if (!more && extra < in.extra.size()) {
+            ++extra;
+            more = true;
         }
     }
     out.regionEmpty = !found;
@@ -248,6 +312,17 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
     if (!out.regionEmpty) {
         out.best = space.parameters(bestUnit);
         out.bestProbability = std::max(0.0, bestProbability);
+    }
+    for (ParameterInterval& interval : out.intervals) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const int dimension = static_cast<int>(interval.parameter);
+        interval.mostProbable = out.regionEmpty ? nan : parameterValue(dimension, out.best);
+        interval.width = out.regionEmpty ? nan : interval.upper - interval.lower;
+        interval.ratio =
+            out.regionEmpty || !(interval.lower > 0.0) ? nan : interval.upper / interval.lower;
+        interval.identified = !interval.free || (!out.regionEmpty && !interval.atLowerBound &&
+                                                 !interval.atUpperBound);
+        if (!interval.identified) interval.wouldPin = pinningTargets(in, interval.parameter);
     }
     out.answerInside = plausibleWith(in, z, in.answer);
     out.sensitivities = sensitivities(in);
