@@ -90,7 +90,12 @@ json planeStrainBench(const EngineThroughputOptions& options, db::Store* store) 
     service::LabHooks hooks;
     if (store) service::usePackingStore(hooks, *store);
     const auto setup = service::shearTestSetup(
-        {{"test", "biaxial"}, {"numerics", {{"profile", options.profile}}}}, hooks);
+        // The study's porosity asked as such, so that the bed stays the one every earlier figure
+        // was measured on (the lab spec's default is now a relative density).
+        {{"test", "biaxial"},
+         {"sample", {{"porosity", 0.16}}},
+         {"numerics", {{"profile", options.profile}}}},
+        hooks);
     auto sample = lab::buildSample<2>(setup.packing, setup.conditions, Eigen::Vector2d::Zero());
     for (int a = 0; a < 2; ++a) {
         sample.sim.setWallStressGoal(sample.lower[a], 100e3);
