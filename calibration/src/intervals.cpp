@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "statistics.hpp"
+#include "verification.hpp"
 
 namespace graincal::optimizer::detail {
 
@@ -42,17 +43,6 @@ double parameterValue(int dimension, const ParticleParameters& p) {
     }
 }
 
-/// The tolerance band of a target in the surrogate's model variable at these parameters.
-std::pair<double, double> band(const TargetSpec& t, const ParticleParameters& p) {
-    if (t.kind == TargetKind::Modulus) {
-        const double low = t.value * (1.0 - t.tolerance);
-        return {
-            low > 0.0 ? std::log(low / p.youngModulusPa) : -std::numeric_limits<double>::infinity(),
-            std::log(t.value * (1.0 + t.tolerance) / p.youngModulusPa)};
-    }
-    return {t.value - t.tolerance, t.value + t.tolerance};
-}
-
 int includedCount(const UncertaintyInput& in) {
     return static_cast<int>(std::count(in.include.begin(), in.include.end(), true));
 }
@@ -81,7 +71,7 @@ bool plausibleWith(const UncertaintyInput& in, double level, const ParticleParam
     for (std::size_t t = 0; t < in.targets.size(); ++t) {
         if (!in.include[t]) continue;
         const TargetSurrogate& model = in.surrogate->target(t);
-        const auto [low, high] = band(in.targets[t], p);
+        const auto [low, high] = toleranceBand(in.targets[t], p);
         const KrigingPrediction post = model.posterior(p, in.confiningPa);
         if (post.mean >= low && post.mean <= high) continue;
         const double spread = quantileOf(level, post.degreesOfFreedom) * std::sqrt(post.variance);
@@ -96,7 +86,7 @@ double probability(const UncertaintyInput& in, const ParticleParameters& p) {
     for (std::size_t t = 0; t < in.targets.size(); ++t) {
         if (!in.include[t]) continue;
         const KrigingPrediction post = in.surrogate->target(t).posterior(p, in.confiningPa);
-        const auto [low, high] = band(in.targets[t], p);
+        const auto [low, high] = toleranceBand(in.targets[t], p);
         const double s = std::sqrt(post.variance);
         if (s <= 0.0) {
             product *= post.mean >= low && post.mean <= high ? 1.0 : 0.0;
