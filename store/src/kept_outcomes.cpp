@@ -156,10 +156,14 @@ std::optional<StoreError> KeptOutcomes::commit(sqlite::Connection& writer) {
     return std::nullopt;
 }
 
-void KeptOutcomes::overlay(RunRecord& run) const {
+std::map<std::int64_t, KeptOutcome> KeptOutcomes::snapshot() const {
     std::lock_guard lock(mutex_);
-    const auto found = kept_.find(run.id);
-    if (found == kept_.end() || isFinished(run.status)) return;
+    return kept_;
+}
+
+void KeptOutcomes::overlay(RunRecord& run, const std::map<std::int64_t, KeptOutcome>& snapshot) {
+    const auto found = snapshot.find(run.id);
+    if (found == snapshot.end() || isFinished(run.status)) return;
     const KeptOutcome& kept = found->second;
     run.status = kept.outcome.status;
     run.resultJson = kept.outcome.resultJson;

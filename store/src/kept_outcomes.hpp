@@ -39,8 +39,13 @@ class KeptOutcomes {
     // Returns the refusal, if any.
     std::optional<StoreError> commit(sqlite::Connection& writer);
 
-    // A record of a run whose outcome is kept shows that outcome.
-    void overlay(RunRecord& run) const;
+    // What is kept now. A reader takes it *before* reading the database: the commit erases an
+    // outcome only after its transaction landed, so a row read after the copy either is
+    // finished already or has its outcome in the copy. (Read the other way round, a commit
+    // between the two reads showed a finished run as `running` with its outcome recorded.)
+    std::map<std::int64_t, KeptOutcome> snapshot() const;
+    // A record of a run whose outcome is in the snapshot shows that outcome.
+    static void overlay(RunRecord& run, const std::map<std::int64_t, KeptOutcome>& snapshot);
     std::optional<std::vector<Curve>> curves(std::int64_t runId) const;
     std::int64_t size() const;
     const std::filesystem::path& spillFile() const { return spillFile_; }

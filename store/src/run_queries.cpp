@@ -30,6 +30,7 @@ std::optional<RunRecord> Store::findCachedRun(const RunRequest& request) {
 }
 
 std::optional<RunRecord> Store::getRun(std::int64_t runId) {
+    const auto kept = impl_->kept.snapshot();
     std::optional<RunRecord> run =
         impl_->pool.read("reading run " + std::to_string(runId),
                          [&](sqlite::Connection& connection) -> std::optional<RunRecord> {
@@ -39,7 +40,7 @@ std::optional<RunRecord> Store::getRun(std::int64_t runId) {
                              if (!statement.step()) return std::nullopt;
                              return readRun(statement);
                          });
-    if (run) impl_->kept.overlay(*run);
+    if (run) KeptOutcomes::overlay(*run, kept);
     return run;
 }
 
@@ -62,6 +63,7 @@ std::vector<Curve> Store::getRunCurves(std::int64_t runId) {
 
 Page<RunRecord> Store::listRuns(const RunFilter& filter) {
     checkPaging(filter.paging);
+    const auto kept = impl_->kept.snapshot();
     Page<RunRecord> listed = impl_->pool.read("listing runs", [&](sqlite::Connection& connection) {
         static const std::string pageSql =
             selectRuns(std::string(kRunFilter) + "ORDER BY id DESC LIMIT ?3 OFFSET ?4");
@@ -79,7 +81,7 @@ Page<RunRecord> Store::listRuns(const RunFilter& filter) {
         return page;
     });
     for (RunRecord& run : listed.items)
-        impl_->kept.overlay(run);
+        KeptOutcomes::overlay(run, kept);
     return listed;
 }
 
