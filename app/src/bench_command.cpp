@@ -123,6 +123,12 @@ void addScatterOptions(CLI::App* command, bench::ScatterBenchOptions& runs) {
             "--scatter: phi_deg/E_MPa, comma separated")
         ->default_str(bench::formatScatterPoints(runs.points));
     command
+        ->add_option("--relative-densities", runs.relativeDensities,
+                     "--scatter: the samples' D_r, each point at each")
+        ->check(CLI::Range(0.0, 1.0))
+        ->delimiter(',')
+        ->capture_default_str();
+    command
         ->add_option("--workers", runs.workers,
                      "--scatter: runs at a time; --scheduling: workers per rank")
         ->check(CLI::Range(1, 64))

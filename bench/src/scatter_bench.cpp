@@ -1,7 +1,8 @@
 // graincal bench --scatter: how much each quantity a calibration can target scatters between
 // packings of one spec, under each definition (SPEC §4: a DEM value is one draw from the
-// packings a spec allows). At the study's size (50 × 100 mm, n 0.16, 100 kPa, plane strain, to
-// 25 % axial strain) it runs N packings (seeds 1..N) at a few (φ_μ, E_p) and gives, per
+// packings a spec allows). At the study's size (50 × 100 mm, 100 kPa, plane strain, to 25 %
+// axial strain) it runs N packings (seeds 1..N) at a few (φ_μ, E_p) and relative densities
+// D_r (each seed's own densest and loosest states, as the lab's samples are asked) and gives, per
 // quantity and definition, the mean, the standard deviation over the packings and the standard
 // error SD/√N (for E also relative to the mean). `E50 (nu initial)` is E50 as the results gave
 // it before the definitions (plane-strain converted with the initial ν), for comparison. The
@@ -109,27 +110,31 @@ std::string formatScatterPoints(const std::vector<ScatterPoint>& points) {
 json scatterBench(const ScatterBenchOptions& options, db::Store* store) {
     struct Job {
         std::size_t point;
+        std::size_t density;
         int seed;
     };
     std::vector<Job> jobs;
     // Seed-major within a point: concurrent workers then make different packings.
-    for (std::size_t p = 0; p < options.points.size(); ++p)
-        for (int seed = 1; seed <= options.seeds; ++seed)
-            jobs.push_back({p, seed});
+    for (std::size_t d = 0; d < options.relativeDensities.size(); ++d)
+        for (std::size_t p = 0; p < options.points.size(); ++p)
+            for (int seed = 1; seed <= options.seeds; ++seed)
+                jobs.push_back({p, d, seed});
     std::vector<json> stages(jobs.size());
     std::vector<double> seconds(jobs.size(), 0.0);
+    std::vector<double> packedPorosity(jobs.size(), NAN);
     std::atomic<std::size_t> next{0};
     std::mutex printing;
     auto work = [&] {
         for (std::size_t j = next++; j < jobs.size(); j = next++) {
             const auto& point = options.points[jobs[j].point];
+            const double relativeDensity = options.relativeDensities[jobs[j].density];
             const json spec = {
                 {"test", "biaxial"},
                 {"material", {{"friction_deg", point.frictionDeg}, {"E_MPa", point.modulusMPa}}},
                 {"sample",
                  {{"width_mm", 50},
                   {"height_mm", 100},
-                  {"porosity", 0.16},
+                  {"relative_density", relativeDensity},
                   {"seed", jobs[j].seed}}},
                 {"confining_kPa", {100}}};
             service::LabHooks hooks;
@@ -138,13 +143,16 @@ json scatterBench(const ScatterBenchOptions& options, db::Store* store) {
             const json result = service::runLab(service::canonicalLabSpec(spec), hooks);
             seconds[j] =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (result.contains("packing") && result["packing"]["porosity"].is_number())
+                packedPorosity[j] = result["packing"]["porosity"].get<double>();
             stages[j] = result.contains("stages") && !result["stages"].empty() ? result["stages"][0]
                                                                                : json::object();
             if (!options.quiet) {
                 std::lock_guard lock(printing);
                 std::cerr << "  phi " << point.frictionDeg << " E " << point.modulusMPa
-                          << " MPa seed " << jobs[j].seed << ": " << result.value("status", "?")
-                          << " in " << fixed(seconds[j], 0) << " s\n";
+                          << " MPa D_r " << relativeDensity << " seed " << jobs[j].seed << ": "
+                          << result.value("status", "?") << " in " << fixed(seconds[j], 0)
+                          << " s\n";
             }
         }
     };
@@ -155,32 +163,59 @@ json scatterBench(const ScatterBenchOptions& options, db::Store* store) {
         t.join();
 
     json out = json::object();
-    out["setup"] = "biaxial, 50 x 100 mm, n 0.16, 100 kPa, to 25 % axial strain, seeds 1.." +
+    out["setup"] = "biaxial, 50 x 100 mm, 100 kPa, to 25 % axial strain, seeds 1.." +
                    std::to_string(options.seeds);
     json table = json::array();
-    for (std::size_t p = 0; p < options.points.size(); ++p) {
-        const auto& point = options.points[p];
-        json quantities = json::object();
-        std::vector<double> times;
-        for (const auto& column : kColumns) {
-            std::vector<double> values;
-            for (std::size_t j = 0; j < jobs.size(); ++j)
-                if (jobs[j].point == p) values.push_back(valueOf(stages[j], column));
-            quantities[column.quantity][column.definition] =
-                statistics(values, std::string(column.quantity) == "E_MPa");
+    for (std::size_t d = 0; d < options.relativeDensities.size(); ++d)
+        for (std::size_t p = 0; p < options.points.size(); ++p) {
+            const auto& point = options.points[p];
+            auto atThisPoint = [&](const Job& job) { return job.point == p && job.density == d; };
+            json quantities = json::object();
+            std::vector<double> times;
+            std::vector<double> porosities;
+            for (const auto& column : kColumns) {
+                std::vector<double> values;
+                for (std::size_t j = 0; j < jobs.size(); ++j)
+                    if (atThisPoint(jobs[j])) values.push_back(valueOf(stages[j], column));
+                quantities[column.quantity][column.definition] =
+                    statistics(values, std::string(column.quantity) == "E_MPa");
+            }
+            // Why a definition gave nothing, per run: a definition that fails on some packings
+            // is not a default whatever its scatter on the others.
+            json missing = json::object();
+            for (std::size_t j = 0; j < jobs.size(); ++j) {
+                if (!atThisPoint(jobs[j])) continue;
+                times.push_back(seconds[j]);
+                const json& stage = stages[j];
+                porosities.push_back(packedPorosity[j]);
+                for (const auto& column : kColumns) {
+                    if (std::isfinite(valueOf(stage, column))) continue;
+                    const std::string definition = column.definition;
+                    const bool loop = definition == "unload_reload" || definition == "E_ur";
+                    std::string why = "null";
+                    if (loop)
+                        why = stage.contains("unload_reload")
+                                  ? stage["unload_reload"].value("reason_code", "null")
+                                  : "no_loop";
+                    missing[std::string(column.quantity) + " " + definition].push_back(
+                        "seed " + std::to_string(jobs[j].seed) + ": " + why);
+                }
+            }
+            table.push_back({{"friction_deg", point.frictionDeg},
+                             {"E_MPa", point.modulusMPa},
+                             {"relative_density", options.relativeDensities[d]},
+                             {"porosity", statistics(porosities, false)},
+                             {"quantities", quantities},
+                             {"missing", missing},
+                             {"wall_seconds", statistics(times, false)}});
         }
-        for (std::size_t j = 0; j < jobs.size(); ++j)
-            if (jobs[j].point == p) times.push_back(seconds[j]);
-        table.push_back({{"friction_deg", point.frictionDeg},
-                         {"E_MPa", point.modulusMPa},
-                         {"quantities", quantities},
-                         {"wall_seconds", statistics(times, false)}});
-    }
     out["points"] = table;
     if (!options.quiet) {
         for (const auto& point : table) {
             std::cout << "phi_mu " << point["friction_deg"] << " deg, E_p " << point["E_MPa"]
-                      << " MPa (mean run " << fixed(point["wall_seconds"]["mean"], 0) << " s)\n";
+                      << " MPa, D_r " << point["relative_density"] << " (n "
+                      << fixed(point["porosity"].value("mean", json()), 4) << ", mean run "
+                      << fixed(point["wall_seconds"]["mean"], 0) << " s)\n";
             for (const auto& column : kColumns) {
                 const auto& s = point["quantities"][column.quantity][column.definition];
                 const bool modulus = std::string(column.quantity) == "E_MPa";
@@ -191,6 +226,8 @@ json scatterBench(const ScatterBenchOptions& options, db::Store* store) {
                 std::cout << "  SE " << fixed(s.value("se", json()), modulus ? 2 : 3) << "  n "
                           << s["n"] << "\n";
             }
+            for (const auto& [definition, reasons] : point["missing"].items())
+                std::cout << "  missing " << definition << ": " << reasons.dump() << "\n";
         }
     }
     return out;

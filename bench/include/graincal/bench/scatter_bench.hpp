@@ -21,6 +21,9 @@ struct ScatterPoint {
 struct ScatterBenchOptions {
     int seeds = 4;
     std::vector<ScatterPoint> points{{30, 800}, {45, 800}, {60, 3000}};
+    // Each point is run at each density: the study's dense sand and a medium one, because a
+    // definition that holds on one may not on the other (a dense sample dilates in its loop).
+    std::vector<double> relativeDensities{0.9, 0.5};
     int workers = 1;
     bool quiet = false;
 };
