@@ -1,5 +1,7 @@
 // graincal bench --calibration: the whole calibration as graincal calibrate runs it (the DEM
 // laboratory, the store, the worker pool), timed twice so that the cache's worth is one ratio.
+// The request is the README's example (examples/calibrate.json), so its figures are that
+// example's.
 #include "graincal/bench/calibration_bench.hpp"
 #include "cold_store_calibration.hpp"
 
@@ -18,8 +20,9 @@ json calibrationBench(bool quiet) {
           {"reference_confining_kPa", 100},
           {"poisson", 0.3}}},
         {"tolerances", {{"friction_deg", 1}, {"E_relative", 0.1}, {"poisson", 0.05}}},
-        {"sample", {{"width_mm", 50}, {"height_mm", 100}, {"porosity", 0.16}}},
-        {"bounds", {{"friction_deg", {0, 89}}, {"E_MPa", {10, 100000}}}},
+        {"sample", {{"width_mm", 50}, {"height_mm", 100}, {"relative_density", 0.9}}},
+        {"bounds",
+         {{"friction_deg", {0, 89}}, {"E_MPa", {10, 100000}}, {"rolling_resistance", {0, 0}}}},
         {"budget", {{"max_runs", 60}, {"max_minutes", 15}, {"replicates", 3}}}};
     const auto plan = service::readCalibrationSpec(request);
     json out;

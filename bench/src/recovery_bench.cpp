@@ -39,8 +39,10 @@ constexpr Truth kTruths[] = {{10, 300},  {20, 3000},  {30, 30000},
                              {40, 1000}, {50, 10000}, {60, 800}};
 constexpr std::uint64_t kTargetSeed = 101;
 
+// A dense sample as the lab spec asks it by default (D_r 0.9 of each seed's own range): n 0.16,
+// the study's porosity, does not pack at 25 x 50 mm (its densest there is about 0.17).
 json sample() {
-    return {{"width_mm", 25}, {"height_mm", 50}, {"porosity", 0.16}};
+    return {{"width_mm", 25}, {"height_mm", 50}, {"relative_density", 0.9}};
 }
 
 double median(std::vector<double> values) {
@@ -56,7 +58,11 @@ std::optional<optimizer::MacroResponse> targetTest(const Truth& truth) {
         {"test", "biaxial"},
         {"material", {{"friction_deg", truth.frictionDeg}, {"E_MPa", truth.modulusMPa}}},
         {"sample",
-         {{"width_mm", 25}, {"height_mm", 50}, {"porosity", 0.16}, {"seed", kTargetSeed}}},
+         [] {
+             json targetSample = sample();
+             targetSample["seed"] = kTargetSeed;
+             return targetSample;
+         }()},
         {"confining_kPa", {100}}};
     const json result = service::runLab(service::canonicalLabSpec(spec));
     const auto measured = service::measurementsOf(result);
