@@ -155,6 +155,11 @@ CalibrationResult Campaign::run() {
         return verdict(StopReason::TimeBudget, std::nullopt);
     }
     runInitialDesign();
+    if ((unmeasured_ = unmeasuredDefinition())) {
+        report("done");
+        refit();
+        return verdict(StopReason::DefinitionNotMeasured, std::nullopt);
+    }
 
     std::optional<SurrogateAnswer> last;
     StopReason stop = StopReason::IterationLimit;
@@ -227,6 +232,10 @@ CalibrationResult Campaign::run() {
         }
         ++iterations_;
         refreshVerifications();
+        if ((unmeasured_ = unmeasuredDefinition())) {
+            stop = StopReason::DefinitionNotMeasured;
+            break;
+        }
         if (pinned_ &&
             *std::min_element(verifications_[*pinned_].count.begin(),
                               verifications_[*pinned_].count.end()) >= request_.budget.replicates)
@@ -241,7 +250,7 @@ CalibrationResult Campaign::run() {
         }
     }
     if (stop != StopReason::Converged && stop != StopReason::Cancelled && remainingRuns() <= 0 &&
-        stop != StopReason::Settled)
+        stop != StopReason::Settled && stop != StopReason::DefinitionNotMeasured)
         stop = StopReason::RunBudget;
     report("done");
     refit();

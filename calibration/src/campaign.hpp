@@ -49,6 +49,11 @@ constexpr double kIntervalLevel = 0.9;
 // left at the best answer decides nothing: when no run would gain more, the calibration has
 // settled.
 constexpr double kNegligibleGain = 1e-4;
+// A target's definition that gives no value on this share of the runs that measured anything,
+// once this many have, cannot be calibrated on this sample: the campaign stops and says so
+// (Unmeasurable) rather than spend its budget on runs the model cannot read.
+constexpr double kUnmeasuredShare = 0.75;
+constexpr int kUnmeasuredRuns = 4;
 // Infeasibility rests on the DEM at this many of the best verified candidates.
 constexpr std::size_t kEvidenceCandidates = 2;
 // When the targets conflict, the ones given up keep this fraction of their weight in the
@@ -158,6 +163,9 @@ class Campaign {
     bool better(const Verification& v, const Verification& w) const;
     /// The kEvidenceCandidates best verifications with their verdicts, the best first.
     std::vector<CandidateEvidence> nearestCandidates() const;
+    /// The first calibrated target whose definition keeps giving no value (kUnmeasuredShare of
+    /// at least kUnmeasuredRuns runs), with what its other definitions gave on the same runs.
+    std::optional<UnmeasuredDefinition> unmeasuredDefinition() const;
     CalibrationResult verdict(StopReason stop, const std::optional<SurrogateAnswer>& last);
 
     const CalibrationRequest& request_;
@@ -185,6 +193,7 @@ class Campaign {
     /// model chooses again.
     std::optional<std::size_t> pinned_;
     std::optional<std::size_t> best_;
+    std::optional<UnmeasuredDefinition> unmeasured_;
 };
 
 }  // namespace graincal::optimizer::detail

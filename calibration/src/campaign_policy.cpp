@@ -267,6 +267,76 @@ std::optional<SurrogateAnswer> Campaign::otherEndOfTradeOff(const Surrogate& sur
     return std::move(other->answer);
 }
 
+namespace {
+
+// The other definitions of a target's quantity, as a request names them.
+std::vector<std::pair<TargetSpec, std::string>> otherDefinitions(const TargetSpec& target) {
+    std::vector<std::pair<TargetSpec, std::string>> out;
+    TargetSpec other = target;
+    switch (target.kind) {
+        case TargetKind::PeakFriction:
+            other.friction = target.friction == FrictionDefinition::MeasuredPeak
+                                 ? FrictionDefinition::FittedPeak
+                                 : FrictionDefinition::MeasuredPeak;
+            out.emplace_back(other, other.friction == FrictionDefinition::MeasuredPeak
+                                        ? "friction_definition measured_peak"
+                                        : "friction_definition fitted_peak");
+            break;
+        case TargetKind::ResidualFriction:
+            break;
+        case TargetKind::Modulus:
+            for (const auto& [definition, request] :
+                 {std::pair{ModulusDefinition::Secant50, "E_definition E50"},
+                  std::pair{ModulusDefinition::Initial, "E_definition initial"},
+                  std::pair{ModulusDefinition::UnloadReload, "E_definition E_ur"}}) {
+                if (definition == target.modulus) continue;
+                other.modulus = definition;
+                out.emplace_back(other, request);
+            }
+            break;
+        case TargetKind::Poisson:
+            for (const auto& [definition, request] :
+                 {std::pair{PoissonDefinition::UnloadReload, "poisson_definition unload_reload"},
+                  std::pair{PoissonDefinition::Secant50, "poisson_definition secant50"},
+                  std::pair{PoissonDefinition::Initial, "poisson_definition initial"}}) {
+                if (definition == target.poisson) continue;
+                other.poisson = definition;
+                out.emplace_back(other, request);
+            }
+            break;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::optional<UnmeasuredDefinition> Campaign::unmeasuredDefinition() const {
+    for (std::size_t t = 0; t < targets_.size(); ++t) {
+        if (!calibrated(targets_[t])) continue;
+        UnmeasuredDefinition found;
+        found.target = t;
+        const auto others = otherDefinitions(targets_[t]);
+        std::vector<int> measured(others.size(), 0);
+        for (const Measurement& m : data_) {
+            // Runs at another stress and failed runs say nothing of the definition.
+            if (!m.response.ok || std::abs(m.request.confiningPa / reference() - 1.0) > kSameStress)
+                continue;
+            ++found.runs;
+            if (!observedValue(targets_[t], m.response)) ++found.missing;
+            for (std::size_t o = 0; o < others.size(); ++o)
+                if (observedValue(others[o].first, m.response)) ++measured[o];
+        }
+        if (found.runs < kUnmeasuredRuns || found.missing < kUnmeasuredShare * found.runs) continue;
+        for (std::size_t o = 0; o < others.size(); ++o)
+            found.alternatives.push_back(
+                {others[o].second, describeTarget(others[o].first), measured[o]});
+        std::stable_sort(found.alternatives.begin(), found.alternatives.end(),
+                         [](const auto& a, const auto& b) { return a.measured > b.measured; });
+        return found;
+    }
+    return std::nullopt;
+}
+
 }  // namespace detail
 
 }  // namespace graincal::optimizer

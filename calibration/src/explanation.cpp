@@ -378,6 +378,30 @@ std::string conflictSentence(const ExplanationInput& in) {
     return text;
 }
 
+std::string unmeasuredSentence(const ExplanationInput& in) {
+    const UnmeasuredDefinition& u = *in.unmeasured;
+    const TargetSpec& t = in.targets[u.target];
+    std::string text = "Unmeasurable on this sample: " + describeTarget(t) + " gave no value on " +
+                       std::to_string(u.missing) + " of the " + plural(u.runs, "run", "runs") +
+                       " so far (the run's report says why: e.g. a dense sample still "
+                       "dilating in its unload-reload loop, a curve without a peak), so the "
+                       "calibration stopped instead of spending its budget";
+    std::vector<std::string> measurable;
+    for (const auto& a : u.alternatives) {
+        if (a.measured * 2 <= u.runs) continue;
+        measurable.push_back(a.name + " (" + a.request + ", a value on " +
+                             std::to_string(a.measured) + " of them)");
+    }
+    if (!measurable.empty()) {
+        text += "; the same runs measured " + joinList(measurable) + ": ask for one of those";
+    } else {
+        text +=
+            "; no other definition of it was measured on most of them either: a looser "
+            "sample (lower relative_density) or another test may be measurable";
+    }
+    return text + " (" + runsAndTime(*in.result) + ").";
+}
+
 std::string stopSentence(const ExplanationInput& in) {
     const CalibrationRequest& r = *in.request;
     switch (in.result->stop) {
@@ -393,6 +417,7 @@ std::string stopSentence(const ExplanationInput& in) {
             return "the iteration limit was reached";
         case StopReason::LaboratoryFailed:
             return "the laboratory could not run the answer (" + in.laboratoryFailure + ")";
+        case StopReason::DefinitionNotMeasured:
         case StopReason::Converged:
         case StopReason::Cancelled:
             break;
@@ -476,9 +501,10 @@ std::string explainCalibration(const ExplanationInput& in) {
             text = "Converged: " + answer +
                    " reproduce every target within tolerance on the mean of " +
                    plural(static_cast<int>(result.verification.size()), "packing", "packings") +
-                   ", settled by one-sided t-tests at " +
-                   format("%.0f %%", 100.0 * result.verdictLevel) + " (" + runsAndTime(result) +
-                   ", " +
+                   ", settled by the model of every run (each target within tolerance with "
+                   "a probability of at least " +
+                   format("%.0f %%", 100.0 * result.verdictLevel) + " jointly) (" +
+                   runsAndTime(result) + ", " +
                    (result.iterations == 0
                         ? "verified earlier: the laboratory already held these runs"
                         : plural(result.iterations, "verification", "verifications")) +
@@ -506,6 +532,9 @@ std::string explainCalibration(const ExplanationInput& in) {
                              : "The surrogate's answer, not "
                                "verified, is ") +
                    answer + " (" + runsAndTime(result) + ").";
+            break;
+        case CalibrationStatus::Unmeasurable:
+            text = in.unmeasured ? unmeasuredSentence(in) : "Unmeasurable.";
             break;
         case CalibrationStatus::Cancelled:
             text = std::string("Cancelled. ") +

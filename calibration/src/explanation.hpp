@@ -17,6 +17,20 @@
 
 namespace graincal::optimizer::detail {
 
+/// A target whose definition gave no value on most of the runs that measured anything, and
+/// what the other definitions of its quantity gave on the same runs.
+struct UnmeasuredDefinition {
+    std::size_t target = 0;
+    int runs = 0;     ///< runs that measured something
+    int missing = 0;  ///< of those, without a value under the target's definition
+    struct Alternative {
+        std::string request;  ///< the request that asks for it: "poisson_definition secant50"
+        std::string name;     ///< "Poisson's ratio ν50"
+        int measured = 0;     ///< runs with a value under it
+    };
+    std::vector<Alternative> alternatives;
+};
+
 struct ExplanationInput {
     const CalibrationRequest* request = nullptr;
     std::span<const TargetSpec> targets;
@@ -31,6 +45,7 @@ struct ExplanationInput {
     std::span<const SurrogateAnswer> alone;
     bool conflict = false;          ///< every target reachable alone, not all together
     std::string laboratoryFailure;  ///< the laboratory's reason, for LaboratoryFailed
+    std::optional<UnmeasuredDefinition> unmeasured;  ///< for DefinitionNotMeasured
 };
 
 /// What would take target `target`, out of reach, toward its value (none when no bound would).

@@ -146,21 +146,6 @@ CalibrationPlan readCalibrationSpec(const json& spec) {
 }
 
 namespace {
-const char* statusName(optimizer::CalibrationStatus status) {
-    switch (status) {
-        case optimizer::CalibrationStatus::Converged:
-            return "converged";
-        case optimizer::CalibrationStatus::Infeasible:
-            return "infeasible";
-        case optimizer::CalibrationStatus::Unsettled:
-            return "unsettled";
-        case optimizer::CalibrationStatus::BudgetExhausted:
-            return "budget_exhausted";
-        case optimizer::CalibrationStatus::Cancelled:
-            return "cancelled";
-    }
-    return "unknown";
-}
 
 json finiteOrNull(double v) {
     return std::isfinite(v) ? json(v) : json(nullptr);
@@ -253,7 +238,7 @@ json uncertaintyJson(const optimizer::CalibrationUncertainty& u) {
 
 json calibrationAnswer(const optimizer::CalibrationResult& result, const CalibrationPlan& plan) {
     const auto& p = result.parameters;
-    json answer = {{"status", statusName(result.status)},
+    json answer = {{"status", std::string(optimizer::toString(result.status))},
                    {"parameters", parametersJson(p)},
                    {"verdict_level", result.verdictLevel},
                    {"runs_used", result.runsUsed},

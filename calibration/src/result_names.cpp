@@ -18,6 +18,8 @@ std::string_view toString(CalibrationStatus status) {
             return "budget_exhausted";
         case CalibrationStatus::Cancelled:
             return "cancelled";
+        case CalibrationStatus::Unmeasurable:
+            return "unmeasurable";
     }
     return "unknown";
 }
@@ -76,6 +78,8 @@ std::string_view toString(StopReason reason) {
             return "cancelled";
         case StopReason::LaboratoryFailed:
             return "laboratory_failed";
+        case StopReason::DefinitionNotMeasured:
+            return "definition_not_measured";
     }
     return "unknown";
 }

@@ -209,6 +209,8 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
 
     if (stop == StopReason::Cancelled) {
         result.status = CalibrationStatus::Cancelled;
+    } else if (stop == StopReason::DefinitionNotMeasured) {
+        result.status = CalibrationStatus::Unmeasurable;
     } else if (answer && settledWithin(*answer)) {
         result.status = CalibrationStatus::Converged;
     } else if (provedOutside) {
@@ -242,6 +244,7 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
     in.conflict = conflict && result.status == CalibrationStatus::Infeasible;
     if (stop == StopReason::LaboratoryFailed && !verifications_.empty())
         in.laboratoryFailure = verifications_.back().failure;
+    if (stop == StopReason::DefinitionNotMeasured) in.unmeasured = unmeasured_;
     for (std::size_t t = 0; t < targets_.size(); ++t) {
         TargetOutcome& o = result.targets[t];
         if (!o.reachable && o.calibrated) o.remedy = remedyFor(in, t);

@@ -1,5 +1,6 @@
 #include "graincal/lab/packability.hpp"
 
+#include "graincal/contract/lab_spec_table.hpp"
 #include "graincal/lab/lab_spec.hpp"
 #include "graincal/lab/packing.hpp"
 
@@ -47,6 +48,43 @@ std::optional<Unpackable> knownUnpackable(const nlohmann::json& canonicalLabSpec
         return out;
     }
     return std::nullopt;
+}
+
+bool asksPorosity(const nlohmann::json& canonicalLabSpec) {
+    const detail::LabPlan plan = detail::readLabSpec(canonicalLabSpec);
+    return !plan.packingFile && !plan.packing.relativeDensity && !plan.packing.generationFriction;
+}
+
+namespace {
+
+// The part of `given` (at `pointer`) that the variant has, by the lab spec's table.
+nlohmann::json keptFor(const nlohmann::json& given, const std::string& pointer,
+                       const detail::Variant& variant) {
+    nlohmann::json kept = nlohmann::json::object();
+    for (const auto& [key, value] : given.items()) {
+        const std::string at = pointer + "/" + key;
+        const detail::FieldRow* row = nullptr;
+        for (const auto& r : detail::labSpecTable().rows)
+            if (r.pointer == at && r.where.covers(variant)) row = &r;
+        if (!row) continue;
+        if (row->type == detail::FieldType::object && value.is_object()) {
+            nlohmann::json inner = keptFor(value, at, variant);
+            if (!inner.empty()) kept[key] = std::move(inner);
+        } else {
+            kept[key] = value;
+        }
+    }
+    return kept;
+}
+
+}  // namespace
+
+nlohmann::json packingTestOf(const nlohmann::json& canonicalLabSpec, std::uint64_t seed) {
+    const detail::Variant variant{"packing", canonicalLabSpec.value("mode", std::string())};
+    nlohmann::json spec = keptFor(canonicalLabSpec, "", variant);
+    spec["test"] = "packing";
+    spec["sample"]["seed"] = seed;
+    return spec;
 }
 
 }  // namespace graincal::service

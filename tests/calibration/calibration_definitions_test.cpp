@@ -20,9 +20,12 @@ constexpr double kReferencePa = 100e3;
 
 /// The synthetic model's values, and the other definitions shifted from them: measured peak
 /// +3°, ν50 +0.08, ν_ur −0.06, E_ur 3 E50.
+/// With `loopFailsAboveDeg`, the unload-reload loop gives nothing (ν_ur and E_ur NaN) on grains
+/// rougher than that, as a dense sample that still dilates in its loop.
 class DefinitionsMeasurements : public MeasurementSource {
   public:
-    explicit DefinitionsMeasurements(const SyntheticModel& model) : inner_(model) {}
+    explicit DefinitionsMeasurements(const SyntheticModel& model, double loopFailsAboveDeg = 1e9)
+        : inner_(model), loopFailsAboveDeg_(loopFailsAboveDeg) {}
     std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests) override {
         std::vector<Measurement> out = inner_.measure(requests);
         for (Measurement& m : out) {
@@ -31,13 +34,21 @@ class DefinitionsMeasurements : public MeasurementSource {
             r.poissonSecant50 = r.poissonRatio + 0.08;
             r.poissonUnloadReload = r.poissonRatio - 0.06;
             r.unloadReloadModulusPa = 3.0 * r.secantModulus50Pa;
+            if (m.request.parameters.frictionDeg > loopFailsAboveDeg_) {
+                r.poissonUnloadReload = kNotMeasured;
+                r.unloadReloadModulusPa = kNotMeasured;
+            }
+            ++runs_;
         }
         return out;
     }
     std::vector<Measurement> known() override { return {}; }
+    int runs() const { return runs_; }
 
   private:
     SyntheticMeasurements inner_;
+    double loopFailsAboveDeg_;
+    int runs_ = 0;
 };
 
 ParticleParameters truth() {
@@ -48,9 +59,10 @@ ParticleParameters truth() {
 }
 
 CalibrationResult calibrateUnder(FrictionDefinition friction, PoissonDefinition poisson,
-                                 ModulusDefinition modulus) {
+                                 ModulusDefinition modulus, double loopFailsAboveDeg = 1e9,
+                                 int maxRuns = 20) {
     const SyntheticModel model;
-    DefinitionsMeasurements lab(model);
+    DefinitionsMeasurements lab(model, loopFailsAboveDeg);
     const ParticleParameters p = truth();
     CalibrationRequest r;
     r.targets.frictionDefinition = friction;
@@ -74,7 +86,7 @@ CalibrationResult calibrateUnder(FrictionDefinition friction, PoissonDefinition 
     r.tolerances.frictionDeg = 0.5;
     r.tolerances.modulusRelative = 0.05;
     r.tolerances.poisson = 0.02;
-    r.budget.maxRuns = 20;
+    r.budget.maxRuns = maxRuns;
     r.budget.replicates = 3;
     return calibrate(r, lab);
 }
@@ -107,6 +119,35 @@ TEST(CalibrationDefinitions, FrictionUnderTheResidualDefinitionIsTheResidualAndN
         EXPECT_NEAR(o.verified, model.residualFriction(truth()), 0.5);
         EXPECT_GT(model.peakFriction(result.parameters) - o.verified, 5.0);
     }
+}
+
+TEST(CalibrationDefinitions, ALoopThatGivesNothingOnMostGrainsIsSaidAtOnceWithWhatDoesMeasure) {
+    // The loop fails above φ_μ 12°: on most of the default bounds (0-89°), as on a dense sample.
+    const CalibrationResult result =
+        calibrateUnder(FrictionDefinition::FittedPeak, PoissonDefinition::UnloadReload,
+                       ModulusDefinition::Secant50, 12.0, 60);
+    EXPECT_EQ(result.status, CalibrationStatus::Unmeasurable) << result.explanation;
+    EXPECT_EQ(result.stop, StopReason::DefinitionNotMeasured);
+    // At once: far below the budget of 60 (the initial design, or a batch after it).
+    EXPECT_LE(result.runsUsed, 15) << result.explanation;
+    EXPECT_NE(result.explanation.find("ν_ur gave no value on"), std::string::npos)
+        << result.explanation;
+    // ν50 and the initial ν were measured on every run: the explanation offers them.
+    EXPECT_NE(result.explanation.find("poisson_definition secant50"), std::string::npos)
+        << result.explanation;
+    EXPECT_NE(result.explanation.find("poisson_definition initial"), std::string::npos)
+        << result.explanation;
+}
+
+TEST(CalibrationDefinitions, ALoopThatFailsOnAFewRunsOnlyDoesNotStopTheCalibration) {
+    // The loop gives nothing on the roughest grains only (above 80°, far from the truth's 35°):
+    // the runs that do measure it are enough.
+    const CalibrationResult result =
+        calibrateUnder(FrictionDefinition::FittedPeak, PoissonDefinition::UnloadReload,
+                       ModulusDefinition::Secant50, 80.0, 40);
+    EXPECT_NE(result.status, CalibrationStatus::Unmeasurable) << result.explanation;
+    EXPECT_NE(result.stop, StopReason::DefinitionNotMeasured);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
 }
 
 TEST(CalibrationDefinitions, ResidualFrictionIsNotTargetedTwice) {

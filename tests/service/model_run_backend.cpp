@@ -57,6 +57,12 @@ bool last(int milliseconds, const service::LabHooks& hooks) {
 
 json runSpec(const json& spec, const service::LabHooks& hooks, int milliseconds) {
     if (!last(milliseconds, hooks)) return {{"status", "failed"}, {"reason", "cancelled"}};
+    // The packing a calibration asked as a porosity makes first (studies.cpp): every porosity
+    // packs in the model.
+    if (spec.value("test", "") == "packing")
+        return {{"status", "ok"},
+                {"spec", spec},
+                {"packing", {{"porosity", spec["sample"].value("porosity", 0.16)}}}};
     const optimizer::ParticleParameters particles = service::particleParametersOf(spec);
     json stages = json::array();
     for (const json& confining : spec.at("confining_kPa"))

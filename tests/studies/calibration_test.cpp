@@ -7,6 +7,7 @@
 #include "study_fixture.hpp"
 
 #include "graincal/calibration/report_measurements.hpp"
+#include "graincal/lab/packability.hpp"
 
 namespace graincal::server {
 namespace {
@@ -117,6 +118,38 @@ TEST_F(StudyTest, FrictionBeyondSmoothSpheresIsReportedUnreachable) {
     EXPECT_EQ(warm["status"], "infeasible") << warm["explanation"];
     EXPECT_FALSE(warm.contains("cached_from"));
     EXPECT_LE(warm["runs_used"].get<int>(), 1);
+}
+
+TEST_F(StudyTest, AnUnpackablePorosityEndsTheCalibrationAfterOnePackingNotItsDesign) {
+    // n 0.10: far denser than a few hundred discs pack to (about 0.17 at this size).
+    json sample = smallSample();
+    sample["porosity"] = 0.10;
+    const json request = {{"targets", {{"friction_deg", 30}, {"reference_confining_kPa", 100}}},
+                          {"sample", sample},
+                          {"budget", {{"max_runs", 12}, {"max_minutes", 6}, {"replicates", 2}}}};
+    const auto plan = service::readCalibrationSpec(request);
+    const auto record = store_->createCalibration(plan.canonical.dump());
+    try {
+        runCalibration(*broker_, record.id, plan, {});
+        ADD_FAILURE() << "an unpackable sample was calibrated";
+    } catch (const std::runtime_error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("cannot be packed"), std::string::npos) << message;
+        EXPECT_NE(message.find("relative_density"), std::string::npos)
+            << "says what would be accepted: " << message;
+    }
+    // One packing, no design run; the calibration failed with the reason.
+    EXPECT_EQ(runsInStore(), 1);
+    const auto stored = store_->getCalibration(record.id);
+    ASSERT_TRUE(stored);
+    EXPECT_EQ(stored->status, db::JobStatus::failed);
+    ASSERT_TRUE(stored->failureReason);
+    EXPECT_NE(stored->failureReason->find("cannot be packed"), std::string::npos);
+    // What the POST checks now knows the range: the next request is refused before it is stored.
+    const auto known = service::knownUnpackable(plan.baseSpec, {1, 2}, *store_);
+    ASSERT_TRUE(known);
+    EXPECT_EQ(known->seed, 1u);
+    EXPECT_GT(known->densest, 0.10 + known->tolerance);
 }
 
 TEST_F(StudyTest, BadCalibrationRequestsAreRefusedBeforeAnythingRuns) {

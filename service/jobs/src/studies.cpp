@@ -2,13 +2,16 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "calibration_candidates_json.hpp"
 #include "graincal/calibration/correlations.hpp"
 #include "graincal/calibration/report_measurements.hpp"
 #include "graincal/jobs/dem_measurements.hpp"
+#include "graincal/lab/packability.hpp"
 
 namespace graincal::server {
 
@@ -160,6 +163,29 @@ json earlierCandidates(db::Store& store, const json& answer) {
                                                                    : json::array();
 }
 
+// A sample asked as a porosity that no packing of its size reached yet is packed once (seed 1,
+// the seed the design's runs take first) before the design: a porosity its grains cannot pack
+// to then fails the calibration at once with the range measured, instead of failing every
+// design run, and the next request for it is refused at POST (422). The packing is stored, so
+// the design's runs take it from the cache.
+std::optional<std::string> unpackableSample(RunBroker& broker, const service::CalibrationPlan& plan,
+                                            const std::function<bool()>& cancelled) {
+    if (!service::asksPorosity(plan.baseSpec)) return std::nullopt;
+    std::vector<std::uint64_t> seeds;
+    for (int seed = 1; seed <= plan.request.budget.replicates; ++seed)
+        seeds.push_back(std::uint64_t(seed));
+    if (const auto known = service::knownUnpackable(plan.baseSpec, seeds, broker.store()))
+        return known->message;
+    const auto packed = broker.runAll({service::packingTestOf(plan.baseSpec, 1)}, cancelled);
+    if (const auto known = service::knownUnpackable(plan.baseSpec, seeds, broker.store()))
+        return known->message;
+    const db::RunRecord& run = packed.front().run;
+    if (run.status == db::JobStatus::failed && run.failureReason &&
+        run.failureReason->find("porosity_out_of_range") != std::string::npos)
+        return *run.failureReason;
+    return std::nullopt;
+}
+
 }  // namespace
 
 json runCalibration(RunBroker& broker, std::int64_t calibrationId,
@@ -181,6 +207,9 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                                     {db::JobStatus::ok, answer->dump(), std::nullopt});
             return *answer;
         }
+        if (const auto refused = unpackableSample(broker, plan, hooks.cancelled))
+            throw std::runtime_error("the sample cannot be packed, so nothing was calibrated: " +
+                                     *refused);
         // The optimizer reports between its steps; within one, the laboratory tells how many of
         // the step's runs have ended, so that a reader sees the runs advance.
         json progress;

@@ -209,9 +209,19 @@ struct CalibrationRequest {
 /// meet the targets, but the packings scatter too much to settle at least one with the budget
 /// (the result says how many replicates, or how many grains, would). BudgetExhausted: stopped
 /// before any of these could be said.
-enum class CalibrationStatus { Converged, Infeasible, Unsettled, BudgetExhausted, Cancelled };
+/// Unmeasurable: a target's definition gave no value on most runs of this sample (a dense sample
+/// that still dilates in its unload-reload loop, a curve without a peak): said after the
+/// initial design instead of spending the budget around the holes.
+enum class CalibrationStatus {
+    Converged,
+    Infeasible,
+    Unsettled,
+    BudgetExhausted,
+    Cancelled,
+    Unmeasurable
+};
 
-/// "converged", "infeasible", "unsettled", "budget_exhausted", "cancelled".
+/// "converged", "infeasible", "unsettled", "budget_exhausted", "cancelled", "unmeasurable".
 std::string_view toString(CalibrationStatus status);
 
 /// Whether the answer meets a target, by the model (see the method, step 6) at the one-sided
@@ -372,17 +382,18 @@ struct ConflictAccount {
 
 /// Why the calibration loop ended.
 enum class StopReason {
-    Converged,         ///< every target kept (not given up) settled within tolerance
-    RunBudget,         ///< budget.maxRuns spent
-    TimeBudget,        ///< budget.maxSeconds spent
-    Settled,           ///< no run would gain anything worth a run (see the method, step 4)
-    IterationLimit,    ///< the laboratory answered every run from its cache, many times over
-    Cancelled,         ///< the caller cancelled
-    LaboratoryFailed,  ///< the laboratory could not run the answer
+    Converged,              ///< every target kept (not given up) settled within tolerance
+    RunBudget,              ///< budget.maxRuns spent
+    TimeBudget,             ///< budget.maxSeconds spent
+    Settled,                ///< no run would gain anything worth a run (see the method, step 4)
+    IterationLimit,         ///< the laboratory answered every run from its cache, many times over
+    Cancelled,              ///< the caller cancelled
+    LaboratoryFailed,       ///< the laboratory could not run the answer
+    DefinitionNotMeasured,  ///< a target's definition gave no value on most runs (Unmeasurable)
 };
 
 /// "converged", "run_budget", "time_budget", "settled", "iteration_limit", "cancelled",
-/// "laboratory_failed".
+/// "laboratory_failed", "definition_not_measured".
 std::string_view toString(StopReason reason);
 
 struct CalibrationProgress {

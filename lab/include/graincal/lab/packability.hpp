@@ -30,4 +30,13 @@ std::optional<Unpackable> knownUnpackable(const nlohmann::json& canonicalLabSpec
                                           const std::vector<std::uint64_t>& seeds,
                                           db::Store& store);
 
+/// Whether the spec's sample is asked as a porosity (not a relative density, a generation
+/// friction or a packing file): only then can it be unpackable.
+bool asksPorosity(const nlohmann::json& canonicalLabSpec);
+
+/// The packing test of a shear or oedometer spec's sample on `seed`: the fields a packing test
+/// has, as the spec gives them, so that it is the packing the spec's runs take from the cache
+/// and its trials land where knownUnpackable looks.
+nlohmann::json packingTestOf(const nlohmann::json& canonicalLabSpec, std::uint64_t seed);
+
 }  // namespace graincal::service

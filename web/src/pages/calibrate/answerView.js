@@ -28,6 +28,8 @@ const OUTCOME_WORDS = {
     "Unsettled: the means may meet the targets, but the packings scatter too much to tell with this budget.",
   budget_exhausted: "Budget exhausted: the runs or minutes ran out before the targets were met.",
   cancelled: "Cancelled: the best answer found before it was stopped.",
+  unmeasurable:
+    "Unmeasurable: a target's definition gives no value on most runs of this sample; the explanation says which definitions do.",
 };
 
 const show = (row, value) =>

@@ -16,7 +16,15 @@ import { formatTime } from "../../ui/format.js";
 import { scrollingTable } from "../../ui/layout.js";
 import { Poller } from "../../ui/poller.js";
 
-const OUTCOMES = ["", "converged", "infeasible", "budget_exhausted", "cancelled"];
+const OUTCOMES = [
+  "",
+  "converged",
+  "infeasible",
+  "unsettled",
+  "budget_exhausted",
+  "cancelled",
+  "unmeasurable",
+];
 
 /** Calibrations as the history lists them, filtered on the page (pure). */
 export function filterCalibrations(items, { outcome = "", words = "" } = {}) {
