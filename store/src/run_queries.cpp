@@ -1,5 +1,9 @@
 // Reading runs: the cache lookup, a run by id with or without its curves, and filtered pages.
 
+#include <nlohmann/json.hpp>
+
+#include <map>
+
 #include "curve_encoding.hpp"
 #include "run_rows.hpp"
 #include "store_impl.hpp"
@@ -7,17 +11,25 @@
 namespace graincal::db {
 namespace {
 
-// One static statement serves every filter combination: a NULL parameter means "any".
+// One static statement serves every filter combination: a NULL parameter means "any". A run
+// whose outcome is kept (finished, the store could not record it yet) is filtered by the status
+// it shows, the kept one: ?5 maps "k<id>" to it, and applies while the row is unfinished.
 constexpr std::string_view kRunFilter =
-    "WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR kind = ?2) ";
+    "WHERE (?1 IS NULL OR COALESCE(CASE WHEN status IN ('queued', 'running') THEN "
+    "json_extract(?5, '$.k' || id) END, status) = ?1) AND (?2 IS NULL OR kind = ?2) ";
 
-void bindRunFilter(sqlite::Statement& statement, const RunFilter& filter) {
+void bindRunFilter(sqlite::Statement& statement, const RunFilter& filter,
+                   const std::map<std::int64_t, KeptOutcome>& kept) {
     if (filter.status) {
         statement.bindText(1, statusName(*filter.status));
     } else {
         statement.bindNull(1);
     }
     statement.bindOptionalText(2, filter.kind);
+    nlohmann::json shown = nlohmann::json::object();
+    for (const auto& [runId, outcome] : kept)
+        shown["k" + std::to_string(runId)] = statusName(outcome.outcome.status);
+    statement.bindText(5, shown.dump());
 }
 
 }  // namespace
@@ -70,12 +82,12 @@ Page<RunRecord> Store::listRuns(const RunFilter& filter) {
         static const std::string countSql = "SELECT COUNT(*) FROM runs " + std::string(kRunFilter);
         Page<RunRecord> page;
         sqlite::Statement rows(connection, pageSql);
-        bindRunFilter(rows, filter);
+        bindRunFilter(rows, filter, kept);
         rows.bindInteger(3, filter.paging.limit).bindInteger(4, filter.paging.offset);
         while (rows.step())
             page.items.push_back(readRun(rows));
         sqlite::Statement count(connection, countSql);
-        bindRunFilter(count, filter);
+        bindRunFilter(count, filter, kept);
         count.step();
         page.total = count.integer(0);
         return page;

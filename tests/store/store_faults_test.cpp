@@ -65,6 +65,17 @@ TEST_F(StoreFaults, FullDiskKeepsTheFinishedOutcomeAndCommitsItWhenThereIsRoom) 
     EXPECT_EQ(full.sqliteCode, SQLITE_FULL);
     EXPECT_EQ(full.unrecordedRuns, 1);
     EXPECT_TRUE(std::filesystem::exists(spillFile()));
+    // Listings filter it by the status it shows: among the finished ones, not the running.
+    const auto listed = [&](JobStatus status) {
+        RunFilter filter;
+        filter.status = status;
+        return store.listRuns(filter);
+    };
+    ASSERT_EQ(listed(JobStatus::ok).total, 1);
+    EXPECT_EQ(listed(JobStatus::ok).items.at(0).id, runId);
+    EXPECT_FALSE(listed(JobStatus::ok).items.at(0).outcomeRecorded);
+    EXPECT_EQ(listed(JobStatus::running).total, 0);
+    EXPECT_TRUE(listed(JobStatus::running).items.empty());
     try {
         store.submitRun(triaxialRun(200));
         ADD_FAILURE() << "a write on a full disk went through";
@@ -85,6 +96,8 @@ TEST_F(StoreFaults, FullDiskKeepsTheFinishedOutcomeAndCommitsItWhenThereIsRoom) 
     EXPECT_EQ(recorded.resultJson, outcomeWithCurve().resultJson);
     EXPECT_EQ(recorded.finishedAtMs, waiting.finishedAtMs);
     EXPECT_EQ(store.getRunCurves(runId).at(0).values, outcomeWithCurve().curves[0].values);
+    EXPECT_EQ(listed(JobStatus::ok).total, 1);
+    EXPECT_EQ(listed(JobStatus::running).total, 0);
     EXPECT_EQ(store.health().condition, StoreCondition::ok);
     EXPECT_FALSE(std::filesystem::exists(spillFile()));
     EXPECT_TRUE(store.integrityCheck());
