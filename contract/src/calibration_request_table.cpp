@@ -115,7 +115,8 @@ SpecTable makeCalibrationRequestTable() {
          .fallback = "unload_reload",
          .choices = std::vector<std::string>{"initial", "secant50", "unload_reload"},
          .doc = "initial slope of the volumetric curve, its secant at the strain of half the "
-                "peak, or the unload-reload loop's chord (nu_ur); the soil's nu, plane strain "
+                "peak, or the unload-reload loop's (nu_ur, from the first half of its unloading "
+                "branch, where the grains do not yet slide back); the soil's nu, plane strain "
                 "converted. The default has the least scatter between packings (graincal bench "
                 "--scatter)"},
         {.pointer = "/targets/reference_confining_kPa",
