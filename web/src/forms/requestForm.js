@@ -161,7 +161,9 @@ export function createRequestForm(spec) {
       const { status, body } = await spec.send(request);
       spec.onSubmitted(body.id, { cached: status === 200 });
     } catch (error) {
-      const refused = error instanceof ApiError && error.status === 400;
+      // 400: a field is malformed; 422: it is well formed but cannot be run (a porosity this
+      // sample does not pack to): either is shown beside the field it names.
+      const refused = error instanceof ApiError && (error.status === 400 || error.status === 422);
       const pointer = refused && error.field ? error.field : "/";
       showFieldErrors(form, banner, [{ pointer, message: error.message }]);
     } finally {
