@@ -22,7 +22,7 @@ json calibrationBench(bool quiet) {
         {"tolerances", {{"friction_deg", 1}, {"E_relative", 0.1}, {"poisson", 0.05}}},
         {"sample", {{"width_mm", 50}, {"height_mm", 100}, {"relative_density", 0.9}}},
         {"bounds",
-         {{"friction_deg", {0, 89}}, {"E_MPa", {10, 100000}}, {"rolling_resistance", {0, 0}}}},
+         {{"friction_deg", {0, 89}}, {"E_MPa", {10, 100000}}, {"rolling_resistance", {0, 0.3}}}},
         {"budget", {{"max_runs", 60}, {"max_minutes", 15}, {"replicates", 3}}}};
     const auto plan = service::readCalibrationSpec(request);
     json out;

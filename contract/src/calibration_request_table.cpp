@@ -112,13 +112,14 @@ SpecTable makeCalibrationRequestTable() {
          .example = 0.3},
         {.pointer = "/targets/poisson_definition",
          .type = choice,
-         .fallback = "unload_reload",
+         .fallback = "secant50",
          .choices = std::vector<std::string>{"initial", "secant50", "unload_reload"},
          .doc = "initial slope of the volumetric curve, its secant at the strain of half the "
                 "peak, or the unload-reload loop's (nu_ur, from the first half of its unloading "
                 "branch, where the grains do not yet slide back); the soil's nu, plane strain "
-                "converted. The default has the least scatter between packings (graincal bench "
-                "--scatter)"},
+                "converted. The default is measured on the most packings and scatters least "
+                "between them (graincal bench --scatter: nu_ur is null on most dense or rough "
+                "samples, whose unloading still contracts)"},
         {.pointer = "/targets/reference_confining_kPa",
          .unit = "kPa",
          .fallback = 100.0,

@@ -121,9 +121,9 @@ TEST_F(StudyTest, FrictionBeyondSmoothSpheresIsReportedUnreachable) {
 }
 
 TEST_F(StudyTest, AnUnpackablePorosityEndsTheCalibrationAfterOnePackingNotItsDesign) {
-    // n 0.10: far denser than a few hundred discs pack to (about 0.17 at this size).
+    // n 0.13: far denser than a few hundred discs pack to (about 0.17 at this size).
     json sample = smallSample();
-    sample["porosity"] = 0.10;
+    sample["porosity"] = 0.13;
     const json request = {{"targets", {{"friction_deg", 30}, {"reference_confining_kPa", 100}}},
                           {"sample", sample},
                           {"budget", {{"max_runs", 12}, {"max_minutes", 6}, {"replicates", 2}}}};
@@ -149,7 +149,7 @@ TEST_F(StudyTest, AnUnpackablePorosityEndsTheCalibrationAfterOnePackingNotItsDes
     const auto known = service::knownUnpackable(plan.baseSpec, {1, 2}, *store_);
     ASSERT_TRUE(known);
     EXPECT_EQ(known->seed, 1u);
-    EXPECT_GT(known->densest, 0.10 + known->tolerance);
+    EXPECT_GT(known->densest, 0.13 + known->tolerance);
 }
 
 TEST_F(StudyTest, BadCalibrationRequestsAreRefusedBeforeAnythingRuns) {

@@ -163,7 +163,7 @@ struct CalibrationTargets {
     /// residualFrictionDeg must be unset).
     FrictionDefinition frictionDefinition = FrictionDefinition::FittedPeak;
     std::optional<double> poissonRatio;
-    PoissonDefinition poissonDefinition = PoissonDefinition::UnloadReload;
+    PoissonDefinition poissonDefinition = PoissonDefinition::Secant50;
     double referenceConfiningPa = 100e3;
 };
 
