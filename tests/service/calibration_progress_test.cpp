@@ -16,10 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-class CalibrationProgress : public StudyApiTest {
-  protected:
-    CalibrationProgress() : StudyApiTest("/api/calibrations") {}
-};
+using CalibrationProgress = CalibrationStudyTest;
 
 bool sameParameters(const json& candidate, const json& parameters) {
     const auto close = [](double a, double b) {

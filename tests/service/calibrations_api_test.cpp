@@ -20,10 +20,7 @@ using nlohmann::json;
 
 const std::set<std::string> kFinished = {"ok", "failed", "cancelled"};
 
-class CalibrationsApi : public StudyApiTest {
-  protected:
-    CalibrationsApi() : StudyApiTest("/api/calibrations") {}
-};
+using CalibrationsApi = CalibrationStudyTest;
 
 TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
     // Runs that take a moment, so that the calibration is seen on its way.

@@ -21,10 +21,8 @@ namespace {
 
 using nlohmann::json;
 
-class MaterialApi : public StudyApiTest {
+class MaterialApi : public CalibrationStudyTest {
   protected:
-    MaterialApi() : StudyApiTest("/api/calibrations") {}
-
     std::int64_t convergedCalibration() {
         const std::int64_t id = submit(calibrationRequest());
         const json calibration = waitForStatus(port(), path(id), {"ok", "failed", "cancelled"},

@@ -56,6 +56,18 @@ class StudyApiTest : public ::testing::Test {
     std::string collection_;
 };
 
+/// A StudyApiTest of the calibrations, under "/api/calibrations".
+class CalibrationStudyTest : public StudyApiTest {
+  protected:
+    CalibrationStudyTest() : StudyApiTest("/api/calibrations") {}
+};
+
+/// A StudyApiTest of the sweeps, under "/api/sweeps".
+class SweepStudyTest : public StudyApiTest {
+  protected:
+    SweepStudyTest() : StudyApiTest("/api/sweeps") {}
+};
+
 /// A biaxial grid sweep: φ_μ in {10, 20, 30, 45}° at E_p = 800 MPa, at 50, 100 and 200 kPa
 /// (12 runs).
 nlohmann::json sweepRequest();

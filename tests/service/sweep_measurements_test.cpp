@@ -12,10 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-class SweepMeasurements : public StudyApiTest {
-  protected:
-    SweepMeasurements() : StudyApiTest("/api/sweeps") {}
-};
+using SweepMeasurements = SweepStudyTest;
 
 TEST_F(SweepMeasurements, EveryRunWithItsPointAndWhatTheModelGives) {
     const std::int64_t id = submit(sweepRequest());

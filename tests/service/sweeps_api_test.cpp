@@ -17,10 +17,8 @@ namespace {
 
 using nlohmann::json;
 
-class SweepsApi : public StudyApiTest {
+class SweepsApi : public SweepStudyTest {
   protected:
-    SweepsApi() : StudyApiTest("/api/sweeps") {}
-
     nlohmann::json finished(std::int64_t sweepId) {
         return waitForStatus(port(), path(sweepId), {"ok", "failed", "cancelled"});
     }
