@@ -109,6 +109,25 @@ TrueBox trueBox(const Case& c) {
     return {std::max(fHigh - fLow, 0.2), std::max(eHigh / eLow, 1.02)};
 }
 
+HardModel hardModel(bool smallSample, std::uint64_t noiseStream) {
+    HardModel model;
+    model.smallSample = smallSample;
+    model.noiseStream = noiseStream;
+    return model;
+}
+
+/// Peak friction and E50 at kReferencePa as the noise-free laws of `model` give them at
+/// `truth`, within these tolerances.
+CalibrationRequest requestAt(const HardModel& model, const ParticleParameters& truth,
+                             double frictionToleranceDeg, double modulusRelative) {
+    CalibrationRequest r;
+    r.targets.peakFrictionDeg = model.peakFriction(truth);
+    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
+    r.tolerances.frictionDeg = frictionToleranceDeg;
+    r.tolerances.modulusRelative = modulusRelative;
+    return r;
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? std::nan("") : v[v.size() / 2];
@@ -175,9 +194,7 @@ TEST(CalibrationHardLab, CoversTheTruthConvergesOnlyWhenTrueAndNeverCallsReachab
 TEST(CalibrationModel, FollowsDenseRunsWithinTheirStandardError) {
     // Twelve packings at one point where the friction law is flat, single runs elsewhere: the
     // model's location there is the twelve's mean within its standard error, not the trend's.
-    HardModel model;
-    model.smallSample = true;
-    model.noiseStream = 5;
+    const HardModel model = hardModel(true, 5);
     HardMeasurements lab(model);
     const ParticleParameters dense{45.0, 2e9, 0.25, 0.0};
     std::vector<MeasurementRequest> requests;
@@ -217,15 +234,9 @@ TEST(CalibrationModel, FollowsDenseRunsWithinTheirStandardError) {
 TEST(CalibrationHardLab, FlatFrictionIsNotIdentifiedAndTheIntervalSaysSo) {
     // φ_μ = 50°: peak friction is flat there (within 0.8° from 35° to 60°), so friction and E50
     // targets cannot pin φ_μ from above; the interval covers the truth and runs to the bound.
-    HardModel model;
-    model.smallSample = false;
-    model.noiseStream = 9;
+    const HardModel model = hardModel(false, 9);
     const ParticleParameters truth{50.0, 3e9, 0.25, 0.0};
-    CalibrationRequest r;
-    r.targets.peakFrictionDeg = model.peakFriction(truth);
-    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
-    r.tolerances.frictionDeg = 1.0;
-    r.tolerances.modulusRelative = 0.15;
+    CalibrationRequest r = requestAt(model, truth, 1.0, 0.15);
     r.bounds.frictionDeg[1] = 70.0;
     r.budget.maxRuns = 30;
     HardMeasurements lab(model);
@@ -248,15 +259,9 @@ TEST(CalibrationHardLab, DISABLED_ASecondCalibrationFromTheFirstsRunsNarrowsAndD
     // The same targets again, starting from every run the first paid for, with a budget of
     // its own: its intervals are no wider and overlap the first's, and its answer lies inside
     // the first's intervals.
-    HardModel model;
-    model.smallSample = true;
-    model.noiseStream = 21;
+    const HardModel model = hardModel(true, 21);
     const ParticleParameters truth{25.0, 4e9, 0.25, 0.0};
-    CalibrationRequest r;
-    r.targets.peakFrictionDeg = model.peakFriction(truth);
-    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
-    r.tolerances.frictionDeg = 1.5;
-    r.tolerances.modulusRelative = 0.15;
+    CalibrationRequest r = requestAt(model, truth, 1.5, 0.15);
     r.bounds.frictionDeg[1] = 70.0;
     r.budget.maxRuns = 12;
     HardMeasurements first(model);
@@ -301,15 +306,9 @@ class TwoWorkers : public HardMeasurements {
 
 TEST(CalibrationHardLab, KeepsBothWorkersBusyAndEndsWithinARunOfItsTime) {
     // Tolerances too tight to converge: only the clock ends it. Runs last 40 ms on two workers.
-    HardModel model;
-    model.smallSample = true;
-    model.noiseStream = 3;
+    const HardModel model = hardModel(true, 3);
     const ParticleParameters truth{30.0, 2e9, 0.25, 0.0};
-    CalibrationRequest r;
-    r.targets.peakFrictionDeg = model.peakFriction(truth);
-    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
-    r.tolerances.frictionDeg = 0.3;
-    r.tolerances.modulusRelative = 0.03;
+    CalibrationRequest r = requestAt(model, truth, 0.3, 0.03);
     r.budget.maxRuns = 1000;
     r.budget.maxSeconds = 1.0;
     constexpr double kRunSeconds = 0.04;
