@@ -57,22 +57,10 @@ CalibrationsApi::CalibrationsApi(db::Store& store, RunBroker& broker, StudyQueue
     : store_(store), broker_(broker), studies_(studies) {}
 
 void CalibrationsApi::addRoutes(Router& router) {
-    router.add("POST", "/api/calibrations",
-               [this](const auto& request, auto& response, const PathParameters&) {
-                   submit(request, response);
-               });
-    router.add("GET", "/api/calibrations",
-               [this](const auto& request, auto& response, const PathParameters&) {
-                   list(request, response);
-               });
-    router.add("GET", "/api/calibrations/{id}",
-               [this](const auto&, auto& response, const PathParameters& parameters) {
-                   show(response, parseId(parameters[0], "calibration"));
-               });
-    router.add("DELETE", "/api/calibrations/{id}",
-               [this](const auto&, auto& response, const PathParameters& parameters) {
-                   cancel(response, parseId(parameters[0], "calibration"));
-               });
+    router.add("POST", "/api/calibrations", this, &CalibrationsApi::submit);
+    router.add("GET", "/api/calibrations", this, &CalibrationsApi::list);
+    router.add("GET", "/api/calibrations/{id}", "calibration", this, &CalibrationsApi::show);
+    router.add("DELETE", "/api/calibrations/{id}", "calibration", this, &CalibrationsApi::cancel);
 }
 
 void CalibrationsApi::submit(const httplib::Request& request, httplib::Response& response) {
@@ -106,22 +94,11 @@ void CalibrationsApi::list(const httplib::Request& request, httplib::Response& r
     checkQueryParameters(request, {"status", "limit", "offset"});
     db::CalibrationFilter filter;
     filter.paging = pagingParameters(request);
-    if (const std::optional<std::string> status = queryParameter(request, "status")) {
-        filter.status = db::parseJobStatus(*status);
-        if (!filter.status) {
-            throw ApiError(400, "status must be queued, running, ok, failed or cancelled, got '" +
-                                    *status + "'");
-        }
-    }
-    const db::Page<db::CalibrationRecord> page = store_.listCalibrations(filter);
-    json items = json::array();
-    for (const db::CalibrationRecord& calibration : page.items)
-        items.push_back(calibrationToJson(calibration, CalibrationView::summary));
-    sendJson(response, 200,
-             {{"items", std::move(items)},
-              {"total", page.total},
-              {"limit", filter.paging.limit},
-              {"offset", filter.paging.offset}});
+    filter.status = statusParameter(request);
+    sendPage(response, store_.listCalibrations(filter), filter.paging,
+             [](const db::CalibrationRecord& calibration) {
+                 return calibrationToJson(calibration, CalibrationView::summary);
+             });
 }
 
 void CalibrationsApi::cancel(httplib::Response& response, std::int64_t calibrationId) {

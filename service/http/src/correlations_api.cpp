@@ -9,14 +9,8 @@ namespace graincal::server {
 CorrelationsApi::CorrelationsApi(db::Store& store) : store_(store) {}
 
 void CorrelationsApi::addRoutes(Router& router) {
-    router.add("GET", "/api/correlations",
-               [this](const auto& request, auto& response, const PathParameters&) {
-                   list(request, response);
-               });
-    router.add("GET", "/api/correlations/{id}",
-               [this](const auto&, auto& response, const PathParameters& parameters) {
-                   show(response, parseId(parameters[0], "correlation"));
-               });
+    router.add("GET", "/api/correlations", this, &CorrelationsApi::list);
+    router.add("GET", "/api/correlations/{id}", "correlation", this, &CorrelationsApi::show);
 }
 
 void CorrelationsApi::show(httplib::Response& response, std::int64_t correlationId) {

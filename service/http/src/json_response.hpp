@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "graincal/store/store.hpp"
+
 namespace graincal::server {
 
 class ApiError : public std::runtime_error {
@@ -28,5 +30,19 @@ class ApiError : public std::runtime_error {
 void sendJson(httplib::Response& response, int status, const nlohmann::json& body);
 void sendError(httplib::Response& response, int status, const std::string& message,
                const std::optional<std::string>& field = {});
+
+/// 200 with one page of a listing: {"items": [toJson(record), ...], "total", "limit", "offset"}.
+template <class Record, class ToJson>
+void sendPage(httplib::Response& response, const db::Page<Record>& page, const db::Paging& paging,
+              const ToJson& toJson) {
+    nlohmann::json items = nlohmann::json::array();
+    for (const Record& record : page.items)
+        items.push_back(toJson(record));
+    sendJson(response, 200,
+             {{"items", std::move(items)},
+              {"total", page.total},
+              {"limit", paging.limit},
+              {"offset", paging.offset}});
+}
 
 }  // namespace graincal::server

@@ -70,6 +70,17 @@ std::optional<std::int64_t> idParameter(const httplib::Request& request, const s
     return id;
 }
 
+std::optional<db::JobStatus> statusParameter(const httplib::Request& request) {
+    const std::optional<std::string> status = queryParameter(request, "status");
+    if (!status) return std::nullopt;
+    const std::optional<db::JobStatus> parsed = db::parseJobStatus(*status);
+    if (!parsed) {
+        throw ApiError(
+            400, "status must be queued, running, ok, failed or cancelled, got '" + *status + "'");
+    }
+    return parsed;
+}
+
 db::Paging pagingParameters(const httplib::Request& request) {
     return {
         .limit = integerParameter(request, "limit", kDefaultPageSize, kMaxPageSize),

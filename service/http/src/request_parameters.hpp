@@ -30,6 +30,9 @@ std::optional<std::string> queryParameter(const httplib::Request& request, const
 /// An id given as a filter (?sweep_id=3): absent, or a positive decimal (400 otherwise).
 std::optional<std::int64_t> idParameter(const httplib::Request& request, const std::string& name);
 
+/// ?status=: absent, or one of the five job statuses (400 otherwise).
+std::optional<db::JobStatus> statusParameter(const httplib::Request& request);
+
 /// limit (0 to kMaxPageSize, default kDefaultPageSize) and offset (0 or more, default 0).
 db::Paging pagingParameters(const httplib::Request& request);
 

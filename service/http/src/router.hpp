@@ -7,10 +7,13 @@
 
 #include <httplib.h>
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "request_parameters.hpp"
 
 namespace graincal::server {
 
@@ -27,6 +30,26 @@ class Router {
     /// pattern: "/api/runs/{id}"; a {name} segment matches any one non-empty segment. GET
     /// routes answer HEAD too.
     void add(std::string method, std::string_view pattern, RouteHandler handler);
+    /// A route answered from the request alone (a collection's POST or listing).
+    template <class Api>
+    void add(std::string method, std::string_view pattern, Api* api,
+             void (Api::*handler)(const httplib::Request&, httplib::Response&)) {
+        add(std::move(method), pattern,
+            [api, handler](const httplib::Request& request, httplib::Response& response,
+                           const PathParameters&) { (api->*handler)(request, response); });
+    }
+    /// A route on one resource: the pattern's one {id} segment, read by parseId as the id of
+    /// a `what` ("run", "sweep").
+    template <class Api>
+    void add(std::string method, std::string_view pattern, std::string what, Api* api,
+             void (Api::*handler)(httplib::Response&, std::int64_t)) {
+        add(std::move(method), pattern,
+            [what = std::move(what), api, handler](const httplib::Request&,
+                                                   httplib::Response& response,
+                                                   const PathParameters& parameters) {
+                (api->*handler)(response, parseId(parameters[0], what));
+            });
+    }
     void setFallback(FallbackHandler handler);
 
     void dispatch(const httplib::Request& request, httplib::Response& response) const;

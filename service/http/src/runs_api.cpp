@@ -44,26 +44,14 @@ RunsApi::RunsApi(db::Store& store, WorkerPool& workers, const RunBackend& labora
     : store_(store), workers_(workers), laboratory_(laboratory), admission_(admission) {}
 
 void RunsApi::addRoutes(Router& router) {
-    router.add("POST", "/api/runs",
-               [this](const auto& request, auto& response, const PathParameters&) {
-                   submit(request, response);
-               });
-    router.add("GET", "/api/runs",
-               [this](const auto& request, auto& response, const PathParameters&) {
-                   list(request, response);
-               });
-    router.add("GET", "/api/runs/{id}",
-               [this](const auto&, auto& response, const PathParameters& parameters) {
-                   show(response, parseId(parameters[0], "run"));
-               });
+    router.add("POST", "/api/runs", this, &RunsApi::submit);
+    router.add("GET", "/api/runs", this, &RunsApi::list);
+    router.add("GET", "/api/runs/{id}", "run", this, &RunsApi::show);
     router.add("POST", "/api/runs/{id}/rerun",
                [this](const auto& request, auto& response, const PathParameters& parameters) {
                    rerun(request, response, parseId(parameters[0], "run"));
                });
-    router.add("DELETE", "/api/runs/{id}",
-               [this](const auto&, auto& response, const PathParameters& parameters) {
-                   cancel(response, parseId(parameters[0], "run"));
-               });
+    router.add("DELETE", "/api/runs/{id}", "run", this, &RunsApi::cancel);
 }
 
 void RunsApi::submit(const httplib::Request& request, httplib::Response& response) {
@@ -109,28 +97,16 @@ void RunsApi::list(const httplib::Request& request, httplib::Response& response)
     checkQueryParameters(request, {"status", "kind", "limit", "offset"});
     db::RunFilter filter;
     filter.paging = pagingParameters(request);
-    if (const std::optional<std::string> status = queryParameter(request, "status")) {
-        filter.status = db::parseJobStatus(*status);
-        if (!filter.status) {
-            throw ApiError(400, "status must be queued, running, ok, failed or cancelled, got '" +
-                                    *status + "'");
-        }
-    }
+    filter.status = statusParameter(request);
     if (std::optional<std::string> kind = queryParameter(request, "kind")) {
         if (!looksLikeKind(*kind)) {
             throw ApiError(400, "kind is a lowercase name such as triaxial, got '" + *kind + "'");
         }
         filter.kind = std::move(kind);
     }
-    const db::Page<db::RunRecord> page = store_.listRuns(filter);
-    nlohmann::json items = nlohmann::json::array();
-    for (const db::RunRecord& run : page.items)
-        items.push_back(runToJson(run, RunView::summary, laboratory_));
-    sendJson(response, 200,
-             {{"items", std::move(items)},
-              {"total", page.total},
-              {"limit", filter.paging.limit},
-              {"offset", filter.paging.offset}});
+    sendPage(response, store_.listRuns(filter), filter.paging, [this](const db::RunRecord& run) {
+        return runToJson(run, RunView::summary, laboratory_);
+    });
 }
 
 void RunsApi::cancel(httplib::Response& response, std::int64_t runId) {

@@ -38,18 +38,9 @@ SweepsApi::SweepsApi(db::Store& store, RunBroker& broker, StudyQueue& studies,
     : store_(store), broker_(broker), studies_(studies), admission_(admission) {}
 
 void SweepsApi::addRoutes(Router& router) {
-    router.add("POST", "/api/sweeps",
-               [this](const auto& request, auto& response, const PathParameters&) {
-                   submit(request, response);
-               });
-    router.add("GET", "/api/sweeps",
-               [this](const auto& request, auto& response, const PathParameters&) {
-                   list(request, response);
-               });
-    router.add("GET", "/api/sweeps/{id}",
-               [this](const auto&, auto& response, const PathParameters& parameters) {
-                   show(response, parseId(parameters[0], "sweep"));
-               });
+    router.add("POST", "/api/sweeps", this, &SweepsApi::submit);
+    router.add("GET", "/api/sweeps", this, &SweepsApi::list);
+    router.add("GET", "/api/sweeps/{id}", "sweep", this, &SweepsApi::show);
 }
 
 void SweepsApi::submit(const httplib::Request& request, httplib::Response& response) {
@@ -82,15 +73,7 @@ void SweepsApi::show(httplib::Response& response, std::int64_t sweepId) {
 void SweepsApi::list(const httplib::Request& request, httplib::Response& response) {
     checkQueryParameters(request, {"limit", "offset"});
     const db::Paging paging = pagingParameters(request);
-    const db::Page<db::SweepRecord> page = store_.listSweeps(paging);
-    json items = json::array();
-    for (const db::SweepRecord& sweep : page.items)
-        items.push_back(sweepSummaryToJson(sweep));
-    sendJson(response, 200,
-             {{"items", std::move(items)},
-              {"total", page.total},
-              {"limit", paging.limit},
-              {"offset", paging.offset}});
+    sendPage(response, store_.listSweeps(paging), paging, sweepSummaryToJson);
 }
 
 void SweepsApi::resumeUnfinished() {
