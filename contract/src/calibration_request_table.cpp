@@ -35,17 +35,39 @@ FieldRow grainProperty(const std::string& pointer) {
     return row;
 }
 
+/// A property the soil's tests measured, in `range`; null, the default, when it is not a target.
+FieldRow target(const std::string& pointer, const std::string& unit, const Range& range,
+                const std::string& doc, PerVariant<json> example = {}) {
+    return {.pointer = pointer,
+            .unit = unit,
+            .fallback = nullptr,
+            .range = range,
+            .nullable = true,
+            .doc = doc,
+            .example = std::move(example)};
+}
+
+/// What a target's value means: one of `definitions`, `fallback` when left out.
+FieldRow definition(const std::string& pointer, const std::string& fallback,
+                    std::vector<std::string> definitions, const std::string& doc) {
+    return {.pointer = pointer,
+            .type = choice,
+            .fallback = fallback,
+            .choices = std::move(definitions),
+            .doc = doc};
+}
+
+/// A target's weight in the search: 1 unless told otherwise.
+FieldRow weight(const std::string& pointer, const std::string& doc) {
+    return {.pointer = pointer, .fallback = 1.0, .range = closed(0, 1e3), .doc = doc};
+}
+
 SpecTable makeCalibrationRequestTable() {
-    SpecTable t;
-    t.name = "calibration request";
-    t.schemaName = "CalibrationRequest";
-    t.description =
+    SpecTable t = shearStudyTable(
+        "calibration request", "CalibrationRequest",
         "Target soil properties, the test and sample every run uses (as in a lab spec), the "
         "bounds of the particle parameters searched and the budget. At least one target. Units: "
-        "degrees, MPa, kPa. The server canonicalises it (defaults filled in) and stores that.";
-    t.testPointer = "/test";
-    t.modeLabels = studyModeLabels();
-    t.variants = {{"biaxial", "plane_strain"}, {"triaxial", "3d"}};
+        "degrees, MPa, kPa. The server canonicalises it (defaults filled in) and stores that.");
     t.crossChecks = {
         "targets: at least one of friction_deg, residual_friction_deg, E_MPa, poisson",
         "targets.residual_friction_deg: not with friction_deg under friction_definition "
@@ -57,67 +79,38 @@ SpecTable makeCalibrationRequestTable() {
     const Test sample({{Where{{"biaxial"}, {}}, "LabSpec.sample.plane_strain"},
                        {Where{{"triaxial"}, {}}, "LabSpec.sample.3d"}});
     t.rows = {
-        {.pointer = "/test",
-         .type = choice,
-         .fallback = "biaxial",
-         .choices = std::vector<std::string>{"biaxial", "triaxial"},
-         .doc = "the test every run is: biaxial (plane strain) or triaxial (3D)"},
+        shearStudyTestRow(),
 
         {.pointer = "/targets",
          .type = object,
          .required = true,
          .doc = "what the laboratory measured on the soil"},
-        {.pointer = "/targets/friction_deg",
-         .unit = "deg",
-         .fallback = nullptr,
-         .range = kFrictionAngle,
-         .nullable = true,
-         .doc = "peak friction angle, under friction_definition; null: not a target",
-         .example = 32.0},
-        {.pointer = "/targets/friction_definition",
-         .type = choice,
-         .fallback = "fitted_peak",
-         .choices = std::vector<std::string>{"measured_peak", "fitted_peak", "residual"},
-         .doc = "what friction_deg is: the largest sigma1/sigma3 of the measured curve (lightly "
-                "smoothed, sigma3 on the walls), the peak of the fitted deviator model, or the "
-                "residual (fitted curve at the largest strain; then residual_friction_deg is not "
-                "given). The default has no more scatter between packings than the measured "
-                "peak (graincal bench --scatter)"},
-        {.pointer = "/targets/residual_friction_deg",
-         .unit = "deg",
-         .fallback = nullptr,
-         .range = kFrictionAngle,
-         .nullable = true,
-         .doc = "residual friction angle (fitted curve at the largest strain); null: not a "
-                "target"},
-        {.pointer = "/targets/E_MPa",
-         .unit = "MPa",
-         .fallback = nullptr,
-         .range = above(0, 1e6),
-         .nullable = true,
-         .doc = "the soil's Young's modulus under E_definition; null: not a target",
-         .example = 20.0},
-        {.pointer = "/targets/E_definition",
-         .type = choice,
-         .fallback = "E50",
-         .choices = std::vector<std::string>{"E50", "initial", "E_ur"},
-         .doc = "secant at half the peak, tangent at the origin, or the unload-reload loop's "
-                "(PLAXIS's E_ur); the soil's E, plane strain converted with the nu of the same "
-                "definition"},
-        {.pointer = "/targets/poisson",
-         .fallback = nullptr,
-         .range = kPoissonRatio,
-         .nullable = true,
-         .doc = "the soil's Poisson's ratio under poisson_definition; null: not a target",
-         .example = 0.3},
-        {.pointer = "/targets/poisson_definition",
-         .type = choice,
-         .fallback = "unload_reload",
-         .choices = std::vector<std::string>{"initial", "secant50", "unload_reload"},
-         .doc = "initial slope of the volumetric curve, its secant at the strain of half the "
-                "peak, or the unload-reload loop's chord (nu_ur); the soil's nu, plane strain "
-                "converted. The default has the least scatter between packings (graincal bench "
-                "--scatter)"},
+        target("/targets/friction_deg", "deg", kFrictionAngle,
+               "peak friction angle, under friction_definition; null: not a target", 32.0),
+        definition("/targets/friction_definition", "fitted_peak",
+                   {"measured_peak", "fitted_peak", "residual"},
+                   "what friction_deg is: the largest sigma1/sigma3 of the measured curve (lightly "
+                   "smoothed, sigma3 on the walls), the peak of the fitted deviator model, or the "
+                   "residual (fitted curve at the largest strain; then residual_friction_deg is "
+                   "not given). The default has no more scatter between packings than the "
+                   "measured peak (graincal bench --scatter)"),
+        target("/targets/residual_friction_deg", "deg", kFrictionAngle,
+               "residual friction angle (fitted curve at the largest strain); null: not a "
+               "target"),
+        target("/targets/E_MPa", "MPa", above(0, 1e6),
+               "the soil's Young's modulus under E_definition; null: not a target", 20.0),
+        definition("/targets/E_definition", "E50", {"E50", "initial", "E_ur"},
+                   "secant at half the peak, tangent at the origin, or the unload-reload loop's "
+                   "(PLAXIS's E_ur); the soil's E, plane strain converted with the nu of the same "
+                   "definition"),
+        target("/targets/poisson", "", kPoissonRatio,
+               "the soil's Poisson's ratio under poisson_definition; null: not a target", 0.3),
+        definition("/targets/poisson_definition", "unload_reload",
+                   {"initial", "secant50", "unload_reload"},
+                   "initial slope of the volumetric curve, its secant at the strain of half the "
+                   "peak, or the unload-reload loop's chord (nu_ur); the soil's nu, plane strain "
+                   "converted. The default has the least scatter between packings (graincal "
+                   "bench --scatter)"),
         {.pointer = "/targets/reference_confining_kPa",
          .unit = "kPa",
          .fallback = 100.0,
@@ -145,18 +138,9 @@ SpecTable makeCalibrationRequestTable() {
          .type = object,
          .doc = "each target's weight in the search; 0 monitors a target without searching for "
                 "it"},
-        {.pointer = "/weights/friction",
-         .fallback = 1.0,
-         .range = closed(0, 1e3),
-         .doc = "weight of friction_deg and residual_friction_deg"},
-        {.pointer = "/weights/E",
-         .fallback = 1.0,
-         .range = closed(0, 1e3),
-         .doc = "weight of E_MPa"},
-        {.pointer = "/weights/poisson",
-         .fallback = 1.0,
-         .range = closed(0, 1e3),
-         .doc = "weight of poisson"},
+        weight("/weights/friction", "weight of friction_deg and residual_friction_deg"),
+        weight("/weights/E", "weight of E_MPa"),
+        weight("/weights/poisson", "weight of poisson"),
 
         {.pointer = "/bounds",
          .type = object,

@@ -372,4 +372,23 @@ const SpecTable& labSpecTable() {
     return table;
 }
 
+SpecTable shearStudyTable(std::string name, std::string schemaName, std::string description) {
+    SpecTable t;
+    t.name = std::move(name);
+    t.schemaName = std::move(schemaName);
+    t.description = std::move(description);
+    t.testPointer = "/test";
+    t.modeLabels = studyModeLabels();
+    t.variants = {{"biaxial", "plane_strain"}, {"triaxial", "3d"}};
+    return t;
+}
+
+FieldRow shearStudyTestRow() {
+    return {.pointer = "/test",
+            .type = FieldType::choice,
+            .fallback = "biaxial",
+            .choices = std::vector<std::string>{"biaxial", "triaxial"},
+            .doc = "the test every run is: biaxial (plane strain) or triaxial (3D)"};
+}
+
 }  // namespace graincal::service::detail

@@ -63,17 +63,12 @@ FieldRow labPart(const std::string& pointer, const std::string& doc) {
 }
 
 SpecTable makeSweepRequestTable() {
-    SpecTable t;
-    t.name = "sweep request";
-    t.schemaName = "SweepRequest";
-    t.description =
+    SpecTable t = shearStudyTable(
+        "sweep request", "SweepRequest",
         "A biaxial or triaxial lab spec (its fields as a LabSpec's of that test) plus a design "
         "of particle parameters. Every design point runs at every confining stress on every "
         "seed, one run each, so each run is a single-stress test a calibration can find in the "
-        "cache. The server canonicalises it (defaults filled in) and stores that.";
-    t.testPointer = "/test";
-    t.modeLabels = studyModeLabels();
-    t.variants = {{"biaxial", "plane_strain"}, {"triaxial", "3d"}};
+        "cache. The server canonicalises it (defaults filled in) and stores that.");
     t.crossChecks = {
         "at most 5000 runs: design points x design.seeds x confining_kPa",
         "design: a design parameter left out is the material's value (a grid of one, the pair "
@@ -87,11 +82,7 @@ SpecTable makeSweepRequestTable() {
          .required = true,
          .doc = "the particle parameters each run takes: a grid or a Latin hypercube",
          .reference = PerVariant<std::string>("SweepRequest.design")},
-        {.pointer = "/test",
-         .type = choice,
-         .fallback = "biaxial",
-         .choices = std::vector<std::string>{"biaxial", "triaxial"},
-         .doc = "the test every run is: biaxial (plane strain) or triaxial (3D)"},
+        shearStudyTestRow(),
     };
     for (FieldRow row : shearTestRows()) {
         if (row.pointer == "/confining_kPa") row.example = json::array({50.0, 100.0, 200.0});

@@ -9,6 +9,14 @@ namespace graincal::service::detail {
 
 const SpecTable& labSpecTable();
 
+/// The head of a study's table (a sweep's, a calibration's) whose runs are all one of the lab
+/// spec's shear tests, biaxial (plane strain) or triaxial (3D), chosen by its /test row
+/// (shearStudyTestRow): its variants and mode labels, with the given name and description.
+SpecTable shearStudyTable(std::string name, std::string schemaName, std::string description);
+
+/// That /test row: biaxial unless told otherwise.
+FieldRow shearStudyTestRow();
+
 /// A spec (a lab spec, or a request that holds one's `sample`) with its density asked one way:
 /// a `sample.porosity` given without `relative_density` sets it to null (the table's default
 /// would otherwise ask for both). Throws SpecError when both are given as numbers, or when both
