@@ -112,6 +112,30 @@ std::string fileText(const std::filesystem::path& path) {
     return text.str();
 }
 
+// The port serve announced in its output ("graincal serving on http://127.0.0.1:PORT/ ..."), or 0
+// when it announced none within 30 s.
+int servingPort(const std::filesystem::path& output) {
+    int port = 0;
+    const auto deadline = std::chrono::steady_clock::now() + seconds(30);
+    constexpr std::string_view prefix = "graincal serving on http://127.0.0.1:";
+    while (port == 0 && std::chrono::steady_clock::now() < deadline) {
+        const std::string text = fileText(output);
+        if (const auto at = text.find(prefix); at != std::string::npos)
+            port = std::atoi(text.c_str() + at + prefix.size());
+        std::this_thread::sleep_for(milliseconds(10));
+    }
+    return port;
+}
+
+// A triaxial run of two steps labelled `label` that waits for `hold`, with `spec`'s fields too.
+json heldRun(const std::string& label, const RunHold& hold, json spec = json::object()) {
+    spec["test"] = "triaxial";
+    spec["steps"] = 2;
+    spec["label"] = label;
+    spec["hold_until_file"] = hold.path();
+    return spec;
+}
+
 // Twelve single-stress biaxial runs of the synthetic laboratory.
 const json kSweep = {
     {"test", "biaxial"},
@@ -119,6 +143,17 @@ const json kSweep = {
     {"design",
      {{"kind", "grid"}, {"friction_deg", {10, 20, 30, 40}}, {"E_MPa", {800, 3200, 12800}}}}};
 constexpr std::size_t kSweepRuns = 12;
+
+// The rank's run, lost with it, must have run again elsewhere and been stored once.
+void expectLostRunRanAgain(const std::vector<LoggedRun>& runs, pid_t lostPid) {
+    std::string lostSpec;
+    for (const LoggedRun& run : runs)
+        if (run.pid == lostPid) lostSpec = run.spec;
+    int elsewhere = 0;
+    for (const LoggedRun& run : runs)
+        if (run.spec == lostSpec && run.pid != lostPid) ++elsewhere;
+    EXPECT_EQ(elsewhere, 1) << "the lost rank's last run, handed out again once";
+}
 
 class ClusterTest : public ::testing::Test {
   protected:
@@ -179,6 +214,52 @@ class ClusterTest : public ::testing::Test {
                          "HAVING COUNT(*) > 1");
     }
 
+    // serve under mpirun on three ranks with one worker each, then `options`; its output in
+    // `output`.
+    Job serveOnThreeRanks(const std::filesystem::path& database,
+                          const std::filesystem::path& output,
+                          const std::vector<std::string>& options = {}) const {
+        std::vector<std::string> command = {GRAINCAL_MPIEXEC,
+                                            "--allow-run-as-root",
+                                            "--oversubscribe",
+                                            "-np",
+                                            "3",
+                                            GRAINCAL_SERVER_TEST_MAIN,
+                                            "serve",
+                                            "--port",
+                                            "0",
+                                            "--db",
+                                            database.string(),
+                                            "--workers",
+                                            "1"};
+        command.insert(command.end(), options.begin(), options.end());
+        return Job(command, {{"GRAINCAL_TEST_RUN_LOG", log_.string()}}, output);
+    }
+
+    // Once the log shows a run on `rank`: the runs started by then, and the process of that
+    // rank's latest.
+    std::pair<std::vector<LoggedRun>, pid_t> runOnRank(int rank) const {
+        const auto started = waitForLog(log_, [rank](const std::vector<LoggedRun>& runs) {
+            return std::ranges::any_of(runs,
+                                       [rank](const LoggedRun& run) { return run.rank == rank; });
+        });
+        pid_t pid = 0;
+        for (const LoggedRun& run : started)
+            if (run.rank == rank) pid = run.pid;
+        return {started, pid};
+    }
+
+    // A sweep that lost the rank of `lostPid` on the way, once its job has ended: stored as the
+    // reference stored it, each run once, the lost rank's run run again elsewhere.
+    void expectStoredDespiteTheLoss(const std::filesystem::path& database,
+                                    const std::filesystem::path& reference, pid_t lostPid) const {
+        EXPECT_EQ(storedRuns(database), storedRuns(reference))
+            << fileText(directory_.path() / "job.log");
+        EXPECT_EQ(duplicates(database), std::vector<std::string>{});
+        EXPECT_EQ(storedCorrelations(database), storedCorrelations(reference));
+        expectLostRunRanAgain(readRunLog(log_), lostPid);
+    }
+
     TemporaryDirectory directory_;
     std::filesystem::path request_;
     std::filesystem::path log_ = directory_.path() / "runs.log";
@@ -209,50 +290,25 @@ TEST_F(ClusterTest, SweepOnThreeRanksStoresWhatOneProcessStores) {
     EXPECT_EQ(ranks, (std::set<int>{0, 1, 2})) << "runs went to every rank";
 }
 
-// The rank's run, lost with it, must have run again elsewhere and been stored once.
-void expectLostRunRanAgain(const std::vector<LoggedRun>& runs, pid_t lostPid) {
-    std::string lostSpec;
-    for (const LoggedRun& run : runs)
-        if (run.pid == lostPid) lostSpec = run.spec;
-    int elsewhere = 0;
-    for (const LoggedRun& run : runs)
-        if (run.spec == lostSpec && run.pid != lostPid) ++elsewhere;
-    EXPECT_EQ(elsewhere, 1) << "the lost rank's last run, handed out again once";
-}
-
 TEST_F(ClusterTest, AKilledRankLosesOnlyItsRunAndTheSweepFinishes) {
     const auto reference = referenceSweep();
     const auto database = directory_.path() / "ranks.sqlite";
     Job job(sweepCommand(database, 3, {"--enable-recovery"}), environment(400),
             directory_.path() / "job.log");
-    const auto started = waitForLog(log_, [](const std::vector<LoggedRun>& runs) {
-        return std::ranges::any_of(runs, [](const LoggedRun& run) { return run.rank == 1; });
-    });
-    pid_t killed = 0;
-    for (const LoggedRun& run : started)
-        if (run.rank == 1) killed = run.pid;
+    const auto [started, killed] = runOnRank(1);
     ASSERT_NE(killed, 0);
     ASSERT_LT(started.size(), kSweepRuns - 3) << "the kill should come early in the sweep";
     kill(killed, SIGKILL);
     EXPECT_NE(job.wait(seconds(60)), -1) << fileText(directory_.path() / "job.log");
 
-    EXPECT_EQ(storedRuns(database), storedRuns(reference))
-        << fileText(directory_.path() / "job.log");
-    EXPECT_EQ(duplicates(database), std::vector<std::string>{});
-    EXPECT_EQ(storedCorrelations(database), storedCorrelations(reference));
-    expectLostRunRanAgain(readRunLog(log_), killed);
+    expectStoredDespiteTheLoss(database, reference, killed);
 }
 
 TEST_F(ClusterTest, AHungRankLosesOnlyItsRunAndTheSweepFinishes) {
     const auto reference = referenceSweep();
     const auto database = directory_.path() / "ranks.sqlite";
     Job job(sweepCommand(database, 3), environment(400), directory_.path() / "job.log");
-    const auto started = waitForLog(log_, [](const std::vector<LoggedRun>& runs) {
-        return std::ranges::any_of(runs, [](const LoggedRun& run) { return run.rank == 2; });
-    });
-    pid_t stopped = 0;
-    for (const LoggedRun& run : started)
-        if (run.rank == 2) stopped = run.pid;
+    const auto [started, stopped] = runOnRank(2);
     ASSERT_NE(stopped, 0);
     ASSERT_LT(started.size(), kSweepRuns - 3) << "the stop should come early in the sweep";
     kill(stopped, SIGSTOP);
@@ -260,11 +316,7 @@ TEST_F(ClusterTest, AHungRankLosesOnlyItsRunAndTheSweepFinishes) {
     EXPECT_NE(job.wait(seconds(60)), -1) << fileText(directory_.path() / "job.log");
     kill(stopped, SIGKILL);
 
-    EXPECT_EQ(storedRuns(database), storedRuns(reference))
-        << fileText(directory_.path() / "job.log");
-    EXPECT_EQ(duplicates(database), std::vector<std::string>{});
-    EXPECT_EQ(storedCorrelations(database), storedCorrelations(reference));
-    expectLostRunRanAgain(readRunLog(log_), stopped);
+    expectStoredDespiteTheLoss(database, reference, stopped);
 }
 
 TEST_F(ClusterTest, AKilledJobResumesWithTheSameCommandRunningNothingTwice) {
@@ -346,19 +398,8 @@ TEST_F(ClusterTest, ServeUnderMpirunAnswersTheApiAndRunsOnTheRanks) {
     const auto database = directory_.path() / "serve.sqlite";
     const RunHold hold(directory_.path());
     const auto output = directory_.path() / "serve.log";
-    Job job({GRAINCAL_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
-             GRAINCAL_SERVER_TEST_MAIN, "serve", "--port", "0", "--db", database.string(),
-             "--workers", "1"},
-            {{"GRAINCAL_TEST_RUN_LOG", log_.string()}}, output);
-    int port = 0;
-    const auto deadline = std::chrono::steady_clock::now() + seconds(30);
-    constexpr std::string_view prefix = "graincal serving on http://127.0.0.1:";
-    while (port == 0 && std::chrono::steady_clock::now() < deadline) {
-        const std::string text = fileText(output);
-        if (const auto at = text.find(prefix); at != std::string::npos)
-            port = std::atoi(text.c_str() + at + prefix.size());
-        std::this_thread::sleep_for(milliseconds(10));
-    }
+    Job job = serveOnThreeRanks(database, output);
+    const int port = servingPort(output);
     ASSERT_NE(port, 0) << fileText(output);
     EXPECT_NE(fileText(output).find("1 worker and 2 on 2 other ranks"), std::string::npos)
         << fileText(output);
@@ -375,13 +416,8 @@ TEST_F(ClusterTest, ServeUnderMpirunAnswersTheApiAndRunsOnTheRanks) {
     EXPECT_EQ(made["result"]["packing_source"], "generated");
     std::vector<std::int64_t> ids;
     for (const char* label : {"a", "b", "c"}) {
-        const Reply reply = postJson(port, "/api/runs",
-                                     json{{"test", "triaxial"},
-                                          {"steps", 2},
-                                          {"label", label},
-                                          {"packing_key", "shared"},
-                                          {"hold_until_file", hold.path()}}
-                                         .dump());
+        const Reply reply =
+            postJson(port, "/api/runs", heldRun(label, hold, {{"packing_key", "shared"}}).dump());
         ASSERT_EQ(reply.status, 202) << reply.body;
         ids.push_back(reply.json()["id"].get<std::int64_t>());
     }
@@ -398,13 +434,8 @@ TEST_F(ClusterTest, ServeUnderMpirunAnswersTheApiAndRunsOnTheRanks) {
         EXPECT_EQ(run["result"]["packing_source"], "cache");
     }
     // The cache answers on rank 0, with no rank asked.
-    const Reply cached = postJson(port, "/api/runs",
-                                  json{{"test", "triaxial"},
-                                       {"steps", 2},
-                                       {"label", "a"},
-                                       {"packing_key", "shared"},
-                                       {"hold_until_file", hold.path()}}
-                                      .dump());
+    const Reply cached =
+        postJson(port, "/api/runs", heldRun("a", hold, {{"packing_key", "shared"}}).dump());
     EXPECT_EQ(cached.status, 200) << cached.body;
     EXPECT_EQ(readRunLog(log_).size(), 4u);
 
@@ -420,28 +451,12 @@ TEST_F(ClusterTest, RunsThatNeverEndFailAtTheirWallTimeLimitOnEveryRank) {
     const auto database = directory_.path() / "timeout.sqlite";
     const RunHold neverReleased(directory_.path());
     const auto output = directory_.path() / "timeout.log";
-    Job job({GRAINCAL_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
-             GRAINCAL_SERVER_TEST_MAIN, "serve", "--port", "0", "--db", database.string(),
-             "--workers", "1", "--run-timeout", "1"},
-            {{"GRAINCAL_TEST_RUN_LOG", log_.string()}}, output);
-    int port = 0;
-    const auto deadline = std::chrono::steady_clock::now() + seconds(30);
-    constexpr std::string_view prefix = "graincal serving on http://127.0.0.1:";
-    while (port == 0 && std::chrono::steady_clock::now() < deadline) {
-        const std::string text = fileText(output);
-        if (const auto at = text.find(prefix); at != std::string::npos)
-            port = std::atoi(text.c_str() + at + prefix.size());
-        std::this_thread::sleep_for(milliseconds(10));
-    }
+    Job job = serveOnThreeRanks(database, output, {"--run-timeout", "1"});
+    const int port = servingPort(output);
     ASSERT_NE(port, 0) << fileText(output);
     std::vector<std::int64_t> ids;
     for (const char* label : {"a", "b", "c"}) {
-        const Reply reply = postJson(port, "/api/runs",
-                                     json{{"test", "triaxial"},
-                                          {"steps", 2},
-                                          {"label", label},
-                                          {"hold_until_file", neverReleased.path()}}
-                                         .dump());
+        const Reply reply = postJson(port, "/api/runs", heldRun(label, neverReleased).dump());
         ASSERT_EQ(reply.status, 202) << reply.body;
         ids.push_back(reply.json()["id"].get<std::int64_t>());
     }
