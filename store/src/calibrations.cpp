@@ -31,16 +31,8 @@ std::string selectCalibrations(std::string_view tail) {
 }
 
 void checkOutcome(const CalibrationOutcome& outcome) {
-    if (!isFinished(outcome.status)) {
-        throw StoreError("a calibration finishes as ok, failed or cancelled, not " +
-                         std::string(statusName(outcome.status)));
-    }
-    if (outcome.status == JobStatus::ok && !outcome.answerJson) {
-        throw StoreError("a calibration finished ok needs an answer");
-    }
-    if (outcome.status == JobStatus::failed && !outcome.failureReason) {
-        throw StoreError("a failed calibration needs a failure reason");
-    }
+    checkFinishing("calibration", outcome.status, outcome.answerJson.has_value(), "an answer",
+                   outcome.failureReason.has_value());
 }
 
 std::string describeCalibration(std::string_view doing, std::int64_t calibrationId) {
@@ -106,10 +98,7 @@ std::optional<CalibrationRecord> Store::getCalibration(std::int64_t calibrationI
         describeCalibration("reading", calibrationId),
         [&](sqlite::Connection& connection) -> std::optional<CalibrationRecord> {
             static const std::string sql = selectCalibrations("WHERE id = ?1");
-            sqlite::Statement statement(connection, sql);
-            statement.bindInteger(1, calibrationId);
-            if (!statement.step()) return std::nullopt;
-            return readCalibration(statement);
+            return selectById(connection, sql, calibrationId, readCalibration);
         });
 }
 

@@ -35,10 +35,7 @@ std::optional<RunRecord> Store::getRun(std::int64_t runId) {
         impl_->pool.read("reading run " + std::to_string(runId),
                          [&](sqlite::Connection& connection) -> std::optional<RunRecord> {
                              static const std::string sql = selectRuns("WHERE id = ?1");
-                             sqlite::Statement statement(connection, sql);
-                             statement.bindInteger(1, runId);
-                             if (!statement.step()) return std::nullopt;
-                             return readRun(statement);
+                             return selectById(connection, sql, runId, readRun);
                          });
     if (run) KeptOutcomes::overlay(*run, kept);
     return run;

@@ -13,16 +13,8 @@ namespace graincal::db {
 namespace {
 
 void checkOutcome(const RunOutcome& outcome) {
-    if (!isFinished(outcome.status)) {
-        throw StoreError("a run finishes as ok, failed or cancelled, not " +
-                         std::string(statusName(outcome.status)));
-    }
-    if (outcome.status == JobStatus::ok && !outcome.resultJson) {
-        throw StoreError("a run finished ok needs a result");
-    }
-    if (outcome.status == JobStatus::failed && !outcome.failureReason) {
-        throw StoreError("a failed run needs a failure reason");
-    }
+    checkFinishing("run", outcome.status, outcome.resultJson.has_value(), "a result",
+                   outcome.failureReason.has_value());
     for (const Curve& curve : outcome.curves) {
         if (curve.columns.empty() || curve.values.size() % curve.columns.size() != 0) {
             throw StoreError("curve '" + curve.name + "' has " +

@@ -98,6 +98,21 @@ void checkPaging(const Paging& paging) {
     }
 }
 
+void checkFinishing(std::string_view what, JobStatus status, bool hasPayload,
+                    std::string_view payload, bool hasFailureReason) {
+    const std::string noun(what);
+    if (!isFinished(status)) {
+        throw StoreError("a " + noun + " finishes as ok, failed or cancelled, not " +
+                         std::string(statusName(status)));
+    }
+    if (status == JobStatus::ok && !hasPayload) {
+        throw StoreError("a " + noun + " finished ok needs " + std::string(payload));
+    }
+    if (status == JobStatus::failed && !hasFailureReason) {
+        throw StoreError("a failed " + noun + " needs a failure reason");
+    }
+}
+
 bool Store::integrityCheck() {
     return impl_->pool.read("checking integrity", [](sqlite::Connection& connection) {
         sqlite::Statement integrity(connection, "PRAGMA integrity_check");

@@ -2,7 +2,12 @@
 // What a Store holds behind its public header; shared by the files that implement it, one file
 // per kind of record.
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
 
 #include "connection_pool.hpp"
 #include "graincal/store/store.hpp"
@@ -26,5 +31,20 @@ JobStatus readStatus(const sqlite::Statement& statement, int column);
 
 // Refuses a negative limit or offset.
 void checkPaging(const Paging& paging);
+
+// Refuses what a `what` ("run", "calibration") may not finish with: a status that is not a
+// finished one, ok without its `payload` ("a result", "an answer"), failed without a reason.
+void checkFinishing(std::string_view what, JobStatus status, bool hasPayload,
+                    std::string_view payload, bool hasFailureReason);
+
+// The row `sql` selects with ?1 bound to `id`, read by `read`; nullopt when there is none.
+template <class Read>
+auto selectById(sqlite::Connection& connection, const std::string& sql, std::int64_t id, Read read)
+    -> std::optional<decltype(read(std::declval<sqlite::Statement&>()))> {
+    sqlite::Statement statement(connection, sql);
+    statement.bindInteger(1, id);
+    if (!statement.step()) return std::nullopt;
+    return read(statement);
+}
 
 }  // namespace graincal::db

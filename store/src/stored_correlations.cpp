@@ -68,10 +68,7 @@ std::optional<CorrelationRecord> Store::getCorrelation(std::int64_t correlationI
         [&](sqlite::Connection& connection) -> std::optional<CorrelationRecord> {
             static const std::string sql =
                 "SELECT " + std::string(kCorrelationColumns) + " FROM correlations WHERE id = ?1";
-            sqlite::Statement statement(connection, sql);
-            statement.bindInteger(1, correlationId);
-            if (!statement.step()) return std::nullopt;
-            return readCorrelation(statement);
+            return selectById(connection, sql, correlationId, readCorrelation);
         });
 }
 
