@@ -17,11 +17,13 @@
 #include "faulty_disk.hpp"
 #include "graincal/jobs/store_refusal.hpp"
 #include "graincal/store/store.hpp"
+#include "lock_holder.hpp"
 #include "server_test_support.hpp"
 
 namespace graincal::server::testing {
 namespace {
 
+using db::testing::LockHolder;
 using nlohmann::json;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
@@ -139,30 +141,6 @@ TEST_F(StoreFaultsApi, AFinishedRunKeptAtStopIsRecordedAtTheNextStartNotRunAgain
     EXPECT_EQ(calls->runs, 1);
     EXPECT_EQ(integrity(database()), "ok");
 }
-
-// hold_write_lock (tests/store) as the second process; returns once it holds the lock.
-class LockHolder {
-  public:
-    LockHolder(const std::filesystem::path& database, double seconds) {
-        const std::string command = std::string(GRAINCAL_HOLD_WRITE_LOCK) + " '" +
-                                    database.string() + "' " + std::to_string(seconds);
-        pipe_ = popen(command.c_str(), "r");
-        char line[16] = {};
-        if (!pipe_ || !std::fgets(line, sizeof line, pipe_) || std::string(line) != "locked\n") {
-            throw std::runtime_error("hold_write_lock did not take the lock");
-        }
-    }
-    ~LockHolder() { finish(); }
-    int finish() {
-        if (pipe_) status_ = pclose(pipe_);
-        pipe_ = nullptr;
-        return status_;
-    }
-
-  private:
-    FILE* pipe_ = nullptr;
-    int status_ = 0;
-};
 
 TEST_F(StoreFaultsApi, ALockHeldBySecondProcessDelaysAPostWithinTheRetries) {
     ServerOptions options = testServerOptions(directory_.path());

@@ -11,6 +11,7 @@
 #include <iterator>
 
 #include "faulty_disk.hpp"
+#include "lock_holder.hpp"
 #include "store_test_support.hpp"
 
 namespace graincal::db::testing {
@@ -39,6 +40,29 @@ std::string readFile(const std::filesystem::path& path) {
 class StoreFaults : public StoreTest {
   protected:
     std::filesystem::path spillFile() const { return databasePath().string() + ".unrecorded"; }
+
+    // A run claimed and finished with `outcome` on a full disk, by a process that then stops
+    // before the disk has room again: the outcome is left in the spill file only.
+    std::int64_t runFinishedOnAFullDisk(const RunOutcome& outcome) {
+        FaultyDisk disk;
+        Store store = openStore();
+        const std::int64_t runId = claimOne(store, 100);
+        disk.fill();
+        EXPECT_FALSE(store.finishRun(runId, outcome).recorded);
+        return runId;
+    }
+
+    // Opening the damaged store (`what`) is refused as corrupt, and leaves its file as it was.
+    void expectRefusedAsCorruptUntouched(const std::string& what) {
+        const std::string before = readFile(databasePath());
+        try {
+            openStore();
+            ADD_FAILURE() << what << " was opened";
+        } catch (const StoreError& error) {
+            EXPECT_EQ(conditionOf(error.sqliteCode()), StoreCondition::corrupt) << error.what();
+        }
+        EXPECT_EQ(readFile(databasePath()), before);
+    }
 };
 
 TEST_F(StoreFaults, FullDiskKeepsTheFinishedOutcomeAndCommitsItWhenThereIsRoom) {
@@ -111,14 +135,7 @@ TEST_F(StoreFaults, TheNextWriteCommitsWhatWasKeptFirst) {
 }
 
 TEST_F(StoreFaults, AKeptOutcomeOutlivesTheProcessThroughTheSpillFile) {
-    std::int64_t runId = 0;
-    {
-        FaultyDisk disk;
-        Store store = openStore();
-        runId = claimOne(store, 100);
-        disk.fill();
-        EXPECT_FALSE(store.finishRun(runId, outcomeWithCurve()).recorded);
-    }  // the process stops before the disk has room again
+    const std::int64_t runId = runFinishedOnAFullDisk(outcomeWithCurve());
     Store reopened = openStore();
     EXPECT_EQ(reopened.requeueInterruptedRuns(), 0);  // committed, not run again
     const RunRecord run = *reopened.getRun(runId);
@@ -130,14 +147,7 @@ TEST_F(StoreFaults, AKeptOutcomeOutlivesTheProcessThroughTheSpillFile) {
 }
 
 TEST_F(StoreFaults, WithoutItsSpillFileTheRunIsRequeuedAndItsRecordSaysWhy) {
-    std::int64_t runId = 0;
-    {
-        FaultyDisk disk;
-        Store store = openStore();
-        runId = claimOne(store, 100);
-        disk.fill();
-        EXPECT_FALSE(store.finishRun(runId, okOutcome()).recorded);
-    }
+    const std::int64_t runId = runFinishedOnAFullDisk(okOutcome());
     std::filesystem::remove(spillFile());  // e.g. the disk had no room for it either
     Store reopened = openStore();
     EXPECT_EQ(reopened.requeueInterruptedRuns(), 1);
@@ -168,32 +178,6 @@ TEST_F(StoreFaults, ATornSpillLineIsSkippedAndTheRestRecorded) {
     EXPECT_EQ(reopened.getRun(first)->status, JobStatus::ok);
     EXPECT_EQ(reopened.getRun(second)->status, JobStatus::queued);
 }
-
-// The second process: hold_write_lock, started through popen; returns once it holds the lock.
-class LockHolder {
-  public:
-    LockHolder(const std::filesystem::path& database, double seconds) {
-        const std::string command = std::string(GRAINCAL_HOLD_WRITE_LOCK) + " '" +
-                                    database.string() + "' " + std::to_string(seconds);
-        pipe_ = popen(command.c_str(), "r");
-        if (!pipe_) throw std::runtime_error("cannot start hold_write_lock");
-        char line[16] = {};
-        if (!std::fgets(line, sizeof line, pipe_) || std::string(line) != "locked\n") {
-            throw std::runtime_error("hold_write_lock did not take the lock");
-        }
-    }
-    ~LockHolder() { finish(); }
-    int finish() {
-        if (!pipe_) return status_;
-        status_ = pclose(pipe_);
-        pipe_ = nullptr;
-        return status_;
-    }
-
-  private:
-    FILE* pipe_ = nullptr;
-    int status_ = 0;
-};
 
 TEST_F(StoreFaults, ALockHeldBySecondProcessDelaysAWriteWithinTheRetries) {
     Store store =
@@ -241,14 +225,7 @@ TEST_F(StoreFaults, ATruncatedFileIsRefusedUntouched) {
     fillAndClose(openStore());
     const auto size = std::filesystem::file_size(databasePath());
     std::filesystem::resize_file(databasePath(), size / 2);
-    const std::string before = readFile(databasePath());
-    try {
-        openStore();
-        ADD_FAILURE() << "a truncated store was opened";
-    } catch (const StoreError& error) {
-        EXPECT_EQ(conditionOf(error.sqliteCode()), StoreCondition::corrupt) << error.what();
-    }
-    EXPECT_EQ(readFile(databasePath()), before);
+    expectRefusedAsCorruptUntouched("a truncated store");
     const StoreCheck check = checkStoreFile(databasePath());
     EXPECT_FALSE(check.intact);
     EXPECT_FALSE(check.problems.empty());
@@ -263,14 +240,7 @@ TEST_F(StoreFaults, APageOfGarbageIsRefusedUntouched) {
         for (int index = 0; index < pageSize; ++index)
             file.put(static_cast<char>((index * 37 + 11) & 0xff));
     }
-    const std::string before = readFile(databasePath());
-    try {
-        openStore();
-        ADD_FAILURE() << "a store with a page of garbage was opened";
-    } catch (const StoreError& error) {
-        EXPECT_EQ(conditionOf(error.sqliteCode()), StoreCondition::corrupt) << error.what();
-    }
-    EXPECT_EQ(readFile(databasePath()), before);
+    expectRefusedAsCorruptUntouched("a store with a page of garbage");
     EXPECT_FALSE(checkStoreFile(databasePath()).intact);
 }
 
