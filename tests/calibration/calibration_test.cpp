@@ -21,6 +21,7 @@ using testing::interval;
 using testing::outcome;
 using testing::SyntheticMeasurements;
 using testing::SyntheticModel;
+using testing::targetPoisson;
 
 constexpr double kReferencePa = 100e3;
 
@@ -30,8 +31,7 @@ CalibrationRequest requestFor(const SyntheticModel& model, const ParticleParamet
     r.targets.peakFrictionDeg = model.peakFriction(truth);
     r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
     r.targets.modulusDefinition = ModulusDefinition::Secant50;
-    r.targets.poissonRatio = model.poisson(truth);
-    r.targets.poissonDefinition = PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(r, model.poisson(truth));
     r.targets.referenceConfiningPa = kReferencePa;
     r.budget.maxRuns = 20;
     r.budget.replicates = 3;
@@ -225,9 +225,7 @@ TEST(Calibration, PoissonRatioNoParametersGiveIsInfeasible) {
     const SyntheticModel model;
     SyntheticMeasurements lab(model);
     CalibrationRequest request = requestFor(model, truth());
-    request.targets.poissonRatio = 0.15;  // the model spans 0.284 (φ_μ = 89°) to 0.44
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, 0.15);  // the model spans 0.284 (φ_μ = 89°) to 0.44
     request.tolerances.poisson = 0.02;
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
@@ -278,9 +276,7 @@ CalibrationRequest conflictingFrictionAndPoisson() {
     // gives together.
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 24.0;
-    request.targets.poissonRatio = 0.34;
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, 0.34);
     request.tolerances.poisson = 0.01;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 800e6;
     return request;
@@ -350,9 +346,7 @@ TEST(Calibration, AWeightOfZeroReportsATargetWithoutCalibratingIt) {
     const SyntheticModel model;
     SyntheticMeasurements lab(model);
     CalibrationRequest request = requestFor(model, truth());
-    request.targets.poissonRatio = 0.15;  // out of reach, but only monitored
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, 0.15);  // out of reach, but only monitored
     request.tolerances.poissonWeight = 0.0;
     const CalibrationResult result = calibrate(request, lab);
     EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;

@@ -28,6 +28,7 @@ using testing::CoupledMeasurements;
 using testing::CoupledModel;
 using testing::interval;
 using testing::outcome;
+using testing::targetPoisson;
 
 constexpr double kReferencePa = 100e3;
 
@@ -184,9 +185,7 @@ TEST(CalibrationUncertainty, AnUnsettledTargetSaysWhatWouldSettleIt) {
     truth.frictionDeg = 30.0;
     truth.youngModulusPa = 2e9;
     CalibrationRequest request = twoTargets(model, truth, 0.0, 0.0);
-    request.targets.poissonRatio = model.poisson(truth);
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, model.poisson(truth));
     request.tolerances.poisson = 0.03;
     request.budget.maxRuns = 10;
     CoupledMeasurements lab(model);
@@ -269,9 +268,7 @@ TEST(CalibrationUncertainty, TheOtherEndOfATradeOffIsVerifiedByDemBeforeInfeasib
     model.frictionNoise = model.modulusNoise = model.poissonNoise = 0.3;
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 25.0;
-    request.targets.poissonRatio = 0.27;
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, 0.27);
     request.tolerances.poisson = 0.01;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 1e9;
     request.budget.maxRuns = 30;
@@ -328,9 +325,7 @@ TEST(CalibrationUncertainty, AtEqualWeightsTheGiveUpOrderIsPoissonThenEThenResid
     // E50 12 MPa needs φ_μ ≈ 13°, ν = 0.27 φ_μ ≈ 46°: ν gives way before E.
     CalibrationRequest modulusAndPoisson;
     modulusAndPoisson.targets.youngModulusPa = 12e6;
-    modulusAndPoisson.targets.poissonRatio = 0.27;
-    modulusAndPoisson.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(modulusAndPoisson, 0.27);
     modulusAndPoisson.tolerances.poisson = 0.01;
     r = conflictOf(modulusAndPoisson);
     EXPECT_EQ(r.status, CalibrationStatus::Infeasible) << r.explanation;
@@ -349,9 +344,7 @@ TEST(CalibrationUncertainty, StudyScatterMakesTheReadmeExampleUnsettledNotInfeas
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 32.0;
     request.targets.youngModulusPa = 20e6;
-    request.targets.poissonRatio = 0.30;
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, 0.30);
     request.budget.maxRuns = 60;
     for (std::uint64_t stream = 1; stream <= 5; ++stream) {
         model.noiseStream = stream;

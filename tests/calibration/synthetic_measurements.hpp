@@ -308,6 +308,13 @@ class ModelMeasurements : public MeasurementSource {
     std::size_t largestBatch_ = 0;
 };
 
+/// ν = `poisson` as a target, by the definition the synthetic models measure (the initial
+/// slope of the volumetric curve).
+inline void targetPoisson(CalibrationRequest& request, double poisson) {
+    request.targets.poissonRatio = poisson;
+    request.targets.poissonDefinition = PoissonDefinition::Initial;
+}
+
 using SyntheticMeasurements = ModelMeasurements<SyntheticModel>;
 using CoupledMeasurements = ModelMeasurements<CoupledModel>;
 using HardMeasurements = ModelMeasurements<HardModel>;
