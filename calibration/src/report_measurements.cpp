@@ -8,14 +8,17 @@ namespace graincal::service {
 
 using nlohmann::json;
 
-optimizer::ParticleParameters particleParametersOf(const json& spec) {
-    const auto& m = spec.at("material");
+optimizer::ParticleParameters particleParametersFrom(const json& m) {
     optimizer::ParticleParameters p;
     p.frictionDeg = m.at("friction_deg").get<double>();
     p.youngModulusPa = m.at("E_MPa").get<double>() * 1e6;
     p.poissonRatio = m.at("poisson").get<double>();
     p.rollingResistance = m.at("rolling_resistance").get<double>();
     return p;
+}
+
+optimizer::ParticleParameters particleParametersOf(const json& spec) {
+    return particleParametersFrom(spec.at("material"));
 }
 
 json withParticleParameters(json spec, const optimizer::ParticleParameters& p, std::uint64_t seed,

@@ -41,10 +41,7 @@ double tangentOf(double degrees) {
 
 std::string liggghtsText(const CalibratedMaterial& m, const std::vector<std::string>& warnings) {
     std::ostringstream out;
-    for (const std::string& line : headerLines(m))
-        out << "# " << line << "\n";
-    for (const std::string& warning : warnings)
-        out << "# WARNING: " << warning << "\n";
+    out << headerComment(m, warnings);
     out << "# LIGGGHTS (units si). Atom type 1: grains; type 2: walls (mesh or primitive "
            "wall/gran of type 2).\n";
     if (m.planeStrain)

@@ -104,13 +104,7 @@ optimizer::ParticleParameters answerParameters(std::int64_t calibrationId, const
     if (!answer.is_object() || !answer.contains("parameters") || !answer["parameters"].is_object())
         throw MaterialExportError("calibration " + std::to_string(calibrationId) +
                                   " has no answer to export yet");
-    const json& found = answer["parameters"];
-    optimizer::ParticleParameters parameters;
-    parameters.frictionDeg = found.at("friction_deg").get<double>();
-    parameters.youngModulusPa = found.at("E_MPa").get<double>() * 1e6;
-    parameters.poissonRatio = found.at("poisson").get<double>();
-    parameters.rollingResistance = found.at("rolling_resistance").get<double>();
-    return parameters;
+    return service::particleParametersFrom(answer["parameters"]);
 }
 
 // The calibration's lab spec (its test and sample at the reference stress, first packing) with
@@ -252,17 +246,24 @@ std::string number(double value) {
     return text;
 }
 
-std::vector<std::string> headerLines(const CalibratedMaterial& m) {
-    return {"Material calibrated by graincal: calibration " + std::to_string(m.calibrationId) +
-                " (" + m.outcome + "), contact-law profile \"" + m.profile + "\".",
-            "Targets: " + m.targets + ".",
-            "Particle parameters: friction angle " + number(m.frictionDeg) + " deg, E_p " +
-                number(m.youngModulusPa / 1e6) + " MPa, Poisson's ratio " + number(m.poissonRatio) +
-                ", rolling resistance " + number(m.rollingResistance) + "; density " +
-                number(m.densityKgM3) + " kg/m3, restitution " + number(m.restitutionNormal) +
-                " (normal), " + number(m.restitutionTangential) + " (tangential).",
-            "Walls: the grains' material with E x" + number(m.wallStiffnessFactor) +
-                ", friction angle " + number(m.wallFrictionDeg) + " deg."};
+std::string headerComment(const CalibratedMaterial& m, const std::vector<std::string>& warnings) {
+    const std::vector<std::string> lines = {
+        "Material calibrated by graincal: calibration " + std::to_string(m.calibrationId) + " (" +
+            m.outcome + "), contact-law profile \"" + m.profile + "\".",
+        "Targets: " + m.targets + ".",
+        "Particle parameters: friction angle " + number(m.frictionDeg) + " deg, E_p " +
+            number(m.youngModulusPa / 1e6) + " MPa, Poisson's ratio " + number(m.poissonRatio) +
+            ", rolling resistance " + number(m.rollingResistance) + "; density " +
+            number(m.densityKgM3) + " kg/m3, restitution " + number(m.restitutionNormal) +
+            " (normal), " + number(m.restitutionTangential) + " (tangential).",
+        "Walls: the grains' material with E x" + number(m.wallStiffnessFactor) +
+            ", friction angle " + number(m.wallFrictionDeg) + " deg."};
+    std::string comment;
+    for (const std::string& line : lines)
+        comment += "# " + line + "\n";
+    for (const std::string& warning : warnings)
+        comment += "# WARNING: " + warning + "\n";
+    return comment;
 }
 
 }  // namespace detail

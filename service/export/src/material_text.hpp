@@ -41,8 +41,10 @@ struct CalibratedMaterial {
 /// tangential dashpots are 2·this·√(S m*).
 double hertzDampingRatio(double restitution);
 
-/// The header comment lines (without the comment marker) every text starts with.
-std::vector<std::string> headerLines(const CalibratedMaterial& material);
+/// The comment every text starts with (both codes comment with #): what the material is, then
+/// each warning as "# WARNING: ...", one line each.
+std::string headerComment(const CalibratedMaterial& material,
+                          const std::vector<std::string>& warnings);
 
 std::string yadeText(const CalibratedMaterial& material, const std::vector<std::string>& warnings);
 std::string liggghtsText(const CalibratedMaterial& material,

@@ -89,10 +89,7 @@ std::string frictMat(const std::string& label, double young, double poisson, dou
 
 std::string yadeText(const CalibratedMaterial& m, const std::vector<std::string>& warnings) {
     std::ostringstream out;
-    for (const std::string& line : headerLines(m))
-        out << "# " << line << "\n";
-    for (const std::string& warning : warnings)
-        out << "# WARNING: " << warning << "\n";
+    out << headerComment(m, warnings);
     if (m.profile == "yade")
         out << "# Yade script lines (Yade 2023.02), SI units. Calibrated under graincal's "
                "\"yade\"\n"

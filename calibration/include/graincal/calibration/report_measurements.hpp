@@ -10,6 +10,10 @@
 
 namespace graincal::service {
 
+/// The particle parameters of an object that names them as the API does ("friction_deg",
+/// "E_MPa", "poisson", "rolling_resistance"): a lab spec's material, an answer's parameters.
+optimizer::ParticleParameters particleParametersFrom(const nlohmann::json& named);
+
 /// The particle parameters of a canonical lab spec.
 optimizer::ParticleParameters particleParametersOf(const nlohmann::json& canonicalSpec);
 
