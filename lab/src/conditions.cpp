@@ -34,4 +34,11 @@ void TestConditions::validate() const {
             "(0, 0.1]", servoInertialNumber);
 }
 
+void validateStresses(const std::vector<double>& stressesPa, const std::string& field,
+                      const std::string& atLeastOne) {
+    if (stressesPa.empty()) throw InvalidParameter(field, atLeastOne, 0.0);
+    for (const double s : stressesPa)
+        if (!(s > 0) || !std::isfinite(s)) throw InvalidParameter(field, "(0, inf) kPa", s * 1e-3);
+}
+
 }  // namespace graincal::lab

@@ -40,10 +40,7 @@ void OedometerSpec::addUnloadReload(double fromPa, double toPa) {
 
 void OedometerSpec::validate() const {
     conditions.validate();
-    if (stagesPa.empty()) throw InvalidParameter("stages_kPa", "at least one stage", 0.0);
-    for (const double s : stagesPa)
-        if (!(s > 0) || !std::isfinite(s))
-            throw InvalidParameter("stages_kPa", "(0, inf) kPa", s * 1e-3);
+    validateStresses(stagesPa, "stages_kPa", "at least one stage");
 }
 
 namespace {

@@ -11,10 +11,7 @@ namespace graincal::lab {
 
 void ShearTestSpec::validate() const {
     conditions.validate();
-    if (confiningPa.empty()) throw InvalidParameter("confining_kPa", "at least one stress", 0.0);
-    for (const double s : confiningPa)
-        if (!(s > 0) || !std::isfinite(s))
-            throw InvalidParameter("confining_kPa", "(0, inf) kPa", s * 1e-3);
+    validateStresses(confiningPa, "confining_kPa", "at least one stress");
     if (!(axialStrainMax > 0 && axialStrainMax <= 0.6))
         throw InvalidParameter("axial_strain_max", "(0, 0.6]", axialStrainMax);
     if (strainRate && !(*strainRate > 0 && std::isfinite(*strainRate)))

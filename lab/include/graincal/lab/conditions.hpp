@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace graincal::lab {
 
@@ -33,5 +35,11 @@ struct TestConditions {
 
     void validate() const;  ///< InvalidParameter naming the field
 };
+
+/// The stresses a test applies one after the other (an oedometer's stages, a shear test's
+/// confining stresses), Pa: InvalidParameter naming `field` unless there is at least one
+/// (`atLeastOne` says so) and each is positive and finite.
+void validateStresses(const std::vector<double>& stressesPa, const std::string& field,
+                      const std::string& atLeastOne);
 
 }  // namespace graincal::lab
