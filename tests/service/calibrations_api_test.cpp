@@ -269,12 +269,6 @@ TEST(CalibrationRestart, CalibrationACrashLeftRunningFailsAndAQueuedOneRuns) {
 
 TEST_F(CalibrationsApi, BadCalibrationsAreRefusedNamingTheFieldAndStoreNothing) {
     const std::vector<std::string> before = databaseSnapshot(database());
-    const auto expectRefused = [&](json request, const std::string& field) {
-        const Reply reply = postJson(port(), "/api/calibrations", request.dump());
-        EXPECT_EQ(reply.status, 400) << request << " -> " << reply.body;
-        EXPECT_EQ(reply.json().value("field", ""), field) << reply.body;
-        EXPECT_FALSE(reply.json().value("error", "").empty()) << reply.body;
-    };
     json noTargets = calibrationRequest();
     noTargets.erase("targets");
     expectRefused(noTargets, "/targets");

@@ -11,12 +11,8 @@ namespace {
 
 using nlohmann::json;
 
-class RunsApi : public ::testing::Test {
+class RunsApi : public ServerApiTest {
   protected:
-    RunsApi() : server_(testServerOptions(directory_.path())) {}
-
-    int port() const { return server_.port(); }
-
     // POST /api/runs expecting 202; returns the run's id.
     std::int64_t submit(const json& spec) {
         const Reply reply = postJson(port(), "/api/runs", spec.dump());
@@ -30,9 +26,6 @@ class RunsApi : public ::testing::Test {
         waitForRunStatus(port(), blocker, {"running"});
         return blocker;
     }
-
-    TemporaryDirectory directory_;
-    ServerUnderTest server_;
 };
 
 TEST_F(RunsApi, SubmittedRunFinishesOkWithItsFields) {

@@ -12,14 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-class SchemaApi : public ::testing::Test {
-  protected:
-    SchemaApi() : server_(testServerOptions(directory_.path())) {}
-    int port() const { return server_.port(); }
-
-    TemporaryDirectory directory_;
-    ServerUnderTest server_;
-};
+using SchemaApi = ServerApiTest;
 
 TEST_F(SchemaApi, TheOpenApiDocumentHoldsTheTablesLabSpec) {
     const Reply reply = get(port(), "/api/openapi.json");

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <sys/types.h>
 #include <nlohmann/json.hpp>
 
@@ -46,6 +47,17 @@ std::filesystem::path makeWebRoot(const std::filesystem::path& directory);
 /// returns the last answer) after the timeout.
 nlohmann::json waitForRunStatus(int port, std::int64_t runId, const std::set<std::string>& statuses,
                                 std::chrono::milliseconds timeout = std::chrono::seconds(10));
+
+/// A fixture with a ServerUnderTest (the test laboratory) on a fresh temporary database,
+/// started before the test.
+class ServerApiTest : public ::testing::Test {
+  protected:
+    ServerApiTest() : server_(testServerOptions(directory_.path())) {}
+    int port() const { return server_.port(); }
+
+    TemporaryDirectory directory_;
+    ServerUnderTest server_;
+};
 
 /// Every row of a query on a connection of its own, columns joined by '|'.
 std::vector<std::string> queryRows(const std::filesystem::path& database, const std::string& sql);

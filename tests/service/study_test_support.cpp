@@ -35,6 +35,13 @@ std::int64_t StudyApiTest::submit(const nlohmann::json& request) {
     return reply.json().value("id", std::int64_t{0});
 }
 
+void StudyApiTest::expectRefused(const nlohmann::json& request, const std::string& field) {
+    const Reply reply = postJson(port(), collection_, request.dump());
+    EXPECT_EQ(reply.status, 400) << request << " -> " << reply.body;
+    EXPECT_EQ(reply.json().value("field", ""), field) << reply.body;
+    EXPECT_FALSE(reply.json().value("error", "").empty()) << reply.body;
+}
+
 using nlohmann::json;
 
 StudyServer::StudyServer(ServerOptions options, std::shared_ptr<SyntheticLabControl> control)

@@ -47,6 +47,8 @@ class StudyApiTest : public ::testing::Test {
     std::string path(std::int64_t id) const;
     /// POST to the collection expecting 202; returns the study's id.
     std::int64_t submit(const nlohmann::json& request);
+    /// POST to the collection expecting 400 with an error naming `field`.
+    void expectRefused(const nlohmann::json& request, const std::string& field);
 
     TemporaryDirectory directory_;
     std::shared_ptr<SyntheticLabControl> control_ = std::make_shared<SyntheticLabControl>();

@@ -133,12 +133,6 @@ TEST_F(SweepsApi, IdenticalSweepIsAnsweredFromTheCache) {
 
 TEST_F(SweepsApi, BadSweepsAreRefusedNamingTheFieldAndStoreNothing) {
     const std::vector<std::string> before = databaseSnapshot(database());
-    const auto expectRefused = [&](json request, const std::string& field) {
-        const Reply reply = postJson(port(), "/api/sweeps", request.dump());
-        EXPECT_EQ(reply.status, 400) << request << " -> " << reply.body;
-        EXPECT_EQ(reply.json().value("field", ""), field) << reply.body;
-        EXPECT_FALSE(reply.json().value("error", "").empty()) << reply.body;
-    };
     json noDesign = sweepRequest();
     noDesign.erase("design");
     expectRefused(noDesign, "/design");
