@@ -1,4 +1,5 @@
-// The select above a list that filters it by one value ("all" is the empty choice).
+// The select above a list that filters it by one value ("all" is the empty choice), and the
+// section that holds a list under its title and filters.
 
 import { h } from "../ui/dom.js";
 
@@ -17,3 +18,13 @@ export function filterSelect(label, options, onChange) {
 
 /** The statuses a run, a sweep or a calibration can be in, as the lists filter them. */
 export const STATUSES = ["", "queued", "running", "ok", "failed", "cancelled"];
+
+/** A list's section ("aria-label" `label`): a header with its title and filters, then `contents`. */
+export function listSection(label, title, filters, ...contents) {
+  return h(
+    "section",
+    { class: "runs-list", "aria-label": label },
+    h("div", { class: "list-header" }, h("h2", { text: title }), filters),
+    contents,
+  );
+}

@@ -9,7 +9,7 @@
 import { cancelRun, isActive, listRuns } from "../api/client.js";
 import { summariseSpec } from "./specSummary.js";
 import { h } from "../ui/dom.js";
-import { STATUSES, filterSelect } from "./filterSelect.js";
+import { STATUSES, filterSelect, listSection } from "./filterSelect.js";
 import { formatDuration, formatTime } from "../ui/format.js";
 import { Poller } from "../ui/poller.js";
 import { progressBar, statusBadge } from "../ui/status.js";
@@ -26,16 +26,13 @@ export function createRunsList() {
   const older = h("button", { type: "button", text: "Older", onClick: () => page(PAGE_SIZE) });
   const poller = new Poller(refresh, { activeMs: 1000, idleMs: 10000 });
 
-  const element = h(
-    "section",
-    { class: "runs-list", "aria-label": "runs" },
-    h(
-      "div",
-      { class: "list-header" },
-      h("h2", { text: "Runs" }),
+  const element = listSection(
+    "runs",
+    "Runs",
+    [
       filterSelect("status", STATUSES, (value) => setFilter({ status: value })),
       filterSelect("test", KINDS, (value) => setFilter({ kind: value })),
-    ),
+    ],
     message,
     h(
       "table",

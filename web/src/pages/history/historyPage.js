@@ -6,7 +6,7 @@
 
 import { listCalibrations, listSweeps } from "../../api/client.js";
 import { summariseTargets } from "../../lists/targetSummary.js";
-import { filterSelect, STATUSES } from "../../lists/filterSelect.js";
+import { filterSelect, listSection, STATUSES } from "../../lists/filterSelect.js";
 import { sweepsTable } from "../../lists/sweepsTable.js";
 import { calibrationUrl } from "../../routes.js";
 import { createRunsList } from "../../lists/runsList.js";
@@ -48,13 +48,10 @@ export function createHistoryPage() {
   const element = h(
     "div",
     { class: "history" },
-    h(
-      "section",
-      { class: "runs-list", "aria-label": "calibrations" },
-      h(
-        "div",
-        { class: "list-header" },
-        h("h2", { text: "Calibrations" }),
+    listSection(
+      "calibrations",
+      "Calibrations",
+      [
         filterSelect("status", STATUSES, (value) => {
           filter.status = value;
           poller.poke();
@@ -77,25 +74,22 @@ export function createHistoryPage() {
             },
           }),
         ),
-      ),
+      ],
       scrollingTable(
         { dataset: { testid: "history-calibrations" } },
         ["#", "Targets", "Status", "Outcome", "Created"],
         calibrationsBody,
       ),
     ),
-    h(
-      "section",
-      { class: "runs-list", "aria-label": "sweeps" },
-      h(
-        "div",
-        { class: "list-header" },
-        h("h2", { text: "Sweeps" }),
+    listSection(
+      "sweeps",
+      "Sweeps",
+      [
         filterSelect("status", STATUSES, (value) => {
           sweepStatus = value;
           poller.poke();
         }),
-      ),
+      ],
       sweeps.element,
     ),
     runsList.element,
