@@ -5,6 +5,18 @@
 #include "graincal/interpretation/argument_checks.hpp"
 
 namespace graincal::optimizer {
+namespace {
+
+// Pacheco Silva on the virgin line the indices found (`fit`), or why there is none.
+template <class Fit>
+PachecoSilvaResult onVirginLine(const CompressionIndices& indices, Fit fit) {
+    if (indices.ok) return fit(indices.virginLine);
+    PachecoSilvaResult none;
+    none.message = "no virgin line: " + indices.message;
+    return none;
+}
+
+}  // namespace
 
 std::vector<OedometricModulus> oedometricModuli(std::span<const double> verticalStressPa,
                                                 std::span<const double> verticalStrain) {
@@ -52,20 +64,16 @@ OedometerInterpretation interpretOedometer(const OedometerCurve& curve,
         strainCompressionIndices(stress, curve.verticalStrain, options.virginWindow);
     result.voidRatioIndices =
         voidRatioCompressionIndices(stress, curve.voidRatio, options.virginWindow);
-    if (result.strainIndices.ok) {
-        result.preconsolidationFromStrain = pachecoSilvaFromStrain(
-            stress, curve.verticalStrain, result.strainIndices.virginLine, options.initialStrain);
-    } else {
-        result.preconsolidationFromStrain.message =
-            "no virgin line: " + result.strainIndices.message;
-    }
-    if (result.voidRatioIndices.ok) {
-        result.preconsolidationFromVoidRatio = pachecoSilvaFromVoidRatio(
-            stress, curve.voidRatio, result.voidRatioIndices.virginLine, options.initialVoidRatio);
-    } else {
-        result.preconsolidationFromVoidRatio.message =
-            "no virgin line: " + result.voidRatioIndices.message;
-    }
+    result.preconsolidationFromStrain =
+        onVirginLine(result.strainIndices, [&](const SemiLogLine& virginLine) {
+            return pachecoSilvaFromStrain(stress, curve.verticalStrain, virginLine,
+                                          options.initialStrain);
+        });
+    result.preconsolidationFromVoidRatio =
+        onVirginLine(result.voidRatioIndices, [&](const SemiLogLine& virginLine) {
+            return pachecoSilvaFromVoidRatio(stress, curve.voidRatio, virginLine,
+                                             options.initialVoidRatio);
+        });
 
     result.moduli = oedometricModuli(stress, curve.verticalStrain);
     result.skippedModulusIntervals = stress.size() - 1 - result.moduli.size();
