@@ -14,4 +14,5 @@ add_executable(lab_tests
 # The definitions and result-field tests also read reports back as the calibration does.
 target_link_libraries(lab_tests PRIVATE graincal_lab graincal_calibration GTest::gtest_main)
 target_compile_definitions(lab_tests PRIVATE GRAINCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(lab_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # source_file.hpp
 gtest_discover_tests(lab_tests TEST_PREFIX "lab." DISCOVERY_TIMEOUT 60)

@@ -2,10 +2,10 @@
 // before any simulation with the JSON pointer of the field at fault.
 #include "graincal/contract/schema.hpp"
 #include "graincal/lab/runner.hpp"
+#include "source_file.hpp"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -89,14 +89,6 @@ TEST(LabSpec, BadSpecsAreRefusedNamingTheField) {
                   "/unload_reload/to_kPa");
     expectRefused({{"test", "oedometer"}, {"unload_reload", {{"from_kPa", 100}, {"to_kPa", 10}}}},
                   "/unload_reload/from_kPa");
-}
-
-std::string sourceFile(const std::string& path) {
-    std::ifstream in(std::string(GRAINCAL_SOURCE_DIR) + "/" + path);
-    EXPECT_TRUE(in) << path;
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
 }
 
 TEST(LabSpec, FieldsOfOtherTestsAndModesAreRefusedSayingWhereTheyBelong) {

@@ -50,6 +50,7 @@ target_compile_definitions(server_tests
   PRIVATE GRAINCAL_SERVER_TEST_MAIN="$<TARGET_FILE:server_test_main>"
           GRAINCAL_HOLD_WRITE_LOCK="$<TARGET_FILE:hold_write_lock>"
           GRAINCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(server_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # source_file.hpp
 add_dependencies(server_tests server_test_main hold_write_lock)
 gtest_discover_tests(server_tests TEST_PREFIX "server.")
 

@@ -10,23 +10,14 @@
 #include "graincal/contract/schema.hpp"
 #include "graincal/contract/spec_error.hpp"
 #include "graincal/contract/sweep_request_table.hpp"
+#include "source_file.hpp"
 
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 namespace graincal::service::detail {
 namespace {
 
 using nlohmann::json;
-
-std::string sourceFile(const std::string& path) {
-    std::ifstream in(std::string(GRAINCAL_SOURCE_DIR) + "/" + path);
-    EXPECT_TRUE(in) << path;
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 struct TableCase {
     const SpecTable* table;
