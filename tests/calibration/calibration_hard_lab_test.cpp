@@ -30,6 +30,8 @@ namespace {
 using testing::HardMeasurements;
 using testing::HardModel;
 using testing::interval;
+using testing::scanTheBounds;
+using testing::searchTheStudyBounds;
 
 constexpr double kReferencePa = 100e3;
 
@@ -61,10 +63,7 @@ Case drawCase(int k, std::mt19937_64& random) {
         r.targets.poissonDefinition = PoissonDefinition::UnloadReload;
     }
     r.targets.referenceConfiningPa = kReferencePa;
-    r.bounds.frictionDeg[0] = 0.0;
-    r.bounds.frictionDeg[1] = 70.0;
-    r.bounds.youngModulusPa[0] = 100e6;
-    r.bounds.youngModulusPa[1] = 100e9;
+    searchTheStudyBounds(r);
     r.budget.maxRuns = 40;
     r.budget.replicates = 3;
     return c;
@@ -90,22 +89,14 @@ struct TrueBox {
     double modulusRatio = 1.0;
 };
 TrueBox trueBox(const Case& c) {
-    const CalibrationRequest& r = c.request;
     double fLow = 1e300, fHigh = -1e300, eLow = 1e300, eHigh = -1e300;
-    for (int i = 0; i <= 350; ++i) {
-        for (int j = 0; j <= 300; ++j) {
-            ParticleParameters p;
-            p.frictionDeg = r.bounds.frictionDeg[1] * i / 350.0;
-            p.youngModulusPa =
-                r.bounds.youngModulusPa[0] *
-                std::pow(r.bounds.youngModulusPa[1] / r.bounds.youngModulusPa[0], j / 300.0);
-            if (!trulyWithin(c, p)) continue;
-            fLow = std::min(fLow, p.frictionDeg);
-            fHigh = std::max(fHigh, p.frictionDeg);
-            eLow = std::min(eLow, p.youngModulusPa);
-            eHigh = std::max(eHigh, p.youngModulusPa);
-        }
-    }
+    scanTheBounds(c.request, 350, 300, [&](const ParticleParameters& p) {
+        if (!trulyWithin(c, p)) return;
+        fLow = std::min(fLow, p.frictionDeg);
+        fHigh = std::max(fHigh, p.frictionDeg);
+        eLow = std::min(eLow, p.youngModulusPa);
+        eHigh = std::max(eHigh, p.youngModulusPa);
+    });
     return {std::max(fHigh - fLow, 0.2), std::max(eHigh / eLow, 1.02)};
 }
 

@@ -28,6 +28,8 @@ using testing::CoupledMeasurements;
 using testing::CoupledModel;
 using testing::interval;
 using testing::outcome;
+using testing::scanTheBounds;
+using testing::searchTheStudyBounds;
 using testing::targetPoisson;
 
 constexpr double kReferencePa = 100e3;
@@ -55,10 +57,7 @@ CalibrationRequest twoTargets(const CoupledModel& model, const ParticleParameter
     r.targets.youngModulusPa =
         model.secantModulus(truth, kReferencePa) / (1.0 + modulusOffset * 0.10);
     r.targets.referenceConfiningPa = kReferencePa;
-    r.bounds.frictionDeg[0] = 0.0;
-    r.bounds.frictionDeg[1] = 70.0;
-    r.bounds.youngModulusPa[0] = 100e6;
-    r.bounds.youngModulusPa[1] = 100e9;
+    searchTheStudyBounds(r);
     r.budget.maxRuns = 30;
     r.budget.replicates = 3;
     return r;
@@ -69,24 +68,17 @@ std::pair<double, double> trueFrictionInterval(const CoupledModel& model,
                                                const CalibrationRequest& r) {
     double low = 1e300;
     double high = -1e300;
-    for (int i = 0; i <= 1400; ++i) {
-        for (int j = 0; j <= 300; ++j) {
-            ParticleParameters p;
-            p.frictionDeg = r.bounds.frictionDeg[1] * i / 1400.0;
-            p.youngModulusPa =
-                r.bounds.youngModulusPa[0] *
-                std::pow(r.bounds.youngModulusPa[1] / r.bounds.youngModulusPa[0], j / 300.0);
-            const bool friction = std::abs(model.peakFriction(p) - *r.targets.peakFrictionDeg) <=
-                                  r.tolerances.frictionDeg;
-            const bool modulus =
-                std::abs(model.secantModulus(p, kReferencePa) / *r.targets.youngModulusPa - 1.0) <=
-                r.tolerances.modulusRelative;
-            if (friction && modulus) {
-                low = std::min(low, p.frictionDeg);
-                high = std::max(high, p.frictionDeg);
-            }
+    scanTheBounds(r, 1400, 300, [&](const ParticleParameters& p) {
+        const bool friction = std::abs(model.peakFriction(p) - *r.targets.peakFrictionDeg) <=
+                              r.tolerances.frictionDeg;
+        const bool modulus =
+            std::abs(model.secantModulus(p, kReferencePa) / *r.targets.youngModulusPa - 1.0) <=
+            r.tolerances.modulusRelative;
+        if (friction && modulus) {
+            low = std::min(low, p.frictionDeg);
+            high = std::max(high, p.frictionDeg);
         }
-    }
+    });
     return {low, high};
 }
 

@@ -308,6 +308,32 @@ class ModelMeasurements : public MeasurementSource {
     std::size_t largestBatch_ = 0;
 };
 
+/// φ_μ in [0, 70]° and E_p in [100 MPa, 100 GPa]: the bounds the studies over many drawn truths
+/// search, wide enough for every truth they draw.
+inline void searchTheStudyBounds(CalibrationRequest& request) {
+    request.bounds.frictionDeg[0] = 0.0;
+    request.bounds.frictionDeg[1] = 70.0;
+    request.bounds.youngModulusPa[0] = 100e6;
+    request.bounds.youngModulusPa[1] = 100e9;
+}
+
+/// `visit(p)` at every point of a grid over the request's bounds: φ_μ from 0 to its upper bound
+/// in `frictionSteps` steps, E_p between its bounds in `modulusSteps` equal steps of ln E_p. The
+/// brute-force scan for the set of parameters that truly meet a request's targets.
+template <class Visit>
+void scanTheBounds(const CalibrationRequest& r, int frictionSteps, int modulusSteps, Visit visit) {
+    for (int i = 0; i <= frictionSteps; ++i) {
+        for (int j = 0; j <= modulusSteps; ++j) {
+            ParticleParameters p;
+            p.frictionDeg = r.bounds.frictionDeg[1] * i / static_cast<double>(frictionSteps);
+            p.youngModulusPa = r.bounds.youngModulusPa[0] *
+                               std::pow(r.bounds.youngModulusPa[1] / r.bounds.youngModulusPa[0],
+                                        j / static_cast<double>(modulusSteps));
+            visit(p);
+        }
+    }
+}
+
 /// ν = `poisson` as a target, by the definition the synthetic models measure (the initial
 /// slope of the volumetric curve).
 inline void targetPoisson(CalibrationRequest& request, double poisson) {
