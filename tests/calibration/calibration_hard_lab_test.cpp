@@ -30,6 +30,8 @@ namespace {
 using testing::HardMeasurements;
 using testing::HardModel;
 using testing::interval;
+using testing::scanTheBounds;
+using testing::searchTheStudyBounds;
 
 constexpr double kReferencePa = 100e3;
 
@@ -61,10 +63,7 @@ Case drawCase(int k, std::mt19937_64& random) {
         r.targets.poissonDefinition = PoissonDefinition::UnloadReload;
     }
     r.targets.referenceConfiningPa = kReferencePa;
-    r.bounds.frictionDeg[0] = 0.0;
-    r.bounds.frictionDeg[1] = 70.0;
-    r.bounds.youngModulusPa[0] = 100e6;
-    r.bounds.youngModulusPa[1] = 100e9;
+    searchTheStudyBounds(r);
     r.budget.maxRuns = 40;
     r.budget.replicates = 3;
     return c;
@@ -90,23 +89,34 @@ struct TrueBox {
     double modulusRatio = 1.0;
 };
 TrueBox trueBox(const Case& c) {
-    const CalibrationRequest& r = c.request;
     double fLow = 1e300, fHigh = -1e300, eLow = 1e300, eHigh = -1e300;
-    for (int i = 0; i <= 350; ++i) {
-        for (int j = 0; j <= 300; ++j) {
-            ParticleParameters p;
-            p.frictionDeg = r.bounds.frictionDeg[1] * i / 350.0;
-            p.youngModulusPa =
-                r.bounds.youngModulusPa[0] *
-                std::pow(r.bounds.youngModulusPa[1] / r.bounds.youngModulusPa[0], j / 300.0);
-            if (!trulyWithin(c, p)) continue;
-            fLow = std::min(fLow, p.frictionDeg);
-            fHigh = std::max(fHigh, p.frictionDeg);
-            eLow = std::min(eLow, p.youngModulusPa);
-            eHigh = std::max(eHigh, p.youngModulusPa);
-        }
-    }
+    scanTheBounds(c.request, 350, 300, [&](const ParticleParameters& p) {
+        if (!trulyWithin(c, p)) return;
+        fLow = std::min(fLow, p.frictionDeg);
+        fHigh = std::max(fHigh, p.frictionDeg);
+        eLow = std::min(eLow, p.youngModulusPa);
+        eHigh = std::max(eHigh, p.youngModulusPa);
+    });
     return {std::max(fHigh - fLow, 0.2), std::max(eHigh / eLow, 1.02)};
+}
+
+HardModel hardModel(bool smallSample, std::uint64_t noiseStream) {
+    HardModel model;
+    model.smallSample = smallSample;
+    model.noiseStream = noiseStream;
+    return model;
+}
+
+/// Peak friction and E50 at kReferencePa as the noise-free laws of `model` give them at
+/// `truth`, within these tolerances.
+CalibrationRequest requestAt(const HardModel& model, const ParticleParameters& truth,
+                             double frictionToleranceDeg, double modulusRelative) {
+    CalibrationRequest r;
+    r.targets.peakFrictionDeg = model.peakFriction(truth);
+    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
+    r.tolerances.frictionDeg = frictionToleranceDeg;
+    r.tolerances.modulusRelative = modulusRelative;
+    return r;
 }
 
 double median(std::vector<double> v) {
@@ -175,9 +185,7 @@ TEST(CalibrationHardLab, CoversTheTruthConvergesOnlyWhenTrueAndNeverCallsReachab
 TEST(CalibrationModel, FollowsDenseRunsWithinTheirStandardError) {
     // Twelve packings at one point where the friction law is flat, single runs elsewhere: the
     // model's location there is the twelve's mean within its standard error, not the trend's.
-    HardModel model;
-    model.smallSample = true;
-    model.noiseStream = 5;
+    const HardModel model = hardModel(true, 5);
     HardMeasurements lab(model);
     const ParticleParameters dense{45.0, 2e9, 0.25, 0.0};
     std::vector<MeasurementRequest> requests;
@@ -217,15 +225,9 @@ TEST(CalibrationModel, FollowsDenseRunsWithinTheirStandardError) {
 TEST(CalibrationHardLab, FlatFrictionIsNotIdentifiedAndTheIntervalSaysSo) {
     // φ_μ = 50°: peak friction is flat there (within 0.8° from 35° to 60°), so friction and E50
     // targets cannot pin φ_μ from above; the interval covers the truth and runs to the bound.
-    HardModel model;
-    model.smallSample = false;
-    model.noiseStream = 9;
+    const HardModel model = hardModel(false, 9);
     const ParticleParameters truth{50.0, 3e9, 0.25, 0.0};
-    CalibrationRequest r;
-    r.targets.peakFrictionDeg = model.peakFriction(truth);
-    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
-    r.tolerances.frictionDeg = 1.0;
-    r.tolerances.modulusRelative = 0.15;
+    CalibrationRequest r = requestAt(model, truth, 1.0, 0.15);
     r.bounds.frictionDeg[1] = 70.0;
     r.budget.maxRuns = 30;
     HardMeasurements lab(model);
@@ -248,15 +250,9 @@ TEST(CalibrationHardLab, DISABLED_ASecondCalibrationFromTheFirstsRunsNarrowsAndD
     // The same targets again, starting from every run the first paid for, with a budget of
     // its own: its intervals are no wider and overlap the first's, and its answer lies inside
     // the first's intervals.
-    HardModel model;
-    model.smallSample = true;
-    model.noiseStream = 21;
+    const HardModel model = hardModel(true, 21);
     const ParticleParameters truth{25.0, 4e9, 0.25, 0.0};
-    CalibrationRequest r;
-    r.targets.peakFrictionDeg = model.peakFriction(truth);
-    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
-    r.tolerances.frictionDeg = 1.5;
-    r.tolerances.modulusRelative = 0.15;
+    CalibrationRequest r = requestAt(model, truth, 1.5, 0.15);
     r.bounds.frictionDeg[1] = 70.0;
     r.budget.maxRuns = 12;
     HardMeasurements first(model);
@@ -301,15 +297,9 @@ class TwoWorkers : public HardMeasurements {
 
 TEST(CalibrationHardLab, KeepsBothWorkersBusyAndEndsWithinARunOfItsTime) {
     // Tolerances too tight to converge: only the clock ends it. Runs last 40 ms on two workers.
-    HardModel model;
-    model.smallSample = true;
-    model.noiseStream = 3;
+    const HardModel model = hardModel(true, 3);
     const ParticleParameters truth{30.0, 2e9, 0.25, 0.0};
-    CalibrationRequest r;
-    r.targets.peakFrictionDeg = model.peakFriction(truth);
-    r.targets.youngModulusPa = model.secantModulus(truth, kReferencePa);
-    r.tolerances.frictionDeg = 0.3;
-    r.tolerances.modulusRelative = 0.03;
+    CalibrationRequest r = requestAt(model, truth, 0.3, 0.03);
     r.budget.maxRuns = 1000;
     r.budget.maxSeconds = 1.0;
     constexpr double kRunSeconds = 0.04;

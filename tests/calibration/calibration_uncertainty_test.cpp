@@ -28,6 +28,9 @@ using testing::CoupledMeasurements;
 using testing::CoupledModel;
 using testing::interval;
 using testing::outcome;
+using testing::scanTheBounds;
+using testing::searchTheStudyBounds;
+using testing::targetPoisson;
 
 constexpr double kReferencePa = 100e3;
 
@@ -54,10 +57,7 @@ CalibrationRequest twoTargets(const CoupledModel& model, const ParticleParameter
     r.targets.youngModulusPa =
         model.secantModulus(truth, kReferencePa) / (1.0 + modulusOffset * 0.10);
     r.targets.referenceConfiningPa = kReferencePa;
-    r.bounds.frictionDeg[0] = 0.0;
-    r.bounds.frictionDeg[1] = 70.0;
-    r.bounds.youngModulusPa[0] = 100e6;
-    r.bounds.youngModulusPa[1] = 100e9;
+    searchTheStudyBounds(r);
     r.budget.maxRuns = 30;
     r.budget.replicates = 3;
     return r;
@@ -68,24 +68,17 @@ std::pair<double, double> trueFrictionInterval(const CoupledModel& model,
                                                const CalibrationRequest& r) {
     double low = 1e300;
     double high = -1e300;
-    for (int i = 0; i <= 1400; ++i) {
-        for (int j = 0; j <= 300; ++j) {
-            ParticleParameters p;
-            p.frictionDeg = r.bounds.frictionDeg[1] * i / 1400.0;
-            p.youngModulusPa =
-                r.bounds.youngModulusPa[0] *
-                std::pow(r.bounds.youngModulusPa[1] / r.bounds.youngModulusPa[0], j / 300.0);
-            const bool friction = std::abs(model.peakFriction(p) - *r.targets.peakFrictionDeg) <=
-                                  r.tolerances.frictionDeg;
-            const bool modulus =
-                std::abs(model.secantModulus(p, kReferencePa) / *r.targets.youngModulusPa - 1.0) <=
-                r.tolerances.modulusRelative;
-            if (friction && modulus) {
-                low = std::min(low, p.frictionDeg);
-                high = std::max(high, p.frictionDeg);
-            }
+    scanTheBounds(r, 1400, 300, [&](const ParticleParameters& p) {
+        const bool friction = std::abs(model.peakFriction(p) - *r.targets.peakFrictionDeg) <=
+                              r.tolerances.frictionDeg;
+        const bool modulus =
+            std::abs(model.secantModulus(p, kReferencePa) / *r.targets.youngModulusPa - 1.0) <=
+            r.tolerances.modulusRelative;
+        if (friction && modulus) {
+            low = std::min(low, p.frictionDeg);
+            high = std::max(high, p.frictionDeg);
         }
-    }
+    });
     return {low, high};
 }
 
@@ -184,9 +177,7 @@ TEST(CalibrationUncertainty, AnUnsettledTargetSaysWhatWouldSettleIt) {
     truth.frictionDeg = 30.0;
     truth.youngModulusPa = 2e9;
     CalibrationRequest request = twoTargets(model, truth, 0.0, 0.0);
-    request.targets.poissonRatio = model.poisson(truth);
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, model.poisson(truth));
     request.tolerances.poisson = 0.03;
     request.budget.maxRuns = 10;
     CoupledMeasurements lab(model);
@@ -269,9 +260,7 @@ TEST(CalibrationUncertainty, TheOtherEndOfATradeOffIsVerifiedByDemBeforeInfeasib
     model.frictionNoise = model.modulusNoise = model.poissonNoise = 0.3;
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 25.0;
-    request.targets.poissonRatio = 0.27;
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, 0.27);
     request.tolerances.poisson = 0.01;
     request.bounds.youngModulusPa[0] = request.bounds.youngModulusPa[1] = 1e9;
     request.budget.maxRuns = 30;
@@ -328,9 +317,7 @@ TEST(CalibrationUncertainty, AtEqualWeightsTheGiveUpOrderIsPoissonThenEThenResid
     // E50 12 MPa needs φ_μ ≈ 13°, ν = 0.27 φ_μ ≈ 46°: ν gives way before E.
     CalibrationRequest modulusAndPoisson;
     modulusAndPoisson.targets.youngModulusPa = 12e6;
-    modulusAndPoisson.targets.poissonRatio = 0.27;
-    modulusAndPoisson.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(modulusAndPoisson, 0.27);
     modulusAndPoisson.tolerances.poisson = 0.01;
     r = conflictOf(modulusAndPoisson);
     EXPECT_EQ(r.status, CalibrationStatus::Infeasible) << r.explanation;
@@ -349,9 +336,7 @@ TEST(CalibrationUncertainty, StudyScatterMakesTheReadmeExampleUnsettledNotInfeas
     CalibrationRequest request;
     request.targets.peakFrictionDeg = 32.0;
     request.targets.youngModulusPa = 20e6;
-    request.targets.poissonRatio = 0.30;
-    request.targets.poissonDefinition =
-        PoissonDefinition::Initial;  // what the synthetic model measures
+    targetPoisson(request, 0.30);
     request.budget.maxRuns = 60;
     for (std::uint64_t stream = 1; stream <= 5; ++stream) {
         model.noiseStream = stream;

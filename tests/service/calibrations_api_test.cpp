@@ -20,10 +20,7 @@ using nlohmann::json;
 
 const std::set<std::string> kFinished = {"ok", "failed", "cancelled"};
 
-class CalibrationsApi : public StudyApiTest {
-  protected:
-    CalibrationsApi() : StudyApiTest("/api/calibrations") {}
-};
+using CalibrationsApi = CalibrationStudyTest;
 
 TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
     // Runs that take a moment, so that the calibration is seen on its way.
@@ -272,12 +269,6 @@ TEST(CalibrationRestart, CalibrationACrashLeftRunningFailsAndAQueuedOneRuns) {
 
 TEST_F(CalibrationsApi, BadCalibrationsAreRefusedNamingTheFieldAndStoreNothing) {
     const std::vector<std::string> before = databaseSnapshot(database());
-    const auto expectRefused = [&](json request, const std::string& field) {
-        const Reply reply = postJson(port(), "/api/calibrations", request.dump());
-        EXPECT_EQ(reply.status, 400) << request << " -> " << reply.body;
-        EXPECT_EQ(reply.json().value("field", ""), field) << reply.body;
-        EXPECT_FALSE(reply.json().value("error", "").empty()) << reply.body;
-    };
     json noTargets = calibrationRequest();
     noTargets.erase("targets");
     expectRefused(noTargets, "/targets");

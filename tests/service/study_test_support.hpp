@@ -47,6 +47,8 @@ class StudyApiTest : public ::testing::Test {
     std::string path(std::int64_t id) const;
     /// POST to the collection expecting 202; returns the study's id.
     std::int64_t submit(const nlohmann::json& request);
+    /// POST to the collection expecting 400 with an error naming `field`.
+    void expectRefused(const nlohmann::json& request, const std::string& field);
 
     TemporaryDirectory directory_;
     std::shared_ptr<SyntheticLabControl> control_ = std::make_shared<SyntheticLabControl>();
@@ -54,6 +56,18 @@ class StudyApiTest : public ::testing::Test {
 
   private:
     std::string collection_;
+};
+
+/// A StudyApiTest of the calibrations, under "/api/calibrations".
+class CalibrationStudyTest : public StudyApiTest {
+  protected:
+    CalibrationStudyTest() : StudyApiTest("/api/calibrations") {}
+};
+
+/// A StudyApiTest of the sweeps, under "/api/sweeps".
+class SweepStudyTest : public StudyApiTest {
+  protected:
+    SweepStudyTest() : StudyApiTest("/api/sweeps") {}
 };
 
 /// A biaxial grid sweep: φ_μ in {10, 20, 30, 45}° at E_p = 800 MPa, at 50, 100 and 200 kPa

@@ -17,10 +17,8 @@ namespace {
 
 using nlohmann::json;
 
-class SweepsApi : public StudyApiTest {
+class SweepsApi : public SweepStudyTest {
   protected:
-    SweepsApi() : StudyApiTest("/api/sweeps") {}
-
     nlohmann::json finished(std::int64_t sweepId) {
         return waitForStatus(port(), path(sweepId), {"ok", "failed", "cancelled"});
     }
@@ -135,12 +133,6 @@ TEST_F(SweepsApi, IdenticalSweepIsAnsweredFromTheCache) {
 
 TEST_F(SweepsApi, BadSweepsAreRefusedNamingTheFieldAndStoreNothing) {
     const std::vector<std::string> before = databaseSnapshot(database());
-    const auto expectRefused = [&](json request, const std::string& field) {
-        const Reply reply = postJson(port(), "/api/sweeps", request.dump());
-        EXPECT_EQ(reply.status, 400) << request << " -> " << reply.body;
-        EXPECT_EQ(reply.json().value("field", ""), field) << reply.body;
-        EXPECT_FALSE(reply.json().value("error", "").empty()) << reply.body;
-    };
     json noDesign = sweepRequest();
     noDesign.erase("design");
     expectRefused(noDesign, "/design");
