@@ -26,15 +26,20 @@ UnloadReloadElasticity unloadReloadElasticity(std::span<const double> axialStrai
         out.chordSlopePa = (top(deviatorPa) - deviatorPa[bottom]) / chordStrain;
         out.chordVolumetricSlope = (top(volumetricStrain) - volumetricStrain[bottom]) / chordStrain;
     }
-    // The unloading's first half: A and the points after it down to q_A − (q_A − q_B) / 2.
-    const double half = deviatorPa[0] - 0.5 * (deviatorPa[0] - deviatorPa[bottom]);
-    std::size_t last = 0;
+    // The unloading's first half: from its turning point A (the largest q before B: a reversal
+    // eased over a few vibration periods still loads a little after the loop's first record)
+    // down to q_A − (q_A − q_B) / 2.
+    std::size_t turn = 0;
+    for (std::size_t k = 1; k < bottom; ++k)
+        if (deviatorPa[k] > deviatorPa[turn]) turn = k;
+    const double half = deviatorPa[turn] - 0.5 * (deviatorPa[turn] - deviatorPa[bottom]);
+    std::size_t last = turn;
     while (last + 1 <= bottom && deviatorPa[last + 1] >= half)
         ++last;
-    last = std::max<std::size_t>(last, 1);  // bottom >= 1: at least A and the point after it
-    const std::span<const double> e1 = axialStrain.subspan(0, last + 1);
-    const std::span<const double> ev = volumetricStrain.subspan(0, last + 1);
-    const std::span<const double> q = deviatorPa.subspan(0, last + 1);
+    last = std::max<std::size_t>(last, turn + 1);  // turn < bottom: A and the point after it
+    const std::span<const double> e1 = axialStrain.subspan(turn, last - turn + 1);
+    const std::span<const double> ev = volumetricStrain.subspan(turn, last - turn + 1);
+    const std::span<const double> q = deviatorPa.subspan(turn, last - turn + 1);
     out.points = e1.size();
     if (!(e1.front() > e1.back()) || !(q.front() > q.back())) {
         out.message = "the loop's unloading does not fall in both axial strain and q";

@@ -2,9 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace graincal::lab {
+
+namespace {
+// Steps of the ease per grain along the sample's height: the axial vibration's period is about
+// 20 steps per grain (50 x 100 mm, ~80 grains tall: ~1,600 steps, read off a ringing loop), and
+// an ease over a few periods excites little of it.
+constexpr double kReversalStepsPerGrain = 40.0;
+constexpr std::int64_t kReversalMinSteps = 1000;
+constexpr double kReversalGrainsFallback = 40.0;
+}  // namespace
 
 template <int D>
 UnloadReloadLoop runUnloadReloadLoop(Sample<D> sample, const UnloadReloadPlan& plan,
@@ -41,13 +51,21 @@ UnloadReloadLoop runUnloadReloadLoop(Sample<D> sample, const UnloadReloadPlan& p
     };
     auto deviator = [&] { return sample.stress(axial) - sigma3(); };
     // rate > 0 compresses. The monotonic shear's ramp up to A, so that A is reached as there;
-    // the loop itself at a tenth of the rate: a reversal at full speed sends a stress wave
-    // through the sample, and the loop's strains are a few hundredths of a percent.
+    // the loop itself at a tenth of the rate, and every reversal eased over many periods of the
+    // sample's own axial vibration (a cosine from the old rate to the new): a reversal in one
+    // step rang the sample, q and the volume oscillating by a third of the loop's span with a
+    // period of a few records, and the unloading's slopes read that ringing, not its elasticity
+    // (ν > 0.5 on most dense or rough samples). The period grows with the grains along the
+    // height (about 20 steps per grain here), so the ease does too.
     auto drive = [&](double rate) {
         sim.setWallVelocity(sample.lower[axial], 0.5 * rate * height0);
         sim.setWallVelocity(sample.upper[axial], -0.5 * rate * height0);
     };
     const double slow = 0.1 * plan.strainRate;
+    const double grainsAlongHeight =
+        plan.meanDiameter > 0 ? height0 / plan.meanDiameter : kReversalGrainsFallback;
+    const std::int64_t easeSteps = std::max<std::int64_t>(
+        kReversalMinSteps, std::llround(kReversalStepsPerGrain * grainsAlongHeight));
     auto record = [&](double rate) {
         const auto state = sim.summary();
         ShearRecord r;
@@ -90,8 +108,16 @@ UnloadReloadLoop runUnloadReloadLoop(Sample<D> sample, const UnloadReloadPlan& p
     }
     // 2. Down to B, 3. back up to A. Each branch must end within 1 % axial strain: an elastic
     // branch takes a few hundredths of a percent.
-    auto branch = [&](double rate, auto arrived) {
+    // A branch eases from the rate it starts at to its own (a cosine over easeSteps), then
+    // holds it until it arrives.
+    auto branch = [&](double fromRate, double rate, auto arrived) {
         const double from = strain();
+        const std::int64_t began = sim.steps();
+        auto easedRate = [&] {
+            const double t = std::min(
+                1.0, static_cast<double>(sim.steps() - began) / static_cast<double>(easeSteps));
+            return fromRate + (rate - fromRate) * 0.5 * (1.0 - std::cos(std::numbers::pi * t));
+        };
         for (int k = 0; !arrived() && !stopped(); ++k) {
             if (std::abs(strain() - from) > 0.01) {
                 loop.reason = rate < 0 ? "the loop did not unload to half its top within 1 % "
@@ -100,18 +126,19 @@ UnloadReloadLoop runUnloadReloadLoop(Sample<D> sample, const UnloadReloadPlan& p
                                          "axial strain";
                 return false;
             }
-            if (k % recordEvery == 0 && k > 0) record(rate);
-            drive(rate);
+            const double now = easedRate();
+            if (k % recordEvery == 0 && k > 0) record(now);
+            drive(now);
             sim.run(chunk);
         }
         return !sim.failed();
     };
     if (loop.reason.empty() && !sim.failed()) {
-        record(slow);
-        if (branch(-slow, [&] { return deviator() <= bottom; })) {
+        record(plan.strainRate);
+        if (branch(plan.strainRate, -slow, [&] { return deviator() <= bottom; })) {
             loop.bottom = loop.curve.size();
             record(-slow);
-            if (branch(slow, [&] { return deviator() >= top; })) {
+            if (branch(-slow, slow, [&] { return deviator() >= top; })) {
                 record(slow);
                 loop.done = true;
             }

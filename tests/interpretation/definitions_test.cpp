@@ -100,6 +100,29 @@ TEST(UnloadReload, TheUnloadingsFirstHalfGivesTheElasticityWhereTheChordReadsDil
     }
 }
 
+TEST(UnloadReload, AnEasedReversalIsReadFromItsTurningPointNotItsFirstRecord) {
+    // The loop's first records still load (the walls ease from the shear's rate to the
+    // unloading's): q rises 110 -> 115 -> 120 kPa, plastically and dilating, before the elastic
+    // unloading from the turning point A = 120 kPa. Read from the first record, the plastic
+    // part's dilation and slope would enter the fit.
+    for (const bool planeStrain : {true, false}) {
+        const DenseLoop elastic(100e6, 0.25, planeStrain);
+        DenseLoop loop = elastic;
+        const double plastic = 6e-4;  // per 5 kPa, dε_v = -1.5 dε1 as above
+        for (int k = 1; k <= 2; ++k) {
+            loop.e.insert(loop.e.begin(), elastic.e.front() - k * plastic);
+            loop.v.insert(loop.v.begin(), elastic.v.front() + 1.5 * k * plastic);
+            loop.q.insert(loop.q.begin(), elastic.q.front() - k * 5e3);
+        }
+        loop.bottom += 2;
+        const auto r = unloadReloadElasticity(loop.e, loop.v, loop.q, loop.bottom, planeStrain);
+        ASSERT_TRUE(r.ok) << r.message;
+        EXPECT_NEAR(r.poissonRatio, 0.25, 1e-9);
+        EXPECT_NEAR(r.youngModulusPa, 100e6, 1e-3);
+        EXPECT_EQ(r.points, 7u);
+    }
+}
+
 TEST(UnloadReload, AnUnloadingWithTwoPointsIsReadAsItsChord) {
     // A (0.01, 0.004, 120 kPa), then (0.0095, 0.0037, 60 kPa) = B, then C: the first half holds
     // A alone, so A and the next point give M = 60 kPa / 0.0005 = 120 MPa, s = 0.6.

@@ -7,6 +7,6 @@
 
 namespace graincal {
 
-inline constexpr const char* kEngineVersion = "2";
+inline constexpr const char* kEngineVersion = "3";
 
 }  // namespace graincal

@@ -8,6 +8,6 @@
 
 namespace graincal::optimizer {
 
-inline constexpr const char* kInterpretationVersion = "5";
+inline constexpr const char* kInterpretationVersion = "6";
 
 }  // namespace graincal::optimizer
