@@ -110,9 +110,9 @@ SpecTable makeCalibrationRequestTable() {
                    "initial slope of the volumetric curve, its secant at the strain of half the "
                    "peak, or the unload-reload loop's (nu_ur, from the first half of its "
                    "unloading branch, where the grains do not yet slide back); the soil's nu, "
-                   "plane strain converted. The default is measured on the most packings and "
-                   "scatters least between them (graincal bench --scatter: nu_ur is null on "
-                   "most dense or rough samples, whose unloading still contracts)"),
+                   "plane strain converted. The default is measured on the most packings with the "
+                   "least scatter between them (graincal bench --scatter: nu_ur scatters as "
+                   "little on dense samples, but is null on rough stiff grains)"),
         {.pointer = "/targets/reference_confining_kPa",
          .unit = "kPa",
          .fallback = 100.0,
