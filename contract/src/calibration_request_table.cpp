@@ -168,8 +168,10 @@ SpecTable makeCalibrationRequestTable() {
          .type = numberPair,
          .fallback = json::array({0.0, 0.0}),
          .range = closed(0, 1),
-         .doc = "rolling resistance mu_r; smooth spheres in plane strain reach about 42 deg of "
-                "peak friction at most (the study): above that, open it"},
+         .doc = "rolling resistance mu_r; smooth discs at D_r 0.9 peak at about 30 deg in plane "
+                "strain however rough (graincal bench --scatter; the study's denser samples "
+                "reached more): above that, open it",
+         .example = json::array({0.0, 0.3})},
 
         {.pointer = "/budget", .type = object, .doc = "what the calibration may spend"},
         {.pointer = "/budget/max_runs",

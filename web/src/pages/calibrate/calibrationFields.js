@@ -7,8 +7,11 @@ import { requestFieldSchema } from "../../contract/requestSchema.js";
 import { SCHEMAS } from "../../contract/openapi.js";
 import { resolveFields } from "../../forms/fields.js";
 
-/** Peak friction above which smooth spheres in plane strain need rolling resistance (SPEC §1). */
-export const SMOOTH_SPHERE_FRICTION_LIMIT_DEG = 42;
+/**
+ * Peak friction above which smooth grains in plane strain need rolling resistance: a dense
+ * sample (D_r 0.9) of smooth discs peaks at about 30° however rough (graincal bench --scatter).
+ */
+export const SMOOTH_SPHERE_FRICTION_LIMIT_DEG = 30;
 
 /** The targets a calibration may ask for: it needs at least one. */
 export const TARGETS = ["friction_deg", "residual_friction_deg", "E_MPa", "poisson"];
@@ -111,8 +114,8 @@ export const CALIBRATION_ENTRIES = [
     label: "Rolling resistance μ_r, lower, upper",
     kind: "pair",
     hint:
-      `smooth spheres in plane strain reach about ${SMOOTH_SPHERE_FRICTION_LIMIT_DEG}° of peak ` +
-      "friction at most (the study): above that, open it, e.g. 0, 0.3",
+      `smooth discs at D_r 0.9 peak at about ${SMOOTH_SPHERE_FRICTION_LIMIT_DEG}° in plane ` +
+      "strain however rough: above that, keep it open, e.g. 0, 0.3",
   },
 
   {

@@ -53,7 +53,8 @@ export function createCalibrationForm({ onSubmitted }) {
         update: (values) => {
           rollingNote.textContent = needsRollingResistance(values, SMOOTH_SPHERE_FRICTION_LIMIT_DEG)
             ? `A peak friction above ${SMOOTH_SPHERE_FRICTION_LIMIT_DEG}° is out of reach of ` +
-              "smooth spheres in plane strain: open the rolling resistance bounds (e.g. 0, 0.3), " +
+              "smooth grains in a dense plane-strain sample: open the rolling resistance " +
+              "bounds (e.g. 0, 0.3), " +
               "or the calibration will report the target unreachable."
             : "";
         },

@@ -28,14 +28,16 @@ describe("the calibration request builder", () => {
       residual_friction_deg: null,
       // The definitions the server declares, with its defaults.
       friction_definition: "fitted_peak",
-      poisson_definition: "unload_reload",
+      poisson_definition: "secant50",
     });
     expect(request.tolerances).toEqual({ friction_deg: 1, E_relative: 0.1, poisson: 0.05 });
     expect(request.bounds).toEqual({
       friction_deg: [0, 89],
       E_MPa: [10, 100000],
       poisson: [0.25, 0.25],
-      rolling_resistance: [0, 0],
+      // The form starts from the example's open rolling resistance (the contract's example):
+      // 32° at D_r 0.9 in plane strain needs it.
+      rolling_resistance: [0, 0.3],
     });
     expect(request.budget).toEqual({ max_runs: 60, max_minutes: 15, replicates: 3 });
     expect(request.sample).toMatchObject({ width_mm: 50, height_mm: 100, relative_density: 0.9 });
@@ -127,7 +129,7 @@ describe("the calibration request builder", () => {
       residual_friction_deg: null,
       poisson: null,
       friction_definition: "fitted_peak",
-      poisson_definition: "unload_reload",
+      poisson_definition: "secant50",
     });
     expect(again.budget).toEqual(stored.budget);
     expect(again.sample.grading).toEqual(stored.sample.grading);
@@ -140,10 +142,18 @@ describe("the calibration request builder", () => {
     const limit = SMOOTH_SPHERE_FRICTION_LIMIT_DEG;
     const steep = edited(defaultCalibrationValues("biaxial", schemas), {
       "/targets/friction_deg": "45",
+      "/bounds/rolling_resistance": "0, 0",
     });
     expect(needsRollingResistance(steep, limit)).toBe(true);
     const opened = edited(steep, { "/bounds/rolling_resistance": "0, 0.3" });
     expect(needsRollingResistance(opened, limit)).toBe(false);
+    // The form's start (the README's example) has it open already; closed, its 32° needs it.
     expect(needsRollingResistance(defaultCalibrationValues("biaxial", schemas), limit)).toBe(false);
+    const closed = edited(defaultCalibrationValues("biaxial", schemas), {
+      "/bounds/rolling_resistance": "0, 0",
+    });
+    expect(needsRollingResistance(closed, limit)).toBe(true);
+    const modest = edited(closed, { "/targets/friction_deg": "28" });
+    expect(needsRollingResistance(modest, limit)).toBe(false);
   });
 });
