@@ -269,40 +269,32 @@ std::optional<SurrogateAnswer> Campaign::otherEndOfTradeOff(const Surrogate& sur
 
 namespace {
 
-// The other definitions of a target's quantity, as a request names them.
+// The other definitions of a target's quantity, each with the request field that asks for it.
 std::vector<std::pair<TargetSpec, std::string>> otherDefinitions(const TargetSpec& target) {
     std::vector<std::pair<TargetSpec, std::string>> out;
-    TargetSpec other = target;
+    const auto each = [&](const auto& all, auto TargetSpec::*member, const char* field) {
+        for (const auto definition : all) {
+            if (definition == target.*member) continue;
+            TargetSpec other = target;
+            other.*member = definition;
+            out.emplace_back(other, std::string(field) + " " + std::string(toString(definition)));
+        }
+    };
     switch (target.kind) {
-        case TargetKind::PeakFriction:
-            other.friction = target.friction == FrictionDefinition::MeasuredPeak
-                                 ? FrictionDefinition::FittedPeak
-                                 : FrictionDefinition::MeasuredPeak;
-            out.emplace_back(other, other.friction == FrictionDefinition::MeasuredPeak
-                                        ? "friction_definition measured_peak"
-                                        : "friction_definition fitted_peak");
+        case TargetKind::PeakFriction: {
+            // The residual is another quantity, with a target of its own.
+            constexpr FrictionDefinition peaks[] = {FrictionDefinition::MeasuredPeak,
+                                                    FrictionDefinition::FittedPeak};
+            each(peaks, &TargetSpec::friction, "friction_definition");
             break;
+        }
         case TargetKind::ResidualFriction:
             break;
         case TargetKind::Modulus:
-            for (const auto& [definition, request] :
-                 {std::pair{ModulusDefinition::Secant50, "E_definition E50"},
-                  std::pair{ModulusDefinition::Initial, "E_definition initial"},
-                  std::pair{ModulusDefinition::UnloadReload, "E_definition E_ur"}}) {
-                if (definition == target.modulus) continue;
-                other.modulus = definition;
-                out.emplace_back(other, request);
-            }
+            each(kModulusDefinitions, &TargetSpec::modulus, "E_definition");
             break;
         case TargetKind::Poisson:
-            for (const auto& [definition, request] :
-                 {std::pair{PoissonDefinition::UnloadReload, "poisson_definition unload_reload"},
-                  std::pair{PoissonDefinition::Secant50, "poisson_definition secant50"},
-                  std::pair{PoissonDefinition::Initial, "poisson_definition initial"}}) {
-                if (definition == target.poisson) continue;
-                other.poisson = definition;
-                out.emplace_back(other, request);
-            }
+            each(kPoissonDefinitions, &TargetSpec::poisson, "poisson_definition");
             break;
     }
     return out;

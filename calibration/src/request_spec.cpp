@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace graincal::service {
 
@@ -40,22 +41,12 @@ void readPair(const json& value, double scale, double (&out)[2]) {
     out[1] = value[1].get<double>() * scale;
 }
 
-optimizer::ModulusDefinition modulusDefinition(const std::string& name) {
-    return name == "E50"       ? optimizer::ModulusDefinition::Secant50
-           : name == "initial" ? optimizer::ModulusDefinition::Initial
-                               : optimizer::ModulusDefinition::UnloadReload;
-}
-
-optimizer::FrictionDefinition frictionDefinition(const std::string& name) {
-    return name == "measured_peak" ? optimizer::FrictionDefinition::MeasuredPeak
-           : name == "fitted_peak" ? optimizer::FrictionDefinition::FittedPeak
-                                   : optimizer::FrictionDefinition::Residual;
-}
-
-optimizer::PoissonDefinition poissonDefinition(const std::string& name) {
-    return name == "initial"    ? optimizer::PoissonDefinition::Initial
-           : name == "secant50" ? optimizer::PoissonDefinition::Secant50
-                                : optimizer::PoissonDefinition::UnloadReload;
+// The definition a canonical request names (the table has checked it is one of them).
+template <class Definition, std::size_t N>
+Definition definitionNamed(const std::string& name, const Definition (&all)[N]) {
+    for (const Definition d : all)
+        if (optimizer::toString(d) == name) return d;
+    throw std::logic_error("no definition is named " + name);
 }
 
 /// The canonical request (every field the table declares, checked) in the optimizer's structs,
@@ -67,10 +58,13 @@ optimizer::CalibrationRequest bindRequest(const json& c) {
     t.peakFrictionDeg = optionalNumber(targets["friction_deg"]);
     t.residualFrictionDeg = optionalNumber(targets["residual_friction_deg"]);
     t.youngModulusPa = optionalNumber(targets["E_MPa"], 1e6);
-    t.modulusDefinition = modulusDefinition(targets["E_definition"]);
-    t.frictionDefinition = frictionDefinition(targets["friction_definition"]);
+    t.modulusDefinition =
+        definitionNamed(targets["E_definition"].get<std::string>(), optimizer::kModulusDefinitions);
+    t.frictionDefinition = definitionNamed(targets["friction_definition"].get<std::string>(),
+                                           optimizer::kFrictionDefinitions);
     t.poissonRatio = optionalNumber(targets["poisson"]);
-    t.poissonDefinition = poissonDefinition(targets["poisson_definition"]);
+    t.poissonDefinition = definitionNamed(targets["poisson_definition"].get<std::string>(),
+                                          optimizer::kPoissonDefinitions);
     t.referenceConfiningPa = targets["reference_confining_kPa"].get<double>() * 1e3;
 
     auto& tol = request.tolerances;

@@ -24,6 +24,42 @@ std::string_view toString(CalibrationStatus status) {
     return "unknown";
 }
 
+std::string_view toString(ModulusDefinition definition) {
+    switch (definition) {
+        case ModulusDefinition::Secant50:
+            return "E50";
+        case ModulusDefinition::Initial:
+            return "initial";
+        case ModulusDefinition::UnloadReload:
+            return "E_ur";
+    }
+    return "unknown";
+}
+
+std::string_view toString(FrictionDefinition definition) {
+    switch (definition) {
+        case FrictionDefinition::FittedPeak:
+            return "fitted_peak";
+        case FrictionDefinition::MeasuredPeak:
+            return "measured_peak";
+        case FrictionDefinition::Residual:
+            return "residual";
+    }
+    return "unknown";
+}
+
+std::string_view toString(PoissonDefinition definition) {
+    switch (definition) {
+        case PoissonDefinition::Initial:
+            return "initial";
+        case PoissonDefinition::Secant50:
+            return "secant50";
+        case PoissonDefinition::UnloadReload:
+            return "unload_reload";
+    }
+    return "unknown";
+}
+
 std::string_view toString(Settlement settlement) {
     switch (settlement) {
         case Settlement::Within:

@@ -3,6 +3,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/calibration/request_spec.hpp"
@@ -118,6 +119,22 @@ TEST(CalibrationRequest, StatusHasItsJsonName) {
     EXPECT_EQ(toString(StopReason::TimeBudget), "time_budget");
     EXPECT_EQ(toString(StopReason::LaboratoryFailed), "laboratory_failed");
     EXPECT_EQ(toString(BoundsRemedy::End::Either), "either");
+}
+
+// The definitions' names in the optimizer (its explanation names the request field to ask) are
+// the table's choices, in its order.
+TEST(CalibrationRequestDefaults, TheDefinitionsNamesAreTheTablesChoices) {
+    const auto& table = service::detail::calibrationRequestTable();
+    auto choices = [&](const char* pointer) { return *table.row(pointer).choices.at({}); };
+    auto names = [](const auto& all) {
+        std::vector<std::string> out;
+        for (const auto d : all)
+            out.emplace_back(toString(d));
+        return out;
+    };
+    EXPECT_EQ(names(kModulusDefinitions), choices("/targets/E_definition"));
+    EXPECT_EQ(names(kFrictionDefinitions), choices("/targets/friction_definition"));
+    EXPECT_EQ(names(kPoissonDefinitions), choices("/targets/poisson_definition"));
 }
 
 // The optimizer's request structs keep defaults for C++ callers; they are the table's (what the

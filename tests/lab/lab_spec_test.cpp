@@ -1,6 +1,8 @@
 // The lab spec is the public contract: defaults filled, units kept, and every bad input refused
 // before any simulation with the JSON pointer of the field at fault.
+#include "graincal/lab/lab_spec.hpp"
 #include "graincal/contract/schema.hpp"
+#include "graincal/lab/packability.hpp"
 #include "graincal/lab/runner.hpp"
 #include "source_file.hpp"
 
@@ -193,6 +195,36 @@ TEST(LabSpec, TheReadmeListsEveryFieldWithTheTablesDefaultAndRange) {
     for (const auto& [field, cells] : listed)
         EXPECT_TRUE(table.contains(field))
             << "the README lists " << field << ", which the table does not have" << fix;
+}
+
+// A calibration packs its sample first with packingTestOf (studies.cpp): that must be the
+// packing its shear runs then take from the cache, and its trials must land where
+// knownUnpackable looks, whatever the spec sets of the grains, the walls and the mode.
+TEST(LabSpec, APackingTestOfAShearSpecIsThePackingItsRunsTake) {
+    for (const json& given :
+         {json{{"test", "biaxial"},
+               {"sample", {{"width_mm", 20}, {"height_mm", 40}, {"porosity", 0.18}, {"seed", 1}}},
+               {"material", {{"friction_deg", 35}, {"E_MPa", 900}, {"density_kg_m3", 2500}}},
+               {"walls", {{"stiffness_factor", 2}}},
+               {"confining_kPa", {50, 100}}},
+          json{{"test", "triaxial"},
+               {"sample",
+                {{"width_mm", 12},
+                 {"depth_mm", 12},
+                 {"height_mm", 24},
+                 {"porosity", 0.4},
+                 {"seed", 1}}},
+               {"material", {{"E_MPa", 2000}}}}}) {
+        const json spec = canonicalLabSpec(given);
+        const json packing = packingTestOf(spec, 1);
+        EXPECT_EQ(packing["test"], "packing");
+        const detail::LabPlan shear = detail::readLabSpec(spec);
+        const detail::LabPlan packed = detail::readLabSpec(packing);
+        EXPECT_EQ(packed.packingKey, shear.packingKey) << packing.dump();
+        EXPECT_EQ(packed.relationKey, shear.relationKey) << packing.dump();
+        // Another seed is another packing.
+        EXPECT_NE(detail::readLabSpec(packingTestOf(spec, 2)).packingKey, shear.packingKey);
+    }
 }
 
 }  // namespace

@@ -151,6 +151,20 @@ enum class ModulusDefinition { Initial, Secant50, UnloadReload };
 enum class FrictionDefinition { FittedPeak, MeasuredPeak, Residual };
 enum class PoissonDefinition { Initial, Secant50, UnloadReload };
 
+/// Each definition as a request names it (the calibration request table's choices): "E50",
+/// "initial", "E_ur"; "fitted_peak", "measured_peak", "residual"; "initial", "secant50",
+/// "unload_reload".
+std::string_view toString(ModulusDefinition definition);
+std::string_view toString(FrictionDefinition definition);
+std::string_view toString(PoissonDefinition definition);
+/// Every definition of each kind, in the order the request table lists them.
+inline constexpr ModulusDefinition kModulusDefinitions[] = {
+    ModulusDefinition::Secant50, ModulusDefinition::Initial, ModulusDefinition::UnloadReload};
+inline constexpr FrictionDefinition kFrictionDefinitions[] = {
+    FrictionDefinition::MeasuredPeak, FrictionDefinition::FittedPeak, FrictionDefinition::Residual};
+inline constexpr PoissonDefinition kPoissonDefinitions[] = {
+    PoissonDefinition::Initial, PoissonDefinition::Secant50, PoissonDefinition::UnloadReload};
+
 /// A response's modulus under a definition.
 double modulusOf(const MacroResponse& response, ModulusDefinition definition);
 
