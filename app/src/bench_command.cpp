@@ -67,6 +67,7 @@ int runBench(const BenchOptions& options) {
     } else if (options.quasiStatic) {
         auto quasiStatic = options.quasiStaticRuns;
         quasiStatic.quiet = quiet;
+        quasiStatic.workers = options.scatterRuns.workers;
         out["quasi_static"] = bench::quasiStaticBench(quasiStatic, store.get());
     } else {
         out = bench::engineThroughputBench(options.engine, store.get());
@@ -94,7 +95,18 @@ void addQuasiStaticOptions(CLI::App* command, bench::QuasiStaticBenchOptions& ru
     command->add_option("--strain", runs.axialStrainMax, "--quasi-static: axial strain to shear to")
         ->check(CLI::Range(0.01, 0.6))
         ->capture_default_str();
-    command->add_option("--porosity", runs.porosity, "--quasi-static: sample")
+    command
+        ->add_option("--relative-density", runs.relativeDensity, "--quasi-static: the sample's D_r")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    command
+        ->add_option("--porosity", runs.porosity,
+                     "--quasi-static: the sample's porosity instead of its D_r (0: D_r)")
+        ->capture_default_str();
+    command
+        ->add_option("--variants", runs.variants,
+                     "--quasi-static: of default, slow, fixed, adaptive (slow is always run)")
+        ->delimiter(',')
         ->capture_default_str();
     command
         ->add_option("--kinetic-elastic-max", runs.kineticElasticMax,
@@ -130,7 +142,7 @@ void addScatterOptions(CLI::App* command, bench::ScatterBenchOptions& runs) {
         ->capture_default_str();
     command
         ->add_option("--workers", runs.workers,
-                     "--scatter: runs at a time; --scheduling: workers per rank")
+                     "--scatter, --quasi-static: runs at a time; --scheduling: workers per rank")
         ->check(CLI::Range(1, 64))
         ->capture_default_str();
 }
@@ -152,8 +164,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--lab", options.lab,
                       "Time the study-sized biaxial test and the oedometer instead");
     command->add_flag("--quasi-static", options.quasiStatic,
-                      "The adaptive shear's peak friction against a run four times slower, per "
-                      "phi_mu, over packings");
+                      "The default shear's peak friction against a run four times slower, and its "
+                      "steps against the fixed ceiling's, per phi_mu, over packings");
     addQuasiStaticOptions(command, options.quasiStaticRuns);
     command->add_flag("--calibration", options.calibration,
                       "Calibrate study-sized samples to phi 32, E50 20 MPa, nu 0.3: cold, then "

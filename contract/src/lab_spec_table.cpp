@@ -278,6 +278,16 @@ SpecTable makeLabSpecTable() {
          .where = shearTests,
          .doc =
              "inertial number I the shear rate is set from (a ceiling: see kinetic_elastic_max)"},
+        {.pointer = "/peak_inertial_number",
+         .fallback = 0.00025,
+         .range = above(0, 0.1),
+         .where = shearTests,
+         .nullable = true,
+         .doc = "inertial number the shear runs at until the peak has passed (its highest q has "
+                "stood for 2 % axial strain, q 5 % below it; at most to 40 % of "
+                "axial_strain_max), then eased up to inertial_number_max: rough grains' peak "
+                "falls with the rate; at most inertial_number_max. null: the ceiling "
+                "throughout; ignored with strain_rate_per_s"},
         {.pointer = "/kinetic_elastic_max",
          .fallback = nullptr,
          .range = above(0, 10),

@@ -120,6 +120,10 @@ void readShear(const CanonicalSpec& c, const lab::TestConditions& conditions, La
     s.axialStrainMax = c.number("/axial_strain_max");
     s.strainRate = c.optionalNumber("/strain_rate_per_s");
     s.inertialNumberMax = c.number("/inertial_number_max");
+    s.peakInertialNumber = c.optionalNumber("/peak_inertial_number");
+    if (const Range upToTheCeiling{0, s.inertialNumberMax, true, false};
+        s.peakInertialNumber && !upToTheCeiling.contains(*s.peakInertialNumber))
+        throw outOfRange("/peak_inertial_number", *s.peakInertialNumber, upToTheCeiling);
     s.kineticElasticMax = c.optionalNumber("/kinetic_elastic_max");
     s.stressDropMax = c.optionalNumber("/stress_drop_max");
     s.slowestRateFraction = c.number("/slowest_rate_fraction");

@@ -115,6 +115,13 @@ struct StageReading {
     double confiningPa = 0, peakPa = 0, residualPa = 0, initialModulusPa = 0;
 };
 
+json peakRate(const std::optional<lab::PeakRatePart>& part) {
+    if (!part) return nullptr;
+    return {{"strain_rate_per_s", part->strainRate},
+            {"to_axial_strain", part->toStrain ? json(*part->toStrain) : json()},
+            {"ended_because", part->endedBecause.empty() ? json() : json(part->endedBecause)}};
+}
+
 json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& reading) {
     std::vector<double> e1, e3, ev, s1, s3, q, n, z, unb, inertial, rate, kinetic, agitation;
     for (const auto& r : stage.curve) {
@@ -139,6 +146,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
         {"strain_rate_per_s", stage.strainRate},
         {"min_strain_rate_per_s", stage.minStrainRate},
         {"rate_slowdowns", stage.slowdowns},
+        {"peak_rate", peakRate(stage.peakRate)},
         {"max_inertial_number", stage.maxInertialNumber},
         {"max_kinetic_elastic_ratio", stage.maxKineticElasticRatio},
         {kIsotropic,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace graincal::lab {
@@ -18,6 +19,10 @@ void ShearTestSpec::validate() const {
         throw InvalidParameter("strain_rate_per_s", "(0, inf) 1/s", *strainRate);
     if (!(inertialNumberMax > 0 && inertialNumberMax <= 0.1))
         throw InvalidParameter("inertial_number_max", "(0, 0.1]", inertialNumberMax);
+    if (peakInertialNumber &&
+        !(*peakInertialNumber > 0 && *peakInertialNumber <= inertialNumberMax))
+        throw InvalidParameter("peak_inertial_number", "(0, inertial_number_max]",
+                               *peakInertialNumber);
     if (kineticElasticMax && !(*kineticElasticMax > 0 && std::isfinite(*kineticElasticMax)))
         throw InvalidParameter("kinetic_elastic_max", "(0, inf)", *kineticElasticMax);
     if (stressDropMax && !(*stressDropMax > 0 && std::isfinite(*stressDropMax)))
@@ -129,6 +134,74 @@ class Pace {
     int calm_ = 0, wait_ = 0, slowdowns_ = 0;
 };
 
+/// The shear's base rate (see the header): the peak's rate from the start until the peak has
+/// passed, then eased up to the ceiling. Its decision is taken at the records, from the recorded
+/// curve; until then the run is, step for step, the one at the peak's rate throughout.
+class PeakSchedule {
+  public:
+    /// `slowRate` == `ceiling`: off. `easeSteps`: the steps the change of rate is eased over.
+    PeakSchedule(double slowRate, double ceiling, double axialStrainMax, std::int64_t easeSteps)
+        : slowRate_(slowRate),
+          ceiling_(ceiling),
+          slowUntilAtMost_(kSlowOfTest * axialStrainMax),
+          easeSteps_(easeSteps),
+          phase_(slowRate < ceiling ? Phase::Slow : Phase::Off) {}
+
+    double rate(std::int64_t step) const {
+        if (phase_ == Phase::Off) return ceiling_;
+        if (phase_ == Phase::Slow) return slowRate_;
+        const double t = std::min(
+            1.0, double(step - easeStart_) / double(std::max<std::int64_t>(easeSteps_, 1)));
+        return slowRate_ + (ceiling_ - slowRate_) * 0.5 * (1.0 - std::cos(std::numbers::pi * t));
+    }
+
+    /// The most steps to run before the rate is looked at again.
+    std::int64_t chunkLimit(std::int64_t step) const {
+        const bool easing = phase_ == Phase::Passed && step - easeStart_ < easeSteps_;
+        return easing ? std::max<std::int64_t>(1, easeSteps_ / 16) : 500;
+    }
+
+    /// Each record of the monotonic curve.
+    void observe(double strain, double deviatorPa, std::int64_t step) {
+        if (phase_ != Phase::Slow) return;
+        if (deviatorPa > highest_) {
+            highest_ = deviatorPa;
+            strainAtHighest_ = strain;
+        }
+        const bool passed = strain >= strainAtHighest_ + kPastPeakStrain &&
+                            deviatorPa <= (1 - kPastPeakDrop) * highest_;
+        const bool tooLong = strain >= slowUntilAtMost_;
+        if (!passed && !tooLong) return;
+        phase_ = Phase::Passed;
+        part_.toStrain = strain;
+        part_.endedBecause = passed ? "peak_passed" : "slow_strain_limit";
+        easeStart_ = step;
+    }
+
+    /// The slow part, for the stage.
+    std::optional<PeakRatePart> part() const {
+        if (phase_ == Phase::Off) return std::nullopt;
+        auto part = part_;
+        part.strainRate = slowRate_;
+        return part;
+    }
+
+  private:
+    enum class Phase { Off, Slow, Passed };
+    // Stick-slip sets up local maxima before the peak, each followed by a drop of a few percent:
+    // the highest q must stand for 2 % axial strain with q 5 % below it. At most 40 % of the
+    // test slow: with the unload-reload loop's steps, at most twice the steps of the ceiling.
+    static constexpr double kPastPeakStrain = 0.02, kPastPeakDrop = 0.05;
+    static constexpr double kSlowOfTest = 0.4;
+
+    double slowRate_, ceiling_, slowUntilAtMost_;
+    std::int64_t easeSteps_;
+    Phase phase_;
+    double highest_ = 0.0, strainAtHighest_ = 0.0;
+    std::int64_t easeStart_ = 0;
+    PeakRatePart part_;
+};
+
 template <int D>
 ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confining,
                  const RunControl& control, const SnapshotSink& snapshots, double startFraction,
@@ -185,12 +258,20 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
     for (int a = 0; a < D; ++a)
         extent0[a] = sim.extent(a);
     const double volume0 = volume(sim);
-    // The rate control's factor on the ceiling (see the header).
+    // The rate control's factor on the ceiling, and the slow part to the peak (see the header);
+    // a given strain rate is fixed.
     Pace pace(spec);
+    const double slowRate =
+        spec.peakInertialNumber && !spec.strainRate
+            ? *spec.peakInertialNumber / (meanDiameter * std::sqrt(density / confining))
+            : rate;
+    PeakSchedule peakSchedule(slowRate, rate, spec.axialStrainMax,
+                              reversalEaseSteps(height0, meanDiameter));
     // The first strains are where the initial modulus is read, and at the full rate a stress
     // wave would still be crossing the sample: start at a tenth of the rate and reach it at 1 %.
     auto rateAt = [&](double strain) {
-        return rate * pace.fraction() * std::clamp(strain / 0.01, 0.1, 1.0);
+        return peakSchedule.rate(sim.steps()) * pace.fraction() *
+               std::clamp(strain / 0.01, 0.1, 1.0);
     };
     stage.minStrainRate = rate;
     auto driveWalls = [&](double strain) {
@@ -236,6 +317,7 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         stage.maxKineticElasticRatio =
             std::max(stage.maxKineticElasticRatio, r.kineticElasticRatio);
         stage.curve.push_back(r);
+        peakSchedule.observe(strain, r.deviatorPa, sim.steps());
     };
     std::vector<double> pendingSnapshots = spec.snapshotStrains;
     std::sort(pendingSnapshots.begin(), pendingSnapshots.end());
@@ -301,9 +383,10 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
         driveWalls(strain);
         const double toNext = std::max(0.0, std::min(nextRecord, spec.axialStrainMax) - strain);
         const auto steps = std::int64_t(std::ceil(toNext / (rateAt(strain) * sim.timeStep())));
-        sim.run(std::clamp<std::int64_t>(steps, 1, 500));
+        sim.run(std::clamp<std::int64_t>(steps, 1, peakSchedule.chunkLimit(sim.steps())));
     }
     stage.slowdowns = pace.slowdowns();
+    stage.peakRate = peakSchedule.part();
     stage.shearSteps = sim.steps() - shearStart;
     stage.timeStep = sim.timeStep();
     if (loopStart && !sim.failed()) {

@@ -16,6 +16,13 @@ constexpr std::int64_t kReversalMinSteps = 1000;
 constexpr double kReversalGrainsFallback = 40.0;
 }  // namespace
 
+std::int64_t reversalEaseSteps(double height, double meanDiameter) {
+    const double grainsAlongHeight =
+        meanDiameter > 0 ? height / meanDiameter : kReversalGrainsFallback;
+    return std::max<std::int64_t>(kReversalMinSteps,
+                                  std::llround(kReversalStepsPerGrain * grainsAlongHeight));
+}
+
 template <int D>
 UnloadReloadLoop runUnloadReloadLoop(Sample<D> sample, const UnloadReloadPlan& plan,
                                      const RunControl& control) {
@@ -62,10 +69,7 @@ UnloadReloadLoop runUnloadReloadLoop(Sample<D> sample, const UnloadReloadPlan& p
         sim.setWallVelocity(sample.upper[axial], -0.5 * rate * height0);
     };
     const double slow = 0.1 * plan.strainRate;
-    const double grainsAlongHeight =
-        plan.meanDiameter > 0 ? height0 / plan.meanDiameter : kReversalGrainsFallback;
-    const std::int64_t easeSteps = std::max<std::int64_t>(
-        kReversalMinSteps, std::llround(kReversalStepsPerGrain * grainsAlongHeight));
+    const std::int64_t easeSteps = reversalEaseSteps(height0, plan.meanDiameter);
     auto record = [&](double rate) {
         const auto state = sim.summary();
         ShearRecord r;

@@ -191,9 +191,10 @@ json roughShear(const json& rate) {
 // Rough grains' force chains buckle in bursts, and the grains stir. With the rate control on, the
 // shear slows where their agitation rises above its limit; every record says the rate it ran at.
 TEST(Biaxial, RoughGrainsSlowTheShearWhereTheyStir) {
-    const auto adaptiveRun =
-        roughShear({{"kinetic_elastic_max", 0.002}, {"stress_drop_max", 0.05}});
-    const auto fixed = roughShear(json::object())["stages"][0];
+    const auto adaptiveRun = roughShear({{"kinetic_elastic_max", 0.002},
+                                         {"stress_drop_max", 0.05},
+                                         {"peak_inertial_number", nullptr}});
+    const auto fixed = roughShear({{"peak_inertial_number", nullptr}})["stages"][0];
     const auto& adaptive = adaptiveRun["stages"][0];
 
     const double ceiling = adaptive["strain_rate_per_s"];
@@ -218,7 +219,7 @@ TEST(Biaxial, RoughGrainsSlowTheShearWhereTheyStir) {
     EXPECT_LT(lowest, 0.75 * ceiling);
     for (const auto& r : rate)
         EXPECT_LE(r.get<double>(), ceiling * (1 + 1e-9));
-    // By default the rate is fixed: the ceiling after the 1 % ramp, recorded as such.
+    // Without either control the rate is fixed: the ceiling after the 1 % ramp, recorded as such.
     const double fixedCeiling = fixed["strain_rate_per_s"];
     EXPECT_EQ(fixed["rate_slowdowns"], 0);
     EXPECT_EQ(fixed["min_strain_rate_per_s"], fixedCeiling);
@@ -229,6 +230,67 @@ TEST(Biaxial, RoughGrainsSlowTheShearWhereTheyStir) {
                         1e-6 * fixedCeiling);
         }
     }
+}
+
+// By default the shear runs slow until the peak has passed, then at the ceiling. Up to there the
+// run is the one at the slow rate throughout, record for record; after it, it runs at the ceiling.
+TEST(Biaxial, TheShearIsSlowUntilThePeakHasPassedThenAtTheCeiling) {
+    const json spec = {{"test", "biaxial"},       {"material", {{"friction_deg", 60}}},
+                       {"sample", smallSample()}, {"confining_kPa", {100}},
+                       {"axial_strain_max", 0.1}, {"unload_reload_at_peak_fraction", 0}};
+    json slowSpec = spec;
+    slowSpec["inertial_number_max"] = 2.5e-4;
+    slowSpec["peak_inertial_number"] = nullptr;
+    const json run = runLab(canonicalLabSpec(spec), cachedPackings());
+    const json slowRun = runLab(canonicalLabSpec(slowSpec), cachedPackings());
+    ASSERT_EQ(run["status"], "ok") << run["reason"];
+    ASSERT_EQ(slowRun["status"], "ok") << slowRun["reason"];
+    const auto& stage = run["stages"][0];
+    EXPECT_TRUE(slowRun["stages"][0]["peak_rate"].is_null());
+    const auto& part = stage["peak_rate"];
+    ASSERT_TRUE(part.is_object());
+    const double ceiling = stage["strain_rate_per_s"];
+    const double slow = part["strain_rate_per_s"];
+    EXPECT_NEAR(slow, 0.25 * ceiling, 1e-9 * ceiling);  // I 2.5e-4 under the ceiling's 1e-3
+    EXPECT_EQ(slow, slowRun["stages"][0]["strain_rate_per_s"].get<double>());
+    ASSERT_TRUE(part["to_axial_strain"].is_number()) << "the slow part never ended";
+    const double to = part["to_axial_strain"];
+
+    const auto& curve = stage["curve"];
+    const auto& strain = curve["axial_strain"];
+    const auto& q = curve["q_kPa"];
+    const auto& rate = curve["strain_rate_per_s"];
+    std::size_t end = 0;
+    while (end < strain.size() && strain[end].get<double>() != to)
+        ++end;
+    ASSERT_LT(end + 3, strain.size()) << "the slow part ended at the last records";
+    // Where it ended, either the highest q had stood for 2 % axial strain with q 5 % below it, or
+    // 40 % of the test had passed.
+    double highest = 0, atHighest = 0;
+    for (std::size_t k = 0; k <= end; ++k)
+        if (q[k].get<double>() > highest) {
+            highest = q[k].get<double>();
+            atHighest = strain[k].get<double>();
+        }
+    if (part["ended_because"] == "peak_passed") {
+        EXPECT_LE(q[end].get<double>(), 0.95 * highest);
+        EXPECT_GE(to, atHighest + 0.02);
+    } else {
+        EXPECT_EQ(part["ended_because"], "slow_strain_limit");
+        EXPECT_GE(to, 0.04);
+    }
+    // Up to there, the slow run's records, number for number; then the ceiling (past the records
+    // the change of rate is eased over).
+    const auto& slowCurve = slowRun["stages"][0]["curve"];
+    for (std::size_t k = 0; k <= end; ++k) {
+        ASSERT_LT(k, slowCurve["q_kPa"].size());
+        EXPECT_EQ(q[k], slowCurve["q_kPa"][k]) << "record " << k;
+        EXPECT_EQ(strain[k], slowCurve["axial_strain"][k]) << "record " << k;
+    }
+    for (std::size_t k = end + 3; k < strain.size(); ++k)
+        EXPECT_NEAR(rate[k].get<double>(), ceiling, 1e-6 * ceiling) << "at " << strain[k];
+    EXPECT_LT(stage["shear_steps"].get<double>(),
+              slowRun["stages"][0]["shear_steps"].get<double>());
 }
 
 TEST(Biaxial, NoGrainEscapesAt500kPa) {

@@ -91,6 +91,15 @@ TEST(LabSpec, BadSpecsAreRefusedNamingTheField) {
                   "/unload_reload/to_kPa");
     expectRefused({{"test", "oedometer"}, {"unload_reload", {{"from_kPa", 100}, {"to_kPa", 10}}}},
                   "/unload_reload/from_kPa");
+    // The rate about the peak slows the shear; above the ceiling it would speed it up.
+    expectRefused(
+        {{"test", "biaxial"}, {"inertial_number_max", 1e-3}, {"peak_inertial_number", 2e-3}},
+        "/peak_inertial_number");
+    expectRefused({{"test", "biaxial"}, {"peak_inertial_number", 0}}, "/peak_inertial_number");
+    EXPECT_TRUE(canonicalLabSpec({{"test", "biaxial"},
+                                  {"peak_inertial_number", nullptr}})["peak_inertial_number"]
+                    .is_null());
+    EXPECT_EQ(canonicalLabSpec({{"test", "biaxial"}})["peak_inertial_number"], 2.5e-4);
 }
 
 TEST(LabSpec, FieldsOfOtherTestsAndModesAreRefusedSayingWhereTheyBelong) {

@@ -7,6 +7,6 @@
 
 namespace graincal {
 
-inline constexpr const char* kEngineVersion = "3";
+inline constexpr const char* kEngineVersion = "4";
 
 }  // namespace graincal

@@ -8,6 +8,6 @@
 
 namespace graincal::optimizer {
 
-inline constexpr const char* kInterpretationVersion = "6";
+inline constexpr const char* kInterpretationVersion = "7";
 
 }  // namespace graincal::optimizer

@@ -18,6 +18,15 @@
 //    that q (B) and reloaded to it (C). A branch, so the monotonic curve is the same with or
 //    without it; its strains are from the same isotropic state.
 //
+// Slower about the peak: rough grains' peak falls with the rate (φ_μ 89° on a study packing:
+// 33.1° at I = 1e-3, 38.4° four times slower) - near the peak their force chains buckle in bursts
+// and each burst's stir sets off the next, where before it the sample is nearly elastic and after
+// it softening. So, with peakInertialNumber set, the shear runs at the ceiling while q climbs
+// steeply, is eased down to the peak's rate once the tangent of q falls below half its secant,
+// and back up to the ceiling once the peak has passed (q 3 % below its highest, 1 % axial strain
+// on) or the slow part has lasted 30 % of axial_strain_max (a loose sample that only hardens).
+// The stage reports where the slow part began and ended and why. A given strain rate is fixed.
+//
 // The rate is a ceiling, not a constant: a fixed I that is quasi-static for smooth grains is not
 // for rough ones, whose force chains buckle in bursts (SPEC §2). While the grains are out of
 // equilibrium - the kinetic energy of their motion apart from the homogeneous deformation above
@@ -45,6 +54,9 @@ struct ShearTestSpec {
     double axialStrainMax = 0.25;
     std::optional<double> strainRate;  ///< 1/s; chosen from inertialNumberMax when unset
     double inertialNumberMax = 1e-3;
+    /// The inertial number about the peak (at most inertialNumberMax; nullopt: the ceiling
+    /// throughout). See the header.
+    std::optional<double> peakInertialNumber = 2.5e-4;
     /// The rate halves while the non-affine kinetic / elastic energy ratio is above this
     /// (nullopt: not watched; with stressDropMax also nullopt the rate stays fixed).
     std::optional<double> kineticElasticMax;
@@ -91,6 +103,15 @@ struct UnloadReloadLoop {
     std::int64_t steps = 0;  ///< all of the branch's, its reloading to A included
 };
 
+/// Where a stage ran at the peak's rate (ShearTestSpec::peakInertialNumber).
+struct PeakRatePart {
+    double strainRate = 0.0;         ///< 1/s
+    double fromStrain = 0.0;         ///< where the rate began to ease down
+    std::optional<double> toStrain;  ///< where it began to ease back up; nullopt: to the end
+    /// Why it ended: "peak_passed" or "slow_strain_limit"; empty while it had not.
+    std::string endedBecause;
+};
+
 struct ShearStage {
     double confiningPa = 0.0;
     bool ok = true;
@@ -98,6 +119,8 @@ struct ShearStage {
     double strainRate = 0.0;     ///< 1/s, the ceiling
     double minStrainRate = 0.0;  ///< 1/s, the lowest ceiling the rate control set
     int slowdowns = 0;           ///< how many times the rate control halved the rate
+    /// The slow part about the peak: nullopt when it is off or q never neared a peak.
+    std::optional<PeakRatePart> peakRate;
     double maxInertialNumber = 0.0;
     double maxKineticElasticRatio = 0.0;
     double isotropicPorosity = 0.0;

@@ -179,6 +179,13 @@ export const SPEC_FIELDS = [
     hint: "sets the strain rate for quasi-static shearing",
   },
   {
+    pointer: "/peak_inertial_number",
+    group: "shear",
+    label: "Inertial number to the peak",
+    unitNote: "–",
+    hint: "the shear runs at it until the peak has passed, then at the max: rough grains' peak falls with the rate; blank: the max throughout",
+  },
+  {
     pointer: "/strain_rate_per_s",
     group: "shear",
     label: "Strain rate",
