@@ -44,6 +44,7 @@ describe("the spec builder", () => {
       confining_kPa: [100],
       axial_strain_max: 0.25,
       inertial_number_max: 0.001,
+      peak_inertial_number: 0.00025,
       strain_rate_per_s: null,
       kinetic_elastic_max: null,
       stress_drop_max: null,
