@@ -1,5 +1,6 @@
 // Diagnostics of a Simulation: included by simulation.cpp, so that Simulation<D> is explicitly
-// instantiated in one translation unit.
+// instantiated in one translation unit. The sums run over the state in id order (particles(),
+// pairContacts(), wallContacts()): the order of a run whose grains were never re-ordered.
 
 #include <limits>
 
@@ -23,7 +24,7 @@ template <int D>
 double Simulation<D>::meanRadius() const {
     if (particles_.size() == 0) return 0.0;
     double sum = 0.0;
-    for (const double r : particles_.radius)
+    for (const double r : particles().radius)
         sum += r;
     return sum / double(particles_.size());
 }
@@ -71,7 +72,7 @@ double Simulation<D>::boxVolume() const {
 template <int D>
 double Simulation<D>::porosity() const {
     double solid = 0.0, box = 1.0;
-    for (const double r : particles_.radius)
+    for (const double r : particles().radius)
         solid += D == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r;
     for (int a = 0; a < D; ++a)
         box *= extent(a);
@@ -81,12 +82,12 @@ double Simulation<D>::porosity() const {
 template <int D>
 typename Simulation<D>::Tensor Simulation<D>::averageStress() const {
     Tensor sum = Tensor::Zero();
-    const auto& p = particles_;
-    for (const auto& c : impl_->pairs) {
+    const auto& p = particles();
+    for (const auto& c : pairContacts()) {
         if (!c.touching()) continue;
         sum += (p.position[c.second] - p.position[c.first]) * c.force.transpose();
     }
-    for (const auto& c : impl_->wallPairs) {
+    for (const auto& c : wallContacts()) {
         if (!c.touching()) continue;
         Vec n = Vec::Zero();
         n[walls_[c.second].axis] = -walls_[c.second].inward();
@@ -98,7 +99,7 @@ typename Simulation<D>::Tensor Simulation<D>::averageStress() const {
 
 template <int D>
 double Simulation<D>::kineticEnergy() const {
-    const auto& p = particles_;
+    const auto& p = particles();
     double energy = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
         energy += 0.5 * p.mass[i] * p.velocity[i].squaredNorm() +
@@ -108,7 +109,7 @@ double Simulation<D>::kineticEnergy() const {
 
 template <int D>
 double Simulation<D>::gravitationalEnergy() const {
-    const auto& p = particles_;
+    const auto& p = particles();
     double energy = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
         energy -= p.mass[i] * settings_.gravity.dot(p.position[i]);
@@ -117,12 +118,12 @@ double Simulation<D>::gravitationalEnergy() const {
 
 template <int D>
 double Simulation<D>::elasticEnergy() const {
-    const auto& p = particles_;
+    const auto& p = particles();
     double energy = 0.0;
     std::visit(
         [&](const auto& law) {
             using Law = std::decay_t<decltype(law)>;
-            for (const auto& c : impl_->pairs) {
+            for (const auto& c : pairContacts()) {
                 if (!c.touching()) continue;
                 const std::size_t i = c.first, j = c.second;
                 const double ri = p.radius[i], rj = p.radius[j];
@@ -137,7 +138,7 @@ double Simulation<D>::elasticEnergy() const {
                                  settings_.lawOptions),
                     g);
             }
-            for (const auto& c : impl_->wallPairs) {
+            for (const auto& c : wallContacts()) {
                 if (!c.touching()) continue;
                 const std::size_t i = c.first;
                 const double r = p.radius[i];
@@ -155,12 +156,12 @@ double Simulation<D>::elasticEnergy() const {
 
 template <int D>
 StateSummary Simulation<D>::summary() const {
-    const auto& p = particles_;
+    const auto& p = particles();
     const std::size_t n = p.size();
     StateSummary s;
     std::vector<std::uint32_t> contactsOf(n, 0);
     double forceSum = 0.0, overlapSum = 0.0, pairForceSum = 0.0;
-    for (const auto& c : impl_->pairs) {
+    for (const auto& c : pairContacts()) {
         if (!c.touching()) continue;
         ++contactsOf[c.first];
         ++contactsOf[c.second];
@@ -172,7 +173,7 @@ StateSummary Simulation<D>::summary() const {
         s.maxOverlapRatio = std::max(s.maxOverlapRatio,
                                      c.overlap / std::min(p.radius[c.first], p.radius[c.second]));
     }
-    for (const auto& c : impl_->wallPairs) {
+    for (const auto& c : wallContacts()) {
         if (!c.touching()) continue;
         ++contactsOf[c.first];
         ++s.wallContacts;

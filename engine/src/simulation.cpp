@@ -1,6 +1,7 @@
 #include "graincal/engine/simulation.hpp"
 
 #include "contact_loop.hpp"
+#include "particle_order.hpp"
 #include "time_step.hpp"
 #include "verlet_list.hpp"
 
@@ -73,6 +74,7 @@ void SimulationSettings<D>::validate() const {
 
 template <int D>
 struct Simulation<D>::Impl {
+    detail::ParticleOrder<D> order;
     detail::VerletList<D> verlet;
     std::vector<ContactState<D>> pairs;
     std::vector<ContactState<D>> wallPairs;
@@ -82,6 +84,13 @@ struct Simulation<D>::Impl {
     bool tablesValid = false;
     detail::StiffnessSums<D> sums;
     double maxDisplacement2 = 0.0;
+    // What particles(), pairContacts() and wallContacts() show: the state in id order, made when
+    // first asked for after a change.
+    Particles<D> particlesById;
+    std::vector<ContactState<D>> pairsById;
+    std::vector<ContactState<D>> wallPairsById;
+    bool particlesByIdFresh = false;
+    bool contactsByIdFresh = false;
 };
 
 template <int D>
@@ -155,8 +164,10 @@ int Simulation<D>::addParticle(const Vec& position, double radius, int material,
     p.inverseInertia.push_back(1.0 / (0.4 * mass * radius * radius));
     p.material.push_back(std::uint16_t(material));
     p.blocked.push_back(0);
+    impl_->order.append();
     maxRadius_ = std::max(maxRadius_, radius);
     impl_->verlet.invalidate();
+    changed();
     return int(p.size() - 1);
 }
 
@@ -175,19 +186,22 @@ void Simulation<D>::requireWall(int wall, const char* what) const {
 template <int D>
 void Simulation<D>::blockDofs(std::size_t particle, std::uint8_t mask) {
     requireParticle(particle, "blockDofs");
-    particles_.blocked[particle] |= mask;
+    particles_.blocked[impl_->order.slotOf(particle)] |= mask;
+    changed();
 }
 
 template <int D>
 void Simulation<D>::setAngularVelocity(std::size_t particle, const Ang& omega) {
     requireParticle(particle, "setAngularVelocity");
-    particles_.angularVelocity[particle] = omega;
+    particles_.angularVelocity[impl_->order.slotOf(particle)] = omega;
+    changed();
 }
 
 template <int D>
 void Simulation<D>::setVelocity(std::size_t particle, const Vec& velocity) {
     requireParticle(particle, "setVelocity");
-    particles_.velocity[particle] = velocity;
+    particles_.velocity[impl_->order.slotOf(particle)] = velocity;
+    changed();
 }
 
 template <int D>
@@ -202,6 +216,7 @@ void Simulation<D>::scaleRadii(double factor) {
     }
     maxRadius_ *= factor;
     impl_->verlet.invalidate();
+    changed();
 }
 
 template <int D>
@@ -285,13 +300,41 @@ std::int64_t Simulation<D>::verletRebuilds() const {
 }
 
 template <int D>
+void Simulation<D>::changed() {
+    impl_->particlesByIdFresh = false;
+    impl_->contactsByIdFresh = false;
+}
+
+template <int D>
+const Particles<D>& Simulation<D>::particles() const {
+    Impl& m = *impl_;
+    if (!m.particlesByIdFresh) m.order.inIdOrder(particles_, m.particlesById);
+    m.particlesByIdFresh = true;
+    return m.particlesById;
+}
+
+namespace {
+
+template <int D, class Impl>
+void contactsById(Impl& m, std::size_t walls) {
+    if (m.contactsByIdFresh) return;
+    m.order.pairsInIdOrder(m.pairs, m.pairsById);
+    m.order.wallPairsInIdOrder(m.wallPairs, walls, m.wallPairsById);
+    m.contactsByIdFresh = true;
+}
+
+}  // namespace
+
+template <int D>
 const std::vector<ContactState<D>>& Simulation<D>::pairContacts() const {
-    return impl_->pairs;
+    contactsById<D>(*impl_, walls_.size());
+    return impl_->pairsById;
 }
 
 template <int D>
 const std::vector<ContactState<D>>& Simulation<D>::wallContacts() const {
-    return impl_->wallPairs;
+    contactsById<D>(*impl_, walls_.size());
+    return impl_->wallPairsById;
 }
 
 namespace {
@@ -328,8 +371,8 @@ namespace {
 /// The critical time step of the contacts just summed (stiffnessTimeStep), and of the hardest
 /// impact the smallest particle could make at twice the fastest speed now, with a grain or a wall.
 template <int D, class Law>
-double criticalTimeStep(const Particles<D>& p, const std::vector<Wall<D>>& walls,
-                        const detail::StiffnessSums<D>& sums,
+double criticalTimeStep(const Particles<D>& p, const detail::ParticleOrder<D>& order,
+                        const std::vector<Wall<D>>& walls, const detail::StiffnessSums<D>& sums,
                         const std::vector<typename Law::Parameters>& table,
                         std::size_t materialCount, const LawOptions& lawOptions) {
     const std::size_t n = p.size();
@@ -338,7 +381,10 @@ double criticalTimeStep(const Particles<D>& p, const std::vector<Wall<D>>& walls
     std::size_t smallest = 0;
     for (std::size_t i = 0; i < n; ++i) {
         speed = std::max(speed, p.velocity[i].squaredNorm());
-        if (p.radius[i] < p.radius[smallest]) smallest = i;
+        // The first smallest in id order, as if the grains had never moved.
+        if (p.radius[i] < p.radius[smallest] ||
+            (p.radius[i] == p.radius[smallest] && order.idAt(i) < order.idAt(smallest)))
+            smallest = i;
     }
     speed = std::sqrt(speed);
     double wallSpeed = 0.0;
@@ -451,7 +497,7 @@ template <int D>
 void Simulation<D>::refreshNeighbours() {
     Impl& m = *impl_;
     if (m.verlet.stale(m.maxDisplacement2, skin_, walls_)) {
-        m.verlet.rebuild(particles_, walls_, skin_, m.pairs, m.wallPairs);
+        m.verlet.rebuild(particles_, m.order, walls_, skin_, m.pairs, m.wallPairs);
         m.maxDisplacement2 = 0.0;
     }
 }
@@ -508,7 +554,7 @@ double Simulation<D>::contactForces(double dt, bool estimateTimeStep) {
             }
             if (!estimateTimeStep) return;
             const double critical = criticalTimeStep<D, Law>(
-                p, walls_, m.sums, table, materials_.size(), settings_.lawOptions);
+                p, m.order, walls_, m.sums, table, materials_.size(), settings_.lawOptions);
             if (std::isfinite(critical)) nextDt = settings_.timeStepSafety * critical;
         },
         settings_.contactLaw);
@@ -587,20 +633,37 @@ void Simulation<D>::integrate(double dt) {
         w.position += dt * w.velocity;
 }
 
+namespace {
+
+template <int D>
+std::optional<Finding> healthFinding(const Particles<D>& p, const std::vector<Wall<D>>& walls,
+                                     const std::vector<ContactState<D>>& pairs,
+                                     const std::vector<ContactState<D>>& wallPairs,
+                                     double overlapLimit, std::int64_t step, double time) {
+    std::optional<Finding> finding = nonFiniteParticle(p, step);
+    if (!finding) finding = escapedParticle(p, walls, step, time);
+    if (!finding) finding = excessiveOverlap(p, pairs, wallPairs, overlapLimit, step);
+    return finding;
+}
+
+}  // namespace
+
 template <int D>
 void Simulation<D>::checkHealth() {
-    std::optional<Finding> finding = nonFiniteParticle(particles_, steps_);
-    if (!finding) finding = escapedParticle(particles_, walls_, steps_, time_);
-    if (!finding) {
-        finding = excessiveOverlap(particles_, impl_->pairs, impl_->wallPairs,
-                                   settings_.overlapLimit, steps_);
-    }
-    if (finding) fail(finding->kind, finding->message);
+    const double limit = settings_.overlapLimit;
+    // Looked for in the engine's order; what is found is named from the state in id order, where
+    // the first finding (and every index in its message) is the one of a run never re-ordered.
+    if (!healthFinding(particles_, walls_, impl_->pairs, impl_->wallPairs, limit, steps_, time_))
+        return;
+    const auto finding =
+        healthFinding(particles(), walls_, pairContacts(), wallContacts(), limit, steps_, time_);
+    fail(finding->kind, finding->message);
 }
 
 template <int D>
 void Simulation<D>::step() {
     if (failure_) return;
+    changed();
     if (!impl_->tablesValid) prepareContactTables();
     if (skin_ <= 0.0) {
         skin_ = settings_.verletSkin > 0.0 ? settings_.verletSkin

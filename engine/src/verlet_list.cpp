@@ -6,40 +6,20 @@
 
 namespace graincal::detail {
 
-namespace {
-
-/// Copies the history of entries present in both sorted lists (by `key`) into `fresh`.
-template <int D, class Key>
-void carryHistory(const std::vector<ContactState<D>>& old, std::vector<ContactState<D>>& fresh,
-                  Key key) {
-    auto o = old.begin();
-    for (auto& entry : fresh) {
-        const auto k = key(entry);
-        while (o != old.end() && key(*o) < k)
-            ++o;
-        if (o == old.end()) break;
-        if (key(*o) == k) entry.inherit(*o);
-    }
-}
-
-std::uint64_t pairKey(std::uint32_t major, std::uint32_t minor) {
-    return (std::uint64_t(major) << 32) | minor;
-}
-
-}  // namespace
-
 template <int D>
-void VerletList<D>::rebuild(const Particles<D>& particles, const std::vector<Wall<D>>& walls,
-                            double skin, std::vector<ContactState<D>>& pairs,
+void VerletList<D>::rebuild(Particles<D>& particles, ParticleOrder<D>& order,
+                            const std::vector<Wall<D>>& walls, double skin,
+                            std::vector<ContactState<D>>& pairs,
                             std::vector<ContactState<D>>& wallPairs) {
-    buildPairs(particles, skin);
-    carryHistory<D>(pairs, fresh_,
-                    [](const ContactState<D>& c) { return pairKey(c.first, c.second); });
+    sortIntoCells(particles, skin);
+    reorder(particles, order, pairs, wallPairs);
+
+    buildPairs(particles, order, skin);
+    carryHistory(pairs, particles.size());
     pairs.swap(fresh_);
 
     buildWallPairs(particles, walls, skin);
-    carryHistory<D>(wallPairs, fresh_,
-                    [](const ContactState<D>& c) { return pairKey(c.second, c.first); });
+    carryHistory(wallPairs, particles.size());
     wallPairs.swap(fresh_);
 
     reference_ = particles.position;
@@ -51,11 +31,14 @@ void VerletList<D>::rebuild(const Particles<D>& particles, const std::vector<Wal
 }
 
 template <int D>
-void VerletList<D>::buildPairs(const Particles<D>& particles, double skin) {
-    fresh_.clear();
+void VerletList<D>::sortIntoCells(const Particles<D>& particles, double skin) {
     const std::size_t n = particles.size();
-    if (n < 2) return;
-
+    sorted_.resize(n);
+    if (n == 0) {
+        count_.fill(1);
+        cellStart_.assign(2, 0);
+        return;
+    }
     Vec lo = particles.position[0], hi = particles.position[0];
     double maxRadius = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -66,19 +49,18 @@ void VerletList<D>::buildPairs(const Particles<D>& particles, double skin) {
     // A cell as wide as the farthest reach of any pair: neighbours are in adjacent cells. In a
     // sparse gas the grid would be huge, so cells grow until there are at most ~2 per particle.
     double cell = 2.0 * maxRadius + skin;
-    std::array<std::size_t, D> count{};
     for (;;) {
         std::size_t total = 1;
         for (int a = 0; a < D; ++a) {
-            count[a] = std::size_t((hi[a] - lo[a]) / cell) + 1;
-            total *= count[a];
+            count_[a] = std::size_t((hi[a] - lo[a]) / cell) + 1;
+            total *= count_[a];
         }
         if (total <= 2 * n + 8) break;
         cell *= 1.5;
     }
     std::size_t totalCells = 1;
     for (int a = 0; a < D; ++a)
-        totalCells *= count[a];
+        totalCells *= count_[a];
 
     cellOf_.resize(n);
     cellStart_.assign(totalCells + 1, 0);
@@ -86,69 +68,133 @@ void VerletList<D>::buildPairs(const Particles<D>& particles, double skin) {
         std::size_t index = 0;
         for (int a = D - 1; a >= 0; --a) {
             const auto c =
-                std::min(count[a] - 1, std::size_t((particles.position[i][a] - lo[a]) / cell));
-            index = index * count[a] + c;
+                std::min(count_[a] - 1, std::size_t((particles.position[i][a] - lo[a]) / cell));
+            index = index * count_[a] + c;
         }
         cellOf_[i] = std::uint32_t(index);
         ++cellStart_[index + 1];
     }
     for (std::size_t c = 0; c < totalCells; ++c)
         cellStart_[c + 1] += cellStart_[c];
-    sorted_.resize(n);
-    {
-        std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i)
-            sorted_[fill[cellOf_[i]]++] = std::uint32_t(i);
-    }
+    std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+        sorted_[fill[cellOf_[i]]++] = std::uint32_t(i);
+}
 
+template <int D>
+void VerletList<D>::reorder(Particles<D>& particles, ParticleOrder<D>& order,
+                            std::vector<ContactState<D>>& pairs,
+                            std::vector<ContactState<D>>& wallPairs) {
+    newSlot_.resize(sorted_.size());
+    for (std::size_t k = 0; k < sorted_.size(); ++k)
+        newSlot_[sorted_[k]] = std::uint32_t(k);
+    order.permute(particles, sorted_, scratch_);
+    for (auto& c : pairs) {
+        c.first = newSlot_[c.first];
+        c.second = newSlot_[c.second];
+    }
+    for (auto& c : wallPairs)
+        c.first = newSlot_[c.first];
+}
+
+template <int D>
+void VerletList<D>::buildPairs(const Particles<D>& particles, const ParticleOrder<D>& order,
+                               double skin) {
+    fresh_.clear();
+    if (particles.size() < 2) return;
     std::array<std::size_t, D> stride{};
     stride[0] = 1;
     for (int a = 1; a < D; ++a)
-        stride[a] = stride[a - 1] * count[a - 1];
-
-    for (std::size_t i = 0; i < n; ++i) {
-        std::array<std::size_t, D> home{};
-        std::size_t rest = cellOf_[i];
-        for (int a = 0; a < D; ++a) {
-            home[a] = rest % count[a];
-            rest /= count[a];
-        }
-        neighbours_.clear();
-        const Vec& xi = particles.position[i];
-        const double ri = particles.radius[i];
-        constexpr int shells = D == 2 ? 9 : 27;
-        for (int s = 0; s < shells; ++s) {
-            std::size_t index = 0;
-            bool inside = true;
+        stride[a] = stride[a - 1] * count_[a - 1];
+    // The half of the stencil ahead of a cell: the offsets whose last non-zero component is +1
+    // (4 in plane strain, 13 in 3D); the cell itself is searched from the next slot on.
+    constexpr int shells = D == 2 ? 9 : 27;
+    std::array<std::array<int, D>, shells / 2> ahead{};
+    {
+        int found = 0;
+        for (int s = shells / 2 + 1; s < shells; ++s) {
             int code = s;
             for (int a = 0; a < D; ++a) {
-                const int offset = code % 3 - 1;
+                ahead[found][a] = code % 3 - 1;
                 code /= 3;
-                const auto c = std::ptrdiff_t(home[a]) + offset;
-                if (c < 0 || c >= std::ptrdiff_t(count[a])) {
-                    inside = false;
-                    break;
-                }
+            }
+            ++found;
+        }
+    }
+    const std::size_t totalCells = cellStart_.size() - 1;
+    std::array<std::uint32_t, shells / 2> rangeStart{}, rangeEnd{};
+    for (std::size_t home = 0; home < totalCells; ++home) {
+        const auto begin = cellStart_[home], end = cellStart_[home + 1];
+        if (begin == end) continue;
+        std::array<std::size_t, D> at{};
+        std::size_t rest = home;
+        for (int a = 0; a < D; ++a) {
+            at[a] = rest % count_[a];
+            rest /= count_[a];
+        }
+        int ranges = 0;
+        for (const auto& offset : ahead) {
+            std::size_t index = 0;
+            bool inside = true;
+            for (int a = 0; a < D; ++a) {
+                const auto c = std::ptrdiff_t(at[a]) + offset[a];
+                inside = inside && c >= 0 && c < std::ptrdiff_t(count_[a]);
                 index += std::size_t(c) * stride[a];
             }
-            if (!inside) continue;
-            for (auto k = cellStart_[index]; k < cellStart_[index + 1]; ++k) {
-                const std::uint32_t j = sorted_[k];
-                if (j <= i) continue;
-                const double reach = ri + particles.radius[j] + skin;
-                if ((particles.position[j] - xi).squaredNorm() < reach * reach)
-                    neighbours_.push_back(j);
-            }
+            if (!inside || cellStart_[index] == cellStart_[index + 1]) continue;
+            rangeStart[ranges] = cellStart_[index];
+            rangeEnd[ranges] = cellStart_[index + 1];
+            ++ranges;
         }
-        std::sort(neighbours_.begin(), neighbours_.end());
-        for (const auto j : neighbours_) {
-            ContactState<D> entry;
-            entry.first = std::uint32_t(i);
-            entry.second = j;
-            const double rj = particles.radius[j], mi = particles.mass[i], mj = particles.mass[j];
-            entry.effectiveRadius = ri * rj / (ri + rj);
-            entry.effectiveMass = mi * mj / (mi + mj);
-            fresh_.push_back(entry);
+        for (std::uint32_t i = begin; i < end; ++i) {
+            const Vec& xi = particles.position[i];
+            const double ri = particles.radius[i];
+            auto consider = [&](std::uint32_t j) {
+                const double reach = ri + particles.radius[j] + skin;
+                if ((particles.position[j] - xi).squaredNorm() >= reach * reach) return;
+                // Oriented as the ids are: first is the particle added first.
+                const bool inIdOrder = order.idAt(i) < order.idAt(j);
+                ContactState<D> entry;
+                entry.first = inIdOrder ? i : j;
+                entry.second = inIdOrder ? j : i;
+                const double r1 = particles.radius[entry.first],
+                             r2 = particles.radius[entry.second];
+                const double m1 = particles.mass[entry.first], m2 = particles.mass[entry.second];
+                entry.effectiveRadius = r1 * r2 / (r1 + r2);
+                entry.effectiveMass = m1 * m2 / (m1 + m2);
+                fresh_.push_back(entry);
+            };
+            for (std::uint32_t j = i + 1; j < end; ++j)
+                consider(j);
+            for (int r = 0; r < ranges; ++r)
+                for (std::uint32_t j = rangeStart[r]; j < rangeEnd[r]; ++j)
+                    consider(j);
+        }
+    }
+}
+
+template <int D>
+void VerletList<D>::carryHistory(const std::vector<ContactState<D>>& old, std::size_t particles) {
+    // The old entries by their first slot (a grain has a handful): each new entry inherits from
+    // the old one of the same pair, if any. Both lists are oriented by id, so a pair's first
+    // grain is the same in both.
+    oldStart_.assign(particles + 1, 0);
+    for (const auto& c : old)
+        ++oldStart_[c.first + 1];
+    for (std::size_t i = 0; i < particles; ++i)
+        oldStart_[i + 1] += oldStart_[i];
+    oldByFirst_.resize(old.size());
+    for (std::size_t k = 0; k < old.size(); ++k)
+        oldByFirst_[oldStart_[old[k].first]++] = std::uint32_t(k);
+    // After the fill, oldStart_[i] is where i's entries end (and those of i + 1 start).
+    for (auto& entry : fresh_) {
+        const auto from = entry.first == 0 ? 0 : oldStart_[entry.first - 1];
+        for (auto k = from; k < oldStart_[entry.first]; ++k) {
+            const auto& o = old[oldByFirst_[k]];
+            if (o.second == entry.second) {
+                entry.inherit(o);
+                break;
+            }
         }
     }
 }

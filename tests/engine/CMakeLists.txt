@@ -6,6 +6,7 @@ add_executable(engine_tests
   servo_packing_test.cpp
   validation_test.cpp
   tangential_models_test.cpp
+  particle_order_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE graincal_engine GTest::gtest_main)
 gtest_discover_tests(engine_tests TEST_PREFIX "engine." DISCOVERY_TIMEOUT 60)

@@ -18,7 +18,12 @@
 // resolves its first contact; it is re-estimated every `timeStepInterval` steps.
 //
 // A Simulation owns all its state and touches nothing global: many can run at once, one per
-// thread. Identical input gives bit-identical output.
+// thread (one thread at a time on each, readers included: the views in id order below are
+// made on demand). Identical input gives bit-identical output.
+//
+// A particle is named by the id addParticle gave it, and everything read from a Simulation is
+// in the order of those ids. Inside, the grains are re-ordered along the cells at every Verlet
+// rebuild, so that neighbours sit near each other in memory.
 
 #include "graincal/engine/contact_laws/registry.hpp"
 #include "graincal/engine/contact_state.hpp"
@@ -140,13 +145,17 @@ class Simulation {
     std::int64_t verletRebuilds() const;
 
     // --- state and diagnostics ------------------------------------------------------------
-    const Particles<D>& particles() const { return particles_; }
+    /// The particles' state in id order (made from the engine's order when first asked for
+    /// after a change).
+    const Particles<D>& particles() const;
     std::size_t particleCount() const { return particles_.size(); }
     const std::vector<Wall<D>>& walls() const { return walls_; }
     const Wall<D>& wall(int w) const { return walls_[w]; }
-    /// Particle–particle Verlet entries; touching() ones are contacts.
+    /// Particle–particle Verlet entries by particle id (first < second), sorted by (first,
+    /// second); touching() ones are contacts.
     const std::vector<ContactState<D>>& pairContacts() const;
-    /// Particle–wall Verlet entries of all walls (second = wall index).
+    /// Particle–wall Verlet entries of all walls (first = particle id, second = wall index),
+    /// sorted by (wall, particle).
     const std::vector<ContactState<D>>& wallContacts() const;
 
     /// Out-of-plane thickness used for plane-strain stresses and volumes (1 in 3D).
@@ -187,9 +196,11 @@ class Simulation {
     void integrate(double dt);
     /// Fails the run on a non-finite grain, a grain beyond a wall or an excessive overlap.
     void checkHealth();
+    /// The state changed: the views in id order are made again when next asked for.
+    void changed();
 
     SimulationSettings<D> settings_;
-    Particles<D> particles_;
+    Particles<D> particles_;  ///< in the engine's order (see particles())
     std::vector<Wall<D>> walls_;
     std::vector<Material> materials_;
     std::unique_ptr<Impl> impl_;
