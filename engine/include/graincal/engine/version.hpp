@@ -7,6 +7,6 @@
 
 namespace graincal {
 
-inline constexpr const char* kEngineVersion = "4";
+inline constexpr const char* kEngineVersion = "5";
 
 }  // namespace graincal
