@@ -17,17 +17,21 @@ std::optional<Unpackable> knownUnpackable(const nlohmann::json& canonicalLabSpec
     if (plan.packingFile || spec.relativeDensity || spec.generationFriction) return std::nullopt;
     const auto trials = store.packingTrials(db::hashSpec(plan.relationKey.dump()), 10000);
     const double loosestDeg = degrees(lab::loosestFriction());
+    const double tolerance = spec.porosityTolerance;
     for (const std::uint64_t seed : seeds) {
         double densest = NAN, loosest = NAN;
         for (const auto& t : trials) {
             if (t.seed != std::int64_t(seed)) continue;
+            // A trial that reached its own target stopped there: it says nothing of how dense
+            // or loose the grains go (at 15 x 30 mm, seed 1 stopped at 0.1835 for a target of
+            // 0.185 and reached 0.1806 for 0.18, both at no friction).
+            if (std::abs(t.porosity - t.targetPorosity) <= tolerance) continue;
             // The ends of the search: the densest at no friction, the loosest at its top.
             if (std::abs(t.generationFrictionDeg) < 1e-6)
                 densest = std::isnan(densest) ? t.porosity : std::min(densest, t.porosity);
             if (std::abs(t.generationFrictionDeg - loosestDeg) < 1e-6)
                 loosest = std::isnan(loosest) ? t.porosity : std::max(loosest, t.porosity);
         }
-        const double tolerance = spec.porosityTolerance;
         const bool denser = !std::isnan(densest) && spec.porosity < densest - tolerance;
         const bool looser = !std::isnan(loosest) && spec.porosity > loosest + tolerance;
         if (!denser && !looser) continue;

@@ -224,6 +224,31 @@ TEST_F(CalibrationsApi, APorosityTheStoreSawASeedRefuseIsRefusedBeforeAnyRun) {
     submit(request);
 }
 
+// A packing that reached its own target stopped there; a denser target may still pack.
+TEST_F(CalibrationsApi, APorosityASeedReachedForAnotherTargetBoundsNothing) {
+    start();
+    json request = calibrationRequest();
+    request["sample"] = {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.18}};
+    const auto plan = service::readCalibrationSpec(request);
+    const std::string relation =
+        db::hashSpec(service::detail::readLabSpec(plan.baseSpec).relationKey.dump());
+    {
+        db::Store store(database());
+        store.addPackingTrials({{relation, 1, 0.185, 0.0, 0.1835}});
+    }
+    submit(request);
+    // The same porosity missed by a search for a denser target is a bound.
+    {
+        db::Store store(database());
+        store.addPackingTrials({{relation, 1, 0.13, 0.0, 0.1860}});
+    }
+    request["sample"]["porosity"] = 0.178;
+    const Reply refused = postJson(port(), "/api/calibrations", request.dump());
+    EXPECT_EQ(refused.status, 422) << refused.body;
+    EXPECT_NE(refused.json().value("error", "").find("no denser than 0.186"), std::string::npos)
+        << refused.body;
+}
+
 TEST_F(CalibrationsApi, CalibrationStartsOnAFreeStudyThreadWhileASweepIsFollowed) {
     ServerOptions options = testServerOptions(directory_.path());
     options.workers = 2;
