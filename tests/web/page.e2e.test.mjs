@@ -433,11 +433,9 @@ test("a small sweep draws its fitted friction law over its points", async () => 
       "/axial_strain_max": "0.05",
       "/sample/width_mm": "15",
       "/sample/height_mm": "30",
-      // A quick sweep names a porosity this size reaches, instead of the relative density: the
-      // calibration's, which the store has seen packed (the range it measured at 15 x 30 mm
-      // refuses 0.18 on seed 1, though the generator can reach it; see issue 20).
+      // A quick sweep names a porosity this size reaches, instead of the relative density.
       "/sample/relative_density": "",
-      "/sample/porosity": "0.185",
+      "/sample/porosity": "0.18",
     },
     form,
   );
