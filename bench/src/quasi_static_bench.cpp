@@ -16,16 +16,15 @@
 #include "graincal/lab/runner.hpp"
 #include "graincal/lab/stored_packings.hpp"
 #include "graincal/store/store.hpp"
+#include "job_pool.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace graincal::bench {
 
@@ -184,25 +183,17 @@ json quasiStaticBench(const QuasiStaticBenchOptions& options, db::Store* store) 
             for (int seed = 1; seed <= options.packings; ++seed)
                 jobs.push_back({f, v, seed});
     std::vector<Run> done(jobs.size());
-    std::atomic<std::size_t> next{0};
     std::mutex printing;
-    auto work = [&] {
-        for (std::size_t j = next++; j < jobs.size(); j = next++) {
-            const auto& job = jobs[j];
-            done[j] = runOne(options, options.frictionsDeg[job.friction], job.seed,
-                             variants[job.variant], store);
-            if (!options.quiet) {
-                std::lock_guard lock(printing);
-                std::cerr << "  phi_mu " << options.frictionsDeg[job.friction] << " "
-                          << variants[job.variant] << " " << done[j].summary.dump() << "\n";
-            }
+    runJobs(jobs.size(), options.workers, [&](std::size_t j) {
+        const auto& job = jobs[j];
+        done[j] = runOne(options, options.frictionsDeg[job.friction], job.seed,
+                         variants[job.variant], store);
+        if (!options.quiet) {
+            std::lock_guard lock(printing);
+            std::cerr << "  phi_mu " << options.frictionsDeg[job.friction] << " "
+                      << variants[job.variant] << " " << done[j].summary.dump() << "\n";
         }
-    };
-    std::vector<std::thread> threads;
-    for (int w = 0; w < std::max(1, options.workers); ++w)
-        threads.emplace_back(work);
-    for (auto& t : threads)
-        t.join();
+    });
 
     json table = json::array();
     for (std::size_t f = 0; f < options.frictionsDeg.size(); ++f) {

@@ -13,15 +13,14 @@
 #include "graincal/lab/runner.hpp"
 #include "graincal/lab/stored_packings.hpp"
 #include "graincal/store/store.hpp"
+#include "job_pool.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 namespace graincal::bench {
 
@@ -122,45 +121,36 @@ json scatterBench(const ScatterBenchOptions& options, db::Store* store) {
     std::vector<json> stages(jobs.size());
     std::vector<double> seconds(jobs.size(), 0.0);
     std::vector<double> packedPorosity(jobs.size(), NAN);
-    std::atomic<std::size_t> next{0};
     std::mutex printing;
-    auto work = [&] {
-        for (std::size_t j = next++; j < jobs.size(); j = next++) {
-            const auto& point = options.points[jobs[j].point];
-            const double relativeDensity = options.relativeDensities[jobs[j].density];
-            const json spec = {
-                {"test", "biaxial"},
-                {"material", {{"friction_deg", point.frictionDeg}, {"E_MPa", point.modulusMPa}}},
-                {"sample",
-                 {{"width_mm", 50},
-                  {"height_mm", 100},
-                  {"relative_density", relativeDensity},
-                  {"seed", jobs[j].seed}}},
-                {"confining_kPa", {100}}};
-            service::LabHooks hooks;
-            if (store) service::usePackingStore(hooks, *store);
-            const auto start = std::chrono::steady_clock::now();
-            const json result = service::runLab(service::canonicalLabSpec(spec), hooks);
-            seconds[j] =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (result.contains("packing") && result["packing"]["porosity"].is_number())
-                packedPorosity[j] = result["packing"]["porosity"].get<double>();
-            stages[j] = result.contains("stages") && !result["stages"].empty() ? result["stages"][0]
-                                                                               : json::object();
-            if (!options.quiet) {
-                std::lock_guard lock(printing);
-                std::cerr << "  phi " << point.frictionDeg << " E " << point.modulusMPa
-                          << " MPa D_r " << relativeDensity << " seed " << jobs[j].seed << ": "
-                          << result.value("status", "?") << " in " << fixed(seconds[j], 0)
-                          << " s\n";
-            }
+    runJobs(jobs.size(), options.workers, [&](std::size_t j) {
+        const auto& point = options.points[jobs[j].point];
+        const double relativeDensity = options.relativeDensities[jobs[j].density];
+        const json spec = {
+            {"test", "biaxial"},
+            {"material", {{"friction_deg", point.frictionDeg}, {"E_MPa", point.modulusMPa}}},
+            {"sample",
+             {{"width_mm", 50},
+              {"height_mm", 100},
+              {"relative_density", relativeDensity},
+              {"seed", jobs[j].seed}}},
+            {"confining_kPa", {100}}};
+        service::LabHooks hooks;
+        if (store) service::usePackingStore(hooks, *store);
+        const auto start = std::chrono::steady_clock::now();
+        const json result = service::runLab(service::canonicalLabSpec(spec), hooks);
+        seconds[j] =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (result.contains("packing") && result["packing"]["porosity"].is_number())
+            packedPorosity[j] = result["packing"]["porosity"].get<double>();
+        stages[j] = result.contains("stages") && !result["stages"].empty() ? result["stages"][0]
+                                                                           : json::object();
+        if (!options.quiet) {
+            std::lock_guard lock(printing);
+            std::cerr << "  phi " << point.frictionDeg << " E " << point.modulusMPa << " MPa D_r "
+                      << relativeDensity << " seed " << jobs[j].seed << ": "
+                      << result.value("status", "?") << " in " << fixed(seconds[j], 0) << " s\n";
         }
-    };
-    std::vector<std::thread> threads;
-    for (int w = 0; w < std::max(1, options.workers); ++w)
-        threads.emplace_back(work);
-    for (auto& t : threads)
-        t.join();
+    });
 
     json out = json::object();
     out["setup"] = "biaxial, 50 x 100 mm, 100 kPa, to 25 % axial strain, seeds 1.." +
