@@ -178,7 +178,10 @@ SpecTable makeLabSpecTable() {
          .type = text,
          .fallback = nullptr,
          .nullable = true,
-         .doc = "a packing to read (rows x y z r, mm) instead of generating one"},
+         .doc = "a packing to read instead of generating one: rows x y z r in m (Yade's "
+                "export.text); a line \"# box lower x y z upper x y z\" (m) puts the walls where "
+                "they stood, else they go at the grains' bounding box, which unloads a packing "
+                "made under stress"},
         {.pointer = "/sample/thickness_mm",
          .unit = "mm",
          .fallback = nullptr,

@@ -119,7 +119,28 @@ Packing readPackingText(std::istream& in, Mode mode) {
         packing.centres.push_back(c);
         packing.radii.push_back(r[3]);
     }
-    if (storedBox && axes == std::array<int, 3>{0, 1, 2}) packing.box = *storedBox;
+    // A packing made under stress (Yade's at 10 kPa, graincal's at its generation stress) presses
+    // on its walls: walls at the grains' bounding box would unload it before the test, and the
+    // reloaded sample is stiffer (E50 x1.5 on Yade's triax3d.py packings). The file's box, in the
+    // file's coordinates, puts them back where they stood.
+    if (storedBox) {
+        for (int a = 0; a < dim; ++a) {
+            const double lower = storedBox->lower[axes[a]], upper = storedBox->upper[axes[a]];
+            if (!(lower < upper))
+                throw LabError("the packing file's box is empty along its axis " +
+                               std::to_string(axes[a]) + ": lower " + std::to_string(lower) +
+                               " m, upper " + std::to_string(upper) + " m");
+            for (std::size_t i = 0; i < packing.size(); ++i)
+                if (packing.centres[i][a] < lower || packing.centres[i][a] > upper)
+                    throw LabError("grain " + std::to_string(i + 1) +
+                                   " of the packing file lies outside its box (axis " +
+                                   std::to_string(axes[a]) + ", " +
+                                   std::to_string(packing.centres[i][a]) + " m outside [" +
+                                   std::to_string(lower) + ", " + std::to_string(upper) + "] m)");
+            packing.box.lower[a] = lower;
+            packing.box.upper[a] = upper;
+        }
+    }
     packing.coordinationNumber = coordination;
     packing.stressPa = stress;
     packing.targetPorosity = generation.targetPorosity;

@@ -277,6 +277,39 @@ TEST(PackingText, RoundTripsAndReadsYadeFilesWithTheOutOfPlaneAxisFirst) {
     EXPECT_DOUBLE_EQ(imported.box.upper[1], 0.0044);
 }
 
+// A packing made under stress presses on its walls: the file's box puts them back where they
+// stood (in the file's coordinates, whichever axis is out of plane), instead of at the grains'
+// bounding box, which would unload the sample before its test.
+TEST(PackingText, TheFilesBoxPlacesTheWallsWhereTheyStood) {
+    std::stringstream yade(
+        "# box lower -1 0.0006 0.0012 upper 1 0.0042 0.0047\n"
+        "0 0.001 0.002 0.0005\n0 0.003 0.0021 0.0006\n0 0.002 0.004 0.0004\n");
+    const auto plane = readPackingText(yade, Mode::PlaneStrain);
+    EXPECT_DOUBLE_EQ(plane.box.lower[0], 0.0006);  // file y, inside the grains' 0.0005
+    EXPECT_DOUBLE_EQ(plane.box.upper[0], 0.0042);  // inside 0.0036 + 0.0006
+    EXPECT_DOUBLE_EQ(plane.box.lower[1], 0.0012);
+    EXPECT_DOUBLE_EQ(plane.box.upper[1], 0.0047);
+    const double solid = std::numbers::pi * (0.0005 * 0.0005 + 0.0006 * 0.0006 + 0.0004 * 0.0004);
+    EXPECT_NEAR(plane.porosity, 1 - solid / (0.0036 * 0.0035), 1e-12);
+
+    std::stringstream grains3d(
+        "# box lower 0 0 0 upper 0.004 0.004 0.005\n0.001 0.001 0.001 0.0011\n"
+        "0.003 0.003 0.004 0.0012\n");
+    const auto box = readPackingText(grains3d, Mode::ThreeD).box;
+    EXPECT_DOUBLE_EQ(box.upper[2], 0.005);
+    EXPECT_DOUBLE_EQ(box.lower[0], 0.0);
+
+    std::stringstream outside(
+        "# box lower 0 0 0 upper 0.004 0.004 0.0035\n"
+        "0.001 0.001 0.001 0.001\n0.003 0.003 0.004 0.001\n");
+    try {
+        readPackingText(outside, Mode::ThreeD);
+        ADD_FAILURE() << "a grain outside the box was read";
+    } catch (const LabError& e) {
+        EXPECT_NE(std::string(e.what()).find("grain 2"), std::string::npos) << e.what();
+    }
+}
+
 TEST(PackingText, BadRowsAreRefusedWithTheLineNumber) {
     std::stringstream bad("0 0 0 0.001\n0 1 2\n");
     try {
