@@ -18,25 +18,27 @@ struct Prior {
     TrendFeatures spread;
 };
 
+// Peak and residual friction follow the same saturating law, a + b φ/(h + φ), and scatter alike
+// between replicates; only the study's a, b and h differ.
+Prior frictionPrior(double offsetDeg, double riseDeg, double saturationDeg) {
+    Prior p{};
+    p.saturationDeg = saturationDeg;
+    p.noise = 0.7;
+    p.correction = 1.5;
+    p.mean << offsetDeg, riseDeg, 0.0, 0.0, 0.0;
+    p.spread << 30.0, 60.0, 2.0, 20.0, 60.0;
+    return p;
+}
+
 Prior priorFor(TargetKind kind) {
     Prior p{};
     switch (kind) {
         case TargetKind::PeakFriction:
             // Eq. 4.17 of the study: 4.97 + 17.49 φ/(10.756 + 0.37 φ) = 4.97 + 47.3 φ/(29.07 + φ).
-            p.saturationDeg = 10.756 / 0.37;
-            p.noise = 0.7;
-            p.correction = 1.5;
-            p.mean << 4.97, 17.49 / 0.37, 0.0, 0.0, 0.0;
-            p.spread << 30.0, 60.0, 2.0, 20.0, 60.0;
-            break;
+            return frictionPrior(4.97, 17.49 / 0.37, 10.756 / 0.37);
         case TargetKind::ResidualFriction:
             // Eq. 4.18: 5.00 + 270.4 φ/(91.5 + 21.41 φ) = 5.00 + 12.6 φ/(4.27 + φ).
-            p.saturationDeg = 91.5 / 21.41;
-            p.noise = 0.7;
-            p.correction = 1.5;
-            p.mean << 5.0, 270.404 / 21.41, 0.0, 0.0, 0.0;
-            p.spread << 30.0, 60.0, 2.0, 20.0, 60.0;
-            break;
+            return frictionPrior(5.0, 270.404 / 21.41, 91.5 / 21.41);
         case TargetKind::Modulus:
             // ln(E/E_p) = β0 + β1 s + m ln(σ_c/E_p): the study's E_i rises ~40-fold from
             // φ_μ = 0 to 30° and little after (its Table 4.5), hence a small h.
