@@ -11,14 +11,12 @@
 namespace graincal::server::ranks {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
 constexpr auto kHelloWait = std::chrono::seconds(60);
 constexpr auto kStopFlush = std::chrono::seconds(2);
 // How long a ticket's thread sleeps between looks at its cancellation hook.
 constexpr auto kCancelPoll = std::chrono::milliseconds(50);
-constexpr auto kIdleSleep = std::chrono::microseconds(500);
 
 // A remote laboratory that threw something other than an exception: thrown again here, so the
 // pool words the failure exactly as it does for a local one.

@@ -20,11 +20,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <string>
 
 #include "graincal/lab/runner.hpp"
 
 namespace graincal::server::ranks {
+
+using Clock = std::chrono::steady_clock;
+
+// How long a rank's message loop, rank 0's or another's, sleeps after a pass that neither sent
+// nor received anything: both ends poll MPI alike.
+constexpr auto kIdleSleep = std::chrono::microseconds(500);
 
 enum Tag : int {
     hello = 1,

@@ -17,14 +17,12 @@
 namespace graincal::server::ranks {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
 constexpr auto kHeartbeat = std::chrono::seconds(1);
 // Rank 0 writes progress to the store at most every few hundred milliseconds; more would only
 // be dropped there.
 constexpr auto kProgressInterval = std::chrono::milliseconds(100);
-constexpr auto kIdleSleep = std::chrono::microseconds(500);
 
 class Outbox {
   public:
