@@ -23,6 +23,7 @@ constexpr std::size_t kMinimumRecompressionStages = 3;
 /// Stages kept for the reading, their log10 σ and c = sign · y, which grows with compression
 /// whether y is the strain (sign +1) or the void ratio (sign −1).
 struct Stages {
+    double sign = 1.0;
     std::vector<std::size_t> index;
     std::vector<double> logStress;
     std::vector<double> compression;
@@ -69,7 +70,7 @@ SemiLogLine ownLine(std::span<const double> logStress, const LinearFit& fit, dou
     return line;
 }
 
-CompressionIndices readIndices(const Stages& stages, double sign, std::size_t window) {
+CompressionIndices readIndices(const Stages& stages, std::size_t window) {
     CompressionIndices result;
     const std::size_t n = stages.logStress.size();
     if (n < window + 2) {
@@ -108,8 +109,9 @@ CompressionIndices readIndices(const Stages& stages, double sign, std::size_t wi
     const LinearFit recompression =
         fitLine(x.subspan(0, recompressionCount), c.subspan(0, recompressionCount));
 
-    result.virginLine = ownLine(x.subspan(steepestFirst, window), steepest, sign);
-    result.recompressionLine = ownLine(x.subspan(0, recompressionCount), recompression, sign);
+    result.virginLine = ownLine(x.subspan(steepestFirst, window), steepest, stages.sign);
+    result.recompressionLine =
+        ownLine(x.subspan(0, recompressionCount), recompression, stages.sign);
     result.virginCompressionIndex = steepest.slope;
     result.recompressionIndex = recompression.slope;
     result.virginQuality = steepest.quality;
@@ -145,6 +147,23 @@ void validate(std::span<const double> verticalStressPa, std::string_view valueNa
     detail::requireFinite(valueName, values);
 }
 
+/// The stages whose y (`valueName`) `keep` admits, once the arguments are checked.
+template <class Keep>
+Stages readStages(std::span<const double> verticalStressPa, std::string_view valueName,
+                  std::span<const double> values, std::size_t virginWindow, double sign,
+                  Keep keep) {
+    validate(verticalStressPa, valueName, values, virginWindow);
+    Stages stages;
+    stages.sign = sign;
+    for (std::size_t i = 0; i < verticalStressPa.size(); ++i) {
+        if (!keep(values[i])) continue;
+        stages.index.push_back(i);
+        stages.logStress.push_back(std::log10(verticalStressPa[i]));
+        stages.compression.push_back(sign * values[i]);
+    }
+    return stages;
+}
+
 }  // namespace
 
 double SemiLogLine::valueAt(double stressPa) const {
@@ -158,28 +177,17 @@ double SemiLogLine::stressAt(double value) const {
 CompressionIndices strainCompressionIndices(std::span<const double> verticalStressPa,
                                             std::span<const double> verticalStrain,
                                             std::size_t virginWindow) {
-    validate(verticalStressPa, "verticalStrain", verticalStrain, virginWindow);
-    Stages stages;
-    for (std::size_t i = 0; i < verticalStressPa.size(); ++i) {
-        stages.index.push_back(i);
-        stages.logStress.push_back(std::log10(verticalStressPa[i]));
-        stages.compression.push_back(verticalStrain[i]);
-    }
-    return readIndices(stages, 1.0, virginWindow);
+    const Stages stages = readStages(verticalStressPa, "verticalStrain", verticalStrain,
+                                     virginWindow, 1.0, [](double) { return true; });
+    return readIndices(stages, virginWindow);
 }
 
 CompressionIndices voidRatioCompressionIndices(std::span<const double> verticalStressPa,
                                                std::span<const double> voidRatio,
                                                std::size_t virginWindow) {
-    validate(verticalStressPa, "voidRatio", voidRatio, virginWindow);
-    Stages stages;
-    for (std::size_t i = 0; i < verticalStressPa.size(); ++i) {
-        if (!(voidRatio[i] > 0.0)) continue;
-        stages.index.push_back(i);
-        stages.logStress.push_back(std::log10(verticalStressPa[i]));
-        stages.compression.push_back(-voidRatio[i]);
-    }
-    CompressionIndices result = readIndices(stages, -1.0, virginWindow);
+    const Stages stages = readStages(verticalStressPa, "voidRatio", voidRatio, virginWindow, -1.0,
+                                     [](double e) { return e > 0.0; });
+    CompressionIndices result = readIndices(stages, virginWindow);
     if (stages.index.size() < verticalStressPa.size()) {
         const std::string note = std::to_string(verticalStressPa.size() - stages.index.size()) +
                                  " stages with e <= 0 left out";
