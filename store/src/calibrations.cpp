@@ -124,19 +124,14 @@ Page<CalibrationRecord> Store::listCalibrations(const CalibrationFilter& filter)
             "WHERE (?1 IS NULL OR status = ?1) ORDER BY id DESC LIMIT ?2 OFFSET ?3");
         const std::optional<std::string> status =
             filter.status ? std::optional<std::string>(statusName(*filter.status)) : std::nullopt;
-        Page<CalibrationRecord> page;
         sqlite::Statement rows(connection, pageSql);
         rows.bindOptionalText(1, status)
             .bindInteger(2, filter.paging.limit)
             .bindInteger(3, filter.paging.offset);
-        while (rows.step())
-            page.items.push_back(readCalibration(rows));
         sqlite::Statement count(
             connection, "SELECT COUNT(*) FROM calibrations WHERE (?1 IS NULL OR status = ?1)");
         count.bindOptionalText(1, status);
-        count.step();
-        page.total = count.integer(0);
-        return page;
+        return readPage(rows, readCalibration, count);
     });
 }
 

@@ -77,17 +77,12 @@ Page<RunRecord> Store::listRuns(const RunFilter& filter) {
         static const std::string pageSql =
             selectRuns(std::string(kRunFilter) + "ORDER BY id DESC LIMIT ?3 OFFSET ?4");
         static const std::string countSql = "SELECT COUNT(*) FROM runs " + std::string(kRunFilter);
-        Page<RunRecord> page;
         sqlite::Statement rows(connection, pageSql);
         bindRunFilter(rows, filter, kept);
         rows.bindInteger(3, filter.paging.limit).bindInteger(4, filter.paging.offset);
-        while (rows.step())
-            page.items.push_back(readRun(rows));
         sqlite::Statement count(connection, countSql);
         bindRunFilter(count, filter, kept);
-        count.step();
-        page.total = count.integer(0);
-        return page;
+        return readPage(rows, readRun, count);
     });
     for (RunRecord& run : listed.items)
         KeptOutcomes::overlay(run, kept);

@@ -47,4 +47,16 @@ auto selectById(sqlite::Connection& connection, const std::string& sql, std::int
     return read(statement);
 }
 
+// A page: the rows the bound statement `rows` selects, read by `read`, and the total that the
+// bound COUNT(*) `count` gives.
+template <class Read>
+auto readPage(sqlite::Statement& rows, Read read, sqlite::Statement& count) {
+    Page<decltype(read(rows))> page;
+    while (rows.step())
+        page.items.push_back(read(rows));
+    count.step();
+    page.total = count.integer(0);
+    return page;
+}
+
 }  // namespace graincal::db

@@ -122,15 +122,10 @@ Page<SweepRecord> Store::listSweeps(const Paging& paging) {
     return impl_->pool.read("listing sweeps", [&](sqlite::Connection& connection) {
         static const std::string pageSql =
             std::string(kSelectSweeps) + "GROUP BY s.id ORDER BY s.id DESC LIMIT ?1 OFFSET ?2";
-        Page<SweepRecord> page;
         sqlite::Statement rows(connection, pageSql);
         rows.bindInteger(1, paging.limit).bindInteger(2, paging.offset);
-        while (rows.step())
-            page.items.push_back(readSweep(rows));
         sqlite::Statement count(connection, "SELECT COUNT(*) FROM sweeps");
-        count.step();
-        page.total = count.integer(0);
-        return page;
+        return readPage(rows, readSweep, count);
     });
 }
 
