@@ -179,14 +179,21 @@ TEST(Calibration, ConvergesWhenTheModelIsNotTheSurrogatesTrend) {
     std::printf("[ runs     ] m = 0.45 model: %d new runs\n", result.runsUsed);
 }
 
-TEST(Calibration, FrictionAboveSmoothSpheresIsInfeasibleWithoutRollingResistance) {
+/// A calibration to 46° of peak friction at 60 MPa with μ_r searched up to
+/// `rollingResistanceMax`: smooth spheres give 9 + 40 · 89/107 = 42.3° at most (φ_μ = 89°).
+CalibrationResult calibrateAboveSmoothSpheres(double rollingResistanceMax) {
     const SyntheticModel model;
     SyntheticMeasurements lab(model);
     CalibrationRequest request;
-    request.targets.peakFrictionDeg = 46.0;  // 9 + 40 · 89/107 = 42.3° at most (φ_μ = 89°)
+    request.targets.peakFrictionDeg = 46.0;
     request.targets.youngModulusPa = 60e6;
+    request.bounds.rollingResistance[1] = rollingResistanceMax;
     request.budget.maxRuns = 30;
-    const CalibrationResult result = calibrate(request, lab);
+    return calibrate(request, lab);
+}
+
+TEST(Calibration, FrictionAboveSmoothSpheresIsInfeasibleWithoutRollingResistance) {
+    const CalibrationResult result = calibrateAboveSmoothSpheres(0.0);
     EXPECT_EQ(result.status, CalibrationStatus::Infeasible) << result.explanation;
     const TargetOutcome& friction = outcome(result, "friction_deg");
     EXPECT_FALSE(friction.reachable);
@@ -206,14 +213,7 @@ TEST(Calibration, FrictionAboveSmoothSpheresIsInfeasibleWithoutRollingResistance
 }
 
 TEST(Calibration, RollingResistanceReachesFrictionAboveSmoothSpheres) {
-    const SyntheticModel model;
-    SyntheticMeasurements lab(model);
-    CalibrationRequest request;
-    request.targets.peakFrictionDeg = 46.0;
-    request.targets.youngModulusPa = 60e6;
-    request.bounds.rollingResistance[1] = 0.3;
-    request.budget.maxRuns = 30;
-    const CalibrationResult result = calibrate(request, lab);
+    const CalibrationResult result = calibrateAboveSmoothSpheres(0.3);
     EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
     expectAllWithinTolerance(result);
     EXPECT_GT(result.parameters.rollingResistance, 0.0);
