@@ -91,6 +91,12 @@ CalibrationResult calibrateUnder(FrictionDefinition friction, PoissonDefinition 
     return calibrate(r, lab);
 }
 
+/// ν_ur targeted while the loop gives nothing on grains rougher than `loopFailsAboveDeg`.
+CalibrationResult calibrateOnAFailingLoop(double loopFailsAboveDeg, int maxRuns) {
+    return calibrateUnder(FrictionDefinition::FittedPeak, PoissonDefinition::UnloadReload,
+                          ModulusDefinition::Secant50, loopFailsAboveDeg, maxRuns);
+}
+
 void expectTheTruth(const CalibrationResult& result) {
     EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
     EXPECT_NEAR(result.parameters.frictionDeg, truth().frictionDeg, 1.5);
@@ -123,9 +129,7 @@ TEST(CalibrationDefinitions, FrictionUnderTheResidualDefinitionIsTheResidualAndN
 
 TEST(CalibrationDefinitions, ALoopThatGivesNothingOnMostGrainsIsSaidAtOnceWithWhatDoesMeasure) {
     // The loop fails above φ_μ 12°: on most of the default bounds (0-89°), as on a dense sample.
-    const CalibrationResult result =
-        calibrateUnder(FrictionDefinition::FittedPeak, PoissonDefinition::UnloadReload,
-                       ModulusDefinition::Secant50, 12.0, 60);
+    const CalibrationResult result = calibrateOnAFailingLoop(12.0, 60);
     EXPECT_EQ(result.status, CalibrationStatus::Unmeasurable) << result.explanation;
     EXPECT_EQ(result.stop, StopReason::DefinitionNotMeasured);
     // At once: far below the budget of 60 (the initial design, or a batch after it).
@@ -142,9 +146,7 @@ TEST(CalibrationDefinitions, ALoopThatGivesNothingOnMostGrainsIsSaidAtOnceWithWh
 TEST(CalibrationDefinitions, ALoopThatFailsOnAFewRunsOnlyDoesNotStopTheCalibration) {
     // The loop gives nothing on the roughest grains only (above 80°, far from the truth's 35°):
     // the runs that do measure it are enough.
-    const CalibrationResult result =
-        calibrateUnder(FrictionDefinition::FittedPeak, PoissonDefinition::UnloadReload,
-                       ModulusDefinition::Secant50, 80.0, 40);
+    const CalibrationResult result = calibrateOnAFailingLoop(80.0, 40);
     EXPECT_NE(result.status, CalibrationStatus::Unmeasurable) << result.explanation;
     EXPECT_NE(result.stop, StopReason::DefinitionNotMeasured);
     EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
