@@ -181,16 +181,12 @@ TEST_F(CalibrationsApi, StopCancelsTheRunningCalibrationAndKeepsTheWaitingOne) {
 }
 
 TEST_F(CalibrationsApi, CalibrationIsRefusedWhileTooManyStudiesWait) {
-    ServerOptions options = testServerOptions(directory_.path());
-    options.queueLimit = 1;
-    start(options);
+    startWithQueueLimit(1);
     control_->runMilliseconds = 20000;
     submit(calibrationRequest());
     waitForRunCount(port(), "running", 1);
     submit(calibrationRequest());
-    const Reply refused = postJson(port(), "/api/calibrations", calibrationRequest().dump());
-    EXPECT_EQ(refused.status, 429) << refused.body;
-    EXPECT_EQ(get(port(), "/api/calibrations").json()["total"], 2);
+    expectQueueFull(calibrationRequest(), 2);
 }
 
 TEST_F(CalibrationsApi, APorosityTheStoreSawASeedRefuseIsRefusedBeforeAnyRun) {

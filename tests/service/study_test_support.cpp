@@ -21,6 +21,12 @@ void StudyApiTest::start() {
     start(testServerOptions(directory_.path()));
 }
 
+void StudyApiTest::startWithQueueLimit(std::int64_t queueLimit) {
+    ServerOptions options = testServerOptions(directory_.path());
+    options.queueLimit = queueLimit;
+    start(std::move(options));
+}
+
 std::string StudyApiTest::database() const {
     return (directory_.path() / "graincal.sqlite").string();
 }
@@ -40,6 +46,12 @@ void StudyApiTest::expectRefused(const nlohmann::json& request, const std::strin
     EXPECT_EQ(reply.status, 400) << request << " -> " << reply.body;
     EXPECT_EQ(reply.json().value("field", ""), field) << reply.body;
     EXPECT_FALSE(reply.json().value("error", "").empty()) << reply.body;
+}
+
+void StudyApiTest::expectQueueFull(const nlohmann::json& request, int stored) {
+    const Reply refused = postJson(port(), collection_, request.dump());
+    EXPECT_EQ(refused.status, 429) << refused.body;
+    EXPECT_EQ(get(port(), collection_).json()["total"], stored);
 }
 
 using nlohmann::json;

@@ -42,6 +42,8 @@ class StudyApiTest : public ::testing::Test {
 
     void start(ServerOptions options);
     void start();
+    /// Starts the server again, answering 429 while `queueLimit` runs wait.
+    void startWithQueueLimit(std::int64_t queueLimit);
     int port() const { return server_->port(); }
     std::string database() const;
     std::string path(std::int64_t id) const;
@@ -49,6 +51,9 @@ class StudyApiTest : public ::testing::Test {
     std::int64_t submit(const nlohmann::json& request);
     /// POST to the collection expecting 400 with an error naming `field`.
     void expectRefused(const nlohmann::json& request, const std::string& field);
+    /// POST to the collection expecting 429, the queue being full: the collection still holds
+    /// `stored` studies.
+    void expectQueueFull(const nlohmann::json& request, int stored);
 
     TemporaryDirectory directory_;
     std::shared_ptr<SyntheticLabControl> control_ = std::make_shared<SyntheticLabControl>();

@@ -199,16 +199,12 @@ TEST_F(SweepsApi, UnknownSweepsAndMethodsAreRefused) {
 }
 
 TEST_F(SweepsApi, SweepIsRefusedWhileTheQueueIsFull) {
-    ServerOptions options = testServerOptions(directory_.path());
-    options.queueLimit = 1;
-    start(options);
+    startWithQueueLimit(1);
     control_->runMilliseconds = 10000;
     submit(sweepRequest());
     json other = sweepRequest();
     other["confining_kPa"] = {300};
-    const Reply refused = postJson(port(), "/api/sweeps", other.dump());
-    EXPECT_EQ(refused.status, 429) << refused.body;
-    EXPECT_EQ(get(port(), "/api/sweeps").json()["total"], 1);
+    expectQueueFull(other, 1);
 }
 
 TEST_F(SweepsApi, SweepInterruptedByAStopFinishesAfterTheRestart) {
