@@ -22,6 +22,18 @@ const std::set<std::string> kFinished = {"ok", "failed", "cancelled"};
 
 using CalibrationsApi = CalibrationStudyTest;
 
+/// The key the store files the packings of `request`'s sample under.
+std::string relationOf(const json& request) {
+    const auto plan = service::readCalibrationSpec(request);
+    return db::hashSpec(service::detail::readLabSpec(plan.baseSpec).relationKey.dump());
+}
+
+/// Leaves `trials` in the store at `database`, as earlier packings would have.
+void addPackingTrials(const std::string& database, const std::vector<db::PackingTrial>& trials) {
+    db::Store store(database);
+    store.addPackingTrials(trials);
+}
+
 TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
     // Runs that take a moment, so that the calibration is seen on its way.
     control_->runMilliseconds = 20;
@@ -194,15 +206,10 @@ TEST_F(CalibrationsApi, APorosityTheStoreSawASeedRefuseIsRefusedBeforeAnyRun) {
     json request = calibrationRequest();
     request["sample"] = {{"width_mm", 25}, {"height_mm", 50}, {"porosity", 0.16}};
     // What a first packing of seed 2 left in the store: its densest and loosest states.
-    const auto plan = service::readCalibrationSpec(request);
-    const std::string relation =
-        db::hashSpec(service::detail::readLabSpec(plan.baseSpec).relationKey.dump());
-    {
-        db::Store store(database());
-        store.addPackingTrials({{relation, 2, 0.16, 0.0, 0.1684},
-                                {relation, 2, 0.16, 60.0, 0.2101},
-                                {relation, 1, 0.16, 0.0, 0.1590}});
-    }
+    const std::string relation = relationOf(request);
+    addPackingTrials(database(), {{relation, 2, 0.16, 0.0, 0.1684},
+                                  {relation, 2, 0.16, 60.0, 0.2101},
+                                  {relation, 1, 0.16, 0.0, 0.1590}});
     const Reply refused = postJson(port(), "/api/calibrations", request.dump());
     EXPECT_EQ(refused.status, 422) << refused.body;
     EXPECT_EQ(refused.json().value("field", ""), "/sample/porosity") << refused.body;
@@ -225,19 +232,11 @@ TEST_F(CalibrationsApi, APorosityASeedReachedForAnotherTargetBoundsNothing) {
     start();
     json request = calibrationRequest();
     request["sample"] = {{"width_mm", 15}, {"height_mm", 30}, {"porosity", 0.18}};
-    const auto plan = service::readCalibrationSpec(request);
-    const std::string relation =
-        db::hashSpec(service::detail::readLabSpec(plan.baseSpec).relationKey.dump());
-    {
-        db::Store store(database());
-        store.addPackingTrials({{relation, 1, 0.185, 0.0, 0.1835}});
-    }
+    const std::string relation = relationOf(request);
+    addPackingTrials(database(), {{relation, 1, 0.185, 0.0, 0.1835}});
     submit(request);
     // The same porosity missed by a search for a denser target is a bound.
-    {
-        db::Store store(database());
-        store.addPackingTrials({{relation, 1, 0.13, 0.0, 0.1860}});
-    }
+    addPackingTrials(database(), {{relation, 1, 0.13, 0.0, 0.1860}});
     request["sample"]["porosity"] = 0.178;
     const Reply refused = postJson(port(), "/api/calibrations", request.dump());
     EXPECT_EQ(refused.status, 422) << refused.body;
