@@ -22,6 +22,10 @@ function grid(min, max, { log = false } = {}) {
   return points;
 }
 
+// Every plot draws measurements as points and the fitted law over them as a line.
+const pointSeries = (label, stage, x, y) => ({ label, role: "points", stage, x, y });
+const lineSeries = (label, stage, x, y) => ({ label, role: "model", stage, x, y });
+
 const okItems = (measurements) => (measurements ?? []).filter((m) => m.ok);
 
 /** "φ_μ = 30°" → 30, from an equation or a parameter name; null when it names none. */
@@ -47,20 +51,18 @@ function frictionPlot(correlation, measurements, field, symbol) {
     xLabel: "interparticle friction φ_μ (°)",
     yLabel: `${symbol} (°)`,
     series: [
-      {
-        label: "measured",
-        role: "points",
-        stage: 0,
-        x: items.map((m) => m.friction_deg),
-        y: items.map((m) => m[field]),
-      },
-      {
-        label: "fitted law",
-        role: "model",
-        stage: 1,
-        x: xs,
-        y: xs.map((x) => a + (b * x) / (c + x)),
-      },
+      pointSeries(
+        "measured",
+        0,
+        items.map((m) => m.friction_deg),
+        items.map((m) => m[field]),
+      ),
+      lineSeries(
+        "fitted law",
+        1,
+        xs,
+        xs.map((x) => a + (b * x) / (c + x)),
+      ),
     ],
   };
 }
@@ -74,20 +76,20 @@ function poissonPlot(correlation, measurements) {
   const series = [];
   stresses.forEach((stress, k) => {
     const mine = items.filter((m) => m.confining_kPa === stress);
-    series.push({
-      label: `σ_c = ${stress} kPa`,
-      role: "points",
-      stage: k,
-      x: mine.map((m) => m.friction_deg),
-      y: mine.map((m) => m.poisson_ratio),
-    });
-    series.push({
-      label: `fit at ${stress} kPa`,
-      role: "model",
-      stage: k,
-      x: xs,
-      y: xs.map((x) => a + b * x + c * Math.log(stress / ATMOSPHERIC_KPA)),
-    });
+    series.push(
+      pointSeries(
+        `σ_c = ${stress} kPa`,
+        k,
+        mine.map((m) => m.friction_deg),
+        mine.map((m) => m.poisson_ratio),
+      ),
+      lineSeries(
+        `fit at ${stress} kPa`,
+        k,
+        xs,
+        xs.map((x) => a + b * x + c * Math.log(stress / ATMOSPHERIC_KPA)),
+      ),
+    );
   });
   return { xLabel: "interparticle friction φ_μ (°)", yLabel: "Poisson's ratio ν (–)", series };
 }
@@ -110,20 +112,18 @@ function janbuPlot(correlation, measurements) {
     xLog: true,
     yLog: true,
     series: [
-      {
-        label: "measured",
-        role: "points",
-        stage: 0,
-        x: items.map((m) => m.confining_kPa),
-        y: items.map((m) => m.E_initial_MPa),
-      },
-      {
-        label: "Janbu's law",
-        role: "model",
-        stage: 1,
-        x: xs,
-        y: xs.map((s) => (ATMOSPHERIC_KPA * K * (s / ATMOSPHERIC_KPA) ** n) / 1000),
-      },
+      pointSeries(
+        "measured",
+        0,
+        items.map((m) => m.confining_kPa),
+        items.map((m) => m.E_initial_MPa),
+      ),
+      lineSeries(
+        "Janbu's law",
+        1,
+        xs,
+        xs.map((s) => (ATMOSPHERIC_KPA * K * (s / ATMOSPHERIC_KPA) ** n) / 1000),
+      ),
     ],
   };
 }
@@ -140,14 +140,13 @@ function janbuParameterPlot(correlation, janbuFits, which) {
     xLabel: "interparticle friction φ_μ (°)",
     yLabel: which === "K" ? "Janbu's modulus number K (–)" : "Janbu's exponent n (–)",
     series: [
-      {
-        label: "Janbu fit per φ_μ",
-        role: "points",
-        stage: 0,
-        x: points.map((p) => p.friction),
-        y: points.map((p) => p.value),
-      },
-      { label: "fitted law", role: "model", stage: 1, x: xs, y: xs.map(law) },
+      pointSeries(
+        "Janbu fit per φ_μ",
+        0,
+        points.map((p) => p.friction),
+        points.map((p) => p.value),
+      ),
+      lineSeries("fitted law", 1, xs, xs.map(law)),
     ],
   };
 }
@@ -169,20 +168,20 @@ function scalingPlot(correlation, measurements) {
     const mine = items.filter(
       (one) => group.friction === null || close(one.friction_deg, group.friction),
     );
-    series.push({
-      label: `φ_μ = ${group.friction ?? "?"}°`,
-      role: "points",
-      stage: k,
-      x: mine.map((one) => one.confining_kPa / 1000 / one.E_MPa),
-      y: mine.map((one) => one[field] / one.E_MPa),
-    });
-    series.push({
-      label: `fit, φ_μ = ${group.friction ?? "?"}°`,
-      role: "model",
-      stage: k,
-      x: xs,
-      y: xs.map((x) => group.A * x ** m),
-    });
+    series.push(
+      pointSeries(
+        `φ_μ = ${group.friction ?? "?"}°`,
+        k,
+        mine.map((one) => one.confining_kPa / 1000 / one.E_MPa),
+        mine.map((one) => one[field] / one.E_MPa),
+      ),
+      lineSeries(
+        `fit, φ_μ = ${group.friction ?? "?"}°`,
+        k,
+        xs,
+        xs.map((x) => group.A * x ** m),
+      ),
+    );
   });
   return {
     xLabel: "σ_c / E_p (–, log)",
