@@ -107,6 +107,11 @@ export function startingValues(fields, grading) {
   return values;
 }
 
+/** New form values: these with the texts of some fields changed. */
+export function withFieldTexts(values, changes) {
+  return { ...values, fields: { ...values.fields, ...changes } };
+}
+
 /**
  * Moves the values to another set of fields (another test, another design): a field the user
  * left at its starting value takes the new one, so a triaxial starts from its own sample.

@@ -13,6 +13,7 @@ import { h, replaceContent } from "../ui/dom.js";
 import { clearFieldError, clearFieldErrors, showFieldErrors } from "./fieldErrors.js";
 import { errorSlot, fieldInput } from "./fieldInput.js";
 import { gradingTable } from "./gradingTable.js";
+import { withFieldTexts } from "./requestBuilder.js";
 
 /**
  * @param {object} spec
@@ -81,7 +82,7 @@ export function createRequestForm(spec) {
   }
 
   function setField(field, value) {
-    const edited = { ...values, fields: { ...values.fields, [field.key]: value } };
+    const edited = withFieldTexts(values, { [field.key]: value });
     values = spec.change ? spec.change(edited, field.key, value, values) : edited;
     clearFieldError(form, field.pointer);
     if (spec.structural(field)) render();

@@ -10,6 +10,7 @@ import {
   followStartingValues,
   startingValues,
   valuesFromRequest,
+  withFieldTexts,
 } from "../../forms/requestBuilder.js";
 import { TARGETS, calibrationFieldsFor } from "./calibrationFields.js";
 
@@ -22,7 +23,7 @@ export function defaultCalibrationValues(test = "biaxial", schemas = SCHEMAS) {
 /** Switches the test; fields whose default depends on the mode follow unless they were edited. */
 export function withCalibrationTest(values, test, schemas = SCHEMAS) {
   const before = calibrationFieldsFor(values.fields["/test"], schemas);
-  const switched = { ...values, fields: { ...values.fields, "/test": test } };
+  const switched = withFieldTexts(values, { "/test": test });
   return followStartingValues(switched, before, calibrationFieldsFor(test, schemas));
 }
 

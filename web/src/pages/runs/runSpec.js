@@ -7,6 +7,7 @@ import {
   followStartingValues,
   startingValues,
   valuesFromRequest,
+  withFieldTexts,
 } from "../../forms/requestBuilder.js";
 import { modeOf, runFieldsFor } from "./runFields.js";
 
@@ -28,7 +29,7 @@ export function defaultFormValues(test = "biaxial") {
  */
 export function withTest(values, test) {
   const before = fieldsOf(values);
-  const switched = { ...values, fields: { ...values.fields, "/test": test } };
+  const switched = withFieldTexts(values, { "/test": test });
   return followStartingValues(switched, before, fieldsOf(switched));
 }
 

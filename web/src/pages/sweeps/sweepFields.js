@@ -7,7 +7,12 @@
 import { SCHEMAS } from "../../contract/openapi.js";
 import { requestFieldSchema } from "../../contract/requestSchema.js";
 import { resolveFields } from "../../forms/fields.js";
-import { buildRequest, followStartingValues, startingValues } from "../../forms/requestBuilder.js";
+import {
+  buildRequest,
+  followStartingValues,
+  startingValues,
+  withFieldTexts,
+} from "../../forms/requestBuilder.js";
 
 // A grid lists values and a Latin hypercube takes bounds of the same parameter: each keeps its
 // own text (key), so switching the design back finds what was typed.
@@ -65,13 +70,13 @@ const fieldsOf = (values, schemas) =>
 export function defaultSweepValues(schemas = SCHEMAS) {
   const grid = startingValues(sweepFieldsFor("grid", "biaxial", schemas));
   const values = followStartingValues(grid, [], sweepFieldsFor("lhs", "biaxial", schemas));
-  return { ...values, fields: { ...values.fields, [KIND_KEY]: "grid", "/test": "biaxial" } };
+  return withFieldTexts(values, { [KIND_KEY]: "grid", "/test": "biaxial" });
 }
 
 /** The values after an edit: switching the design kind or the test re-starts the fields the
  * user left alone. */
 export function withSweepEdit(before, key, value, schemas = SCHEMAS) {
-  const after = { ...before, fields: { ...before.fields, [key]: value } };
+  const after = withFieldTexts(before, { [key]: value });
   if (key !== KIND_KEY && key !== "/test") return after;
   return followStartingValues(after, fieldsOf(before, schemas), fieldsOf(after, schemas));
 }

@@ -8,8 +8,7 @@ import {
   needsRollingResistance,
   withCalibrationTest,
 } from "../../../src/pages/calibrate/calibrationRequest.js";
-
-const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
+import { withFieldTexts as edited } from "../../../src/forms/requestBuilder.js";
 
 describe("the calibration request builder", () => {
   it("sends the README's example request from the defaults", () => {

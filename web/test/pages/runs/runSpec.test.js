@@ -6,8 +6,7 @@ import {
   withTest,
 } from "../../../src/pages/runs/runSpec.js";
 import { STUDY_OEDOMETER_STAGES_KPA } from "../../../src/contract/labSpec.js";
-
-const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
+import { withFieldTexts as edited } from "../../../src/forms/requestBuilder.js";
 
 describe("the spec builder", () => {
   it("sends the study's biaxial defaults, in the field's units", () => {

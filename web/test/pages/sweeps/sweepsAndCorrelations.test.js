@@ -14,9 +14,9 @@ import {
   withSweepEdit,
 } from "../../../src/pages/sweeps/sweepFields.js";
 
-const edited = (values, changes) => ({ ...values, fields: { ...values.fields, ...changes } });
 import { biaxialResult } from "../../fixtures.js";
 import { generatedSchemas as schemas } from "../../generatedContract.js";
+import { withFieldTexts as edited } from "../../../src/forms/requestBuilder.js";
 
 // The study's peak friction law (SPEC §3) as a fitted correlation, and four sweep points on it.
 const study = (phi) => 4.97 + (47.27 * phi) / (29.07 + phi);
