@@ -126,6 +126,15 @@ export function followStartingValues(values, oldFields, newFields) {
 }
 
 /**
+ * The values after an edit that changes which fields the form has (the test, the design's
+ * kind), moved to those fields by followStartingValues; fieldsOf(values) gives a form's fields.
+ */
+export function withFieldSetChange(values, changes, fieldsOf) {
+  const after = withFieldTexts(values, changes);
+  return followStartingValues(after, fieldsOf(values), fieldsOf(after));
+}
+
+/**
  * Returns {request, errors: [{pointer, message}]}; the request leaves out what could not be
  * read. fields: those that apply now; a field whose toggle is off is not sent.
  */

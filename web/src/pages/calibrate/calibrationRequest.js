@@ -7,10 +7,9 @@ import { SCHEMAS } from "../../contract/openapi.js";
 import { parseNumber, parseNumberList } from "../../forms/numberParsing.js";
 import {
   buildRequest,
-  followStartingValues,
   startingValues,
   valuesFromRequest,
-  withFieldTexts,
+  withFieldSetChange,
 } from "../../forms/requestBuilder.js";
 import { TARGETS, calibrationFieldsFor } from "./calibrationFields.js";
 
@@ -22,9 +21,8 @@ export function defaultCalibrationValues(test = "biaxial", schemas = SCHEMAS) {
 
 /** Switches the test; fields whose default depends on the mode follow unless they were edited. */
 export function withCalibrationTest(values, test, schemas = SCHEMAS) {
-  const before = calibrationFieldsFor(values.fields["/test"], schemas);
-  const switched = withFieldTexts(values, { "/test": test });
-  return followStartingValues(switched, before, calibrationFieldsFor(test, schemas));
+  const fieldsOf = (v) => calibrationFieldsFor(v.fields["/test"], schemas);
+  return withFieldSetChange(values, { "/test": test }, fieldsOf);
 }
 
 /** Returns {request, errors: [{pointer, message}]}; the request leaves out what could not be read. */

@@ -4,10 +4,9 @@
 import { GRADING_KIND_POINTER, STUDY_GRADING } from "../../contract/labSpec.js";
 import {
   buildRequest,
-  followStartingValues,
   startingValues,
   valuesFromRequest,
-  withFieldTexts,
+  withFieldSetChange,
 } from "../../forms/requestBuilder.js";
 import { modeOf, runFieldsFor } from "./runFields.js";
 
@@ -28,9 +27,7 @@ export function defaultFormValues(test = "biaxial") {
  * follow the new mode unless the user changed them, so a triaxial starts from its own sample.
  */
 export function withTest(values, test) {
-  const before = fieldsOf(values);
-  const switched = withFieldTexts(values, { "/test": test });
-  return followStartingValues(switched, before, fieldsOf(switched));
+  return withFieldSetChange(values, { "/test": test }, fieldsOf);
 }
 
 /** Returns {spec, errors: [{pointer, message}]}; the spec leaves out what could not be read. */

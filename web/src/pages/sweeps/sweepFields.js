@@ -11,6 +11,7 @@ import {
   buildRequest,
   followStartingValues,
   startingValues,
+  withFieldSetChange,
   withFieldTexts,
 } from "../../forms/requestBuilder.js";
 
@@ -76,9 +77,9 @@ export function defaultSweepValues(schemas = SCHEMAS) {
 /** The values after an edit: switching the design kind or the test re-starts the fields the
  * user left alone. */
 export function withSweepEdit(before, key, value, schemas = SCHEMAS) {
-  const after = withFieldTexts(before, { [key]: value });
-  if (key !== KIND_KEY && key !== "/test") return after;
-  return followStartingValues(after, fieldsOf(before, schemas), fieldsOf(after, schemas));
+  const changes = { [key]: value };
+  if (key !== KIND_KEY && key !== "/test") return withFieldTexts(before, changes);
+  return withFieldSetChange(before, changes, (values) => fieldsOf(values, schemas));
 }
 
 /** {request, errors, runs}: runs is how many DEM runs the design asks for. */
