@@ -128,26 +128,20 @@ std::optional<db::Store> openStudyStore(const StudyOptions& options, const char*
     }
 }
 
-int sweep(const StudyOptions& options, const server::RunBackend& laboratory,
-          server::RemoteWorkers remote) {
-    const auto plan = readRequest(options.request, service::readSweepSpec, "sweep");
-    if (!plan) return 2;
-    int refusal = 1;
-    std::optional<db::Store> opened = openStudyStore(options, "sweep", refusal);
-    if (!opened) return refusal;
-    db::Store& store = *opened;
+int sweep(const StudyOptions& options, const service::SweepPlan& plan, db::Store& store,
+          const server::RunBackend& laboratory, server::RemoteWorkers remote) {
     const std::string workers = workersText(options, remote);
     auto broker =
         server::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
     std::int64_t id = 0;
-    if (const auto unfinished = unfinishedSweep(store, plan->canonical)) {
+    if (const auto unfinished = unfinishedSweep(store, plan.canonical)) {
         id = *unfinished;
         std::cerr << "graincal sweep: taking up sweep " << id << " where it stopped, on " << workers
                   << "\n";
         broker->wake();
     } else {
-        std::cerr << "graincal sweep: " << plan->requests.size() << " runs on " << workers << "\n";
-        id = server::createSweep(*broker, *plan);
+        std::cerr << "graincal sweep: " << plan.requests.size() << " runs on " << workers << "\n";
+        id = server::createSweep(*broker, plan);
     }
     server::StudyHooks hooks;
     std::size_t shown = 0;
@@ -168,20 +162,14 @@ int sweep(const StudyOptions& options, const server::RunBackend& laboratory,
     return result["status"] == "ok" ? 0 : 1;
 }
 
-int calibrate(const StudyOptions& options, const server::RunBackend& laboratory,
-              server::RemoteWorkers remote) {
-    const auto plan = readRequest(options.request, service::readCalibrationSpec, "calibrate");
-    if (!plan) return 2;
-    int refusal = 1;
-    std::optional<db::Store> opened = openStudyStore(options, "calibrate", refusal);
-    if (!opened) return refusal;
-    db::Store& store = *opened;
+int calibrate(const StudyOptions& options, const service::CalibrationPlan& plan, db::Store& store,
+              const server::RunBackend& laboratory, server::RemoteWorkers remote) {
     if (remote.count > 0) {
         std::cerr << "graincal calibrate: on " << workersText(options, remote) << "\n";
     }
     auto broker =
         server::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
-    const auto record = store.createCalibration(plan->canonical.dump());
+    const auto record = store.createCalibration(plan.canonical.dump());
     server::StudyHooks hooks;
     hooks.progress = [](const nlohmann::json& p) {
         std::cerr << "  " << p["phase"].get<std::string>() << ": " << p["runs_done"]
@@ -191,7 +179,7 @@ int calibrate(const StudyOptions& options, const server::RunBackend& laboratory,
     };
     nlohmann::json answer;
     try {
-        answer = server::runCalibration(*broker, record.id, *plan, hooks);
+        answer = server::runCalibration(*broker, record.id, plan, hooks);
         broker.reset();
     } catch (const std::exception& e) {
         std::cerr << "graincal calibrate: failed: " << e.what() << "\n";
@@ -207,14 +195,18 @@ int calibrate(const StudyOptions& options, const server::RunBackend& laboratory,
     return answer["status"] == "converged" ? 0 : 1;
 }
 
-// sweep and calibrate: the same options and the same process around a different study.
+// sweep and calibrate: the same options and the same process around a different study, which
+// rank 0 starts from the request `read` reads and the store: 2 for a bad request, the store's
+// refusal code for a store it cannot open.
+template <class Read, class Plan>
 void addStudyCommand(CLI::App& app, int& exitCode, const server::RunBackend& laboratory,
                      const std::string& name, const std::string& description,
-                     const std::string& request,
-                     int (*study)(const StudyOptions&, const server::RunBackend&,
-                                  server::RemoteWorkers)) {
+                     const std::string& request, Read read,
+                     int (*study)(const StudyOptions&, const Plan&, db::Store&,
+                                  const server::RunBackend&, server::RemoteWorkers)) {
     const auto added = addSubcommand<StudyOptions>(
-        app, exitCode, name, description, [laboratory, name, study](const StudyOptions& options) {
+        app, exitCode, name, description,
+        [laboratory, name, read, study](const StudyOptions& options) {
             const server::RunBackend limited =
                 options.runTimeoutSeconds > 0
                     ? server::withWallTimeLimit(
@@ -222,7 +214,12 @@ void addStudyCommand(CLI::App& app, int& exitCode, const server::RunBackend& lab
                                           static_cast<long long>(options.runTimeoutSeconds * 1000)))
                     : laboratory;
             return runStudy(options, limited, name.c_str(), [&](server::RemoteWorkers remote) {
-                return study(options, limited, std::move(remote));
+                const std::optional<Plan> plan = readRequest(options.request, read, name.c_str());
+                if (!plan) return 2;
+                int refusal = 1;
+                std::optional<db::Store> store = openStudyStore(options, name.c_str(), refusal);
+                if (!store) return refusal;
+                return study(options, *plan, *store, limited, std::move(remote));
             });
         });
     addStudyOptions(added.command, *added.options, request);
@@ -234,14 +231,15 @@ void addSweepCommand(CLI::App& app, int& exitCode, server::RunBackend laboratory
     addStudyCommand(app, exitCode, laboratory, "sweep",
                     "Run a lab spec over a design of particle parameters (grid or Latin "
                     "hypercube) and fit the micro-macro correlations",
-                    "The sweep: a lab spec plus a \"design\"", sweep);
+                    "The sweep: a lab spec plus a \"design\"", service::readSweepSpec, sweep);
 }
 
 void addCalibrateCommand(CLI::App& app, int& exitCode, server::RunBackend laboratory) {
     addStudyCommand(app, exitCode, laboratory, "calibrate",
                     "Find particle parameters whose DEM tests reproduce target soil properties "
                     "(friction angle, Young's modulus, Poisson's ratio)",
-                    "The targets, sample, bounds and budget", calibrate);
+                    "The targets, sample, bounds and budget", service::readCalibrationSpec,
+                    calibrate);
 }
 
 }  // namespace graincal::cli
