@@ -18,15 +18,23 @@ std::int64_t submit(int port, const json& spec) {
     return reply.json().value("id", std::int64_t{0});
 }
 
+// Each test's server runs on a fresh temporary database, with options the test may change
+// before it starts the server, and can hold runs in the running state.
+class JobQueue : public ::testing::Test {
+  protected:
+    TemporaryDirectory directory_;
+    const RunHold hold_{directory_.path()};
+    ServerOptions options_ = testServerOptions(directory_.path());
+};
+
 std::string statusInDatabase(const std::filesystem::path& database, std::int64_t runId) {
     return queryRows(database, "SELECT status || '/' || attempts FROM runs WHERE id = " +
                                    std::to_string(runId))
         .at(0);
 }
 
-TEST(JobQueue, ThrowingLaboratoryIsAFailedRunWithTheExceptionText) {
-    TemporaryDirectory directory;
-    ServerUnderTest server(testServerOptions(directory.path()));
+TEST_F(JobQueue, ThrowingLaboratoryIsAFailedRunWithTheExceptionText) {
+    ServerUnderTest server(options_);
     const std::int64_t id = submit(server.port(), {{"test", "triaxial"}, {"outcome", "throw"}});
     const json run = waitForRunStatus(server.port(), id, {"failed"});
     EXPECT_NE(run["reason"].get<std::string>().find("the test lab was told to throw"),
@@ -37,9 +45,8 @@ TEST(JobQueue, ThrowingLaboratoryIsAFailedRunWithTheExceptionText) {
     waitForRunStatus(server.port(), submit(server.port(), {{"test", "triaxial"}}), {"ok"});
 }
 
-TEST(JobQueue, FailedRunKeepsTheReasonAndWhatItReached) {
-    TemporaryDirectory directory;
-    ServerUnderTest server(testServerOptions(directory.path()));
+TEST_F(JobQueue, FailedRunKeepsTheReasonAndWhatItReached) {
+    ServerUnderTest server(options_);
     const json spec = {{"test", "oedometer"}, {"outcome", "fail"}, {"steps", 4}};
     const std::int64_t id = submit(server.port(), spec);
     const json run = waitForRunStatus(server.port(), id, {"failed"});
@@ -53,13 +60,11 @@ TEST(JobQueue, FailedRunKeepsTheReasonAndWhatItReached) {
     EXPECT_EQ(server.calls().runs, 2);
 }
 
-TEST(JobQueue, ProgressReachesTheStoreWhileTheRunGoes) {
-    TemporaryDirectory directory;
-    const RunHold hold(directory.path());
-    ServerUnderTest server(testServerOptions(directory.path()));
+TEST_F(JobQueue, ProgressReachesTheStoreWhileTheRunGoes) {
+    ServerUnderTest server(options_);
     // Held before its second step: the store sees 50 % and the run stays running.
     const std::int64_t id = submit(
-        server.port(), {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}});
+        server.port(), {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold_.path()}});
     json run;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (std::chrono::steady_clock::now() < deadline) {
@@ -74,9 +79,8 @@ TEST(JobQueue, ProgressReachesTheStoreWhileTheRunGoes) {
     deleteRequest(server.port(), "/api/runs/" + std::to_string(id));
 }
 
-TEST(JobQueue, RunsShareAPackingThroughTheStore) {
-    TemporaryDirectory directory;
-    ServerUnderTest server(testServerOptions(directory.path()));
+TEST_F(JobQueue, RunsShareAPackingThroughTheStore) {
+    ServerUnderTest server(options_);
     const json first = waitForRunStatus(
         server.port(), submit(server.port(), {{"test", "triaxial"}, {"packing_key", "dense-a"}}),
         {"ok"});
@@ -90,29 +94,26 @@ TEST(JobQueue, RunsShareAPackingThroughTheStore) {
               std::vector<std::string>{std::string("dense-a|") + kTestEngineVersion + "|1"});
 }
 
-TEST(JobQueue, FullQueueAnswers429AndStillServesTheCache) {
-    TemporaryDirectory directory;
-    const RunHold hold(directory.path());
-    ServerOptions options = testServerOptions(directory.path());
-    options.queueLimit = 2;
-    ServerUnderTest server(options);
+TEST_F(JobQueue, FullQueueAnswers429AndStillServesTheCache) {
+    options_.queueLimit = 2;
+    ServerUnderTest server(options_);
     const json cachedSpec = {{"test", "packing"}};
     waitForRunStatus(server.port(), submit(server.port(), cachedSpec), {"ok"});
     const std::int64_t blocker = submit(
-        server.port(), {{"test", "biaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}});
+        server.port(), {{"test", "biaxial"}, {"steps", 2}, {"hold_until_file", hold_.path()}});
     waitForRunStatus(server.port(), blocker, {"running"});
     const std::int64_t queued = submit(server.port(), {{"test", "triaxial"}, {"label", "1"}});
     submit(server.port(), {{"test", "triaxial"}, {"label", "2"}});
 
     // The blocker's progress moves; which runs exist, and in what state, must not.
     const std::string runsSql = "SELECT id, spec_json, status FROM runs ORDER BY id";
-    const std::vector<std::string> before = queryRows(options.databasePath, runsSql);
+    const std::vector<std::string> before = queryRows(options_.databasePath, runsSql);
     const Reply refused =
         postJson(server.port(), "/api/runs", json{{"test", "triaxial"}, {"label", "3"}}.dump());
     EXPECT_EQ(refused.status, 429) << refused.body;
     EXPECT_NE(refused.json()["error"].get<std::string>().find("queue is full"), std::string::npos);
     EXPECT_EQ(postJson(server.port(), "/api/runs", cachedSpec.dump()).status, 200);
-    EXPECT_EQ(queryRows(options.databasePath, runsSql), before);
+    EXPECT_EQ(queryRows(options_.databasePath, runsSql), before);
 
     // Room again once a queued run is gone.
     EXPECT_EQ(deleteRequest(server.port(), "/api/runs/" + std::to_string(queued)).status, 200);
@@ -120,17 +121,14 @@ TEST(JobQueue, FullQueueAnswers429AndStillServesTheCache) {
     deleteRequest(server.port(), "/api/runs/" + std::to_string(blocker));
 }
 
-TEST(JobQueue, WorkersRunSeveralRunsAtOnce) {
-    TemporaryDirectory directory;
-    const RunHold hold(directory.path());
-    ServerOptions options = testServerOptions(directory.path());
-    options.workers = 3;
-    ServerUnderTest server(options);
+TEST_F(JobQueue, WorkersRunSeveralRunsAtOnce) {
+    options_.workers = 3;
+    ServerUnderTest server(options_);
     std::vector<std::int64_t> ids;
     for (int index = 0; index < 3; ++index) {
         ids.push_back(submit(server.port(), {{"test", "triaxial"},
                                              {"steps", 2},
-                                             {"hold_until_file", hold.path()},
+                                             {"hold_until_file", hold_.path()},
                                              {"label", std::to_string(index)}}));
     }
     for (std::int64_t id : ids)
@@ -142,39 +140,34 @@ TEST(JobQueue, WorkersRunSeveralRunsAtOnce) {
         waitForRunStatus(server.port(), id, {"cancelled"});
 }
 
-TEST(JobQueue, StopLetsARunFinishWithinTheGrace) {
-    TemporaryDirectory directory;
-    ServerOptions options = testServerOptions(directory.path());
-    options.shutdownGrace = std::chrono::seconds(10);
-    ServerUnderTest server(options);
+TEST_F(JobQueue, StopLetsARunFinishWithinTheGrace) {
+    options_.shutdownGrace = std::chrono::seconds(10);
+    ServerUnderTest server(options_);
     const std::int64_t id =
         submit(server.port(), {{"test", "triaxial"}, {"steps", 30}, {"step_ms", 10}});
     waitForRunStatus(server.port(), id, {"running"});
     server.server().stop();
-    EXPECT_EQ(statusInDatabase(options.databasePath, id), "ok/1");
+    EXPECT_EQ(statusInDatabase(options_.databasePath, id), "ok/1");
 }
 
-TEST(JobQueue, RunsOutlivingTheGraceGoBackToTheQueueAndFinishAfterRestart) {
-    TemporaryDirectory directory;
-    const RunHold hold(directory.path());
-    ServerOptions options = testServerOptions(directory.path());
-    options.shutdownGrace = std::chrono::milliseconds(100);
+TEST_F(JobQueue, RunsOutlivingTheGraceGoBackToTheQueueAndFinishAfterRestart) {
+    options_.shutdownGrace = std::chrono::milliseconds(100);
     // Never released: it ends only by being interrupted, so stop() returning at all shows that
     // the drain interrupted it.
-    const json longRun = {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold.path()}};
+    const json longRun = {{"test", "triaxial"}, {"steps", 2}, {"hold_until_file", hold_.path()}};
     std::int64_t interrupted = 0;
     std::int64_t waiting = 0;
     {
-        ServerUnderTest server(options);
+        ServerUnderTest server(options_);
         interrupted = submit(server.port(), longRun);
         waiting = submit(server.port(), {{"test", "packing"}});
         waitForRunStatus(server.port(), interrupted, {"running"});
         server.server().stop();
-        EXPECT_EQ(statusInDatabase(options.databasePath, interrupted), "queued/1");
-        EXPECT_EQ(statusInDatabase(options.databasePath, waiting), "queued/0");
+        EXPECT_EQ(statusInDatabase(options_.databasePath, interrupted), "queued/1");
+        EXPECT_EQ(statusInDatabase(options_.databasePath, waiting), "queued/0");
     }
-    options.workers = 2;
-    ServerUnderTest restarted(options);
+    options_.workers = 2;
+    ServerUnderTest restarted(options_);
     waitForRunStatus(restarted.port(), waiting, {"ok"});
     EXPECT_EQ(get(restarted.port(), "/api/runs/" + std::to_string(interrupted)).json()["attempts"],
               2);
