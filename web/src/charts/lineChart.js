@@ -26,25 +26,23 @@ const HEIGHT_PX = 320;
 
 export const colourOf = (stage) => PALETTE[(stage ?? 0) % PALETTE.length];
 
+// Points with no line between them.
+const pointsOnly = (colour, size) => ({
+  stroke: colour,
+  fill: colour,
+  paths: () => null,
+  points: { show: true, size, stroke: colour, fill: colour },
+});
+
 function seriesStyle(series) {
   const colour = colourOf(series.stage);
   switch (series.role) {
     case "model":
       return { stroke: colour, width: 2, dash: [7, 4], points: { show: false }, spanGaps: true };
     case "marker":
-      return {
-        stroke: MARKER_COLOUR,
-        fill: MARKER_COLOUR,
-        paths: () => null,
-        points: { show: true, size: 9, stroke: MARKER_COLOUR, fill: MARKER_COLOUR },
-      };
+      return pointsOnly(MARKER_COLOUR, 9);
     case "points":
-      return {
-        stroke: colour,
-        fill: colour,
-        paths: () => null,
-        points: { show: true, size: 7, stroke: colour, fill: colour },
-      };
+      return pointsOnly(colour, 7);
     case "circle":
       return { stroke: colour, width: 1.5, points: { show: false }, spanGaps: true };
     case "envelope":
