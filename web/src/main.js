@@ -35,14 +35,17 @@ const runsHome = createRunsHome(runForm);
 
 let current = null;
 
+// A detail page's edit puts what it shows back in the form that sends it, on the form's page.
+const editIn = (form, valuesOf, formHash) => (sent) => {
+  form.load(valuesOf(sent));
+  location.hash = formHash;
+};
+
 function pageFor(route) {
   switch (route.page) {
     case "calibration":
       return createCalibrationDetail(route.id, {
-        onEditRequest: (request) => {
-          calibrationForm.load(calibrationValuesFromRequest(request));
-          location.hash = "#/";
-        },
+        onEditRequest: editIn(calibrationForm, calibrationValuesFromRequest, "#/"),
       });
     case "sweeps":
       return createSweepsHome();
@@ -53,10 +56,7 @@ function pageFor(route) {
       return runsHome;
     case "run":
       return createRunDetail(route.id, {
-        onEditSpec: (spec) => {
-          runForm.load(formValuesFromSpec(spec));
-          location.hash = "#/runs";
-        },
+        onEditSpec: editIn(runForm, formValuesFromSpec, "#/runs"),
       });
     case "history":
       return createHistoryPage();
