@@ -161,6 +161,23 @@ async function api(pathname) {
   return response.json();
 }
 
+// Waits for the detail page's status badge to say ok or failed, and asserts ok (else the
+// header's text says why).
+async function expectEndedOk(timeout) {
+  await page
+    .locator(
+      '.run-header .badge[data-status="ok"], .run-header .badge[data-status="failed"]',
+    )
+    .waitFor({ timeout });
+  assert.equal(
+    await page
+      .locator(".run-header .badge[data-status]")
+      .getAttribute("data-status"),
+    "ok",
+    await page.locator(".run-header").textContent(),
+  );
+}
+
 async function fill(values, scope = page) {
   for (const [name, value] of Object.entries(values))
     await scope.locator(`[name="${name}"]`).fill(value);
@@ -299,17 +316,7 @@ test("a small calibration is followed while it runs and its answer is read", asy
     .waitFor({ timeout: 120000 });
   await shot("calibration-running");
 
-  const badge = page.locator(".run-header .badge[data-status]");
-  await page
-    .locator(
-      '.run-header .badge[data-status="ok"], .run-header .badge[data-status="failed"]',
-    )
-    .waitFor({ timeout: 240000 });
-  assert.equal(
-    await badge.getAttribute("data-status"),
-    "ok",
-    await page.locator(".run-header").textContent(),
-  );
+  await expectEndedOk(240000);
   const calibration = await api(`/api/calibrations/${calibrationId}`);
   const { answer } = calibration;
 
@@ -491,17 +498,7 @@ test("a single biaxial run finishes and shows its q–ε1 plot and parameters", 
 
   await page.waitForURL(/#\/runs\/\d+$/, { timeout: 10000 });
   const runId = /#\/runs\/(\d+)$/.exec(page.url())[1];
-  const status = page.locator(".run-header .badge");
-  await page
-    .locator(
-      '.run-header .badge[data-status="ok"], .run-header .badge[data-status="failed"]',
-    )
-    .waitFor({ timeout: 90000 });
-  assert.equal(
-    await status.getAttribute("data-status"),
-    "ok",
-    await page.locator(".run-header").textContent(),
-  );
+  await expectEndedOk(90000);
 
   const run = await api(`/api/runs/${runId}`);
   const plot = page.locator('figure[data-chart="q-e1"]');
