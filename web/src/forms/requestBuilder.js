@@ -107,6 +107,11 @@ export function startingValues(fields, grading) {
   return values;
 }
 
+/** New form values: these with the texts of some fields changed. */
+export function withFieldTexts(values, changes) {
+  return { ...values, fields: { ...values.fields, ...changes } };
+}
+
 /**
  * Moves the values to another set of fields (another test, another design): a field the user
  * left at its starting value takes the new one, so a triaxial starts from its own sample.
@@ -118,6 +123,15 @@ export function followStartingValues(values, oldFields, newFields) {
     if (!(field.key in fields) || fields[field.key] === before.get(field.key))
       fields[field.key] = formText(field, field.start);
   return { ...values, fields };
+}
+
+/**
+ * The values after an edit that changes which fields the form has (the test, the design's
+ * kind), moved to those fields by followStartingValues; fieldsOf(values) gives a form's fields.
+ */
+export function withFieldSetChange(values, changes, fieldsOf) {
+  const after = withFieldTexts(values, changes);
+  return followStartingValues(after, fieldsOf(values), fieldsOf(after));
 }
 
 /**

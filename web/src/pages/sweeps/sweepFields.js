@@ -7,7 +7,13 @@
 import { SCHEMAS } from "../../contract/openapi.js";
 import { requestFieldSchema } from "../../contract/requestSchema.js";
 import { resolveFields } from "../../forms/fields.js";
-import { buildRequest, followStartingValues, startingValues } from "../../forms/requestBuilder.js";
+import {
+  buildRequest,
+  followStartingValues,
+  startingValues,
+  withFieldSetChange,
+  withFieldTexts,
+} from "../../forms/requestBuilder.js";
 
 // A grid lists values and a Latin hypercube takes bounds of the same parameter: each keeps its
 // own text (key), so switching the design back finds what was typed.
@@ -65,15 +71,15 @@ const fieldsOf = (values, schemas) =>
 export function defaultSweepValues(schemas = SCHEMAS) {
   const grid = startingValues(sweepFieldsFor("grid", "biaxial", schemas));
   const values = followStartingValues(grid, [], sweepFieldsFor("lhs", "biaxial", schemas));
-  return { ...values, fields: { ...values.fields, [KIND_KEY]: "grid", "/test": "biaxial" } };
+  return withFieldTexts(values, { [KIND_KEY]: "grid", "/test": "biaxial" });
 }
 
 /** The values after an edit: switching the design kind or the test re-starts the fields the
  * user left alone. */
 export function withSweepEdit(before, key, value, schemas = SCHEMAS) {
-  const after = { ...before, fields: { ...before.fields, [key]: value } };
-  if (key !== KIND_KEY && key !== "/test") return after;
-  return followStartingValues(after, fieldsOf(before, schemas), fieldsOf(after, schemas));
+  const changes = { [key]: value };
+  if (key !== KIND_KEY && key !== "/test") return withFieldTexts(before, changes);
+  return withFieldSetChange(before, changes, (values) => fieldsOf(values, schemas));
 }
 
 /** {request, errors, runs}: runs is how many DEM runs the design asks for. */
