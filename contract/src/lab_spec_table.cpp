@@ -255,6 +255,15 @@ SpecTable makeLabSpecTable() {
          .fallback = 0.01,
          .range = above(0, 0.1),
          .doc = "inertial number that limits how fast the stress servo moves the walls"},
+        {.pointer = "/numerics/servo",
+         .type = choice,
+         .fallback = "graincal",
+         .choices = std::vector<std::string>{"graincal", "yade"},
+         .doc = "how a wall driven toward a stress moves (isotropic stage, lateral walls, "
+                "oedometer): graincal: a smoothed PI step on the stiffness-predicted correction, "
+                "its speed capped by servo_inertial_number; yade: Yade's "
+                "TriaxialStressController (stressDamping 0.97: 3 % of the correction plus 0.8 of "
+                "the last step's motion, at most 1 m/s), for a test made the Yade way"},
 
         {.pointer = "/confining_kPa",
          .type = numberList,

@@ -569,6 +569,18 @@ void Simulation<D>::servoWalls(double dt) {
         const double area = wallArea(int(&w - walls_.data()));
         const double stress = w.normalForce / area;
         const double forceError = (w.servo.goalStress - stress) * area;
+        const double previous = w.velocity * w.inward();
+        if (w.servo.clipCorrection) {
+            const double most = w.servo.maxSpeed * dt;
+            const double correction =
+                w.contactStiffness > 0.0
+                    ? std::clamp(forceError / w.contactStiffness, -most, most)
+                    : (forceError > 0.0 ? most : (forceError < 0.0 ? -most : 0.0));
+            w.velocity = (w.servo.smoothing * previous +
+                          (1.0 - w.servo.smoothing) * w.servo.gain * correction / dt) *
+                         w.inward();
+            continue;
+        }
         double inwardSpeed;
         if (w.contactStiffness > 0.0) {
             const double error = forceError / w.contactStiffness;
@@ -580,7 +592,6 @@ void Simulation<D>::servoWalls(double dt) {
             w.servoIntegral = 0.0;
             inwardSpeed = forceError > 0.0 ? w.servo.maxSpeed : -w.servo.maxSpeed;
         }
-        const double previous = w.velocity * w.inward();
         inwardSpeed = w.servo.smoothing * previous + (1.0 - w.servo.smoothing) * inwardSpeed;
         inwardSpeed = std::clamp(inwardSpeed, -w.servo.maxSpeed, w.servo.maxSpeed);
         w.velocity = inwardSpeed * w.inward();

@@ -109,6 +109,7 @@ lab::TestConditions readConditions(const CanonicalSpec& c, const LabPlan& plan) 
     t.stressTolerance = c.number("/numerics/stress_tolerance");
     t.maxStepsPerStage = c.at("/numerics/max_steps_per_stage").get<std::int64_t>();
     t.servoInertialNumber = c.number("/numerics/servo_inertial_number");
+    t.yadeServo = c.at("/numerics/servo").get<std::string>() == "yade";
     t.thickness = plan.packing.thickness;
     return t;
 }

@@ -55,7 +55,6 @@ OedometerResult run(const Packing& packing, const OedometerSpec& spec, const Run
         sim.fixWall(sample.lower[a]);
         sim.fixWall(sample.upper[a]);
     }
-    const double density = spec.conditions.material.density;
     const double meanDiameter = packing.meanDiameter();
     OedometerResult result;
     double firstHeight = 0.0, firstVoidRatio = 0.0, previousGoal = 0.0;
@@ -63,8 +62,7 @@ OedometerResult run(const Packing& packing, const OedometerSpec& spec, const Run
     for (std::size_t k = 0; k < count && !sim.failed(); ++k) {
         const double goal = spec.stagesPa[k];
         sim.setWallStressGoal(sample.upper[axial], goal,
-                              sample.servoFor(goal, spec.conditions.servoInertialNumber,
-                                              meanDiameter, density, axial));
+                              sample.servoFor(goal, spec.conditions, meanDiameter, axial));
         std::ostringstream phase;
         phase << "stage " << k + 1 << "/" << count << ": " << goal * 1e-3 << " kPa";
         control.report({phase.str(), double(k) / double(count)});

@@ -6,12 +6,30 @@
 namespace graincal::lab {
 
 template <int D>
-StressServo Sample<D>::servoFor(double goalStress, double inertialNumber, double meanDiameter,
-                                double density, int axis) const {
+StressServo Sample<D>::servoFor(double goalStress, const TestConditions& conditions,
+                                double meanDiameter, int axis) const {
     StressServo servo;
     servo.goalStress = goalStress;
+    if (conditions.yadeServo) {
+        // TriaxialStressController::controlExternalStress (Yade 2023.02): each step moves the
+        // wall by (1 - stressDamping) of the force error over the wall's contact stiffness,
+        // clipped at max_vel dt, plus 0.8 of its last step. As speed = s v_prev + (1 - s) g e / dt
+        // with s = 0.8: g = 0.03 / 0.2. max_vel (1 m/s) is shared between the axes so that all
+        // walls at their limit strain the box alike (max_vel1 = 3 width / (width + height +
+        // depth) max_vel); in plane strain the slab's thickness is Yade's third side.
+        servo.gain = (1.0 - 0.97) / (1.0 - 0.8);
+        servo.integralGain = 0.0;
+        servo.smoothing = 0.8;
+        servo.clipCorrection = true;
+        double sides = D == 2 ? sim.thickness() : 0.0;
+        for (int a = 0; a < D; ++a)
+            sides += sim.extent(a);
+        servo.maxSpeed = 3.0 * sim.extent(axis) / sides * 1.0;
+        return servo;
+    }
     const double rate =
-        inertialNumber / (meanDiameter * std::sqrt(density / std::max(goalStress, 1.0)));
+        conditions.servoInertialNumber /
+        (meanDiameter * std::sqrt(conditions.material.density / std::max(goalStress, 1.0)));
     servo.maxSpeed = rate * sim.extent(axis);
     return servo;
 }

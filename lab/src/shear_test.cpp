@@ -218,8 +218,7 @@ ShearStage shear(const Packing& packing, const ShearTestSpec& spec, double confi
 
     // 1. Isotropic stage.
     for (int a = 0; a < D; ++a) {
-        const auto servo = sample.servoFor(confining, spec.conditions.servoInertialNumber,
-                                           meanDiameter, density, a);
+        const auto servo = sample.servoFor(confining, spec.conditions, meanDiameter, a);
         sim.setWallStressGoal(sample.lower[a], confining, servo);
         sim.setWallStressGoal(sample.upper[a], confining, servo);
     }

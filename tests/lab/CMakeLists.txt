@@ -10,6 +10,7 @@ add_executable(lab_tests
   packing_test.cpp
   profile_test.cpp
   result_fields_test.cpp
+  yade_servo_test.cpp
 )
 # The definitions and result-field tests also read reports back as the calibration does.
 target_link_libraries(lab_tests PRIVATE graincal_lab graincal_calibration GTest::gtest_main)

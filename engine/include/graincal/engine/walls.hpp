@@ -32,6 +32,9 @@ struct StressServo {
     double integralGain = 0.002;  ///< fraction of it accumulated into the steady motion per step
     double smoothing = 0.9;       ///< weight of the previous speed
     double maxSpeed = 0.1;        ///< m/s
+    /// Yade's TriaxialStressController instead: the correction is clipped at maxSpeed dt before
+    /// the gain (a wall without contacts moves by that), and the smoothed speed is not capped.
+    bool clipCorrection = false;
 };
 
 template <int D>

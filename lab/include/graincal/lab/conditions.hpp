@@ -32,6 +32,8 @@ struct TestConditions {
     /// Inertial-number ceiling for walls driven toward a stress (isotropic stage, oedometer
     /// stages): their speed is capped at I d⁻¹ √(σ/ρ) times the sample size.
     double servoInertialNumber = 1e-2;
+    /// Yade's TriaxialStressController law for those walls instead (numerics.servo "yade").
+    bool yadeServo = false;
 
     void validate() const;  ///< InvalidParameter naming the field
 };

@@ -25,9 +25,10 @@ struct Sample {
     double stress(int axis) const {
         return 0.5 * (sim.wallStress(lower[axis]) + sim.wallStress(upper[axis]));
     }
-    /// Caps a servo's wall speed from an inertial-number ceiling at the goal stress.
-    StressServo servoFor(double goalStress, double inertialNumber, double meanDiameter,
-                         double density, int axis) const;
+    /// The servo the conditions ask for: graincal's, its wall speed capped from the
+    /// inertial-number ceiling at the goal stress, or Yade's TriaxialStressController.
+    StressServo servoFor(double goalStress, const TestConditions& conditions, double meanDiameter,
+                         int axis) const;
 };
 
 template <int D>
