@@ -53,7 +53,7 @@ double median(std::vector<double> values) {
 }
 
 /// The one test that stands for the laboratory sample: peak friction and E50 at 100 kPa.
-std::optional<optimizer::MacroResponse> targetTest(const Truth& truth) {
+std::optional<calibration::MacroResponse> targetTest(const Truth& truth) {
     const json spec = {
         {"test", "biaxial"},
         {"material", {{"friction_deg", truth.frictionDeg}, {"E_MPa", truth.modulusMPa}}},

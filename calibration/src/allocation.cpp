@@ -31,7 +31,7 @@
 #include "campaign.hpp"
 #include "statistics.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -199,4 +199,4 @@ std::vector<MeasurementRequest> Campaign::nextRuns(std::size_t answer, std::size
     return batch;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -13,7 +13,7 @@
 
 #include "campaign.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 namespace detail {
 
@@ -285,4 +285,4 @@ CalibrationResult calibrate(const CalibrationRequest& request, MeasurementSource
     return campaign.run();
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -22,7 +22,7 @@
 #include "surrogate.hpp"
 #include "verification.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 // The loop hands out runs in batches of the laboratory's parallelism; it ends after this many
 // batches beyond the run budget's worth (a laboratory that answers only from its cache).
@@ -196,4 +196,4 @@ class Campaign {
     std::optional<UnmeasuredDefinition> unmeasured_;
 };
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

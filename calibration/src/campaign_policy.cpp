@@ -13,7 +13,7 @@
 #include "campaign.hpp"
 #include "statistics.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 namespace detail {
 
@@ -331,4 +331,4 @@ std::optional<UnmeasuredDefinition> Campaign::unmeasuredDefinition() const {
 
 }  // namespace detail
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -5,7 +5,7 @@
 #include "objective.hpp"
 #include "verification.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 namespace {
 
@@ -51,4 +51,4 @@ std::vector<CandidatePoint> candidatePoints(const CalibrationRequest& request,
     return points;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -11,7 +11,7 @@
 #include "graincal/interpretation/janbu.hpp"
 #include "graincal/interpretation/linear_regression.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 double Correlation::parameter(std::string_view wanted) const {
     for (const auto& [name, value] : parameters) {
@@ -143,7 +143,7 @@ struct ScalingFit {
     bool ok = false;
     double exponent = 0.0;
     std::map<std::tuple<double, double, double>, double> intercepts;
-    FitQuality quality;
+    interpretation::FitQuality quality;
 };
 
 std::tuple<double, double, double> groupOf(const ParticleParameters& p) {
@@ -188,7 +188,8 @@ ScalingFit fitScaling(const std::vector<Measurement>& points, ModulusDefinition 
         observed[i] = y[static_cast<Eigen::Index>(i)] + logE;
         predicted[i] = fitted[static_cast<Eigen::Index>(i)] + logE;
     }
-    fit.quality = assessFit(observed, predicted, static_cast<std::size_t>(groups + 1));
+    fit.quality =
+        interpretation::assessFit(observed, predicted, static_cast<std::size_t>(groups + 1));
     fit.ok = fit.quality.ok;
     return fit;
 }
@@ -226,7 +227,7 @@ std::vector<Correlation> correlateJanbu(std::span<const Measurement> measurement
             modulus.push_back(m.response.initialModulusPa);
         }
         if (distinctCount(stress) < 2) continue;
-        const JanbuFit fit = fitJanbu(stress, modulus);
+        const interpretation::JanbuFit fit = interpretation::fitJanbu(stress, modulus);
         if (!fit.quality.ok) continue;
         Correlation c;
         c.name = "janbu_initial_modulus";
@@ -254,8 +255,8 @@ std::vector<Correlation> correlateJanbu(std::span<const Measurement> measurement
             k.push_back(kk);
             n.push_back(nn);
         }
-        const LinearFit kLine = fitLine(friction, k);
-        const LinearFit nLine = fitLine(logFriction, n);
+        const interpretation::LinearFit kLine = interpretation::fitLine(friction, k);
+        const interpretation::LinearFit nLine = interpretation::fitLine(logFriction, n);
         Correlation kc;
         kc.name = "janbu_K";
         kc.equation = "K = a + b·φ_μ (the study's eq. 4.15 has a = 0)";
@@ -301,7 +302,8 @@ Correlation correlatePoisson(std::span<const Measurement> measurements) {
         Eigen::Index j = 0;
         a(i, j++) = 1.0;
         if (withFriction) a(i, j++) = m.request.parameters.frictionDeg;
-        if (withStress) a(i, j++) = std::log(m.request.confiningPa / kAtmosphericPressurePa);
+        if (withStress)
+            a(i, j++) = std::log(m.request.confiningPa / interpretation::kAtmosphericPressurePa);
         y[i] = m.response.poissonRatio;
     }
     const Eigen::VectorXd beta = a.colPivHouseholderQr().solve(y);
@@ -313,9 +315,10 @@ Correlation correlatePoisson(std::span<const Measurement> measurements) {
     if (withFriction) c.parameters.emplace_back("b", beta[j++]);
     if (withStress) c.parameters.emplace_back("c", beta[j++]);
     const Eigen::VectorXd fitted = a * beta;
-    c.quality = assessFit(std::span<const double>(y.data(), static_cast<std::size_t>(n)),
-                          std::span<const double>(fitted.data(), static_cast<std::size_t>(n)),
-                          static_cast<std::size_t>(columns));
+    c.quality = interpretation::assessFit(
+        std::span<const double>(y.data(), static_cast<std::size_t>(n)),
+        std::span<const double>(fitted.data(), static_cast<std::size_t>(n)),
+        static_cast<std::size_t>(columns));
     describeDomain(points, c);
     return c;
 }
@@ -415,4 +418,4 @@ std::vector<Correlation> fitCorrelations(std::span<const Measurement> measuremen
     return supported;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -7,7 +7,7 @@
 
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 namespace {
 
@@ -44,7 +44,7 @@ void requireInRange(const char* name, std::span<const double> values, double low
         const bool above = highOpen ? !(v < high) : !(v <= high);
         if (!std::isfinite(v) || below || above) {
             throw std::invalid_argument(std::string(name) + "[" + std::to_string(i) +
-                                        "] = " + detail::formatNumber(v) +
+                                        "] = " + interpretation::detail::formatNumber(v) +
                                         " is outside the parameter's physical range");
         }
     }
@@ -123,7 +123,7 @@ std::vector<ParticleParameters> latinHypercube(int runs, const ParameterBounds& 
 std::vector<MeasurementRequest> sweepRequests(std::span<const ParticleParameters> design,
                                               std::span<const double> confiningPa,
                                               std::span<const std::uint64_t> seeds) {
-    detail::requirePositive("confiningPa", confiningPa);
+    interpretation::detail::requirePositive("confiningPa", confiningPa);
     std::vector<MeasurementRequest> requests;
     requests.reserve(design.size() * confiningPa.size() * seeds.size());
     for (const ParticleParameters& p : design) {
@@ -135,4 +135,4 @@ std::vector<MeasurementRequest> sweepRequests(std::span<const ParticleParameters
     return requests;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -585,4 +585,4 @@ std::string explainCalibration(const ExplanationInput& in) {
     return text;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

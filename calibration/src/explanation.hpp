@@ -15,7 +15,7 @@
 #include "space.hpp"
 #include "surrogate.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 /// A target whose definition gave no value on most of the runs that measured anything, and
 /// what the other definitions of its quantity gave on the same runs.
@@ -76,4 +76,4 @@ std::string unsettledSentence(const ExplanationInput& input);
 /// "DEM at the nearest candidates misses by more than the scatter allows: ...".
 std::string evidenceSentence(const ExplanationInput& input);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

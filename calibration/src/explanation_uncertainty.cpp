@@ -8,7 +8,7 @@
 
 #include "explanation.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -180,4 +180,4 @@ std::string evidenceSentence(const ExplanationInput& in) {
     return text + ".";
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -7,7 +7,7 @@
 #include "statistics.hpp"
 #include "verification.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -333,4 +333,4 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
     return out;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -16,7 +16,7 @@
 #include "space.hpp"
 #include "surrogate.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 struct UncertaintyInput {
     const Surrogate* surrogate = nullptr;
@@ -37,4 +37,4 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& input);
 /// Whether `parameters` are plausible (see CalibrationUncertainty) for the included targets.
 bool plausible(const UncertaintyInput& input, const ParticleParameters& parameters);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -169,4 +169,4 @@ Kriging::RunInfluence Kriging::influence(const std::vector<Whitened>& at,
     return out;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -32,7 +32,7 @@
 #include <limits>
 #include <vector>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 using Location = Eigen::Vector4d;
 using TrendFeatures = Eigen::Matrix<double, 5, 1>;
@@ -113,4 +113,4 @@ class Kriging {
     double logMarginalLikelihood_ = 0.0;
 };
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

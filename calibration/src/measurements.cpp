@@ -10,7 +10,7 @@
 #include "campaign.hpp"
 #include "graincal/calibration/design.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 std::vector<Measurement> Campaign::measure(const std::vector<MeasurementRequest>& requests) {
     std::vector<Measurement> answers;
@@ -166,4 +166,4 @@ std::vector<ParticleParameters> Campaign::searchStarts() const {
     return starts;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

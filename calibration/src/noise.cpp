@@ -5,7 +5,7 @@
 #include <optional>
 #include <tuple>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 Location surrogateLocation(const ParticleParameters& p, double confiningPa) {
     Location z;
@@ -82,4 +82,4 @@ double NoiseModel::variance(const Location& z) const {
     return (priorDegrees_ * priorVariance_ + data.variance * data.degreesOfFreedom) / degrees;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -21,7 +21,7 @@
 #include "kriging.hpp"
 #include "objective.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 /// Where the surrogate's kernels measure distance: z = (φ_μ/30°, log10(σ_c/E_p), ν_p/0.25,
 /// μ_r/0.1), a unit being about what changes a response by a typical amount.
@@ -79,4 +79,4 @@ class NoiseModel {
     double length_ = 1.0;
 };
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 double modulusOf(const MacroResponse& response, ModulusDefinition definition) {
     switch (definition) {
@@ -17,9 +17,9 @@ double modulusOf(const MacroResponse& response, ModulusDefinition definition) {
     return kNotMeasured;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request) {
     const CalibrationTargets& t = request.targets;
@@ -197,4 +197,4 @@ std::string describeTarget(const TargetSpec& target) {
     return "target";
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -14,7 +14,7 @@
 
 #include "graincal/calibration/calibration.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 enum class TargetKind { PeakFriction, ResidualFriction, Modulus, Poisson };
 
@@ -65,4 +65,4 @@ std::string describeDifference(const TargetSpec& target, double difference);
 /// "Poisson's ratio", "ν50", "ν_ur".
 std::string describeTarget(const TargetSpec& target);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

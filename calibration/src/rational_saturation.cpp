@@ -8,7 +8,7 @@
 #include "graincal/interpretation/argument_checks.hpp"
 #include "graincal/interpretation/linear_regression.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 namespace {
 
@@ -27,7 +27,7 @@ Trial fitForC(std::span<const double> x, std::span<const double> y, double c) {
     std::vector<double> s(x.size());
     for (std::size_t i = 0; i < x.size(); ++i)
         s[i] = x[i] / (c + x[i]);
-    const LinearFit line = fitLine(s, y);
+    const interpretation::LinearFit line = interpretation::fitLine(s, y);
     Trial t;
     if (!line.quality.ok) return t;
     t.a = line.intercept;
@@ -43,14 +43,15 @@ Trial fitForC(std::span<const double> x, std::span<const double> y, double c) {
 }  // namespace
 
 RationalSaturationFit fitRationalSaturation(std::span<const double> x, std::span<const double> y) {
-    detail::requireSameLength("x", x, "y", y);
-    detail::requireAtLeast("x", x, 3, "to fit a, b and c");
-    detail::requireFinite("x", x);
-    detail::requireFinite("y", y);
+    interpretation::detail::requireSameLength("x", x, "y", y);
+    interpretation::detail::requireAtLeast("x", x, 3, "to fit a, b and c");
+    interpretation::detail::requireFinite("x", x);
+    interpretation::detail::requireFinite("y", y);
     for (std::size_t i = 0; i < x.size(); ++i) {
         if (x[i] < 0.0)
-            throw std::invalid_argument("x[" + std::to_string(i) + "] = " +
-                                        detail::formatNumber(x[i]) + " must not be negative");
+            throw std::invalid_argument("x[" + std::to_string(i) +
+                                        "] = " + interpretation::detail::formatNumber(x[i]) +
+                                        " must not be negative");
     }
     RationalSaturationFit fit;
     int bestIndex = -1;
@@ -108,8 +109,8 @@ RationalSaturationFit fitRationalSaturation(std::span<const double> x, std::span
     std::vector<double> predicted(x.size());
     for (std::size_t i = 0; i < x.size(); ++i)
         predicted[i] = fit.value(x[i]);
-    fit.quality = assessFit(y, predicted, 3);
+    fit.quality = interpretation::assessFit(y, predicted, 3);
     return fit;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

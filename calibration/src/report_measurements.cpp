@@ -8,8 +8,8 @@ namespace graincal::service {
 
 using nlohmann::json;
 
-optimizer::ParticleParameters particleParametersFrom(const json& m) {
-    optimizer::ParticleParameters p;
+calibration::ParticleParameters particleParametersFrom(const json& m) {
+    calibration::ParticleParameters p;
     p.frictionDeg = m.at("friction_deg").get<double>();
     p.youngModulusPa = m.at("E_MPa").get<double>() * 1e6;
     p.poissonRatio = m.at("poisson").get<double>();
@@ -17,11 +17,11 @@ optimizer::ParticleParameters particleParametersFrom(const json& m) {
     return p;
 }
 
-optimizer::ParticleParameters particleParametersOf(const json& spec) {
+calibration::ParticleParameters particleParametersOf(const json& spec) {
     return particleParametersFrom(spec.at("material"));
 }
 
-json withParticleParameters(json spec, const optimizer::ParticleParameters& p, std::uint64_t seed,
+json withParticleParameters(json spec, const calibration::ParticleParameters& p, std::uint64_t seed,
                             const std::vector<double>& confiningKPa) {
     spec["material"]["friction_deg"] = p.frictionDeg;
     spec["material"]["E_MPa"] = p.youngModulusPa / 1e6;
@@ -40,9 +40,9 @@ double orNaN(std::optional<double> value) {
 
 }  // namespace
 
-std::vector<optimizer::Measurement> measurementsOf(const json& result) {
+std::vector<calibration::Measurement> measurementsOf(const json& result) {
     namespace field = result::stage;
-    std::vector<optimizer::Measurement> out;
+    std::vector<calibration::Measurement> out;
     if (!result.contains(result::kSpec)) return out;
     const auto& spec = result[result::kSpec];
     const auto parameters = particleParametersOf(spec);
@@ -55,7 +55,7 @@ std::vector<optimizer::Measurement> measurementsOf(const json& result) {
                              : noStages;
     const auto confining = spec.value("confining_kPa", json::array());
     for (std::size_t k = 0; k < confining.size(); ++k) {
-        optimizer::Measurement m;
+        calibration::Measurement m;
         m.request.parameters = parameters;
         m.request.seed = seed;
         m.request.confiningPa = confining[k].get<double>() * 1e3;

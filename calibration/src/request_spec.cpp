@@ -45,26 +45,26 @@ void readPair(const json& value, double scale, double (&out)[2]) {
 template <class Definition, std::size_t N>
 Definition definitionNamed(const std::string& name, const Definition (&all)[N]) {
     for (const Definition d : all)
-        if (optimizer::toString(d) == name) return d;
+        if (calibration::toString(d) == name) return d;
     throw std::logic_error("no definition is named " + name);
 }
 
 /// The canonical request (every field the table declares, checked) in the optimizer's structs,
 /// SI units.
-optimizer::CalibrationRequest bindRequest(const json& c) {
-    optimizer::CalibrationRequest request;
+calibration::CalibrationRequest bindRequest(const json& c) {
+    calibration::CalibrationRequest request;
     const json& targets = c["targets"];
     auto& t = request.targets;
     t.peakFrictionDeg = optionalNumber(targets["friction_deg"]);
     t.residualFrictionDeg = optionalNumber(targets["residual_friction_deg"]);
     t.youngModulusPa = optionalNumber(targets["E_MPa"], 1e6);
-    t.modulusDefinition =
-        definitionNamed(targets["E_definition"].get<std::string>(), optimizer::kModulusDefinitions);
+    t.modulusDefinition = definitionNamed(targets["E_definition"].get<std::string>(),
+                                          calibration::kModulusDefinitions);
     t.frictionDefinition = definitionNamed(targets["friction_definition"].get<std::string>(),
-                                           optimizer::kFrictionDefinitions);
+                                           calibration::kFrictionDefinitions);
     t.poissonRatio = optionalNumber(targets["poisson"]);
     t.poissonDefinition = definitionNamed(targets["poisson_definition"].get<std::string>(),
-                                          optimizer::kPoissonDefinitions);
+                                          calibration::kPoissonDefinitions);
     t.referenceConfiningPa = targets["reference_confining_kPa"].get<double>() * 1e3;
 
     auto& tol = request.tolerances;
@@ -89,9 +89,9 @@ optimizer::CalibrationRequest bindRequest(const json& c) {
 }
 
 /// What the table cannot say field by field: the targets taken together.
-void checkTargets(const optimizer::CalibrationTargets& t) {
+void checkTargets(const calibration::CalibrationTargets& t) {
     if (t.residualFrictionDeg && t.peakFrictionDeg &&
-        t.frictionDefinition == optimizer::FrictionDefinition::Residual)
+        t.frictionDefinition == calibration::FrictionDefinition::Residual)
         throw SpecError("/targets/residual_friction_deg",
                         "friction_deg under friction_definition residual is already the "
                         "residual friction: give one of them");
@@ -128,7 +128,7 @@ CalibrationPlan readCalibrationSpec(const json& spec) {
         plan.canonical[key] = plan.baseSpec[key];
 
     try {
-        optimizer::validateCalibrationRequest(plan.request);
+        calibration::validateCalibrationRequest(plan.request);
     } catch (const std::invalid_argument& e) {
         const std::string message = e.what();
         const auto colon = message.find(':');
@@ -149,24 +149,24 @@ json finiteOrNull(double v) {
 double targetScale(const std::string& name) {
     return name == "E_MPa" ? 1e-6 : 1.0;
 }
-double parameterScale(optimizer::Parameter p) {
-    return p == optimizer::Parameter::Modulus ? 1e-6 : 1.0;
+double parameterScale(calibration::Parameter p) {
+    return p == calibration::Parameter::Modulus ? 1e-6 : 1.0;
 }
 const char* targetUnit(const std::string& name) {
     return name == "E_MPa" ? "MPa" : name == "poisson" ? "1" : "deg";
 }
-const char* parameterUnit(optimizer::Parameter p) {
+const char* parameterUnit(calibration::Parameter p) {
     switch (p) {
-        case optimizer::Parameter::Friction:
+        case calibration::Parameter::Friction:
             return "deg";
-        case optimizer::Parameter::Modulus:
+        case calibration::Parameter::Modulus:
             return "MPa";
         default:
             return "1";
     }
 }
 
-json parametersJson(const optimizer::ParticleParameters& p) {
+json parametersJson(const calibration::ParticleParameters& p) {
     return {{"friction_deg", p.frictionDeg},
             {"E_MPa", p.youngModulusPa / 1e6},
             {"poisson", p.poissonRatio},
@@ -174,9 +174,9 @@ json parametersJson(const optimizer::ParticleParameters& p) {
 }
 
 /// A target's verdict; the standard error in the target's unit (MPa for E).
-json verdictJson(const optimizer::TargetVerdict& v, const std::string& name, double target) {
+json verdictJson(const calibration::TargetVerdict& v, const std::string& name, double target) {
     const double unit = name == "E_MPa" ? target * 1e-6 : 1.0;
-    return {{"settled", std::string(optimizer::toString(v.settled))},
+    return {{"settled", std::string(calibration::toString(v.settled))},
             {"standard_error", finiteOrNull(v.standardError * unit)},
             {"degrees_of_freedom", v.degreesOfFreedom},
             {"replicates_to_settle",
@@ -185,11 +185,11 @@ json verdictJson(const optimizer::TargetVerdict& v, const std::string& name, dou
 }
 
 /// Per parameter, the region's projection (in the API's units).
-json intervalsJson(const optimizer::CalibrationUncertainty& u) {
+json intervalsJson(const calibration::CalibrationUncertainty& u) {
     json intervals = json::object();
     for (const auto& i : u.intervals) {
         const double scale = parameterScale(i.parameter);
-        intervals[std::string(optimizer::toString(i.parameter))] = {
+        intervals[std::string(calibration::toString(i.parameter))] = {
             {"free", i.free},
             {"lower", finiteOrNull(i.lower * scale)},
             {"upper", finiteOrNull(i.upper * scale)},
@@ -205,10 +205,10 @@ json intervalsJson(const optimizer::CalibrationUncertainty& u) {
     return intervals;
 }
 
-json uncertaintyJson(const optimizer::CalibrationUncertainty& u) {
+json uncertaintyJson(const calibration::CalibrationUncertainty& u) {
     json sensitivities = json::object();
     for (const auto& s : u.sensitivities) {
-        const std::string parameter(optimizer::toString(s.parameter));
+        const std::string parameter(calibration::toString(s.parameter));
         sensitivities[s.target][parameter] = {
             {"derivative",
              finiteOrNull(s.derivative * targetScale(s.target) / parameterScale(s.parameter))},
@@ -230,9 +230,9 @@ json uncertaintyJson(const optimizer::CalibrationUncertainty& u) {
 }
 }  // namespace
 
-json calibrationAnswer(const optimizer::CalibrationResult& result, const CalibrationPlan& plan) {
+json calibrationAnswer(const calibration::CalibrationResult& result, const CalibrationPlan& plan) {
     const auto& p = result.parameters;
-    json answer = {{"status", std::string(optimizer::toString(result.status))},
+    json answer = {{"status", std::string(calibration::toString(result.status))},
                    {"parameters", parametersJson(p)},
                    {"verdict_level", result.verdictLevel},
                    {"runs_used", result.runsUsed},
@@ -255,7 +255,7 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
         verdicts[target.name] = verdictJson(target.verdict, target.name, target.target);
         if (target.relaxed) relaxed.push_back(target.name);
     }
-    answer["stop_reason"] = std::string(optimizer::toString(result.stop));
+    answer["stop_reason"] = std::string(calibration::toString(result.stop));
     json monitored = json::array(), ranges = json::object(), remedies = json::object(),
          alone = json::object();
     for (const auto& target : result.targets) {
@@ -267,7 +267,7 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
             const auto& r = *target.remedy;
             remedies[target.name] = {
                 {"field", r.field},
-                {"end", std::string(optimizer::toString(r.end))},
+                {"end", std::string(calibration::toString(r.end))},
                 {"value", finiteOrNull(r.value * (r.field == "bounds.E_MPa" ? 1e-6 : 1.0))},
                 {"predicted", finiteOrNull(r.predicted * scale)}};
         }
@@ -285,7 +285,7 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
         result.conflict
             ? json{{"parameter",
                     result.conflict->parameter
-                        ? json(std::string(optimizer::toString(*result.conflict->parameter)))
+                        ? json(std::string(calibration::toString(*result.conflict->parameter)))
                         : json(nullptr)},
                    {"targets", result.conflict->targets}}
             : json(nullptr);
@@ -323,14 +323,15 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
     for (const auto& m : result.verification) {
         const auto& r = m.response;
         const double friction =
-            targets.frictionDefinition == optimizer::FrictionDefinition::MeasuredPeak
+            targets.frictionDefinition == calibration::FrictionDefinition::MeasuredPeak
                 ? r.measuredPeakFrictionDeg
-            : targets.frictionDefinition == optimizer::FrictionDefinition::Residual
+            : targets.frictionDefinition == calibration::FrictionDefinition::Residual
                 ? r.residualFrictionDeg
                 : r.peakFrictionDeg;
         const double poisson =
-            targets.poissonDefinition == optimizer::PoissonDefinition::Secant50 ? r.poissonSecant50
-            : targets.poissonDefinition == optimizer::PoissonDefinition::UnloadReload
+            targets.poissonDefinition == calibration::PoissonDefinition::Secant50
+                ? r.poissonSecant50
+            : targets.poissonDefinition == calibration::PoissonDefinition::UnloadReload
                 ? r.poissonUnloadReload
                 : r.poissonRatio;
         verification.push_back(
@@ -340,7 +341,7 @@ json calibrationAnswer(const optimizer::CalibrationResult& result, const Calibra
              {"reason", r.reason},
              {"friction_deg", finiteOrNull(friction)},
              {"residual_friction_deg", finiteOrNull(r.residualFrictionDeg)},
-             {"E_MPa", finiteOrNull(optimizer::modulusOf(r, targets.modulusDefinition) / 1e6)},
+             {"E_MPa", finiteOrNull(calibration::modulusOf(r, targets.modulusDefinition) / 1e6)},
              {"E50_MPa", finiteOrNull(r.secantModulus50Pa / 1e6)},
              {"E_initial_MPa", finiteOrNull(r.initialModulusPa / 1e6)},
              {"E_ur_MPa", finiteOrNull(r.unloadReloadModulusPa / 1e6)},

@@ -4,7 +4,7 @@
 
 #include "graincal/calibration/calibration.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 std::string_view toString(CalibrationStatus status) {
     switch (status) {
@@ -120,4 +120,4 @@ std::string_view toString(StopReason reason) {
     return "unknown";
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -5,7 +5,7 @@
 #include <limits>
 #include <nlopt.hpp>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -141,4 +141,4 @@ TargetRange surrogateRange(const Surrogate& surrogate, std::size_t target, const
     return range;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -14,7 +14,7 @@
 #include "space.hpp"
 #include "surrogate.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 struct BoxMinimum {
     std::vector<double> unit;
@@ -50,4 +50,4 @@ struct TargetRange {
 TargetRange surrogateRange(const Surrogate& surrogate, std::size_t target, const SearchSpace& space,
                            double confiningPa);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 Coordinates toCoordinates(const ParticleParameters& parameters) {
     return {parameters.frictionDeg, std::log(parameters.youngModulusPa), parameters.poissonRatio,
@@ -88,4 +88,4 @@ bool SearchSpace::contains(const ParticleParameters& parameters, double slack) c
     return true;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -11,7 +11,7 @@
 
 #include "graincal/calibration/calibration.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 enum Dimension : int { kFriction = 0, kLogModulus = 1, kPoisson = 2, kRolling = 3 };
 inline constexpr int kDimensionCount = 4;
@@ -50,4 +50,4 @@ class SearchSpace {
     std::vector<int> free_;
 };
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -4,7 +4,7 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 double normalCdf(double x) {
     return boost::math::cdf(boost::math::normal_distribution<double>(), x);
@@ -24,4 +24,4 @@ double studentCdf(double x, double degrees) {
     return boost::math::cdf(boost::math::students_t_distribution<double>(degrees), x);
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -3,7 +3,7 @@
 // normal and Student's t with a possibly fractional number of degrees of freedom (the effective
 // degrees of freedom of a pooled variance, Satterthwaite-style).
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 /// Φ(x).
 double normalCdf(double x);
@@ -14,4 +14,4 @@ double studentQuantile(double p, double degrees);
 /// P(T ≤ x) for Student's t with `degrees` > 0 degrees of freedom (∞: the normal's).
 double studentCdf(double x, double degrees);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

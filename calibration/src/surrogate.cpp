@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -306,4 +306,4 @@ std::vector<double> Surrogate::predict(const ParticleParameters& parameters,
     return values;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

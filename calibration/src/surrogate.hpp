@@ -43,7 +43,7 @@
 #include "noise.hpp"
 #include "objective.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 /// The surrogate's prior replicate variance of a target kind (model variable): a typical DEM
 /// scatter between packings, for when the data have none to tell.
@@ -137,4 +137,4 @@ class Surrogate {
     std::vector<TargetSurrogate> models_;
 };
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

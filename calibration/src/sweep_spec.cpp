@@ -58,22 +58,22 @@ void readPair(const json& canonical, const char* key, double scale, double (&out
 }
 
 /// The design's points, in SI.
-std::vector<optimizer::ParticleParameters> designPoints(const json& design) {
+std::vector<calibration::ParticleParameters> designPoints(const json& design) {
     if (design.at("kind") == "grid") {
-        optimizer::ParameterLists lists;
+        calibration::ParameterLists lists;
         lists.frictionDeg = numbersAt(design, "friction_deg");
         lists.youngModulusPa = numbersAt(design, "E_MPa", 1e6);
         lists.poissonRatio = numbersAt(design, "poisson");
         lists.rollingResistance = numbersAt(design, "rolling_resistance");
-        return optimizer::gridDesign(lists);
+        return calibration::gridDesign(lists);
     }
-    optimizer::ParameterBounds bounds;
+    calibration::ParameterBounds bounds;
     readPair(design, "friction_deg", 1, bounds.frictionDeg);
     readPair(design, "E_MPa", 1e6, bounds.youngModulusPa);
     readPair(design, "poisson", 1, bounds.poissonRatio);
     readPair(design, "rolling_resistance", 1, bounds.rollingResistance);
-    return optimizer::latinHypercube(design.at("runs").get<int>(), bounds,
-                                     design.at("seed").get<std::uint64_t>());
+    return calibration::latinHypercube(design.at("runs").get<int>(), bounds,
+                                       design.at("seed").get<std::uint64_t>());
 }
 
 }  // namespace
@@ -91,7 +91,7 @@ SweepPlan readSweepSpec(const json& spec) {
     const json given = designWithLabValues(request.at("design"), canonicalLab);
     const json design =
         detail::canonicalise(designTable, given, chosenVariant(designTable, given, "kind"));
-    std::vector<optimizer::ParticleParameters> points;
+    std::vector<calibration::ParticleParameters> points;
     try {
         points = designPoints(design);
     } catch (const std::invalid_argument& e) {
@@ -105,19 +105,19 @@ SweepPlan readSweepSpec(const json& spec) {
         throw SpecError("/design", "asks for more than 5000 runs");
 
     SweepPlan plan;
-    plan.requests = optimizer::sweepRequests(points, confining, seeds);
+    plan.requests = calibration::sweepRequests(points, confining, seeds);
     plan.baseSpec = canonicalLab;
     plan.canonical = canonicalLab;
     plan.canonical["design"] = design;
     return plan;
 }
 
-json sweepRunSpec(const SweepPlan& plan, const optimizer::MeasurementRequest& request) {
+json sweepRunSpec(const SweepPlan& plan, const calibration::MeasurementRequest& request) {
     return canonicalLabSpec(withParticleParameters(plan.baseSpec, request.parameters, request.seed,
                                                    {request.confiningPa / 1e3}));
 }
 
-json requestParameters(const optimizer::MeasurementRequest& r) {
+json requestParameters(const calibration::MeasurementRequest& r) {
     return {{"friction_deg", r.parameters.frictionDeg},
             {"E_MPa", r.parameters.youngModulusPa / 1e6},
             {"poisson", r.parameters.poissonRatio},

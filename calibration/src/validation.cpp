@@ -8,11 +8,11 @@
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 namespace {
 
-using detail::formatNumber;
+using interpretation::detail::formatNumber;
 
 [[noreturn]] void refuse(const std::string& field, const std::string& message) {
     throw std::invalid_argument(field + ": " + message);
@@ -115,4 +115,4 @@ void validateCalibrationRequest(const CalibrationRequest& request) {
     validateBudget(request.budget);
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -9,7 +9,7 @@
 #include "campaign.hpp"
 #include "intervals.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -256,4 +256,4 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
     return result;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -6,7 +6,7 @@
 
 #include "statistics.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 bool sameRequest(const MeasurementRequest& a, const MeasurementRequest& b) {
     const ParticleParameters& p = a.parameters;
@@ -193,4 +193,4 @@ TargetVerdict judgeByModel(const TargetSpec& target, const ModelJudgement& j, do
     return verdict;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -20,7 +20,7 @@
 #include "noise.hpp"
 #include "objective.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 bool sameParameters(const ParticleParameters& p, const ParticleParameters& q);
 bool sameRequest(const MeasurementRequest& a, const MeasurementRequest& b);
@@ -72,4 +72,4 @@ struct ModelJudgement {
 /// scatter stayed (the location's own uncertainty shrinks as one run's variance over the runs).
 TargetVerdict judgeByModel(const TargetSpec& target, const ModelJudgement& judgement, double level);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

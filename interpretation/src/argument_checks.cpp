@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 std::string formatNumber(double value) {
     char buffer[32];
@@ -68,4 +68,4 @@ void requireIncreasing(std::string_view name, std::span<const double> values) {
     }
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

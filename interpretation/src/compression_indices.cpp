@@ -11,7 +11,7 @@
 #include "graincal/interpretation/argument_checks.hpp"
 #include "graincal/interpretation/linear_regression.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 namespace {
 
@@ -196,4 +196,4 @@ CompressionIndices voidRatioCompressionIndices(std::span<const double> verticalS
     return result;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

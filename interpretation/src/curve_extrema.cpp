@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 namespace {
 
@@ -88,4 +88,4 @@ double firstUpCrossing(const std::function<double(double)>& f, double level, dou
     return upper;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

@@ -5,7 +5,7 @@
 
 #include <functional>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 struct Extremum {
     double location;
@@ -23,4 +23,4 @@ Extremum minimumOnInterval(const std::function<double(double)>& f, double lower,
 double firstUpCrossing(const std::function<double(double)>& f, double level, double lower,
                        double upper);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

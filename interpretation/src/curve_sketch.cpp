@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 CurveSketch sketchCurve(std::span<const double> strain, std::span<const double> value) {
     std::vector<std::size_t> order(strain.size());
@@ -69,4 +69,4 @@ double initialSlope(const CurveSketch& sketch, std::size_t endIndex, double leve
     return sxx > 0.0 ? sxy / sxx : 0.0;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

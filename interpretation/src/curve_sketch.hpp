@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 struct CurveSketch {
     /// The data sorted by strain.
@@ -38,4 +38,4 @@ CurveSketch sketchCurve(std::span<const double> strain, std::span<const double> 
 double initialSlope(const CurveSketch& sketch, std::size_t endIndex, double levelFraction,
                     std::size_t minimumPoints);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

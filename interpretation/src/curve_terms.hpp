@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 inline double hyperbola(double strain, double slope, double asymptote) {
     return strain / (1.0 / slope + strain / asymptote);
@@ -56,4 +56,4 @@ inline double pulseSlope(double strain, double strainScale, double exponent) {
     return std::exp(-power) * (1.0 - exponent * power);
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

@@ -9,7 +9,7 @@
 #include "graincal/interpretation/argument_checks.hpp"
 #include "hyperbola_pulse_fit.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 namespace {
 
@@ -139,4 +139,4 @@ DeviatorFit fitDeviatorCurve(std::span<const double> axialStrain,
     return fit;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -4,7 +4,7 @@
 #include <limits>
 #include <numbers>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 double dilatancyAngleDeg(double volumetricSlope) {
     const double sine = -volumetricSlope / (2.0 - volumetricSlope);
@@ -14,4 +14,4 @@ double dilatancyAngleDeg(double volumetricSlope) {
     return std::asin(sine) * 180.0 / std::numbers::pi;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

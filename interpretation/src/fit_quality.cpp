@@ -5,7 +5,7 @@
 
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 namespace {
 
@@ -70,4 +70,4 @@ bool richerModelIsJustified(const FitQuality& simple, const FitQuality& rich,
     return criterion < 0.0;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

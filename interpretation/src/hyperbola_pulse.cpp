@@ -5,7 +5,7 @@
 #include "curve_terms.hpp"
 #include "hyperbola_pulse_fit.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 double HyperbolaPulse::value(double strain) const {
     return detail::hyperbola(strain, hyperbolaSlope, hyperbolaAsymptote) +
@@ -220,4 +220,4 @@ void requireFittableCurve(std::span<const double> axialStrain, const char* value
 
 }  // namespace detail
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -17,7 +17,7 @@
 #include "least_squares.hpp"
 #include "spikes.hpp"
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 inline constexpr std::size_t kHyperbolaParameters = 2;
 inline constexpr std::size_t kHyperbolaPulseParameters = 5;
@@ -74,4 +74,4 @@ Fit fitLeavingOutSpikes(std::span<const double> axialStrain, std::span<const dou
     return fit;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

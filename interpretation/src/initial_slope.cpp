@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 InitialSlope initialSlope(std::span<const double> x, std::span<const double> y, double xMax) {
     if (x.size() != y.size()) throw std::invalid_argument("initialSlope: x and y differ in length");
@@ -74,4 +74,4 @@ double strainAtFractionOfPeak(std::span<const double> x, std::span<const double>
     return reach;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -6,7 +6,7 @@
 #include "graincal/interpretation/argument_checks.hpp"
 #include "graincal/interpretation/linear_regression.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 double JanbuFit::modulusPa(double stressPa) const {
     return modulusNumber * atmosphericPressurePa *
@@ -40,4 +40,4 @@ JanbuFit fitJanbu(std::span<const double> stressPa, std::span<const double> modu
     return fit;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

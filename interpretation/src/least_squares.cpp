@@ -5,7 +5,7 @@
 #include <limits>
 #include <unsupported/Eigen/LevenbergMarquardt>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 namespace {
 
@@ -171,4 +171,4 @@ LeastSquaresSolution fitBoundedLeastSquares(const CurveModelFunctions& model,
     return best;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

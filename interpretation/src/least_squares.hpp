@@ -14,7 +14,7 @@
 #include <span>
 #include <vector>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 enum class ParameterScale { Linear, Logarithmic };
 
@@ -45,4 +45,4 @@ LeastSquaresSolution fitBoundedLeastSquares(const CurveModelFunctions& model,
                                             const std::vector<ParameterRange>& ranges,
                                             const std::vector<Eigen::VectorXd>& starts);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

@@ -7,7 +7,7 @@
 
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 namespace {
 
@@ -83,4 +83,4 @@ LinearFit fitLineThroughOrigin(std::span<const double> x, std::span<const double
     return fit;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

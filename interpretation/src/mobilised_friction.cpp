@@ -7,7 +7,7 @@
 
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 double mobilisedFrictionAngleFromDeviatorDeg(double deviatorPa, double sigma3Pa) {
     detail::requirePositive("sigma3Pa", sigma3Pa);
@@ -74,4 +74,4 @@ MobilisedFriction mobilisedFriction(const DeviatorCurveFeatures& features, doubl
     return friction;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -10,7 +10,7 @@
 #include "graincal/interpretation/linear_regression.hpp"
 #include "graincal/interpretation/mobilised_friction.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 MohrCoulombEnvelope fitMohrCoulomb(std::span<const double> sigma3Pa,
                                    std::span<const double> sigma1Pa,
@@ -65,4 +65,4 @@ MohrCoulombEnvelope fitMohrCoulomb(std::span<const double> sigma3Pa,
     return envelope;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -4,7 +4,7 @@
 
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 // Pacheco Silva on the virgin line the indices found (`fit`), or why there is none.
@@ -99,4 +99,4 @@ OedometerInterpretation interpretOedometer(const OedometerCurve& curve,
     return result;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

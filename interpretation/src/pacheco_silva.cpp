@@ -6,7 +6,7 @@
 
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 namespace {
 
@@ -108,4 +108,4 @@ PachecoSilvaResult pachecoSilvaFromVoidRatio(std::span<const double> verticalStr
     return construct(curve, virginLine, -1.0, initialVoidRatio.value_or(-curve.compression[0]));
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

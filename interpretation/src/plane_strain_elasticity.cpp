@@ -5,7 +5,7 @@
 
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 namespace {
 
@@ -78,4 +78,4 @@ SoilElasticity elasticityFromModulusRatio(double planeStrainModulusPa, double oe
     return elasticity;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -5,7 +5,7 @@
 
 #include "graincal/interpretation/argument_checks.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 std::vector<SoftGrainFlag> flagSoftGrains(std::span<const double> verticalStressPa,
                                           std::span<const double> voidRatio,
@@ -48,4 +48,4 @@ std::vector<SoftGrainFlag> flagSoftGrains(std::span<const double> verticalStress
     return flags;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

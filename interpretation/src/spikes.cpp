@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 std::vector<std::size_t> findSpikes(std::span<const double> x, std::span<const double> y,
                                     const std::function<double(double)>& model) {
@@ -36,4 +36,4 @@ std::vector<double> without(std::span<const double> values,
     return kept;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

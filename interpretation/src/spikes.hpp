@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 inline constexpr double kSpikeThreshold = 6.0;
 
@@ -24,4 +24,4 @@ std::vector<std::size_t> findSpikes(std::span<const double> x, std::span<const d
 std::vector<double> without(std::span<const double> values,
                             const std::vector<std::size_t>& excluded);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

@@ -6,7 +6,7 @@
 #include "graincal/interpretation/linear_regression.hpp"
 #include "graincal/interpretation/volumetric_fit.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 UnloadReloadElasticity unloadReloadElasticity(std::span<const double> axialStrain,
                                               std::span<const double> volumetricStrain,
@@ -67,4 +67,4 @@ UnloadReloadElasticity unloadReloadElasticity(std::span<const double> axialStrai
     return out;
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

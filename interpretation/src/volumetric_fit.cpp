@@ -10,7 +10,7 @@
 #include "graincal/interpretation/dilatancy.hpp"
 #include "hyperbola_pulse_fit.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 namespace {
 
@@ -143,4 +143,4 @@ VolumetricFit fitVolumetricCurve(std::span<const double> axialStrain,
         fitSketch);
 }
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

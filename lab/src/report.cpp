@@ -8,7 +8,7 @@
 
 namespace graincal::service::detail {
 
-namespace opt = graincal::optimizer;
+namespace interp = graincal::interpretation;
 using nlohmann::json;
 using namespace graincal::service::result;
 
@@ -21,13 +21,13 @@ json finite(double v) {
     return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-json quality(const opt::FitQuality& q) {
+json quality(const interp::FitQuality& q) {
     json out = {{"ok", q.ok}, {"r2", finite(q.rSquared)}, {"points", q.pointCount}};
     if (!q.message.empty()) out["message"] = q.message;
     return out;
 }
 
-json deviatorFit(const opt::DeviatorFit& fit) {
+json deviatorFit(const interp::DeviatorFit& fit) {
     const auto& m = fit.model;
     return {{"model", fit.pulseKept ? "softening" : "hyperbola"},
             {"equation", "q = e / (1/E_h + e/sigma_res) + c e exp(-(e/b)^a)"},
@@ -41,7 +41,7 @@ json deviatorFit(const opt::DeviatorFit& fit) {
             {"quality", quality(fit.quality)}};
 }
 
-json volumetricFit(const opt::VolumetricFit& fit, bool planeStrain) {
+json volumetricFit(const interp::VolumetricFit& fit, bool planeStrain) {
     const auto& m = fit.model;
     const double nu = planeStrain ? fit.features.poissonPlaneStrain : fit.features.poissonTriaxial;
     return {{"model", fit.pulseKept ? "transient" : "hyperbola"},
@@ -93,7 +93,7 @@ json unloadReloadReport(const lab::UnloadReloadLoop& loop, bool planeStrain) {
     std::vector<double> qPa(q.size());
     for (std::size_t k = 0; k < q.size(); ++k)
         qPa[k] = q[k] * kPa;
-    const auto e = opt::unloadReloadElasticity(e1, ev, qPa, loop.bottom, planeStrain);
+    const auto e = interp::unloadReloadElasticity(e1, ev, qPa, loop.bottom, planeStrain);
     out["top_q_kPa"] = q.front();
     out["bottom_q_kPa"] = q[loop.bottom];
     out["loading_slope_MPa"] = finite(e.loadingSlopePa / MPa);
@@ -172,7 +172,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
     };
     // The measured peak, whatever the fits do: of σ1/σ3 with σ3 as the walls measure it (the
     // servo holds it within its tolerance, not exactly at σ_c), lightly smoothed.
-    const auto measured = opt::measuredPeakFriction(e1, s1, s3, kMeasuredPeakHalfWindow);
+    const auto measured = interp::measuredPeakFriction(e1, s1, s3, kMeasuredPeakHalfWindow);
     out[kMeasuredPeak] = nullptr;
     if (measured.ok)
         out[kMeasuredPeak] = {{"q_kPa", q[measured.index]},
@@ -208,20 +208,20 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
     std::vector<double> qPa(q.size());
     for (std::size_t k = 0; k < q.size(); ++k)
         qPa[k] = q[k] * kPa;
-    const auto deviator = opt::fitDeviatorCurve(e1, qPa);
-    const auto volumetric = opt::fitVolumetricCurve(e1, ev);
+    const auto deviator = interp::fitDeviatorCurve(e1, qPa);
+    const auto volumetric = interp::fitVolumetricCurve(e1, ev);
     out["fits"] = {{"deviator", deviatorFit(deviator)},
                    {"volumetric", volumetricFit(volumetric, planeStrain)}};
     const auto& f = deviator.features;
     const double sigma3 = stage.confiningPa;
     // The initial tangent and dilatancy slope, read from the start of the curve itself.
-    const double initialRange = opt::strainAtFractionOfPeak(e1, qPa, 0.3);
-    const auto initialQ = opt::initialSlope(e1, qPa, initialRange);
-    const auto initialV = opt::initialSlope(e1, ev, initialRange);
+    const double initialRange = interp::strainAtFractionOfPeak(e1, qPa, 0.3);
+    const auto initialQ = interp::initialSlope(e1, qPa, initialRange);
+    const auto initialV = interp::initialSlope(e1, ev, initialRange);
     const bool initialOk = initialQ.quality.ok && initialQ.slope > 0 && initialV.quality.ok;
     const double initialModulus = initialQ.slope;
-    const double poisson = planeStrain ? opt::poissonRatioFromPlaneStrainSlope(initialV.slope)
-                                       : opt::poissonRatioFromTriaxialSlope(initialV.slope);
+    const double poisson = planeStrain ? interp::poissonRatioFromPlaneStrainSlope(initialV.slope)
+                                       : interp::poissonRatioFromTriaxialSlope(initialV.slope);
     out["initial_slopes"] = {
         {"axial_strain_up_to", initialRange},
         {"points", initialQ.points},
@@ -233,7 +233,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
          "volumetric strain, fitted (quadratic through the origin) over the points up "
          "to 30 % of the peak; the fitted models' own initial tangents are under fits"}};
     if (deviator.quality.ok && f.peakDeviatorPa > 0) {
-        const auto friction = opt::mobilisedFriction(f, sigma3);
+        const auto friction = interp::mobilisedFriction(f, sigma3);
         out["definitions"]["friction_deg"]["fitted_peak"] = friction.peakDeg;
         out["definitions"]["friction_deg"]["residual"] = friction.residualDeg;
         out[kPeak] = {{"q_kPa", f.peakDeviatorPa / kPa},
@@ -257,9 +257,9 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
         volumetric.quality.ok ? json(v.dilates ? v.dilatancyAngleDeg : 0.0) : json(nullptr);
     // ν_50: the volumetric secant at the strain of half the (fitted) peak, where E50 is read.
     if (deviator.quality.ok && f.peakDeviatorPa > 0) {
-        const double slope50 = opt::secantSlope(e1, ev, f.strainAtHalfPeak);
-        const double poisson50 = planeStrain ? opt::poissonRatioFromPlaneStrainSlope(slope50)
-                                             : opt::poissonRatioFromTriaxialSlope(slope50);
+        const double slope50 = interp::secantSlope(e1, ev, f.strainAtHalfPeak);
+        const double poisson50 = planeStrain ? interp::poissonRatioFromPlaneStrainSlope(slope50)
+                                             : interp::poissonRatioFromTriaxialSlope(slope50);
         const bool ok50 = poisson50 > -1 && poisson50 < 0.5;
         out["definitions"]["poisson"]["secant50"] = ok50 ? json(poisson50) : json(nullptr);
         out["secant50"] = {{"axial_strain", f.strainAtHalfPeak},
@@ -274,7 +274,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
         json elasticity;
         if (planeStrain) {
             const auto soil =
-                opt::elasticityFromBiaxialSlopes(initialModulus, -poisson / (1 - poisson));
+                interp::elasticityFromBiaxialSlopes(initialModulus, -poisson / (1 - poisson));
             const double e50 =
                 deviator.quality.ok ? f.secantModulus50Pa * (1 - poisson * poisson) : NAN;
             out["definitions"]["E_MPa"]["initial"] = finite(soil.youngModulusPa / MPa);
@@ -308,7 +308,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
 
 json envelope(const std::vector<double>& sigma3, const std::vector<double>& sigma1) {
     if (sigma3.empty()) return nullptr;
-    const auto e = opt::fitMohrCoulomb(sigma3, sigma1);
+    const auto e = interp::fitMohrCoulomb(sigma3, sigma1);
     return {{kFrictionAngleDeg, finite(e.frictionAngleDeg)},
             {"cohesion_kPa", finite(e.cohesionPa / kPa)},
             {"r2", finite(e.quality.rSquared)},
@@ -394,7 +394,7 @@ json oedometerReport(const lab::OedometerResult& result) {
     }
     json warnings = json::array();
     if (!allStress.empty()) {
-        for (const auto& flag : opt::flagSoftGrains(allStress, allVoid, allOverlap)) {
+        for (const auto& flag : interp::flagSoftGrains(allStress, allVoid, allOverlap)) {
             out[kStages][flag.stage]["soft_grains"] = true;
             warnings.push_back(flag.message);
         }
@@ -409,7 +409,7 @@ json oedometerReport(const lab::OedometerResult& result) {
         out["interpretation_note"] = "too few loading stages to read compression indices";
         return out;
     }
-    const auto r = opt::interpretOedometer({stress, strain, voidRatio, lateral, overlap});
+    const auto r = interp::interpretOedometer({stress, strain, voidRatio, lateral, overlap});
     auto index = [](double v) { return finite(v); };
     out[kKappa] = index(r.voidRatioIndices.recompressionIndex);
     out[kLambda] = index(r.voidRatioIndices.virginCompressionIndex);
@@ -450,7 +450,7 @@ json oedometerReport(const lab::OedometerResult& result) {
         unloadVoid.push_back(result.stages[k].voidRatio);
     }
     if (logStress.size() >= 2) {
-        const auto line = opt::fitLine(logStress, unloadVoid);
+        const auto line = interp::fitLine(logStress, unloadVoid);
         out["kappa_unload"] = finite(-line.slope);
     }
     return out;
@@ -475,7 +475,7 @@ json shearReport(const lab::ShearTestResult& result, bool planeStrain) {
         {"envelope",
          {{"peak", envelope(peakS3, peakS1)}, {"residual", envelope(residualS3, residualS1)}}}};
     if (stresses.size() >= 2) {
-        const auto j = opt::fitJanbu(stresses, moduli);
+        const auto j = interp::fitJanbu(stresses, moduli);
         out["janbu"] = {{"K", finite(j.modulusNumber)},
                         {"n", finite(j.stressExponent)},
                         {"r2", finite(j.quality.rSquared)},

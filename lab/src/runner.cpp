@@ -19,7 +19,7 @@ std::string engineVersion() {
 }
 
 std::string interpretationVersion() {
-    return optimizer::kInterpretationVersion;
+    return interpretation::kInterpretationVersion;
 }
 
 json canonicalLabSpec(const json& spec) {

@@ -9,7 +9,7 @@
 
 #include "graincal/calibration/candidates.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 namespace {
 
 Measurement measured(double frictionDeg, double youngModulusPa, double confiningPa,
@@ -77,4 +77,4 @@ TEST(CalibrationCandidates, AMonitoredTargetDoesNotCount) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -10,7 +10,7 @@
 #include "graincal/calibration/calibration.hpp"
 #include "synthetic_measurements.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 namespace {
 
 using testing::SyntheticMeasurements;
@@ -163,4 +163,4 @@ TEST(CalibrationDefinitions, ResidualFrictionIsNotTargetedTwice) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

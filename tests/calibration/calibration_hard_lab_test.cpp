@@ -24,7 +24,7 @@
 #include "surrogate.hpp"
 #include "synthetic_measurements.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 namespace {
 
 using testing::HardMeasurements;
@@ -316,4 +316,4 @@ TEST(CalibrationHardLab, KeepsBothWorkersBusyAndEndsWithinARunOfItsTime) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

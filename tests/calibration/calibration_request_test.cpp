@@ -10,7 +10,7 @@
 #include "graincal/contract/calibration_request_table.hpp"
 #include "synthetic_measurements.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 namespace {
 
 CalibrationRequest validRequest() {
@@ -170,4 +170,4 @@ TEST(CalibrationRequestDefaults, TheStructsDefaultsAreTheTables) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

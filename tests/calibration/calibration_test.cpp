@@ -14,7 +14,7 @@
 #include "result_lookups.hpp"
 #include "synthetic_measurements.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 namespace {
 
 using testing::interval;
@@ -521,4 +521,4 @@ TEST(Calibration, FixedParametersAreVerifiedAsTheyAre) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

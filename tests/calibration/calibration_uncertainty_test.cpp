@@ -21,7 +21,7 @@
 #include "result_lookups.hpp"
 #include "synthetic_measurements.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 namespace {
 
 using testing::CoupledMeasurements;
@@ -357,4 +357,4 @@ TEST(CalibrationUncertainty, StudyScatterMakesTheReadmeExampleUnsettledNotInfeas
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -9,7 +9,7 @@
 #include "graincal/interpretation/janbu.hpp"
 #include "synthetic_measurements.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 namespace {
 
 using testing::SyntheticModel;
@@ -104,8 +104,8 @@ TEST(Correlations, JanbuLawAndItsDependenceOnParticleFriction) {
         for (double s : kStudyStresses) {
             MacroResponse r;
             r.ok = true;
-            r.initialModulusPa =
-                k * kAtmosphericPressurePa * std::pow(s / kAtmosphericPressurePa, n);
+            r.initialModulusPa = k * interpretation::kAtmosphericPressurePa *
+                                 std::pow(s / interpretation::kAtmosphericPressurePa, n);
             data.push_back(measurement(f, 800e6, s, 1, r));
         }
     }
@@ -133,7 +133,8 @@ TEST(Correlations, PoissonRatioAgainstFrictionAndConfiningStress) {
         for (double s : {50e3, 100e3, 200e3, 400e3}) {
             MacroResponse r;
             r.ok = true;
-            r.poissonRatio = 0.5 - 0.003 * f - 0.02 * std::log(s / kAtmosphericPressurePa);
+            r.poissonRatio =
+                0.5 - 0.003 * f - 0.02 * std::log(s / interpretation::kAtmosphericPressurePa);
             data.push_back(measurement(f, 800e6, s, 1, r));
         }
     }
@@ -207,4 +208,4 @@ TEST(Correlations, FitCorrelationsGivesEverythingTheSweepSupports) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -7,7 +7,7 @@
 
 #include "graincal/calibration/design.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 namespace {
 
 ParameterBounds wideBounds() {
@@ -123,4 +123,4 @@ TEST(SweepRequests, RunsEveryPointAtEveryStressOnEverySeed) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -7,7 +7,7 @@
 
 #include "graincal/calibration/calibration.hpp"
 
-namespace graincal::optimizer::testing {
+namespace graincal::calibration::testing {
 
 inline const TargetOutcome& outcome(const CalibrationResult& result, const std::string& name) {
     for (const TargetOutcome& o : result.targets) {
@@ -23,4 +23,4 @@ inline const ParameterInterval& interval(const CalibrationResult& result, Parame
     throw std::runtime_error("no interval");
 }
 
-}  // namespace graincal::optimizer::testing
+}  // namespace graincal::calibration::testing

@@ -29,7 +29,7 @@
 
 #include "graincal/calibration/calibration.hpp"
 
-namespace graincal::optimizer::testing {
+namespace graincal::calibration::testing {
 
 /// Deterministic noise: a normal draw per (request, stream), the same for the same request.
 struct PackingNoise {
@@ -345,4 +345,4 @@ using SyntheticMeasurements = ModelMeasurements<SyntheticModel>;
 using CoupledMeasurements = ModelMeasurements<CoupledModel>;
 using HardMeasurements = ModelMeasurements<HardModel>;
 
-}  // namespace graincal::optimizer::testing
+}  // namespace graincal::calibration::testing

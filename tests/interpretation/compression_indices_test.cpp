@@ -6,7 +6,7 @@
 #include "graincal/interpretation/compression_indices.hpp"
 #include "synthetic_curves.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 using testing::bentCompression;
@@ -97,4 +97,4 @@ TEST(CompressionIndices, FlagsCurveThatNeverCompresses) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

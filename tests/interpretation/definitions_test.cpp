@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 TEST(SecantSlope, InterpolatesBetweenTheRecordsAroundTheStrain) {
@@ -155,4 +155,4 @@ TEST(UnloadReload, ALoopThatDoesNotCloseUpwardIsNotOkAndBadIndicesThrow) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

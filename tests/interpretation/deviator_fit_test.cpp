@@ -6,7 +6,7 @@
 #include "graincal/interpretation/deviator_fit.hpp"
 #include "synthetic_curves.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 using testing::biaxialStrains;
@@ -149,4 +149,4 @@ TEST(DeviatorFit, FlagsCurveThatNeverRises) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

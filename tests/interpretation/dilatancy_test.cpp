@@ -5,7 +5,7 @@
 #include "graincal/interpretation/dilatancy.hpp"
 #include "graincal/interpretation/volumetric_fit.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 // Principal plastic strain increments written down by hand from the Mohr–Coulomb flow rule
@@ -50,4 +50,4 @@ TEST(Dilatancy, FittedCurveAngleIsReadAtSteepestDilation) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 TEST(InitialSlope, RecoversTheTangentOfAKnownHyperbolaFromItsFirstPoints) {
@@ -39,4 +39,4 @@ TEST(InitialSlope, OnePointGivesTheSecantAndNoneSaysSo) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

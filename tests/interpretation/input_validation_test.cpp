@@ -9,7 +9,7 @@
 
 #include "graincal/interpretation/curve_interpretation.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 /// Runs `call`, expects std::invalid_argument, and returns its message.
@@ -108,4 +108,4 @@ TEST(InputValidation, LinesNameTheirArrays) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

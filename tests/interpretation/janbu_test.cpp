@@ -6,7 +6,7 @@
 
 #include "graincal/interpretation/janbu.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 const std::vector<double> kConfiningPa = {1e3, 5e3, 10e3, 50e3, 100e3, 500e3};
@@ -62,4 +62,4 @@ TEST(JanbuFit, AtmosphericPressureCanBeOverridden) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -6,7 +6,7 @@
 #include "graincal/interpretation/mobilised_friction.hpp"
 #include "graincal/interpretation/mohr_coulomb.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 // φ = 30°, c = 10 kPa: σ1 = σ3 tan²(60°) + 2c tan(60°) = 3 σ3 + 34 641.016 Pa.
@@ -72,4 +72,4 @@ TEST(MobilisedFriction, PeakAndResidualComeFromTheFittedCurve) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -6,7 +6,7 @@
 #include "graincal/interpretation/oedometer_curve.hpp"
 #include "synthetic_curves.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 using testing::bentCompression;
@@ -100,4 +100,4 @@ TEST(OedometerInterpretation, ReadsIndicesPreconsolidationAndFlagsFromOneRecord)
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

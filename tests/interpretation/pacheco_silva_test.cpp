@@ -7,7 +7,7 @@
 #include "graincal/interpretation/pacheco_silva.hpp"
 #include "synthetic_curves.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 using testing::bentCompression;
@@ -92,4 +92,4 @@ TEST(PachecoSilva, RejectsVirginLineThatDoesNotCompress) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

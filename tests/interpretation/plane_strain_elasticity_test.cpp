@@ -2,7 +2,7 @@
 
 #include "graincal/interpretation/plane_strain_elasticity.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 // E = 50 MPa, ν = 0.3 by hand: E_biax = 50/0.91 = 54.945055 MPa, dε_x/dε_y = −0.3/0.7 =
@@ -48,4 +48,4 @@ TEST(PlaneStrainElasticity, InadmissibleSlopesAreFlaggedNotThrown) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -4,7 +4,7 @@
 
 #include "graincal/interpretation/soft_grains.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 // Stage 1 sits exactly on the overlap limit (not flagged), stage 2 exactly on e = 0 (flagged)
@@ -49,4 +49,4 @@ TEST(SoftGrains, HonoursACustomOverlapLimit) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-namespace graincal::optimizer::testing {
+namespace graincal::interpretation::testing {
 
 /// The strains a DEM biaxial record has: every 0.25 % from 0 to 25 %.
 inline std::vector<double> biaxialStrains() {
@@ -94,4 +94,4 @@ inline double bentCompression(double stressPa, double kappa, double lambda, doub
     return kappa * (x - std::log10(sigma0)) + (lambda - kappa) * width * softplus;
 }
 
-}  // namespace graincal::optimizer::testing
+}  // namespace graincal::interpretation::testing

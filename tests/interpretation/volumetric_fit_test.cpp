@@ -7,7 +7,7 @@
 #include "graincal/interpretation/volumetric_fit.hpp"
 #include "synthetic_curves.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 namespace {
 
 using testing::biaxialStrains;
@@ -123,4 +123,4 @@ TEST(VolumetricFit, PoissonReadingsDifferByTestGeometry) {
 }
 
 }  // namespace
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -143,7 +143,7 @@ TEST(Fingerprint, TheInterpretationOfFixedCurvesChangesOnlyWithTheInterpretation
           "/biaxial/envelope/peak/friction_angle_deg", "/oedometer/lambda",
           "/oedometer/preconsolidation_kPa"})
         summary[pointer] = output.at(json::json_pointer(pointer));
-    checkPin({"interpretation", optimizer::kInterpretationVersion,
+    checkPin({"interpretation", interpretation::kInterpretationVersion,
               "interpretation/include/graincal/interpretation/interpretation_version.hpp",
               "kInterpretationVersion"},
              output, summary);

@@ -134,9 +134,9 @@ TEST(CalibrationRequestDefinitions, TargetsNameTheirDefinitionsAndBadOnesAreRefu
                                              {"poisson", 0.25},
                                              {"poisson_definition", "unload_reload"}}}});
     const auto& t = plan.request.targets;
-    EXPECT_EQ(t.frictionDefinition, optimizer::FrictionDefinition::MeasuredPeak);
-    EXPECT_EQ(t.modulusDefinition, optimizer::ModulusDefinition::UnloadReload);
-    EXPECT_EQ(t.poissonDefinition, optimizer::PoissonDefinition::UnloadReload);
+    EXPECT_EQ(t.frictionDefinition, calibration::FrictionDefinition::MeasuredPeak);
+    EXPECT_EQ(t.modulusDefinition, calibration::ModulusDefinition::UnloadReload);
+    EXPECT_EQ(t.poissonDefinition, calibration::PoissonDefinition::UnloadReload);
     EXPECT_EQ(plan.canonical["targets"]["poisson_definition"], "unload_reload");
     // Absent: the defaults, written into the canonical request.
     const auto defaults = readCalibrationSpec({{"targets", {{"friction_deg", 32}}}});

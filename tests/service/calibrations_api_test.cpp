@@ -54,7 +54,7 @@ TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
     EXPECT_EQ(calibration["reason"], nullptr);
     const json& answer = calibration["answer"];
     EXPECT_EQ(answer["status"], "converged") << answer["explanation"];
-    const optimizer::ParticleParameters truth = calibrationTruth();
+    const calibration::ParticleParameters truth = calibrationTruth();
     EXPECT_NEAR(answer["parameters"]["friction_deg"].get<double>(), truth.frictionDeg, 3.0);
     EXPECT_NEAR(answer["parameters"]["E_MPa"].get<double>() / (truth.youngModulusPa / 1e6), 1.0,
                 0.25);

@@ -22,7 +22,7 @@ TEST(DemMeasurements, KnowsOnlyTheRunsOfTheCurrentEngineAndInterpretation) {
     const json base = laboratory.canonicalSpec({{"test", "biaxial"}, {"confining_kPa", {100}}});
     auto storeRun = [&](double frictionDeg, const std::string& engineVersion,
                         const std::string& interpretationVersion) {
-        optimizer::ParticleParameters particles = service::particleParametersOf(base);
+        calibration::ParticleParameters particles = service::particleParametersOf(base);
         particles.frictionDeg = frictionDeg;
         const json spec =
             laboratory.canonicalSpec(service::withParticleParameters(base, particles, 1, {100}));

@@ -13,11 +13,11 @@ namespace {
 
 using nlohmann::json;
 
-double residualFrictionDeg(const optimizer::ParticleParameters& p) {
+double residualFrictionDeg(const calibration::ParticleParameters& p) {
     return 5.00 + 270.4 * p.frictionDeg / (91.5 + 21.41 * p.frictionDeg);
 }
 
-json stage(const optimizer::ParticleParameters& particles, double confiningKPa) {
+json stage(const calibration::ParticleParameters& particles, double confiningKPa) {
     const double secant = syntheticSecantModulusPa(particles, confiningKPa * 1e3);
     using namespace service::result;
     return {
@@ -63,7 +63,7 @@ json runSpec(const json& spec, const service::LabHooks& hooks, int milliseconds)
         return {{"status", "ok"},
                 {"spec", spec},
                 {"packing", {{"porosity", spec["sample"].value("porosity", 0.16)}}}};
-    const optimizer::ParticleParameters particles = service::particleParametersOf(spec);
+    const calibration::ParticleParameters particles = service::particleParametersOf(spec);
     json stages = json::array();
     for (const json& confining : spec.at("confining_kPa"))
         stages.push_back(stage(particles, confining.get<double>()));
@@ -72,17 +72,17 @@ json runSpec(const json& spec, const service::LabHooks& hooks, int milliseconds)
 
 }  // namespace
 
-double syntheticPeakFrictionDeg(const optimizer::ParticleParameters& p) {
+double syntheticPeakFrictionDeg(const calibration::ParticleParameters& p) {
     return 4.97 + 17.49 * p.frictionDeg / (10.756 + 0.37 * p.frictionDeg) +
            14.0 * (1.0 - std::exp(-p.rollingResistance / 0.08));
 }
 
-double syntheticSecantModulusPa(const optimizer::ParticleParameters& p, double confiningPa) {
+double syntheticSecantModulusPa(const calibration::ParticleParameters& p, double confiningPa) {
     return 0.68 * std::pow(p.youngModulusPa, 2.0 / 3.0) * std::cbrt(confiningPa) *
            (0.2 + 0.8 * p.frictionDeg / (15.0 + p.frictionDeg));
 }
 
-double syntheticPoissonRatio(const optimizer::ParticleParameters& p) {
+double syntheticPoissonRatio(const calibration::ParticleParameters& p) {
     return 0.42 - 0.18 * p.frictionDeg / (20.0 + p.frictionDeg) + 0.1 * (p.poissonRatio - 0.25);
 }
 

@@ -30,9 +30,10 @@ struct SyntheticLabControl {
     std::atomic<int> runMilliseconds{0};  ///< how long each run lasts
 };
 
-double syntheticPeakFrictionDeg(const optimizer::ParticleParameters& particles);
-double syntheticSecantModulusPa(const optimizer::ParticleParameters& particles, double confiningPa);
-double syntheticPoissonRatio(const optimizer::ParticleParameters& particles);
+double syntheticPeakFrictionDeg(const calibration::ParticleParameters& particles);
+double syntheticSecantModulusPa(const calibration::ParticleParameters& particles,
+                                double confiningPa);
+double syntheticPoissonRatio(const calibration::ParticleParameters& particles);
 
 RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control);
 

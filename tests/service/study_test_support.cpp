@@ -68,13 +68,13 @@ json sweepRequest() {
             {"design", {{"kind", "grid"}, {"friction_deg", {10, 20, 30, 45}}, {"E_MPa", {800}}}}};
 }
 
-optimizer::ParticleParameters calibrationTruth() {
+calibration::ParticleParameters calibrationTruth() {
     return {
         .frictionDeg = 35.0, .youngModulusPa = 2e9, .poissonRatio = 0.25, .rollingResistance = 0.0};
 }
 
 json calibrationRequest() {
-    const optimizer::ParticleParameters truth = calibrationTruth();
+    const calibration::ParticleParameters truth = calibrationTruth();
     return {{"targets",
              {{"friction_deg", syntheticPeakFrictionDeg(truth)},
               {"E_MPa", syntheticSecantModulusPa(truth, 100e3) / 1e6},

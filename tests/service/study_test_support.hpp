@@ -80,7 +80,7 @@ class SweepStudyTest : public StudyApiTest {
 nlohmann::json sweepRequest();
 
 /// The parameters calibrationRequest() is made from: φ_μ = 35°, E_p = 2 GPa, ν_p = 0.25, μ_r = 0.
-optimizer::ParticleParameters calibrationTruth();
+calibration::ParticleParameters calibrationTruth();
 
 /// Targets the synthetic model reaches at calibrationTruth() (friction, E50 and ν at 100 kPa),
 /// with ν_p and μ_r fixed, φ_μ in [5, 60]° and E_p in [200, 20000] MPa.

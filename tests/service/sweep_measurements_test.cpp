@@ -30,7 +30,7 @@ TEST_F(SweepMeasurements, EveryRunWithItsPointAndWhatTheModelGives) {
         EXPECT_EQ(item["run_id"], sweep["runs"][k]["run_id"]);
         EXPECT_EQ(item["status"], "ok");
         ASSERT_TRUE(item["ok"].get<bool>()) << item;
-        optimizer::ParticleParameters particles;
+        calibration::ParticleParameters particles;
         particles.frictionDeg = item["friction_deg"];
         particles.youngModulusPa = item["E_MPa"].get<double>() * 1e6;
         particles.poissonRatio = item["poisson"];

@@ -100,7 +100,7 @@ std::string describeTargets(const json& request) {
            detail::number(targets.value("reference_confining_kPa", 100.0)) + " kPa";
 }
 
-optimizer::ParticleParameters answerParameters(std::int64_t calibrationId, const json& answer) {
+calibration::ParticleParameters answerParameters(std::int64_t calibrationId, const json& answer) {
     if (!answer.is_object() || !answer.contains("parameters") || !answer["parameters"].is_object())
         throw MaterialExportError("calibration " + std::to_string(calibrationId) +
                                   " has no answer to export yet");
@@ -109,7 +109,7 @@ optimizer::ParticleParameters answerParameters(std::int64_t calibrationId, const
 
 // The calibration's lab spec (its test and sample at the reference stress, first packing) with
 // the particle parameters found: what `graincal run` takes.
-json calibratedSpec(const json& request, const optimizer::ParticleParameters& parameters) {
+json calibratedSpec(const json& request, const calibration::ParticleParameters& parameters) {
     const service::CalibrationPlan plan = service::readCalibrationSpec(request);
     const double referenceKPa = plan.request.targets.referenceConfiningPa / 1e3;
     return service::withParticleParameters(plan.baseSpec, parameters, 1, {referenceKPa});
@@ -123,7 +123,7 @@ std::string unsettledWarning(const std::string& outcome) {
 
 detail::CalibratedMaterial readMaterial(std::int64_t calibrationId, const json& request,
                                         const json& answer) {
-    const optimizer::ParticleParameters parameters = answerParameters(calibrationId, answer);
+    const calibration::ParticleParameters parameters = answerParameters(calibrationId, answer);
     detail::CalibratedMaterial m;
     m.calibrationId = calibrationId;
     m.outcome = answer.value("status", std::string("unknown"));

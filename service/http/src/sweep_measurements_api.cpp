@@ -46,7 +46,7 @@ void SweepMeasurementsApi::show(httplib::Response& response, std::int64_t sweepI
         if (run && run->resultJson) {
             const auto measured = service::measurementsOf(json::parse(*run->resultJson));
             if (!measured.empty()) {
-                const optimizer::MacroResponse& r = measured.front().response;
+                const calibration::MacroResponse& r = measured.front().response;
                 item["ok"] = r.ok;
                 if (!r.ok) item["reason"] = r.reason;
                 item["peak_friction_deg"] = finiteOrNull(r.peakFrictionDeg);

@@ -8,17 +8,17 @@ namespace graincal::server {
 
 using nlohmann::json;
 
-json candidatesJson(const optimizer::CalibrationRequest& request,
-                    const std::vector<optimizer::Measurement>& measurements,
+json candidatesJson(const calibration::CalibrationRequest& request,
+                    const std::vector<calibration::Measurement>& measurements,
                     const std::vector<std::int64_t>& runIds) {
     json out = json::array();
-    for (const optimizer::CandidatePoint& point :
-         optimizer::candidatePoints(request, measurements)) {
+    for (const calibration::CandidatePoint& point :
+         calibration::candidatePoints(request, measurements)) {
         json ids = json::array();
         for (const std::size_t k : point.measurements) {
             if (k < runIds.size()) ids.push_back(runIds[k]);
         }
-        const optimizer::ParticleParameters& p = point.parameters;
+        const calibration::ParticleParameters& p = point.parameters;
         out.push_back({{"friction_deg", p.frictionDeg},
                        {"E_MPa", p.youngModulusPa / 1e6},
                        {"poisson", p.poissonRatio},

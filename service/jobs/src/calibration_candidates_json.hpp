@@ -16,8 +16,8 @@
 namespace graincal::server {
 
 /// `runIds[k]` is the run that gave `measurements[k]`.
-nlohmann::json candidatesJson(const optimizer::CalibrationRequest& request,
-                              const std::vector<optimizer::Measurement>& measurements,
+nlohmann::json candidatesJson(const calibration::CalibrationRequest& request,
+                              const std::vector<calibration::Measurement>& measurements,
                               const std::vector<std::int64_t>& runIds);
 
 }  // namespace graincal::server

@@ -26,8 +26,8 @@ json DemMeasurements::sampleKey(json spec) {
     return spec;
 }
 
-std::vector<optimizer::Measurement> DemMeasurements::measure(
-    const std::vector<optimizer::MeasurementRequest>& requests) {
+std::vector<calibration::Measurement> DemMeasurements::measure(
+    const std::vector<calibration::MeasurementRequest>& requests) {
     std::vector<json> specs;
     for (const auto& r : requests)
         specs.push_back(service::withParticleParameters(baseSpec_, r.parameters, r.seed,
@@ -39,11 +39,11 @@ std::vector<optimizer::Measurement> DemMeasurements::measure(
         reported = finished;
         runsFinished_(finished, all);
     });
-    std::vector<optimizer::Measurement> out;
+    std::vector<calibration::Measurement> out;
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const auto& run = runs[k].run;
         runIds_.push_back(run.id);
-        optimizer::Measurement m;
+        calibration::Measurement m;
         m.request = requests[k];
         m.fromCache = runs[k].fromCache;
         if (run.resultJson) {
@@ -69,8 +69,8 @@ std::size_t DemMeasurements::parallelism() const {
     return std::max(1u, std::thread::hardware_concurrency());
 }
 
-std::vector<optimizer::Measurement> DemMeasurements::known() {
-    std::vector<optimizer::Measurement> out;
+std::vector<calibration::Measurement> DemMeasurements::known() {
+    std::vector<calibration::Measurement> out;
     auto& store = broker_.store();
     db::RunFilter filter;
     filter.status = db::JobStatus::ok;

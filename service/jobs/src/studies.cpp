@@ -32,7 +32,7 @@ std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan) {
     return detail.sweep.id;
 }
 
-json correlationJson(const optimizer::Correlation& c) {
+json correlationJson(const calibration::Correlation& c) {
     json parameters = json::object();
     for (const auto& [name, value] : c.parameters)
         parameters[name] = value;
@@ -55,7 +55,7 @@ json correlationJson(const optimizer::Correlation& c) {
             {"checks", checks}};
 }
 
-db::Correlation storedCorrelation(const optimizer::Correlation& c, std::int64_t sweepId) {
+db::Correlation storedCorrelation(const calibration::Correlation& c, std::int64_t sweepId) {
     const json j = correlationJson(c);
     json range = {{"ranges", j["ranges"]},
                   {"validity", c.validity},
@@ -81,7 +81,7 @@ json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& ho
         if (hooks.progress)
             hooks.progress({{"phase", "running"}, {"runs_done", done}, {"runs_total", all}});
     });
-    std::vector<optimizer::Measurement> measurements;
+    std::vector<calibration::Measurement> measurements;
     json list = json::array();
     std::size_t failed = 0;
     for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -104,7 +104,7 @@ json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& ho
     const bool cancelled = hooks.cancelled && hooks.cancelled();
     json correlations = json::array();
     std::vector<db::Correlation> stored;
-    for (const auto& c : optimizer::fitCorrelations(measurements)) {
+    for (const auto& c : calibration::fitCorrelations(measurements)) {
         correlations.push_back(correlationJson(c));
         stored.push_back(storedCorrelation(c, sweepId));
     }
@@ -136,7 +136,7 @@ std::optional<json> earlierAnswer(db::Store& store, const RunBackend& laboratory
     json answer = json::parse(*earlier->answerJson, nullptr, false);
     if (!answer.is_object() || answer.value("engine_version", "") != laboratory.engineVersion ||
         answer.value("interpretation_version", "") != laboratory.interpretationVersion ||
-        answer.value("calibration_version", "") != optimizer::kCalibrationMethodVersion)
+        answer.value("calibration_version", "") != calibration::kCalibrationMethodVersion)
         return std::nullopt;
     const std::string status = answer.value("status", "");
     if (status != "converged" && status != "infeasible") return std::nullopt;
@@ -218,9 +218,9 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                 progress["step_runs"] = {{"finished", finished}, {"total", total}};
                 store.updateCalibrationProgress(calibrationId, progress.dump());
             });
-        const auto result = optimizer::calibrate(
+        const auto result = calibration::calibrate(
             plan.request, laboratory,
-            [&](const optimizer::CalibrationProgress& p) {
+            [&](const calibration::CalibrationProgress& p) {
                 progress = {{"phase", p.phase},
                             {"runs_done", p.runsDone},
                             {"iteration", p.iteration},
@@ -246,10 +246,10 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
         }
         answer["engine_version"] = broker.laboratory().engineVersion;
         answer["interpretation_version"] = broker.laboratory().interpretationVersion;
-        answer["calibration_version"] = optimizer::kCalibrationMethodVersion;
+        answer["calibration_version"] = calibration::kCalibrationMethodVersion;
         answer["best_error"] =
             std::isfinite(result.weightedError) ? json(result.weightedError) : json();
-        const auto status = result.status == optimizer::CalibrationStatus::Cancelled
+        const auto status = result.status == calibration::CalibrationStatus::Cancelled
                                 ? db::JobStatus::cancelled
                                 : db::JobStatus::ok;
         store.finishCalibration(calibrationId, {status, answer.dump(), std::nullopt});

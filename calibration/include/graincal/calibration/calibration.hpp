@@ -79,7 +79,7 @@
 #include <string_view>
 #include <vector>
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 /// The calibration method's version: an earlier calibration's answer is reused only when it was
 /// made by the same method (its verdict and intervals are the method's). 2: one model of every
@@ -469,4 +469,4 @@ CalibrationResult calibrate(const CalibrationRequest& request, MeasurementSource
 /// Checks a request without running anything (the same errors calibrate() throws).
 void validateCalibrationRequest(const CalibrationRequest& request);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

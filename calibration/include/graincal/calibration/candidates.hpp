@@ -13,7 +13,7 @@
 
 #include "graincal/calibration/calibration.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 struct CandidatePoint {
     ParticleParameters parameters;
@@ -29,4 +29,4 @@ struct CandidatePoint {
 std::vector<CandidatePoint> candidatePoints(const CalibrationRequest& request,
                                             std::span<const Measurement> measurements);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

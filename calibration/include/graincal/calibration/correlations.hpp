@@ -30,7 +30,7 @@
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/interpretation/fit_quality.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 struct InputRange {
     std::string
@@ -52,7 +52,7 @@ struct Correlation {
     std::string name;      ///< e.g. "peak_friction", "janbu_K", "stiffness_scaling_secant50"
     std::string equation;  ///< the fitted law, e.g. "φ_peak = a + b·φ_μ/(c + φ_μ)"
     std::vector<std::pair<std::string, double>> parameters;  ///< in the equation's order
-    FitQuality quality;                                      ///< ok, R², RMSE, points, parameters
+    interpretation::FitQuality quality;                      ///< ok, R², RMSE, points, parameters
     std::vector<InputRange> ranges;  ///< the inputs the fit spanned, in the model's units
     std::string validity;            ///< the same, in words, with the inputs held fixed
     std::vector<CorrelationCheck> checks;
@@ -68,7 +68,7 @@ struct RationalSaturationFit {
     double a = 0.0;
     double b = 0.0;
     double c = 0.0;
-    FitQuality quality;
+    interpretation::FitQuality quality;
     double value(double x) const { return a + b * x / (c + x); }
 };
 RationalSaturationFit fitRationalSaturation(std::span<const double> x, std::span<const double> y);
@@ -85,4 +85,4 @@ Correlation correlateStiffnessScaling(std::span<const Measurement> measurements,
 /// Every correlation above that the data support (quality.ok), in that order.
 std::vector<Correlation> fitCorrelations(std::span<const Measurement> measurements);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -17,7 +17,7 @@
 
 #include "graincal/calibration/calibration.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::calibration {
 
 /// Values per parameter; an empty list keeps ParticleParameters' default for that parameter.
 struct ParameterLists {
@@ -41,4 +41,4 @@ std::vector<MeasurementRequest> sweepRequests(std::span<const ParticleParameters
                                               std::span<const double> confiningPa,
                                               std::span<const std::uint64_t> seeds);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::calibration

@@ -20,7 +20,7 @@
 namespace graincal::service {
 
 struct CalibrationPlan {
-    optimizer::CalibrationRequest request;
+    calibration::CalibrationRequest request;
     /// A canonical lab spec: the sample and test every run uses; particle parameters, seed and
     /// confining stress are set per run.
     nlohmann::json baseSpec;
@@ -33,7 +33,7 @@ CalibrationPlan readCalibrationSpec(const nlohmann::json& spec);
 
 /// The answer in the API's units and names ("status", "parameters", "predicted", "verified",
 /// "scatter", "runs_used", "wall_seconds", "explanation", ...).
-nlohmann::json calibrationAnswer(const optimizer::CalibrationResult& result,
+nlohmann::json calibrationAnswer(const calibration::CalibrationResult& result,
                                  const CalibrationPlan& plan);
 
 }  // namespace graincal::service

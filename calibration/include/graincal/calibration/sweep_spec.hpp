@@ -17,7 +17,7 @@ namespace graincal::service {
 
 struct SweepPlan {
     nlohmann::json baseSpec;  ///< canonical lab spec; parameters, seed and stress set per run
-    std::vector<optimizer::MeasurementRequest> requests;
+    std::vector<calibration::MeasurementRequest> requests;
     nlohmann::json canonical;  ///< the request with defaults filled in, as stored
 };
 
@@ -25,9 +25,9 @@ struct SweepPlan {
 SweepPlan readSweepSpec(const nlohmann::json& spec);
 
 /// The canonical lab spec of one request of the sweep.
-nlohmann::json sweepRunSpec(const SweepPlan& plan, const optimizer::MeasurementRequest& request);
+nlohmann::json sweepRunSpec(const SweepPlan& plan, const calibration::MeasurementRequest& request);
 
 /// {"friction_deg", "E_MPa", "poisson", "rolling_resistance", "seed", "confining_kPa"}.
-nlohmann::json requestParameters(const optimizer::MeasurementRequest& request);
+nlohmann::json requestParameters(const calibration::MeasurementRequest& request);
 
 }  // namespace graincal::service

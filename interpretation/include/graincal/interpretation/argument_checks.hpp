@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace graincal::optimizer::detail {
+namespace graincal::interpretation::detail {
 
 /// Six significant digits, for messages (std::to_string would print 1e-9 as 0.000000).
 std::string formatNumber(double value);
@@ -28,4 +28,4 @@ void requirePositive(std::string_view name, double value);
 
 void requireIncreasing(std::string_view name, std::span<const double> values);
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::interpretation::detail

@@ -32,7 +32,7 @@
 
 #include "graincal/interpretation/fit_quality.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 /// y = anchorValue + slopePerDecade · (log10 σ − log10 anchorStressPa), in the curve's own
 /// variable (e or ε), so a void-ratio line has a negative slope.
@@ -79,4 +79,4 @@ CompressionIndices voidRatioCompressionIndices(std::span<const double> verticalS
                                                std::span<const double> voidRatio,
                                                std::size_t virginWindow = 3);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -39,7 +39,7 @@
 
 #include "graincal/interpretation/hyperbola_pulse.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 using DeviatorModel = HyperbolaPulse;
 
@@ -87,4 +87,4 @@ struct DeviatorFit : HyperbolaPulseFit {
 DeviatorFit fitDeviatorCurve(std::span<const double> axialStrain,
                              std::span<const double> deviatorPa);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

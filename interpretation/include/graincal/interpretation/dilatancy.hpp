@@ -19,9 +19,9 @@
 // gives a negative angle; a slope above 1 would need the sample to contract laterally, which a
 // compression test cannot do, and gives NaN.
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 /// ψ in degrees from dε_v/dε_1 (compression positive); see above for both test geometries.
 double dilatancyAngleDeg(double volumetricSlope);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -11,7 +11,7 @@
 #include <span>
 #include <string>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 struct FitQuality {
     /// The fit produced finite parameters that describe the data; false means "do not use",
@@ -43,4 +43,4 @@ FitQuality assessFit(std::span<const double> observed, std::span<const double> p
 bool richerModelIsJustified(const FitQuality& simple, const FitQuality& rich,
                             std::size_t extraParameters);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -23,7 +23,7 @@
 
 #include "graincal/interpretation/fit_quality.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 struct HyperbolaPulse {
     /// s, the hyperbola's initial slope.
@@ -63,4 +63,4 @@ struct HyperbolaPulseFit {
     std::vector<std::size_t> excludedPoints;
 };
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -10,7 +10,7 @@
 
 #include <span>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 struct InitialSlope {
     double slope = 0.0;      ///< a, dy/dx at x = 0
@@ -32,4 +32,4 @@ double secantSlope(std::span<const double> x, std::span<const double> y, double 
 double strainAtFractionOfPeak(std::span<const double> x, std::span<const double> y,
                               double fraction);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -6,8 +6,8 @@
 // pins the report of fixed curves and fails until it is bumped; it prints the command that
 // refreshes the pin.
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 inline constexpr const char* kInterpretationVersion = "7";
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -19,7 +19,7 @@
 
 #include "graincal/interpretation/fit_quality.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 /// Standard atmosphere, the p_a of Janbu's law unless a call says otherwise.
 inline constexpr double kAtmosphericPressurePa = 101325.0;
@@ -44,4 +44,4 @@ struct JanbuFit {
 JanbuFit fitJanbu(std::span<const double> stressPa, std::span<const double> modulusPa,
                   double atmosphericPressurePa = kAtmosphericPressurePa);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -6,7 +6,7 @@
 
 #include "graincal/interpretation/fit_quality.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 struct LinearFit {
     double slope = 0.0;
@@ -21,4 +21,4 @@ LinearFit fitLine(std::span<const double> x, std::span<const double> y);
 /// y = slope · x (intercept fixed at 0). Needs at least one point with x ≠ 0.
 LinearFit fitLineThroughOrigin(std::span<const double> x, std::span<const double> y);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <span>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 /// φ_mob in degrees. Throws std::invalid_argument unless σ3 > 0 and σ1 ≥ σ3.
 double mobilisedFrictionAngleDeg(double sigma1Pa, double sigma3Pa);
@@ -45,4 +45,4 @@ MeasuredPeak measuredPeakFriction(std::span<const double> axialStrain,
 /// Peak and residual mobilised friction of one test at confining stress σ3 = `confiningPa`.
 MobilisedFriction mobilisedFriction(const DeviatorCurveFeatures& features, double confiningPa);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

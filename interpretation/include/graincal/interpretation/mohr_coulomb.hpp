@@ -17,7 +17,7 @@
 
 #include "graincal/interpretation/fit_quality.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 struct MohrCoulombOptions {
     /// Fit t = s sin φ only (c = 0).
@@ -43,4 +43,4 @@ MohrCoulombEnvelope fitMohrCoulomb(std::span<const double> sigma3Pa,
                                    std::span<const double> sigma1Pa,
                                    const MohrCoulombOptions& options = {});
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

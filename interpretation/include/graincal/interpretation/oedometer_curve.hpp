@@ -23,7 +23,7 @@
 #include "graincal/interpretation/pacheco_silva.hpp"
 #include "graincal/interpretation/soft_grains.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 /// One oedometer record, one entry per stage, in loading order.
 struct OedometerCurve {
@@ -84,4 +84,4 @@ struct OedometerInterpretation {
 OedometerInterpretation interpretOedometer(const OedometerCurve& curve,
                                            const OedometerOptions& options = {});
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

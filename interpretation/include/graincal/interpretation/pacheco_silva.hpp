@@ -27,7 +27,7 @@
 
 #include "graincal/interpretation/compression_indices.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 /// A point of the construction: a stress and the curve variable (e or ε) there.
 struct ConstructionPoint {
@@ -61,4 +61,4 @@ PachecoSilvaResult pachecoSilvaFromVoidRatio(std::span<const double> verticalStr
                                              const SemiLogLine& virginLine,
                                              std::optional<double> initialVoidRatio = {});
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -18,7 +18,7 @@
 #include <limits>
 #include <string>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 struct SoilElasticity {
     /// E, the soil's Young's modulus.
@@ -48,4 +48,4 @@ SoilElasticity elasticityFromBiaxialSlopes(double planeStrainModulusPa, double l
 /// positive.
 SoilElasticity elasticityFromModulusRatio(double planeStrainModulusPa, double oedometricModulusPa);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 inline constexpr double kDefaultOverlapLimit = 0.01;
 
@@ -37,4 +37,4 @@ std::vector<SoftGrainFlag> flagSoftGrains(std::span<const double> verticalStress
                                           std::span<const double> overlapRatio,
                                           double overlapLimit = kDefaultOverlapLimit);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

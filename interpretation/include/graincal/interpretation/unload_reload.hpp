@@ -19,7 +19,7 @@
 #include <span>
 #include <string>
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 struct UnloadReloadElasticity {
     bool ok = false;
@@ -43,4 +43,4 @@ UnloadReloadElasticity unloadReloadElasticity(std::span<const double> axialStrai
                                               std::span<const double> deviatorPa,
                                               std::size_t bottom, bool planeStrain);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

@@ -44,7 +44,7 @@
 
 #include "graincal/interpretation/hyperbola_pulse.hpp"
 
-namespace graincal::optimizer {
+namespace graincal::interpretation {
 
 using VolumetricModel = HyperbolaPulse;
 
@@ -94,4 +94,4 @@ struct VolumetricFit : HyperbolaPulseFit {
 VolumetricFit fitVolumetricCurve(std::span<const double> axialStrain,
                                  std::span<const double> volumetricStrain);
 
-}  // namespace graincal::optimizer
+}  // namespace graincal::interpretation

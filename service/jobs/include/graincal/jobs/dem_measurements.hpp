@@ -15,7 +15,7 @@
 
 namespace graincal::server {
 
-class DemMeasurements : public optimizer::MeasurementSource {
+class DemMeasurements : public calibration::MeasurementSource {
   public:
     using RunsFinished = std::function<void(std::size_t finished, std::size_t total)>;
 
@@ -23,9 +23,9 @@ class DemMeasurements : public optimizer::MeasurementSource {
     DemMeasurements(RunBroker& broker, nlohmann::json baseSpec,
                     std::function<bool()> cancelled = {}, RunsFinished runsFinished = {});
 
-    std::vector<optimizer::Measurement> measure(
-        const std::vector<optimizer::MeasurementRequest>& requests) override;
-    std::vector<optimizer::Measurement> known() override;
+    std::vector<calibration::Measurement> measure(
+        const std::vector<calibration::MeasurementRequest>& requests) override;
+    std::vector<calibration::Measurement> known() override;
     /// The runs handed out at once: one per worker, as the service and the command line size
     /// their pools (a core each), so that none waits on another's batch.
     std::size_t parallelism() const override;
@@ -33,7 +33,7 @@ class DemMeasurements : public optimizer::MeasurementSource {
     /// The runs measure() went through, in order (for the answer's "verification_runs").
     const std::vector<std::int64_t>& runIds() const { return runIds_; }
     /// What measure() returned, in the same order as runIds().
-    const std::vector<optimizer::Measurement>& measurements() const { return measurements_; }
+    const std::vector<calibration::Measurement>& measurements() const { return measurements_; }
     /// The mean number of grains of the samples measure() ran (0 before any): what a factor on
     /// the grains per sample multiplies.
     double meanParticles() const { return particleRuns_ > 0 ? particleSum_ / particleRuns_ : 0.0; }
@@ -48,7 +48,7 @@ class DemMeasurements : public optimizer::MeasurementSource {
     std::function<bool()> cancelled_;
     RunsFinished runsFinished_;
     std::vector<std::int64_t> runIds_;
-    std::vector<optimizer::Measurement> measurements_;
+    std::vector<calibration::Measurement> measurements_;
     double particleSum_ = 0.0;
     int particleRuns_ = 0;
 };

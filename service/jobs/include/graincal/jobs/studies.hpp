@@ -36,9 +36,10 @@ nlohmann::json completeSweep(RunBroker& broker, std::int64_t sweepId, const Stud
                              bool withResults = true);
 
 /// A correlation as the API shows it.
-nlohmann::json correlationJson(const optimizer::Correlation& correlation);
+nlohmann::json correlationJson(const calibration::Correlation& correlation);
 /// ... and as the store keeps it.
-db::Correlation storedCorrelation(const optimizer::Correlation& correlation, std::int64_t sweepId);
+db::Correlation storedCorrelation(const calibration::Correlation& correlation,
+                                  std::int64_t sweepId);
 
 /// Runs a calibration recorded as `calibrationId` (queued in the store): progress and the answer
 /// go to the store; returns the answer (the "status", "parameters", "predicted",
