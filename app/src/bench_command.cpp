@@ -72,8 +72,8 @@ int runBench(const BenchOptions& options) {
     } else {
         out = bench::engineThroughputBench(options.engine, store.get());
     }
-    out["engine_version"] = service::engineVersion();
-    out["interpretation_version"] = service::interpretationVersion();
+    out["engine_version"] = lab::engineVersion();
+    out["interpretation_version"] = lab::interpretationVersion();
     if (options.json) return writeJsonFile("", out) ? 0 : 1;
     bench::printFigureTable(std::cout, out);
     return 0;

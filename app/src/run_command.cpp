@@ -26,8 +26,8 @@ struct RunOptions {
 int run(const RunOptions& options) {
     nlohmann::json canonical;
     try {
-        canonical = service::canonicalLabSpec(readJsonFile(options.spec));
-    } catch (const service::SpecError& e) {
+        canonical = lab::canonicalLabSpec(readJsonFile(options.spec));
+    } catch (const contract::SpecError& e) {
         std::cerr << "graincal run: bad spec at " << e.field() << ": " << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {
@@ -35,18 +35,18 @@ int run(const RunOptions& options) {
         return 2;
     }
 
-    service::LabHooks hooks;
-    ProgressPrinter printer;
-    hooks.progress = [&](const service::LabProgress& p) { printer(p); };
+    lab::LabHooks hooks;
+    lab::ProgressPrinter printer;
+    hooks.progress = [&](const lab::LabProgress& p) { printer(p); };
     std::unique_ptr<db::Store> store;
     if (!options.noCache) {
         store = std::make_unique<db::Store>(options.database);
-        service::usePackingStore(hooks, *store);
+        lab::usePackingStore(hooks, *store);
     }
     std::vector<std::filesystem::path> files;
     if (!options.vtk.empty()) {
         hooks.snapshot = [&](const lab::Snapshot& s) {
-            for (auto& f : service::writeVtkSnapshot(s, options.vtk))
+            for (auto& f : lab::writeVtkSnapshot(s, options.vtk))
                 files.push_back(f);
         };
         hooks.snapshotStrains = options.vtkStrains;
@@ -56,10 +56,10 @@ int run(const RunOptions& options) {
         }
     }
 
-    const auto result = service::runLab(canonical, hooks);
+    const auto result = lab::runLab(canonical, hooks);
     printer.done();
     if (!options.csv.empty())
-        for (auto& f : service::writeCurvesCsv(result, options.csv))
+        for (auto& f : lab::writeCurvesCsv(result, options.csv))
             files.push_back(f);
     if (!writeJsonFile(options.out, result)) {
         std::cerr << "graincal run: cannot write " << options.out << "\n";

@@ -23,13 +23,13 @@ struct SchemaOptions {
 
 /// The whole document, as the tables and the hand-kept source make it.
 void rewriteOpenApi(const std::string& path) {
-    writeTextFile(path, service::openApiFromTables().dump(2) + "\n");
+    writeTextFile(path, contract::openApiFromTables().dump(2) + "\n");
 }
 
 /// Each generated listing of the README, between its two markers.
 void rewriteReadme(const std::string& path) {
     std::string text = readTextFile(path);
-    for (const auto& [name, markdown] : service::readmeListings()) {
+    for (const auto& [name, markdown] : contract::readmeListings()) {
         const std::string begin = "<!-- " + name + ":begin -->\n";
         const std::string end = "<!-- " + name + ":end -->";
         const auto from = text.find(begin);
@@ -50,9 +50,9 @@ int schema(const SchemaOptions& options) {
         return 1;
     }
     if (options.markdown)
-        std::cout << service::labSpecMarkdown();
+        std::cout << contract::labSpecMarkdown();
     else if (options.openapi.empty() && options.readme.empty())
-        std::cout << service::specSchemaDocument().dump(2) << "\n";
+        std::cout << contract::specSchemaDocument().dump(2) << "\n";
     return 0;
 }
 

@@ -103,7 +103,7 @@ auto readRequest(const std::string& path, Read read, const char* command)
     -> std::optional<decltype(read(nlohmann::json()))> {
     try {
         return read(readJsonFile(path));
-    } catch (const service::SpecError& e) {
+    } catch (const contract::SpecError& e) {
         std::cerr << "graincal " << command << ": bad request at " << e.field() << ": " << e.what()
                   << "\n";
     } catch (const std::exception& e) {
@@ -128,7 +128,7 @@ std::optional<db::Store> openStudyStore(const StudyOptions& options, const char*
     }
 }
 
-int sweep(const StudyOptions& options, const service::SweepPlan& plan, db::Store& store,
+int sweep(const StudyOptions& options, const calibration::SweepPlan& plan, db::Store& store,
           const server::RunBackend& laboratory, server::RemoteWorkers remote) {
     const std::string workers = workersText(options, remote);
     auto broker =
@@ -162,8 +162,9 @@ int sweep(const StudyOptions& options, const service::SweepPlan& plan, db::Store
     return result["status"] == "ok" ? 0 : 1;
 }
 
-int calibrate(const StudyOptions& options, const service::CalibrationPlan& plan, db::Store& store,
-              const server::RunBackend& laboratory, server::RemoteWorkers remote) {
+int calibrate(const StudyOptions& options, const calibration::CalibrationPlan& plan,
+              db::Store& store, const server::RunBackend& laboratory,
+              server::RemoteWorkers remote) {
     if (remote.count > 0) {
         std::cerr << "graincal calibrate: on " << workersText(options, remote) << "\n";
     }
@@ -231,14 +232,14 @@ void addSweepCommand(CLI::App& app, int& exitCode, server::RunBackend laboratory
     addStudyCommand(app, exitCode, laboratory, "sweep",
                     "Run a lab spec over a design of particle parameters (grid or Latin "
                     "hypercube) and fit the micro-macro correlations",
-                    "The sweep: a lab spec plus a \"design\"", service::readSweepSpec, sweep);
+                    "The sweep: a lab spec plus a \"design\"", calibration::readSweepSpec, sweep);
 }
 
 void addCalibrateCommand(CLI::App& app, int& exitCode, server::RunBackend laboratory) {
     addStudyCommand(app, exitCode, laboratory, "calibrate",
                     "Find particle parameters whose DEM tests reproduce target soil properties "
                     "(friction angle, Young's modulus, Poisson's ratio)",
-                    "The targets, sample, bounds and budget", service::readCalibrationSpec,
+                    "The targets, sample, bounds and budget", calibration::readCalibrationSpec,
                     calibrate);
 }
 

@@ -24,7 +24,7 @@ json calibrationBench(bool quiet) {
         {"bounds",
          {{"friction_deg", {0, 89}}, {"E_MPa", {10, 100000}}, {"rolling_resistance", {0, 0.3}}}},
         {"budget", {{"max_runs", 60}, {"max_minutes", 15}, {"replicates", 3}}}};
-    const auto plan = service::readCalibrationSpec(request);
+    const auto plan = calibration::readCalibrationSpec(request);
     json out;
     {
         ColdStoreCalibration calibration("graincal-bench-", quiet);

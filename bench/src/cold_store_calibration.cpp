@@ -23,7 +23,7 @@ ColdStoreCalibration::ColdStoreCalibration(const std::string& folderPrefix, bool
         hooks_.progress = [](const nlohmann::json& p) { std::cerr << "  " << p.dump() << "\n"; };
 }
 
-nlohmann::json ColdStoreCalibration::calibrate(const service::CalibrationPlan& plan) {
+nlohmann::json ColdStoreCalibration::calibrate(const calibration::CalibrationPlan& plan) {
     const auto record = store_.createCalibration(plan.canonical.dump());
     return server::runCalibration(*broker_, record.id, plan, hooks_);
 }

@@ -25,7 +25,7 @@ class ColdStoreCalibration {
 
     /// Records the request in the store and runs it: the answer as the API gives it. Calibrating
     /// the same plan again finds its DEM runs cached.
-    nlohmann::json calibrate(const service::CalibrationPlan& plan);
+    nlohmann::json calibrate(const calibration::CalibrationPlan& plan);
 
     int workers() const { return workers_; }
 

@@ -87,9 +87,9 @@ json timeSteps(Simulation<D>& sim, std::int64_t warmup, std::int64_t steps) {
 }
 
 json planeStrainBench(const EngineThroughputOptions& options, db::Store* store) {
-    service::LabHooks hooks;
-    if (store) service::usePackingStore(hooks, *store);
-    const auto setup = service::shearTestSetup(
+    lab::LabHooks hooks;
+    if (store) lab::usePackingStore(hooks, *store);
+    const auto setup = lab::shearTestSetup(
         // The study's porosity asked as such, so that the bed stays the one every earlier figure
         // was measured on (the lab spec's default is now a relative density).
         {{"test", "biaxial"},

@@ -116,9 +116,9 @@ Run runOne(const QuasiStaticBenchOptions& options, double frictionDeg, int seed,
                  {"confining_kPa", {100}},
                  {"axial_strain_max", options.axialStrainMax}};
     spec.update(variantSpec(variant, options));
-    service::LabHooks hooks;
-    if (store) service::usePackingStore(hooks, *store);
-    const auto result = service::runLab(service::canonicalLabSpec(spec), hooks);
+    lab::LabHooks hooks;
+    if (store) lab::usePackingStore(hooks, *store);
+    const auto result = lab::runLab(lab::canonicalLabSpec(spec), hooks);
     Run run;
     run.wallSeconds = number(result["wall_seconds"]);
     run.summary = {{"seed", seed}, {"status", result["status"]}, {"wall_seconds", run.wallSeconds}};

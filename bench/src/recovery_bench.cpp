@@ -64,8 +64,8 @@ std::optional<calibration::MacroResponse> targetTest(const Truth& truth) {
              return targetSample;
          }()},
         {"confining_kPa", {100}}};
-    const json result = service::runLab(service::canonicalLabSpec(spec));
-    const auto measured = service::measurementsOf(result);
+    const json result = lab::runLab(lab::canonicalLabSpec(spec));
+    const auto measured = calibration::measurementsOf(result);
     if (measured.empty() || !measured.front().response.ok) return std::nullopt;
     return measured.front().response;
 }
@@ -88,7 +88,7 @@ json recoverOne(const Truth& truth, bool quiet) {
                           {"sample", sample()},
                           {"bounds", {{"friction_deg", {0, 70}}, {"E_MPa", {100, 100000}}}},
                           {"budget", {{"max_runs", 40}, {"max_minutes", 30}, {"replicates", 3}}}};
-    const auto plan = service::readCalibrationSpec(request);
+    const auto plan = calibration::readCalibrationSpec(request);
     {
         ColdStoreCalibration calibration("graincal-recovery-", quiet);
         const auto start = Clock::now();

@@ -134,10 +134,10 @@ json scatterBench(const ScatterBenchOptions& options, db::Store* store) {
               {"relative_density", relativeDensity},
               {"seed", jobs[j].seed}}},
             {"confining_kPa", {100}}};
-        service::LabHooks hooks;
-        if (store) service::usePackingStore(hooks, *store);
+        lab::LabHooks hooks;
+        if (store) lab::usePackingStore(hooks, *store);
         const auto start = std::chrono::steady_clock::now();
-        const json result = service::runLab(service::canonicalLabSpec(spec), hooks);
+        const json result = lab::runLab(lab::canonicalLabSpec(spec), hooks);
         seconds[j] =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (result.contains("packing") && result["packing"]["porosity"].is_number())

@@ -26,7 +26,7 @@ server::RunBackend instantRunBackend() {
         .testKind = [](const json&) { return std::string("packing"); },
         .engineVersion = "scheduling-bench",
         .interpretationVersion = "scheduling-bench",
-        .run = [](const json& spec, const service::LabHooks&) -> json {
+        .run = [](const json& spec, const lab::LabHooks&) -> json {
             return {{"status", "ok"}, {"index", spec.at("index")}};
         },
     };

@@ -14,20 +14,20 @@ namespace {
 using nlohmann::json;
 
 json labRun(const json& spec, db::Store* store, bool quiet) {
-    service::LabHooks hooks;
-    if (store) service::usePackingStore(hooks, *store);
-    cli::ProgressPrinter printer;
-    if (!quiet) hooks.progress = [&](const service::LabProgress& p) { printer(p); };
-    const auto result = service::runLab(service::canonicalLabSpec(spec), hooks);
+    lab::LabHooks hooks;
+    if (store) lab::usePackingStore(hooks, *store);
+    lab::ProgressPrinter printer;
+    if (!quiet) hooks.progress = [&](const lab::LabProgress& p) { printer(p); };
+    const auto result = lab::runLab(lab::canonicalLabSpec(spec), hooks);
     printer.done();
     return result;
 }
 
 json biaxialSummary(const json& result) {
-    namespace field = service::result::stage;
-    const auto& stage = service::result::read(result, {service::result::kStages}).at(0);
-    auto read = [&](const service::result::Field& f) {
-        return service::result::read(stage, f, "/stages/0");
+    namespace field = contract::result::stage;
+    const auto& stage = contract::result::read(result, {contract::result::kStages}).at(0);
+    auto read = [&](const contract::result::Field& f) {
+        return contract::result::read(stage, f, "/stages/0");
     };
     return {{"status", result["status"]},
             {"wall_seconds", result["wall_seconds"]},
@@ -44,16 +44,16 @@ json biaxialSummary(const json& result) {
 }
 
 json oedometerSummary(const json& result) {
-    namespace measured = service::result::oedometer;
+    namespace measured = contract::result::oedometer;
     return {{"status", result["status"]},
             {"reason", result["reason"]},
             {"wall_seconds", result["wall_seconds"]},
             {"stages", result["stages"].size()},
-            {"kappa", service::result::read(result, measured::kappa)},
-            {"lambda", service::result::read(result, measured::lambda)},
-            {"preconsolidation_kPa", service::result::read(result, measured::preconsolidationKPa)},
+            {"kappa", contract::result::read(result, measured::kappa)},
+            {"lambda", contract::result::read(result, measured::lambda)},
+            {"preconsolidation_kPa", contract::result::read(result, measured::preconsolidationKPa)},
             {"preconsolidation_from_strain_kPa",
-             service::result::read(result, measured::preconsolidationFromStrainKPa)},
+             contract::result::read(result, measured::preconsolidationFromStrainKPa)},
             {"void_ratio_1kPa", result["stages"][0]["void_ratio"]}};
 }
 

@@ -22,7 +22,7 @@ constexpr double kSmoothSphereCeilingDeg = 42.0;
 /// The default upper end of bounds.friction_deg, as the request table declares it: as rough as
 /// grains get.
 double maxFrictionDeg() {
-    static const double deg = service::detail::calibrationRequestTable()
+    static const double deg = contract::detail::calibrationRequestTable()
                                   .row("/bounds/friction_deg")
                                   .fallback.at({})
                                   ->at(1)

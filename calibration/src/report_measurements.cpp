@@ -4,8 +4,9 @@
 
 #include <cmath>
 
-namespace graincal::service {
+namespace graincal::calibration {
 
+namespace result = contract::result;
 using nlohmann::json;
 
 calibration::ParticleParameters particleParametersFrom(const json& m) {
@@ -107,4 +108,4 @@ std::vector<calibration::Measurement> measurementsOf(const json& result) {
     return out;
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::calibration

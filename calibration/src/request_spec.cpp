@@ -8,7 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace graincal::service {
+namespace graincal::calibration {
 
 using nlohmann::json;
 
@@ -23,7 +23,8 @@ std::string pointerOf(const std::string& dotted) {
 
 /// The variant the request asks for; the first one when its test is missing or unknown (the
 /// table's own check then refuses an unknown one).
-detail::Variant calibrationVariant(const detail::SpecTable& table, const json& spec) {
+contract::detail::Variant calibrationVariant(const contract::detail::SpecTable& table,
+                                             const json& spec) {
     const auto test = spec.find("test");
     if (test != spec.end() && test->is_string())
         for (const auto& variant : table.variants)
@@ -49,7 +50,7 @@ Definition definitionNamed(const std::string& name, const Definition (&all)[N]) 
     throw std::logic_error("no definition is named " + name);
 }
 
-/// The canonical request (every field the table declares, checked) in the optimizer's structs,
+/// The canonical request (every field the table declares, checked) in calibration's structs,
 /// SI units.
 calibration::CalibrationRequest bindRequest(const json& c) {
     calibration::CalibrationRequest request;
@@ -92,23 +93,24 @@ calibration::CalibrationRequest bindRequest(const json& c) {
 void checkTargets(const calibration::CalibrationTargets& t) {
     if (t.residualFrictionDeg && t.peakFrictionDeg &&
         t.frictionDefinition == calibration::FrictionDefinition::Residual)
-        throw SpecError("/targets/residual_friction_deg",
-                        "friction_deg under friction_definition residual is already the "
-                        "residual friction: give one of them");
+        throw contract::SpecError("/targets/residual_friction_deg",
+                                  "friction_deg under friction_definition residual is already the "
+                                  "residual friction: give one of them");
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio)
-        throw SpecError("/targets",
-                        "names no target: give friction_deg, residual_friction_deg, "
-                        "E_MPa or poisson");
+        throw contract::SpecError("/targets",
+                                  "names no target: give friction_deg, residual_friction_deg, "
+                                  "E_MPa or poisson");
 }
 
 }  // namespace
 
 CalibrationPlan readCalibrationSpec(const json& spec) {
-    const auto& table = detail::calibrationRequestTable();
-    if (!spec.is_object()) throw SpecError("/", "a calibration request must be a JSON object");
+    const auto& table = contract::detail::calibrationRequestTable();
+    if (!spec.is_object())
+        throw contract::SpecError("/", "a calibration request must be a JSON object");
     CalibrationPlan plan;
-    plan.canonical =
-        detail::canonicalise(table, detail::withOneDensity(spec), calibrationVariant(table, spec));
+    plan.canonical = contract::detail::canonicalise(table, contract::detail::withOneDensity(spec),
+                                                    calibrationVariant(table, spec));
     plan.request = bindRequest(plan.canonical);
     checkTargets(plan.request.targets);
 
@@ -123,7 +125,7 @@ CalibrationPlan readCalibrationSpec(const json& spec) {
                 {"material", c["material"]}};
     for (const char* key : {"sample", "numerics", "walls"})
         lab[key] = c[key];
-    plan.baseSpec = canonicalLabSpec(lab);
+    plan.baseSpec = lab::canonicalLabSpec(lab);
     for (const char* key : {"sample", "numerics", "walls"})
         plan.canonical[key] = plan.baseSpec[key];
 
@@ -134,7 +136,8 @@ CalibrationPlan readCalibrationSpec(const json& spec) {
         const auto colon = message.find(':');
         const auto space = message.find(' ');
         const std::string field = message.substr(0, std::min(colon, space));
-        throw SpecError(field.find('.') != std::string::npos ? pointerOf(field) : "/", message);
+        throw contract::SpecError(field.find('.') != std::string::npos ? pointerOf(field) : "/",
+                                  message);
     }
     return plan;
 }
@@ -361,4 +364,4 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
     return answer;
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::calibration

@@ -7,7 +7,7 @@
 #include "graincal/contract/sweep_request_table.hpp"
 #include "graincal/lab/runner.hpp"
 
-namespace graincal::service {
+namespace graincal::calibration {
 
 using nlohmann::json;
 
@@ -15,8 +15,8 @@ namespace {
 
 /// The variant of `table` whose test `spec` names at `selector`; the first one when it is
 /// missing or unknown (the table's own check then refuses an unknown one).
-detail::Variant chosenVariant(const detail::SpecTable& table, const json& spec,
-                              const std::string& selector) {
+contract::detail::Variant chosenVariant(const contract::detail::SpecTable& table, const json& spec,
+                                        const std::string& selector) {
     const auto chosen = spec.is_object() ? spec.find(selector) : spec.end();
     if (chosen != spec.end() && chosen->is_string())
         for (const auto& variant : table.variants)
@@ -79,30 +79,31 @@ std::vector<calibration::ParticleParameters> designPoints(const json& design) {
 }  // namespace
 
 SweepPlan readSweepSpec(const json& spec) {
-    const auto& requestTable = detail::sweepRequestTable();
-    const json request = detail::canonicalise(requestTable, detail::withOneDensity(spec),
-                                              chosenVariant(requestTable, spec, "test"));
+    const auto& requestTable = contract::detail::sweepRequestTable();
+    const json request =
+        contract::detail::canonicalise(requestTable, contract::detail::withOneDensity(spec),
+                                       chosenVariant(requestTable, spec, "test"));
     json lab = request;
     lab.erase("design");
     // The lab spec's own cross-field checks, and its canonical form as every run's is.
-    const json canonicalLab = canonicalLabSpec(lab);
+    const json canonicalLab = lab::canonicalLabSpec(lab);
 
-    const auto& designTable = detail::sweepDesignTable();
+    const auto& designTable = contract::detail::sweepDesignTable();
     const json given = designWithLabValues(request.at("design"), canonicalLab);
-    const json design =
-        detail::canonicalise(designTable, given, chosenVariant(designTable, given, "kind"));
+    const json design = contract::detail::canonicalise(designTable, given,
+                                                       chosenVariant(designTable, given, "kind"));
     std::vector<calibration::ParticleParameters> points;
     try {
         points = designPoints(design);
     } catch (const std::invalid_argument& e) {
-        throw SpecError("/design", e.what());
+        throw contract::SpecError("/design", e.what());
     }
     std::vector<std::uint64_t> seeds;
     for (const double s : numbersAt(design, "seeds"))
         seeds.push_back(std::uint64_t(s));
     const std::vector<double> confining = numbersAt(canonicalLab, "confining_kPa", 1e3);
     if (points.size() * seeds.size() * confining.size() > 5000)
-        throw SpecError("/design", "asks for more than 5000 runs");
+        throw contract::SpecError("/design", "asks for more than 5000 runs");
 
     SweepPlan plan;
     plan.requests = calibration::sweepRequests(points, confining, seeds);
@@ -113,8 +114,8 @@ SweepPlan readSweepSpec(const json& spec) {
 }
 
 json sweepRunSpec(const SweepPlan& plan, const calibration::MeasurementRequest& request) {
-    return canonicalLabSpec(withParticleParameters(plan.baseSpec, request.parameters, request.seed,
-                                                   {request.confiningPa / 1e3}));
+    return lab::canonicalLabSpec(withParticleParameters(plan.baseSpec, request.parameters,
+                                                        request.seed, {request.confiningPa / 1e3}));
 }
 
 json requestParameters(const calibration::MeasurementRequest& r) {
@@ -126,4 +127,4 @@ json requestParameters(const calibration::MeasurementRequest& r) {
             {"confining_kPa", r.confiningPa / 1e3}};
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::calibration

@@ -12,7 +12,7 @@
 
 #include <limits>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 namespace {
 
@@ -216,4 +216,4 @@ const SpecTable& calibrationRequestTable() {
     return table;
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

@@ -1,6 +1,6 @@
 #include "graincal/contract/curve_columns.hpp"
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 using nlohmann::json;
 
@@ -66,4 +66,4 @@ json curveColumnsComponent() {
             {"x-units", units}};
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

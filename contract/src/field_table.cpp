@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 using nlohmann::json;
 
@@ -213,4 +213,4 @@ const json& canonicalValue(const SpecTable& table, const json& canonical,
     return canonical.at(at);
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

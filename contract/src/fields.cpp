@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 namespace {
 std::string show(double v) {
@@ -217,4 +217,4 @@ nlohmann::json Fields::finish() {
     return canonical_;
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

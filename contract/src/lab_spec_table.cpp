@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 namespace {
 
@@ -404,4 +404,4 @@ FieldRow shearStudyTestRow() {
             .doc = "the test every run is: biaxial (plane strain) or triaxial (3D)"};
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

@@ -1,6 +1,6 @@
 #include "graincal/contract/result_fields.hpp"
 
-namespace graincal::service::result {
+namespace graincal::contract::result {
 
 using nlohmann::json;
 
@@ -62,4 +62,4 @@ std::string readText(const json& object, const Field& field, std::string_view wh
     return value.get<std::string>();
 }
 
-}  // namespace graincal::service::result
+}  // namespace graincal::contract::result

@@ -15,7 +15,7 @@
 #include <cmath>
 #include <map>
 
-namespace graincal::service {
+namespace graincal::contract {
 
 namespace detail {
 
@@ -450,7 +450,7 @@ nlohmann::json specSchemaDocument() {
 }
 
 nlohmann::ordered_json openApiFromTables() {
-    auto document = nlohmann::ordered_json::parse(server::openApiSource());
+    auto document = nlohmann::ordered_json::parse(contract::openApiSource());
     auto& schemas = document["components"]["schemas"];
     for (const auto* table : {&detail::labSpecTable(), &detail::calibrationRequestTable(),
                               &detail::sweepRequestTable(), &detail::sweepDesignTable()}) {
@@ -475,4 +475,4 @@ std::string labSpecMarkdown() {
     return detail::markdownListing(detail::labSpecTable());
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::contract

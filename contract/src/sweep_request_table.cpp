@@ -13,7 +13,7 @@
 
 #include <string_view>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 namespace {
 
@@ -186,4 +186,4 @@ const SpecTable& sweepDesignTable() {
     return table;
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

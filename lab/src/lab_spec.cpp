@@ -7,7 +7,13 @@
 #include <algorithm>
 #include <optional>
 
-namespace graincal::service::detail {
+namespace graincal::lab::detail {
+
+using contract::SpecError;
+using contract::detail::labSpecTable;
+using contract::detail::Range;
+using contract::detail::Variant;
+using contract::detail::withOneDensity;
 
 namespace {
 
@@ -223,4 +229,4 @@ LabPlan readLabSpec(const json& given) {
     return plan;
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::lab::detail

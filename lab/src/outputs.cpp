@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -42,7 +42,7 @@ void writeColumns(const fs::path& file, const json& columns,
     }
 }
 
-std::vector<std::string> columnNames(const std::vector<detail::CurveColumn>& columns) {
+std::vector<std::string> columnNames(const std::vector<contract::detail::CurveColumn>& columns) {
     std::vector<std::string> names;
     for (const auto& column : columns)
         names.push_back(column.name);
@@ -63,7 +63,7 @@ std::vector<fs::path> writeCurvesCsv(const json& result, const fs::path& directo
     const std::string test = result.value("test", "");
     if (!result.contains("stages")) return written;
     if (test == "oedometer") {
-        const auto order = columnNames(detail::oedometerCurveColumns());
+        const auto order = columnNames(contract::detail::oedometerCurveColumns());
         json columns = json::object();
         for (const auto& name : order)
             columns[name] = json::array();
@@ -73,7 +73,7 @@ std::vector<fs::path> writeCurvesCsv(const json& result, const fs::path& directo
         written.push_back(directory / "oedometer.csv");
         writeColumns(written.back(), columns, order);
     } else {
-        const auto order = columnNames(detail::shearCurveColumns());
+        const auto order = columnNames(contract::detail::shearCurveColumns());
         for (const auto& stage : result["stages"]) {
             written.push_back(directory /
                               (test + "_" + stressTag(stage["confining_kPa"]) + "kPa.csv"));
@@ -135,4 +135,4 @@ std::vector<fs::path> writeVtkSnapshot(const lab::Snapshot& snapshot, const fs::
     return {grains, contacts};
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

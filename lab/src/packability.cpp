@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 std::optional<Unpackable> knownUnpackable(const nlohmann::json& canonicalLabSpec,
                                           const std::vector<std::uint64_t>& seeds,
@@ -63,15 +63,15 @@ namespace {
 
 // The part of `given` (at `pointer`) that the variant has, by the lab spec's table.
 nlohmann::json keptFor(const nlohmann::json& given, const std::string& pointer,
-                       const detail::Variant& variant) {
+                       const contract::detail::Variant& variant) {
     nlohmann::json kept = nlohmann::json::object();
     for (const auto& [key, value] : given.items()) {
         const std::string at = pointer + "/" + key;
-        const detail::FieldRow* row = nullptr;
-        for (const auto& r : detail::labSpecTable().rows)
+        const contract::detail::FieldRow* row = nullptr;
+        for (const auto& r : contract::detail::labSpecTable().rows)
             if (r.pointer == at && r.where.covers(variant)) row = &r;
         if (!row) continue;
-        if (row->type == detail::FieldType::object && value.is_object()) {
+        if (row->type == contract::detail::FieldType::object && value.is_object()) {
             nlohmann::json inner = keptFor(value, at, variant);
             if (!inner.empty()) kept[key] = std::move(inner);
         } else {
@@ -84,11 +84,12 @@ nlohmann::json keptFor(const nlohmann::json& given, const std::string& pointer,
 }  // namespace
 
 nlohmann::json packingTestOf(const nlohmann::json& canonicalLabSpec, std::uint64_t seed) {
-    const detail::Variant variant{"packing", canonicalLabSpec.value("mode", std::string())};
+    const contract::detail::Variant variant{"packing",
+                                            canonicalLabSpec.value("mode", std::string())};
     nlohmann::json spec = keptFor(canonicalLabSpec, "", variant);
     spec["test"] = "packing";
     spec["sample"]["seed"] = seed;
     return spec;
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

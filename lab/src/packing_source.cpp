@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace graincal::service::detail {
+namespace graincal::lab::detail {
 
 lab::Packing obtainPacking(const LabPlan& plan, const LabHooks& hooks,
                            const lab::RunControl& generation, std::string& source) {
@@ -51,4 +51,4 @@ lab::Packing obtainPacking(const LabPlan& plan, const LabHooks& hooks,
     return packing;
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::lab::detail

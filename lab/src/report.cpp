@@ -6,11 +6,11 @@
 #include <cmath>
 #include <sstream>
 
-namespace graincal::service::detail {
+namespace graincal::lab::detail {
 
 namespace interp = graincal::interpretation;
 using nlohmann::json;
-using namespace graincal::service::result;
+using namespace graincal::contract::result;
 
 namespace {
 
@@ -487,4 +487,4 @@ json shearReport(const lab::ShearTestResult& result, bool planeStrain) {
     return out;
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::lab::detail

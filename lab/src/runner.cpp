@@ -10,7 +10,7 @@
 #include <chrono>
 #include <sstream>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 using nlohmann::json;
 
@@ -120,4 +120,4 @@ json runLab(const json& spec, const LabHooks& hooks) {
     return finish(result);
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -3,13 +3,14 @@
 #include "graincal/lab/lab_spec.hpp"
 #include "graincal/lab/packing_source.hpp"
 
-namespace graincal::service {
+namespace graincal::lab {
 
 ShearTestSetup shearTestSetup(const nlohmann::json& spec, const LabHooks& hooks) {
     const detail::LabPlan plan = detail::readLabSpec(spec);
     if (plan.test != "biaxial" && plan.test != "triaxial")
-        throw SpecError("/test", "a shear test (biaxial or triaxial) has a shear setup, not \"" +
-                                     plan.test + "\"");
+        throw contract::SpecError(
+            "/test",
+            "a shear test (biaxial or triaxial) has a shear setup, not \"" + plan.test + "\"");
     ShearTestSetup setup;
     setup.mode = plan.mode;
     // Generated without a run control, as a packing outside a run is: nothing to cancel or report.
@@ -18,4 +19,4 @@ ShearTestSetup shearTestSetup(const nlohmann::json& spec, const LabHooks& hooks)
     return setup;
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 void usePackingStore(LabHooks& hooks, db::Store& store, const std::string& version,
                      std::function<void(const std::string&)> log) {
@@ -48,4 +48,4 @@ void usePackingStore(LabHooks& hooks, db::Store& store, const std::string& versi
     };
 }
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -124,7 +124,7 @@ TEST(CalibrationRequest, StatusHasItsJsonName) {
 // The definitions' names in the optimizer (its explanation names the request field to ask) are
 // the table's choices, in its order.
 TEST(CalibrationRequestDefaults, TheDefinitionsNamesAreTheTablesChoices) {
-    const auto& table = service::detail::calibrationRequestTable();
+    const auto& table = contract::detail::calibrationRequestTable();
     auto choices = [&](const char* pointer) { return *table.row(pointer).choices.at({}); };
     auto names = [](const auto& all) {
         std::vector<std::string> out;
@@ -140,11 +140,12 @@ TEST(CalibrationRequestDefaults, TheDefinitionsNamesAreTheTablesChoices) {
 // The optimizer's request structs keep defaults for C++ callers; they are the table's (what the
 // service stores for a request that leaves the field out), in SI.
 TEST(CalibrationRequestDefaults, TheStructsDefaultsAreTheTables) {
-    const auto& table = service::detail::calibrationRequestTable();
+    const auto& table = contract::detail::calibrationRequestTable();
     auto fallback = [&](const char* pointer) { return *table.row(pointer).fallback.at({}); };
     const CalibrationRequest structs;
     // A request with one target and nothing else, read through the table.
-    const auto served = service::readCalibrationSpec({{"targets", {{"friction_deg", 30}}}}).request;
+    const auto served =
+        calibration::readCalibrationSpec({{"targets", {{"friction_deg", 30}}}}).request;
     EXPECT_EQ(structs.targets.modulusDefinition, served.targets.modulusDefinition);
     EXPECT_EQ(structs.targets.frictionDefinition, served.targets.frictionDefinition);
     EXPECT_EQ(structs.targets.poissonDefinition, served.targets.poissonDefinition);

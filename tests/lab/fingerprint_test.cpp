@@ -20,7 +20,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace graincal::service {
+namespace graincal::lab {
 namespace {
 
 using nlohmann::json;
@@ -150,4 +150,4 @@ TEST(Fingerprint, TheInterpretationOfFixedCurvesChangesOnlyWithTheInterpretation
 }
 
 }  // namespace
-}  // namespace graincal::service
+}  // namespace graincal::lab

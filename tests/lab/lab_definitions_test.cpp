@@ -12,7 +12,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace graincal::service {
+namespace graincal::lab {
 namespace {
 
 constexpr double E = 30e6, ult = 200e3;
@@ -108,7 +108,7 @@ TEST(ResultDefinitions, TheCalibrationReadsEveryDefinitionOfAResult) {
     const nlohmann::json result = {{"status", "ok"},
                                    {"spec", canonicalLabSpec({{"test", "biaxial"}})},
                                    {"stages", {syntheticStage()}}};
-    const auto m = measurementsOf(result);
+    const auto m = calibration::measurementsOf(result);
     ASSERT_EQ(m.size(), 1u);
     const auto& r = m[0].response;
     const auto& d = result["stages"][0]["definitions"];
@@ -126,38 +126,40 @@ TEST(ResultDefinitions, TheCalibrationReadsEveryDefinitionOfAResult) {
 
 TEST(CalibrationRequestDefinitions, TargetsNameTheirDefinitionsAndBadOnesAreRefused) {
     using nlohmann::json;
-    const auto plan = readCalibrationSpec({{"targets",
-                                            {{"friction_deg", 32},
-                                             {"friction_definition", "measured_peak"},
-                                             {"E_MPa", 60},
-                                             {"E_definition", "E_ur"},
-                                             {"poisson", 0.25},
-                                             {"poisson_definition", "unload_reload"}}}});
+    const auto plan =
+        calibration::readCalibrationSpec({{"targets",
+                                           {{"friction_deg", 32},
+                                            {"friction_definition", "measured_peak"},
+                                            {"E_MPa", 60},
+                                            {"E_definition", "E_ur"},
+                                            {"poisson", 0.25},
+                                            {"poisson_definition", "unload_reload"}}}});
     const auto& t = plan.request.targets;
     EXPECT_EQ(t.frictionDefinition, calibration::FrictionDefinition::MeasuredPeak);
     EXPECT_EQ(t.modulusDefinition, calibration::ModulusDefinition::UnloadReload);
     EXPECT_EQ(t.poissonDefinition, calibration::PoissonDefinition::UnloadReload);
     EXPECT_EQ(plan.canonical["targets"]["poisson_definition"], "unload_reload");
     // Absent: the defaults, written into the canonical request.
-    const auto defaults = readCalibrationSpec({{"targets", {{"friction_deg", 32}}}});
+    const auto defaults = calibration::readCalibrationSpec({{"targets", {{"friction_deg", 32}}}});
     EXPECT_TRUE(defaults.canonical["targets"]["friction_definition"].is_string());
     EXPECT_TRUE(defaults.canonical["targets"]["poisson_definition"].is_string());
     try {
-        readCalibrationSpec({{"targets", {{"poisson", 0.3}, {"poisson_definition", "tangent"}}}});
+        calibration::readCalibrationSpec(
+            {{"targets", {{"poisson", 0.3}, {"poisson_definition", "tangent"}}}});
         ADD_FAILURE() << "an unknown definition was taken";
-    } catch (const SpecError& e) {
+    } catch (const contract::SpecError& e) {
         EXPECT_EQ(e.field(), "/targets/poisson_definition");
     }
     try {
-        readCalibrationSpec({{"targets",
-                              {{"friction_deg", 25},
-                               {"friction_definition", "residual"},
-                               {"residual_friction_deg", 25}}}});
+        calibration::readCalibrationSpec({{"targets",
+                                           {{"friction_deg", 25},
+                                            {"friction_definition", "residual"},
+                                            {"residual_friction_deg", 25}}}});
         ADD_FAILURE() << "the residual was targeted twice";
-    } catch (const SpecError& e) {
+    } catch (const contract::SpecError& e) {
         EXPECT_EQ(e.field(), "/targets/residual_friction_deg");
     }
 }
 
 }  // namespace
-}  // namespace graincal::service
+}  // namespace graincal::lab

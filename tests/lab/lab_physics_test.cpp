@@ -10,9 +10,10 @@
 #include <map>
 #include <mutex>
 
-namespace graincal::service {
+namespace graincal::lab {
 namespace {
 
+namespace result = contract::result;
 using nlohmann::json;
 
 /// Packings generated once for the whole binary.
@@ -349,4 +350,4 @@ TEST(LabRun, CancellationStopsTheRunAndSaysSo) {
 }
 
 }  // namespace
-}  // namespace graincal::service
+}  // namespace graincal::lab

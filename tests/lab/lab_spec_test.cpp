@@ -11,7 +11,7 @@
 #include <map>
 #include <sstream>
 
-namespace graincal::service {
+namespace graincal::lab {
 namespace {
 
 using nlohmann::json;
@@ -20,7 +20,7 @@ void expectRefused(const json& spec, const std::string& field) {
     try {
         canonicalLabSpec(spec);
         ADD_FAILURE() << "accepted " << spec.dump();
-    } catch (const SpecError& e) {
+    } catch (const contract::SpecError& e) {
         EXPECT_EQ(e.field(), field) << e.what();
         EXPECT_NE(std::string(e.what()).find(field), std::string::npos);
     }
@@ -106,7 +106,7 @@ TEST(LabSpec, FieldsOfOtherTestsAndModesAreRefusedSayingWhereTheyBelong) {
     try {
         canonicalLabSpec({{"test", "oedometer"}, {"axial_strain_max", 0.1}});
         ADD_FAILURE() << "accepted";
-    } catch (const SpecError& e) {
+    } catch (const contract::SpecError& e) {
         EXPECT_EQ(e.field(), "/axial_strain_max");
         EXPECT_NE(std::string(e.what()).find("biaxial and triaxial"), std::string::npos)
             << e.what();
@@ -152,7 +152,7 @@ TEST(LabSpec, SamplesGetTheVerdictsTheyRecord) {
             const json canonical = canonicalLabSpec(sample.at("spec"));
             EXPECT_TRUE(refusedAt.is_null()) << "accepted " << sample.at("spec").dump();
             EXPECT_EQ(canonicalLabSpec(canonical).dump(), canonical.dump());
-        } catch (const SpecError& e) {
+        } catch (const contract::SpecError& e) {
             EXPECT_EQ(refusedAt, e.field()) << sample.at("spec").dump() << ": " << e.what();
         }
     }
@@ -185,7 +185,7 @@ TEST(LabSpec, TheReadmeListsEveryFieldWithTheTablesDefaultAndRange) {
     ASSERT_NE(begin, std::string::npos);
     ASSERT_NE(end, std::string::npos);
     const auto listed = listingRows(readme.substr(begin, end - begin));
-    const auto table = listingRows(labSpecMarkdown());
+    const auto table = listingRows(contract::labSpecMarkdown());
     ASSERT_GT(table.size(), 40u);
     const std::string fix =
         "; the table (contract/src/lab_spec_table.cpp) is the reference: "
@@ -237,4 +237,4 @@ TEST(LabSpec, APackingTestOfAShearSpecIsThePackingItsRunsTake) {
 }
 
 }  // namespace
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -10,7 +10,7 @@
 
 #include <set>
 
-namespace graincal::service {
+namespace graincal::lab {
 namespace {
 
 using nlohmann::json;
@@ -31,25 +31,25 @@ TEST(ContactProfile, TheProfileIsInTheCanonicalSpecSoItChangesTheCacheKey) {
     try {
         canonicalLabSpec({{"test", "biaxial"}, {"numerics", {{"profile", "pfc"}}}});
         ADD_FAILURE() << "accepted an unknown profile";
-    } catch (const SpecError& e) {
+    } catch (const contract::SpecError& e) {
         EXPECT_EQ(e.field(), "/numerics/profile");
     }
 }
 
 TEST(ContactProfile, CalibrationsAndSweepsRunUnderTheirRequestsProfile) {
-    const CalibrationPlan calibration = readCalibrationSpec(
+    const calibration::CalibrationPlan calibration = calibration::readCalibrationSpec(
         {{"targets", {{"friction_deg", 30}, {"E_MPa", 20}}}, {"numerics", {{"profile", "yade"}}}});
     EXPECT_EQ(calibration.canonical["numerics"]["profile"], "yade");
     EXPECT_EQ(calibration.baseSpec["numerics"]["profile"], "yade");
 
-    const SweepPlan sweep =
-        readSweepSpec({{"test", "biaxial"},
-                       {"numerics", {{"profile", "liggghts"}}},
-                       {"design", {{"kind", "grid"}, {"friction_deg", {10, 30}}, {"seeds", {1}}}}});
+    const calibration::SweepPlan sweep = calibration::readSweepSpec(
+        {{"test", "biaxial"},
+         {"numerics", {{"profile", "liggghts"}}},
+         {"design", {{"kind", "grid"}, {"friction_deg", {10, 30}}, {"seeds", {1}}}}});
     EXPECT_EQ(sweep.canonical["numerics"]["profile"], "liggghts");
     ASSERT_FALSE(sweep.requests.empty());
     for (const auto& request : sweep.requests)
-        EXPECT_EQ(sweepRunSpec(sweep, request)["numerics"]["profile"], "liggghts");
+        EXPECT_EQ(calibration::sweepRunSpec(sweep, request)["numerics"]["profile"], "liggghts");
 }
 
 TEST(ContactProfile, EachProfileIsItsCodesConventions) {
@@ -69,4 +69,4 @@ TEST(ContactProfile, EachProfileIsItsCodesConventions) {
 }
 
 }  // namespace
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -12,9 +12,10 @@
 
 #include <cmath>
 
-namespace graincal::service {
+namespace graincal::lab {
 namespace {
 
+namespace result = contract::result;
 using nlohmann::json;
 
 /// A biaxial result as runLab writes it, around the report of `stages`.
@@ -43,7 +44,7 @@ TEST(ResultFields, EveryFieldTheReadersReadIsWrittenForAFittedAndAnUnfittedStage
 TEST(ResultFields, AReportReadsBackAsTheMeasurementsItWrote) {
     const json result =
         biaxialResult({testing::syntheticStage(50e3), testing::syntheticStage(100e3)});
-    const auto measurements = measurementsOf(result);
+    const auto measurements = calibration::measurementsOf(result);
     ASSERT_EQ(measurements.size(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
         // The report's public names, spelled out: what a client of the API reads.
@@ -73,7 +74,7 @@ TEST(ResultFields, AReportReadsBackAsTheMeasurementsItWrote) {
 // tells a measured-peak target what it reached and leaves the others unmeasured.
 TEST(ResultFields, AStageWhoseCurveCouldNotBeFittedGivesOnlyWhatItMeasured) {
     const json result = biaxialResult({testing::shortStage(100e3)});
-    const auto measurements = measurementsOf(result);
+    const auto measurements = calibration::measurementsOf(result);
     ASSERT_EQ(measurements.size(), 1u);
     const auto& r = measurements[0].response;
     EXPECT_TRUE(r.ok) << r.reason;
@@ -96,7 +97,7 @@ TEST(ResultFields, AStageThatMeasuredNothingIsNotMeasuredAndSaysWhy) {
                 value = nullptr;
     stage["elasticity"] = nullptr;
     stage["poisson_ratio"] = nullptr;
-    const auto measurements = measurementsOf(result);
+    const auto measurements = calibration::measurementsOf(result);
     ASSERT_EQ(measurements.size(), 1u);
     const auto& r = measurements[0].response;
     EXPECT_FALSE(r.ok);
@@ -118,7 +119,7 @@ TEST(ResultFields, AFieldTheReportDoesNotWriteIsAnErrorNamingIt) {
         json result = written;
         result[removed.parent_pointer()].erase(removed.back());
         try {
-            measurementsOf(result);
+            calibration::measurementsOf(result);
             ADD_FAILURE() << "read a result without " << named;
         } catch (const result::ResultFieldError& e) {
             EXPECT_EQ(e.field(), named) << e.what();
@@ -127,4 +128,4 @@ TEST(ResultFields, AFieldTheReportDoesNotWriteIsAnErrorNamingIt) {
 }
 
 }  // namespace
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-namespace graincal::service::testing {
+namespace graincal::lab::testing {
 
 /// A dense sand's stage in closed form with a deterministic ripple, so the fits have scatter to
 /// work through: q hardens to a peak and softens, εv contracts then dilates.
@@ -88,4 +88,4 @@ inline lab::ShearStage shortStage(double confiningPa) {
     return stage;
 }
 
-}  // namespace graincal::service::testing
+}  // namespace graincal::lab::testing

@@ -24,8 +24,8 @@ using CalibrationsApi = CalibrationStudyTest;
 
 /// The key the store files the packings of `request`'s sample under.
 std::string relationOf(const json& request) {
-    const auto plan = service::readCalibrationSpec(request);
-    return db::hashSpec(service::detail::readLabSpec(plan.baseSpec).relationKey.dump());
+    const auto plan = calibration::readCalibrationSpec(request);
+    return db::hashSpec(lab::detail::readLabSpec(plan.baseSpec).relationKey.dump());
 }
 
 /// Leaves `trials` in the store at `database`, as earlier packings would have.
@@ -266,7 +266,7 @@ TEST(CalibrationRestart, CalibrationACrashLeftRunningFailsAndAQueuedOneRuns) {
         // What a process killed in the middle of a calibration leaves behind.
         db::Store store(options.databasePath);
         const std::string request =
-            service::readCalibrationSpec(calibrationRequest()).canonical.dump();
+            calibration::readCalibrationSpec(calibrationRequest()).canonical.dump();
         interrupted = store.createCalibration(request).id;
         store.updateCalibrationProgress(interrupted,
                                         R"({"phase": "verification", "runs_done": 4, "iteration": 1,
@@ -333,11 +333,11 @@ TEST_F(CalibrationsApi, AFieldLeftOutIsStoredWithTheSchemasDefault) {
     const std::int64_t id = submit({{"targets", {{"friction_deg", 30}}}});
     const json stored = get(port(), path(id)).json()["request"];
     const json schemas = get(port(), "/api/openapi.json").json()["components"]["schemas"];
-    const auto& table = service::detail::calibrationRequestTable();
+    const auto& table = contract::detail::calibrationRequestTable();
     int checked = 0;
     for (const auto& row : table.rows) {
-        if (row.type == service::detail::FieldType::object ||
-            row.type == service::detail::FieldType::embedded || row.pointer == "/test" ||
+        if (row.type == contract::detail::FieldType::object ||
+            row.type == contract::detail::FieldType::embedded || row.pointer == "/test" ||
             row.pointer == "/targets/friction_deg")
             continue;
         const std::string parent = row.pointer.substr(0, row.pointer.rfind('/'));

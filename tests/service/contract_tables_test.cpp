@@ -14,7 +14,7 @@
 
 #include <functional>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 namespace {
 
 using nlohmann::json;
@@ -97,7 +97,7 @@ TEST(ContractTables, AFieldTakenFromATableIsRefusedAndNoLongerSchemedOrListed) {
 }
 
 TEST(ContractTables, TheRepositorysOpenApiDocumentIsTheGeneratedOne) {
-    const auto repository = nlohmann::ordered_json::parse(server::openApiDocument());
+    const auto repository = nlohmann::ordered_json::parse(contract::openApiDocument());
     const auto generated = openApiFromTables();
     EXPECT_EQ(repository, generated)
         << "contract/openapi.json is not what the tables and contract/openapi_source.json make: "
@@ -146,4 +146,4 @@ TEST(ContractTables, TheReadmeHoldsEveryGeneratedListing) {
 }
 
 }  // namespace
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

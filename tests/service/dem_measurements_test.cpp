@@ -22,10 +22,10 @@ TEST(DemMeasurements, KnowsOnlyTheRunsOfTheCurrentEngineAndInterpretation) {
     const json base = laboratory.canonicalSpec({{"test", "biaxial"}, {"confining_kPa", {100}}});
     auto storeRun = [&](double frictionDeg, const std::string& engineVersion,
                         const std::string& interpretationVersion) {
-        calibration::ParticleParameters particles = service::particleParametersOf(base);
+        calibration::ParticleParameters particles = calibration::particleParametersOf(base);
         particles.frictionDeg = frictionDeg;
-        const json spec =
-            laboratory.canonicalSpec(service::withParticleParameters(base, particles, 1, {100}));
+        const json spec = laboratory.canonicalSpec(
+            calibration::withParticleParameters(base, particles, 1, {100}));
         const auto submission =
             store.submitRun({spec.dump(), engineVersion, "biaxial", interpretationVersion});
         store.claimNextRun();

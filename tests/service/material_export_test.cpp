@@ -72,7 +72,7 @@ TEST(MaterialExport, GraincalSpecRunsTheParametersAtTheReferenceStress) {
     EXPECT_EQ(spec["sample"]["width_mm"], 15.0);
     EXPECT_EQ(spec["walls"]["stiffness_factor"], 4.0);
     // It is a lab spec graincal takes as it is: canonical already.
-    EXPECT_EQ(service::canonicalLabSpec(spec), spec);
+    EXPECT_EQ(lab::canonicalLabSpec(spec), spec);
     EXPECT_EQ(out.mediaType, "application/json");
     EXPECT_EQ(out.filename, "graincal-calibration-7-graincal.json");
     EXPECT_EQ(out.profile, "graincal");
@@ -134,9 +134,9 @@ TEST(MaterialExport, YadeTextNamesBothMaterialsInSiUnits) {
 
 TEST(MaterialExport, ReadsTheRequestAsTheStoreKeepsIt) {
     // Canonical: every target named, null for those not asked.
-    json stored = service::readCalibrationSpec(request()).canonical;
+    json stored = calibration::readCalibrationSpec(request()).canonical;
     stored["targets"].erase("E_MPa");
-    stored = service::readCalibrationSpec(stored).canonical;
+    stored = calibration::readCalibrationSpec(stored).canonical;
     ASSERT_TRUE(stored["targets"].contains("poisson"));
     for (const MaterialFormat format : {MaterialFormat::yade, MaterialFormat::liggghts}) {
         const MaterialExport out = exportMaterial(7, stored, answer(), format);
@@ -170,7 +170,7 @@ TEST(MaterialExport, TheProfileComesFromTheRequest) {
 TEST(MaterialExport, AYadeProfileCalibrationCarriesOverToYadeAndSaysSoElsewhere) {
     json calibrated = request();
     calibrated["numerics"] = {{"profile", "yade"}};
-    calibrated = service::readCalibrationSpec(calibrated).canonical;
+    calibrated = calibration::readCalibrationSpec(calibrated).canonical;
     const MaterialExport yade = exportMaterial(7, calibrated, answer(), MaterialFormat::yade);
     EXPECT_EQ(yade.profile, "yade");
     EXPECT_TRUE(yade.warnings.empty()) << yade.warnings.front();

@@ -19,7 +19,7 @@ double residualFrictionDeg(const calibration::ParticleParameters& p) {
 
 json stage(const calibration::ParticleParameters& particles, double confiningKPa) {
     const double secant = syntheticSecantModulusPa(particles, confiningKPa * 1e3);
-    using namespace service::result;
+    using namespace contract::result;
     return {
         {kConfiningKPa, confiningKPa},
         {kStatus, "ok"},
@@ -44,7 +44,7 @@ json stage(const calibration::ParticleParameters& particles, double confiningKPa
 }
 
 // Lasts `milliseconds`, reporting progress; false when cancelled on the way.
-bool last(int milliseconds, const service::LabHooks& hooks) {
+bool last(int milliseconds, const lab::LabHooks& hooks) {
     constexpr int kStepMs = 5;
     for (int elapsed = 0; elapsed < milliseconds; elapsed += kStepMs) {
         if (hooks.cancelled && hooks.cancelled()) return false;
@@ -55,7 +55,7 @@ bool last(int milliseconds, const service::LabHooks& hooks) {
     return true;
 }
 
-json runSpec(const json& spec, const service::LabHooks& hooks, int milliseconds) {
+json runSpec(const json& spec, const lab::LabHooks& hooks, int milliseconds) {
     if (!last(milliseconds, hooks)) return {{"status", "failed"}, {"reason", "cancelled"}};
     // The packing a calibration asked as a porosity makes first (studies.cpp): every porosity
     // packs in the model.
@@ -63,7 +63,7 @@ json runSpec(const json& spec, const service::LabHooks& hooks, int milliseconds)
         return {{"status", "ok"},
                 {"spec", spec},
                 {"packing", {{"porosity", spec["sample"].value("porosity", 0.16)}}}};
-    const calibration::ParticleParameters particles = service::particleParametersOf(spec);
+    const calibration::ParticleParameters particles = calibration::particleParametersOf(spec);
     json stages = json::array();
     for (const json& confining : spec.at("confining_kPa"))
         stages.push_back(stage(particles, confining.get<double>()));
@@ -88,12 +88,12 @@ double syntheticPoissonRatio(const calibration::ParticleParameters& p) {
 
 RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control) {
     return {
-        .canonicalSpec = service::canonicalLabSpec,
-        .testKind = service::testKind,
+        .canonicalSpec = lab::canonicalLabSpec,
+        .testKind = lab::testKind,
         .engineVersion = kSyntheticEngineVersion,
         .interpretationVersion = kSyntheticInterpretationVersion,
         .run =
-            [control](const json& spec, const service::LabHooks& hooks) {
+            [control](const json& spec, const lab::LabHooks& hooks) {
                 ++control->runs;
                 return runSpec(spec, hooks, control->runMilliseconds);
             },

@@ -1,6 +1,6 @@
 #pragma once
 // A laboratory for the tests of sweeps and calibrations: its specs are the real lab's
-// (service::canonicalLabSpec, so requests are read and cached exactly as in production) and
+// (lab::canonicalLabSpec, so requests are read and cached exactly as in production) and
 // its runs answer from a closed-form micro→macro model resembling the study (SPEC §3), in the
 // result format the calibration reads (service/measurements.hpp), one stage per confining
 // stress:

@@ -20,7 +20,7 @@ TEST_F(SchemaApi, TheOpenApiDocumentHoldsTheTablesLabSpec) {
     const json document = reply.json();
     ASSERT_EQ(document["openapi"], "3.1.0");
     const json& schemas = document["components"]["schemas"];
-    const json generated = service::labSpecComponents();
+    const json generated = contract::labSpecComponents();
     const std::string fix =
         "; the table is the reference: `graincal schema --openapi "
         "contract/openapi.json` rewrites the document";

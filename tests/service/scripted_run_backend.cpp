@@ -15,10 +15,10 @@ std::int64_t integerField(const json& spec, const char* name, std::int64_t fallb
     if (!spec.contains(name)) return fallback;
     const json& value = spec.at(name);
     const std::string pointer = std::string("/") + name;
-    if (!value.is_number_integer()) throw service::SpecError(pointer, "must be an integer");
+    if (!value.is_number_integer()) throw contract::SpecError(pointer, "must be an integer");
     const std::int64_t number = value.get<std::int64_t>();
     if (number < minimum || number > maximum) {
-        throw service::SpecError(
+        throw contract::SpecError(
             pointer, "must be " + std::to_string(minimum) + " to " + std::to_string(maximum));
     }
     return number;
@@ -27,27 +27,27 @@ std::int64_t integerField(const json& spec, const char* name, std::int64_t fallb
 std::string textField(const json& spec, const char* name, const std::string& fallback) {
     if (!spec.contains(name)) return fallback;
     if (!spec.at(name).is_string()) {
-        throw service::SpecError(std::string("/") + name, "must be a string");
+        throw contract::SpecError(std::string("/") + name, "must be a string");
     }
     return spec.at(name).get<std::string>();
 }
 
 json canonicalTestSpec(const json& spec) {
-    if (!spec.is_object()) throw service::SpecError("", "a lab spec is a JSON object");
+    if (!spec.is_object()) throw contract::SpecError("", "a lab spec is a JSON object");
     for (const auto& [name, value] : spec.items()) {
         if (name != "test" && name != "steps" && name != "step_ms" && name != "outcome" &&
             name != "label" && name != "packing_key" && name != "hold_until_file") {
-            throw service::SpecError("/" + name, "unknown field");
+            throw contract::SpecError("/" + name, "unknown field");
         }
     }
-    if (!spec.contains("test")) throw service::SpecError("/test", "is required");
+    if (!spec.contains("test")) throw contract::SpecError("/test", "is required");
     const std::string test = textField(spec, "test", "");
     if (test != "packing" && test != "oedometer" && test != "biaxial" && test != "triaxial") {
-        throw service::SpecError("/test", "must be packing, oedometer, biaxial or triaxial");
+        throw contract::SpecError("/test", "must be packing, oedometer, biaxial or triaxial");
     }
     const std::string outcome = textField(spec, "outcome", "ok");
     if (outcome != "ok" && outcome != "fail" && outcome != "throw") {
-        throw service::SpecError("/outcome", "must be ok, fail or throw");
+        throw contract::SpecError("/outcome", "must be ok, fail or throw");
     }
     json canonical = {{"test", test},
                       {"steps", integerField(spec, "steps", 5, 1, 10000)},
@@ -57,14 +57,14 @@ json canonicalTestSpec(const json& spec) {
                       {"packing_key", textField(spec, "packing_key", "")}};
     if (spec.contains("hold_until_file")) {
         const std::string path = textField(spec, "hold_until_file", "");
-        if (path.empty()) throw service::SpecError("/hold_until_file", "must not be empty");
+        if (path.empty()) throw contract::SpecError("/hold_until_file", "must not be empty");
         canonical["hold_until_file"] = path;
     }
     return canonical;
 }
 
 // False when the run was cancelled while it waited.
-bool holdUntilFileExists(const json& spec, const service::LabHooks& hooks) {
+bool holdUntilFileExists(const json& spec, const lab::LabHooks& hooks) {
     if (!spec.contains("hold_until_file")) return true;
     const std::filesystem::path path = spec.at("hold_until_file").get<std::string>();
     while (!std::filesystem::exists(path)) {
@@ -75,7 +75,7 @@ bool holdUntilFileExists(const json& spec, const service::LabHooks& hooks) {
 }
 
 // "cache" when the hooks had the packing, "generated" when it was made (and stored) here.
-std::string obtainPacking(const std::string& key, const service::LabHooks& hooks) {
+std::string obtainPacking(const std::string& key, const lab::LabHooks& hooks) {
     if (!hooks.loadPacking(key).empty()) return "cache";
     hooks.storePacking({.key = key,
                         .specJson = R"({"grains": 1})",
@@ -86,7 +86,7 @@ std::string obtainPacking(const std::string& key, const service::LabHooks& hooks
     return "generated";
 }
 
-json runTestSpec(const json& spec, const service::LabHooks& hooks) {
+json runTestSpec(const json& spec, const lab::LabHooks& hooks) {
     const std::string packingKey = spec.at("packing_key").get<std::string>();
     const std::string packingSource = packingKey.empty() ? "" : obtainPacking(packingKey, hooks);
     const std::int64_t steps = spec.at("steps").get<std::int64_t>();
@@ -125,7 +125,7 @@ RunBackend scriptedRunBackend(std::shared_ptr<LabCalls> calls) {
         .engineVersion = kTestEngineVersion,
         .interpretationVersion = kTestInterpretationVersion,
         .run =
-            [calls](const json& spec, const service::LabHooks& hooks) {
+            [calls](const json& spec, const lab::LabHooks& hooks) {
                 ++calls->runs;
                 return runTestSpec(spec, hooks);
             },

@@ -248,11 +248,11 @@ json declaredAt(const json& schemas, const std::string& root, const std::string&
 /// Every field of `table` in `variant` that `given` leaves out is stored with the served
 /// default; one without a default is not filled in. Returns how many were compared.
 int expectServedDefaults(const json& given, const json& stored, const json& schemas,
-                         const service::detail::SpecTable& table,
-                         const service::detail::Variant& variant, const std::string& root) {
+                         const contract::detail::SpecTable& table,
+                         const contract::detail::Variant& variant, const std::string& root) {
     int checked = 0;
     for (const auto& row : table.rows) {
-        using service::detail::FieldType;
+        using contract::detail::FieldType;
         if (row.type == FieldType::object || row.type == FieldType::embedded ||
             !row.where.covers(variant))
             continue;
@@ -271,8 +271,8 @@ int expectServedDefaults(const json& given, const json& stored, const json& sche
 
 TEST_F(SweepsApi, AFieldLeftOutIsStoredWithTheSchemasDefault) {
     const json schemas = get(port(), "/api/openapi.json").json()["components"]["schemas"];
-    const auto& request = service::detail::sweepRequestTable();
-    const auto& design = service::detail::sweepDesignTable();
+    const auto& request = contract::detail::sweepRequestTable();
+    const auto& design = contract::detail::sweepDesignTable();
     for (const std::string kind : {"grid", "lhs"}) {
         // A grid left to its defaults is one run; a hypercube is its default number of points.
         const json given = {{"design", {{"kind", kind}}}};
@@ -292,9 +292,9 @@ TEST_F(SweepsApi, AFieldLeftOutIsStoredWithTheSchemasDefault) {
 // sample's seed moves them, as the server has always done.
 TEST(SweepRequest, ADesignParameterLeftOutIsTheMaterialsValue) {
     for (const std::string kind : {"grid", "lhs"}) {
-        const auto plan = service::readSweepSpec({{"material", {{"friction_deg", 25}}},
-                                                  {"sample", {{"seed", 3}}},
-                                                  {"design", {{"kind", kind}}}});
+        const auto plan = calibration::readSweepSpec({{"material", {{"friction_deg", 25}}},
+                                                      {"sample", {{"seed", 3}}},
+                                                      {"design", {{"kind", kind}}}});
         const json& design = plan.canonical["design"];
         EXPECT_EQ(design["friction_deg"], kind == "grid" ? json({25.0}) : json({25.0, 25.0}));
         EXPECT_EQ(design["E_MPa"], kind == "grid" ? json({800.0}) : json({800.0, 800.0}));

@@ -23,7 +23,7 @@ TEST_F(StudyTest, CalibrationRecoversTheInterparticleFrictionOfADemTarget) {
                         {"axial_strain_max", 0.1}};
     const auto measured = broker_->runAll({truth});
     ASSERT_EQ(measured[0].run.status, db::JobStatus::ok);
-    const auto target = service::measurementsOf(json::parse(*measured[0].run.resultJson))[0];
+    const auto target = calibration::measurementsOf(json::parse(*measured[0].run.resultJson))[0];
     ASSERT_TRUE(target.response.ok) << target.response.reason;
 
     const json request = {{"targets",
@@ -36,7 +36,7 @@ TEST_F(StudyTest, CalibrationRecoversTheInterparticleFrictionOfADemTarget) {
                           {"sample", smallSample()},
                           {"bounds", {{"friction_deg", {5, 60}}, {"E_MPa", {100, 20000}}}},
                           {"budget", {{"max_runs", 16}, {"max_minutes", 8}, {"replicates", 1}}}};
-    const auto plan = service::readCalibrationSpec(request);
+    const auto plan = calibration::readCalibrationSpec(request);
     const auto record = store_->createCalibration(plan.canonical.dump());
     const auto answer = runCalibration(*broker_, record.id, plan, {});
 
@@ -80,7 +80,7 @@ TEST_F(StudyTest, FrictionBeyondSmoothSpheresIsReportedUnreachable) {
                           {"axial_strain_max", 0.08},
                           {"bounds", {{"friction_deg", {10, 89}}, {"rolling_resistance", {0, 0}}}},
                           {"budget", {{"max_runs", 12}, {"max_minutes", 6}, {"replicates", 1}}}};
-    const auto plan = service::readCalibrationSpec(request);
+    const auto plan = calibration::readCalibrationSpec(request);
     const auto record = store_->createCalibration(plan.canonical.dump());
     const auto answer = runCalibration(*broker_, record.id, plan, {});
     EXPECT_EQ(answer["status"], "infeasible") << answer["explanation"];
@@ -112,7 +112,7 @@ TEST_F(StudyTest, FrictionBeyondSmoothSpheresIsReportedUnreachable) {
     // runs the first one stored.
     json wider = request;
     wider["budget"]["max_runs"] = 20;
-    const auto widerPlan = service::readCalibrationSpec(wider);
+    const auto widerPlan = calibration::readCalibrationSpec(wider);
     const auto third = store_->createCalibration(widerPlan.canonical.dump());
     const auto warm = runCalibration(*broker_, third.id, widerPlan, {});
     EXPECT_EQ(warm["status"], "infeasible") << warm["explanation"];
@@ -127,7 +127,7 @@ TEST_F(StudyTest, AnUnpackablePorosityEndsTheCalibrationAfterOnePackingNotItsDes
     const json request = {{"targets", {{"friction_deg", 30}, {"reference_confining_kPa", 100}}},
                           {"sample", sample},
                           {"budget", {{"max_runs", 12}, {"max_minutes", 6}, {"replicates", 2}}}};
-    const auto plan = service::readCalibrationSpec(request);
+    const auto plan = calibration::readCalibrationSpec(request);
     const auto record = store_->createCalibration(plan.canonical.dump());
     try {
         runCalibration(*broker_, record.id, plan, {});
@@ -146,7 +146,7 @@ TEST_F(StudyTest, AnUnpackablePorosityEndsTheCalibrationAfterOnePackingNotItsDes
     ASSERT_TRUE(stored->failureReason);
     EXPECT_NE(stored->failureReason->find("cannot be packed"), std::string::npos);
     // What the POST checks now knows the range: the next request is refused before it is stored.
-    const auto known = service::knownUnpackable(plan.baseSpec, {1, 2}, *store_);
+    const auto known = lab::knownUnpackable(plan.baseSpec, {1, 2}, *store_);
     ASSERT_TRUE(known);
     EXPECT_EQ(known->seed, 1u);
     EXPECT_GT(known->densest, 0.13 + known->tolerance);
@@ -155,9 +155,9 @@ TEST_F(StudyTest, AnUnpackablePorosityEndsTheCalibrationAfterOnePackingNotItsDes
 TEST_F(StudyTest, BadCalibrationRequestsAreRefusedBeforeAnythingRuns) {
     auto refused = [&](const json& request, const std::string& field) {
         try {
-            service::readCalibrationSpec(request);
+            calibration::readCalibrationSpec(request);
             ADD_FAILURE() << request.dump();
-        } catch (const service::SpecError& e) {
+        } catch (const contract::SpecError& e) {
             EXPECT_EQ(e.field(), field) << e.what();
         }
     };

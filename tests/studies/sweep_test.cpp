@@ -13,7 +13,7 @@ TEST_F(StudyTest, SweepStoresEveryRunFitsCorrelationsAndIsCachedTheSecondTime) {
                           {"confining_kPa", {100}},
                           {"axial_strain_max", 0.06},
                           {"design", {{"kind", "grid"}, {"friction_deg", {0, 15, 30, 50}}}}};
-    const auto plan = service::readSweepSpec(request);
+    const auto plan = calibration::readSweepSpec(request);
     ASSERT_EQ(plan.requests.size(), 4u);
     const auto first = completeSweep(*broker_, createSweep(*broker_, plan), {});
     EXPECT_EQ(first["status"], "ok");
@@ -40,9 +40,9 @@ TEST_F(StudyTest, SweepStoresEveryRunFitsCorrelationsAndIsCachedTheSecondTime) {
 TEST_F(StudyTest, BadSweepsAreRefusedNamingTheField) {
     auto refused = [](const json& request, const std::string& field) {
         try {
-            service::readSweepSpec(request);
+            calibration::readSweepSpec(request);
             ADD_FAILURE() << request.dump();
-        } catch (const service::SpecError& e) {
+        } catch (const contract::SpecError& e) {
             EXPECT_EQ(e.field(), field) << e.what();
         }
     };

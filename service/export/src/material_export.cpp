@@ -104,15 +104,15 @@ calibration::ParticleParameters answerParameters(std::int64_t calibrationId, con
     if (!answer.is_object() || !answer.contains("parameters") || !answer["parameters"].is_object())
         throw MaterialExportError("calibration " + std::to_string(calibrationId) +
                                   " has no answer to export yet");
-    return service::particleParametersFrom(answer["parameters"]);
+    return calibration::particleParametersFrom(answer["parameters"]);
 }
 
 // The calibration's lab spec (its test and sample at the reference stress, first packing) with
 // the particle parameters found: what `graincal run` takes.
 json calibratedSpec(const json& request, const calibration::ParticleParameters& parameters) {
-    const service::CalibrationPlan plan = service::readCalibrationSpec(request);
+    const calibration::CalibrationPlan plan = calibration::readCalibrationSpec(request);
     const double referenceKPa = plan.request.targets.referenceConfiningPa / 1e3;
-    return service::withParticleParameters(plan.baseSpec, parameters, 1, {referenceKPa});
+    return calibration::withParticleParameters(plan.baseSpec, parameters, 1, {referenceKPa});
 }
 
 std::string unsettledWarning(const std::string& outcome) {

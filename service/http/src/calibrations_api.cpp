@@ -19,10 +19,10 @@ using nlohmann::json;
 
 constexpr const char* kInterrupted = "interrupted by a server restart";
 
-service::CalibrationPlan readPlan(const json& body) {
+calibration::CalibrationPlan readPlan(const json& body) {
     try {
-        return service::readCalibrationSpec(body);
-    } catch (const service::SpecError& error) {
+        return calibration::readCalibrationSpec(body);
+    } catch (const contract::SpecError& error) {
         throw ApiError(400, error.what(), error.field());
     } catch (const json::exception& error) {
         throw ApiError(400,
@@ -67,12 +67,12 @@ void CalibrationsApi::submit(const httplib::Request& request, httplib::Response&
     // The body first: a form-encoded one would otherwise reach us as query parameters.
     const json body = parseJsonObjectBody(request);
     checkQueryParameters(request, {});
-    auto plan = std::make_shared<const service::CalibrationPlan>(readPlan(body));
+    auto plan = std::make_shared<const calibration::CalibrationPlan>(readPlan(body));
     // A sample the store has seen refuse this porosity is refused before any design run.
     std::vector<std::uint64_t> seeds;
     for (int seed = 1; seed <= plan->request.budget.replicates; ++seed)
         seeds.push_back(std::uint64_t(seed));
-    if (const auto refused = service::knownUnpackable(plan->baseSpec, seeds, store_))
+    if (const auto refused = lab::knownUnpackable(plan->baseSpec, seeds, store_))
         throw ApiError(422, refused->message, "/sample/porosity");
     std::lock_guard lock(submission_);
     if (!studies_.acceptsMore()) {
@@ -141,8 +141,8 @@ void CalibrationsApi::resumeInterrupted() {
     for (const db::CalibrationRecord& calibration : queued) {
         try {
             queueStudy(calibration.id,
-                       std::make_shared<const service::CalibrationPlan>(
-                           service::readCalibrationSpec(json::parse(calibration.targetsJson))));
+                       std::make_shared<const calibration::CalibrationPlan>(
+                           calibration::readCalibrationSpec(json::parse(calibration.targetsJson))));
         } catch (const std::exception& error) {
             store_.finishCalibration(
                 calibration.id,
@@ -160,14 +160,15 @@ void CalibrationsApi::resumeInterrupted() {
 }
 
 void CalibrationsApi::queueStudy(std::int64_t calibrationId,
-                                 std::shared_ptr<const service::CalibrationPlan> plan) {
+                                 std::shared_ptr<const calibration::CalibrationPlan> plan) {
     studies_.submit(StudyKind::calibration, calibrationId,
                     [this, calibrationId, plan](const StudySignals& signals) {
                         calibrate(calibrationId, *plan, signals);
                     });
 }
 
-void CalibrationsApi::calibrate(std::int64_t calibrationId, const service::CalibrationPlan& plan,
+void CalibrationsApi::calibrate(std::int64_t calibrationId,
+                                const calibration::CalibrationPlan& plan,
                                 const StudySignals& signals) {
     // Running from here on, so that a crash from now on reads as an interruption at the next
     // start, not as a calibration that never began.

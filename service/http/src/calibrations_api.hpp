@@ -36,8 +36,8 @@ class CalibrationsApi {
     void list(const httplib::Request& request, httplib::Response& response);
     void cancel(httplib::Response& response, std::int64_t calibrationId);
     void queueStudy(std::int64_t calibrationId,
-                    std::shared_ptr<const service::CalibrationPlan> plan);
-    void calibrate(std::int64_t calibrationId, const service::CalibrationPlan& plan,
+                    std::shared_ptr<const calibration::CalibrationPlan> plan);
+    void calibrate(std::int64_t calibrationId, const calibration::CalibrationPlan& plan,
                    const StudySignals& signals);
 
     db::Store& store_;

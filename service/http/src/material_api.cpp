@@ -43,7 +43,7 @@ void MaterialApi::show(const httplib::Request& request, httplib::Response& respo
                                   json::parse(*calibration->answerJson), *format);
     } catch (const MaterialExportError& error) {
         throw ApiError(409, error.what());
-    } catch (const service::SpecError& error) {
+    } catch (const contract::SpecError& error) {
         throw ApiError(
             409, std::string("the calibration's stored request no longer reads: ") + error.what());
     }

@@ -24,7 +24,7 @@ db::RunRequest toRunRequest(const RunBackend& laboratory, const nlohmann::json& 
                 .engineVersion = laboratory.engineVersion,
                 .kind = laboratory.testKind(canonical),
                 .interpretationVersion = laboratory.interpretationVersion};
-    } catch (const service::SpecError& error) {
+    } catch (const contract::SpecError& error) {
         throw ApiError(400, error.what(), error.field());
     } catch (const nlohmann::json::exception& error) {
         throw ApiError(400, std::string("the spec does not fit the laboratory: ") + error.what());

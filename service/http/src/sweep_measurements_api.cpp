@@ -44,7 +44,7 @@ void SweepMeasurementsApi::show(httplib::Response& response, std::int64_t sweepI
         const std::optional<db::RunRecord> run =
             db::isFinished(sweepRun.status) ? store_.getRun(sweepRun.runId) : std::nullopt;
         if (run && run->resultJson) {
-            const auto measured = service::measurementsOf(json::parse(*run->resultJson));
+            const auto measured = calibration::measurementsOf(json::parse(*run->resultJson));
             if (!measured.empty()) {
                 const calibration::MacroResponse& r = measured.front().response;
                 item["ok"] = r.ok;

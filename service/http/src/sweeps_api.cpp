@@ -24,7 +24,7 @@ template <class Read>
 auto refusingBadSpecs(Read read) {
     try {
         return read();
-    } catch (const service::SpecError& error) {
+    } catch (const contract::SpecError& error) {
         throw ApiError(400, error.what(), error.field());
     } catch (const json::exception& error) {
         throw ApiError(400, std::string("the sweep does not fit the laboratory: ") + error.what());
@@ -47,11 +47,12 @@ void SweepsApi::submit(const httplib::Request& request, httplib::Response& respo
     // The body first: a form-encoded one would otherwise reach us as query parameters.
     const json body = parseJsonObjectBody(request);
     checkQueryParameters(request, {});
-    const service::SweepPlan plan = refusingBadSpecs([&] { return service::readSweepSpec(body); });
+    const calibration::SweepPlan plan =
+        refusingBadSpecs([&] { return calibration::readSweepSpec(body); });
     std::vector<std::uint64_t> seeds;
     for (const auto& r : plan.requests)
         if (std::ranges::find(seeds, r.seed) == seeds.end()) seeds.push_back(r.seed);
-    if (const auto refused = service::knownUnpackable(plan.baseSpec, seeds, store_))
+    if (const auto refused = lab::knownUnpackable(plan.baseSpec, seeds, store_))
         throw ApiError(422, refused->message, "/sample/porosity");
     if (!studies_.acceptsMore()) {
         throw ApiError(429, "too many sweeps and calibrations are waiting; submit again later");

@@ -28,7 +28,7 @@ void SystemApi::addRoutes(Router& router) {
         "GET", "/api/openapi.json",
         [](const httplib::Request& request, httplib::Response& response, const PathParameters&) {
             checkQueryParameters(request, {});
-            response.set_content(std::string(openApiDocument()), "application/json");
+            response.set_content(std::string(contract::openApiDocument()), "application/json");
         });
     // The contracts' fields with their defaults and bounds, from the tables the server
     // validates with: enough for a client to build a valid spec.
@@ -36,7 +36,7 @@ void SystemApi::addRoutes(Router& router) {
         "GET", "/api/schema",
         [](const httplib::Request& request, httplib::Response& response, const PathParameters&) {
             checkQueryParameters(request, {});
-            static const std::string document = service::specSchemaDocument().dump();
+            static const std::string document = contract::specSchemaDocument().dump();
             response.set_content(document, "application/json");
         });
 }

@@ -52,7 +52,7 @@ RemoteWorkers Cluster::remoteWorkers(std::chrono::milliseconds runTimeout, LabRu
         std::make_unique<ranks::Coordinator>(impl_->session, runTimeout, std::move(local));
     ranks::Coordinator* coordinator = impl_->coordinator.get();
     return {.count = coordinator->slots(),
-            .run = [coordinator](const nlohmann::json& spec, const service::LabHooks& hooks) {
+            .run = [coordinator](const nlohmann::json& spec, const lab::LabHooks& hooks) {
                 return coordinator->run(spec, hooks);
             }};
 }

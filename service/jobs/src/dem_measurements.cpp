@@ -30,8 +30,8 @@ std::vector<calibration::Measurement> DemMeasurements::measure(
     const std::vector<calibration::MeasurementRequest>& requests) {
     std::vector<json> specs;
     for (const auto& r : requests)
-        specs.push_back(service::withParticleParameters(baseSpec_, r.parameters, r.seed,
-                                                        {r.confiningPa / 1e3}));
+        specs.push_back(calibration::withParticleParameters(baseSpec_, r.parameters, r.seed,
+                                                            {r.confiningPa / 1e3}));
     // The broker reports at every look; only a change is news.
     std::optional<std::size_t> reported;
     const auto runs = broker_.runAll(specs, cancelled_, [&](std::size_t finished, std::size_t all) {
@@ -48,7 +48,7 @@ std::vector<calibration::Measurement> DemMeasurements::measure(
         m.fromCache = runs[k].fromCache;
         if (run.resultJson) {
             const json result = json::parse(*run.resultJson);
-            const auto measured = service::measurementsOf(result);
+            const auto measured = calibration::measurementsOf(result);
             if (!measured.empty()) m.response = measured.front().response;
             const json particles =
                 result.value("packing", json::object()).value("particles", json());
@@ -86,7 +86,7 @@ std::vector<calibration::Measurement> DemMeasurements::known() {
             if (sampleKey(json::parse(listed.specJson)) != baseKey_) continue;
             const auto run = listed.resultJson ? listed : store.getRun(listed.id).value_or(listed);
             if (!run.resultJson) continue;
-            for (auto& m : service::measurementsOf(json::parse(*run.resultJson))) {
+            for (auto& m : calibration::measurementsOf(json::parse(*run.resultJson))) {
                 m.fromCache = true;
                 out.push_back(m);
             }

@@ -105,7 +105,7 @@ int Coordinator::acquireSlot(std::unique_lock<std::mutex>& lock) {
     return chosen;
 }
 
-json Coordinator::run(const json& spec, const service::LabHooks& hooks) {
+json Coordinator::run(const json& spec, const lab::LabHooks& hooks) {
     for (;;) {
         std::unique_lock lock(mutex_);
         const int rank = acquireSlot(lock);

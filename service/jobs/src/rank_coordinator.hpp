@@ -42,7 +42,7 @@ class Coordinator {
     /// The remote slots, all ranks together.
     int slots() const { return slots_; }
     /// A LabRunner: runs the spec on a remote slot; callable from many threads at once.
-    nlohmann::json run(const nlohmann::json& spec, const service::LabHooks& hooks);
+    nlohmann::json run(const nlohmann::json& spec, const lab::LabHooks& hooks);
     /// Ranks given up (dead or hung).
     int lostRanks() const;
 

@@ -54,13 +54,13 @@ inline nlohmann::json decode(const std::string& bytes) {
     return nlohmann::json::parse(bytes, nullptr, false);
 }
 
-inline nlohmann::json packingJson(const service::StoredPacking& packing) {
+inline nlohmann::json packingJson(const lab::StoredPacking& packing) {
     return {{"key", packing.key},           {"spec", packing.specJson},
             {"text", packing.text},         {"particles", packing.particles},
             {"porosity", packing.porosity}, {"coordination_number", packing.coordinationNumber}};
 }
 
-inline service::StoredPacking packingFromJson(const nlohmann::json& json) {
+inline lab::StoredPacking packingFromJson(const nlohmann::json& json) {
     return {.key = json.at("key").get<std::string>(),
             .specJson = json.at("spec").get<std::string>(),
             .text = json.at("text").get<std::string>(),

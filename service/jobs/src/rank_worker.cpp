@@ -56,8 +56,8 @@ struct Job {
 
 void runJob(Job& job, const json& spec, const LabRunner& laboratory, Outbox& outbox) {
     std::optional<Clock::time_point> lastProgress;
-    service::LabHooks hooks;
-    hooks.progress = [&](const service::LabProgress& progress) {
+    lab::LabHooks hooks;
+    hooks.progress = [&](const lab::LabProgress& progress) {
         const Clock::time_point now = Clock::now();
         if (lastProgress && now - *lastProgress < kProgressInterval) return;
         lastProgress = now;
@@ -72,7 +72,7 @@ void runJob(Job& job, const json& spec, const LabRunner& laboratory, Outbox& out
         job.packingArrived.wait(lock, [&] { return job.packing || job.cancelled; });
         return job.packing.value_or(std::string());
     };
-    hooks.storePacking = [&](const service::StoredPacking& packing) {
+    hooks.storePacking = [&](const lab::StoredPacking& packing) {
         outbox.post(Tag::storePacking, {{"ticket", job.ticket}, {"packing", packingJson(packing)}});
     };
     json answer = {{"ticket", job.ticket}};

@@ -39,12 +39,12 @@ RunBackend withWallTimeLimit(RunBackend laboratory, std::chrono::milliseconds li
 
 RunBackend demRunBackend() {
     return {
-        .canonicalSpec = service::canonicalLabSpec,
-        .testKind = service::testKind,
-        .engineVersion = service::engineVersion(),
-        .interpretationVersion = service::interpretationVersion(),
+        .canonicalSpec = lab::canonicalLabSpec,
+        .testKind = lab::testKind,
+        .engineVersion = lab::engineVersion(),
+        .interpretationVersion = lab::interpretationVersion(),
         .run = [](const nlohmann::json& canonicalSpec,
-                  const service::LabHooks& hooks) { return service::runLab(canonicalSpec, hooks); },
+                  const lab::LabHooks& hooks) { return lab::runLab(canonicalSpec, hooks); },
         .wallTimeLimit = stepBudgetLimit,
     };
 }

@@ -19,7 +19,7 @@ class ThrottledProgress {
                       RunSignals& signals)
         : store_(store), runId_(runId), interval_(interval), signals_(signals) {}
 
-    void report(const service::LabProgress& progress) {
+    void report(const lab::LabProgress& progress) {
         const Clock::time_point now = Clock::now();
         if (lastWrite_ && now - *lastWrite_ < interval_) return;
         lastWrite_ = now;
@@ -105,8 +105,8 @@ void executeRun(db::Store& store, const RunBackend& laboratory, const db::RunRec
                 RunSignals& signals, std::chrono::milliseconds progressInterval) noexcept {
     const Clock::time_point started = Clock::now();
     ThrottledProgress progress(store, run.id, progressInterval, signals);
-    service::LabHooks hooks;
-    hooks.progress = [&progress](const service::LabProgress& update) { progress.report(update); };
+    lab::LabHooks hooks;
+    hooks.progress = [&progress](const lab::LabProgress& update) { progress.report(update); };
     std::optional<std::chrono::milliseconds> limit;
     if (laboratory.wallTimeLimit) {
         try {
@@ -122,7 +122,7 @@ void executeRun(db::Store& store, const RunBackend& laboratory, const db::RunRec
         return signals.cancelRequested || signals.interrupted || signals.timedOut;
     };
     // Packings are shared through the store by every run that needs the same one.
-    service::usePackingStore(hooks, store, laboratory.engineVersion, logLine);
+    lab::usePackingStore(hooks, store, laboratory.engineVersion, logLine);
 
     std::optional<nlohmann::json> result;
     std::string thrown;

@@ -17,15 +17,15 @@ namespace graincal::server {
 
 using nlohmann::json;
 
-std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan) {
+std::int64_t createSweep(RunBroker& broker, const calibration::SweepPlan& plan) {
     const auto& laboratory = broker.laboratory();
     db::SweepRequest request;
     request.specJson = plan.canonical.dump();
     for (const auto& r : plan.requests) {
-        const auto spec = service::sweepRunSpec(plan, r);
+        const auto spec = calibration::sweepRunSpec(plan, r);
         request.points.push_back({{spec.dump(), laboratory.engineVersion, laboratory.testKind(spec),
                                    laboratory.interpretationVersion},
-                                  service::requestParameters(r).dump()});
+                                  calibration::requestParameters(r).dump()});
     }
     const auto detail = broker.store().createSweep(request);
     broker.wake();
@@ -95,7 +95,7 @@ json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& ho
         }
         if (run.resultJson) {
             const json result = json::parse(*run.resultJson);
-            for (auto& m : service::measurementsOf(result))
+            for (auto& m : calibration::measurementsOf(result))
                 measurements.push_back(m);
             if (withResults) entry["result"] = result;
         }
@@ -130,7 +130,7 @@ namespace {
 // more replicates.
 std::optional<json> earlierAnswer(db::Store& store, const RunBackend& laboratory,
                                   std::int64_t calibrationId,
-                                  const service::CalibrationPlan& plan) {
+                                  const calibration::CalibrationPlan& plan) {
     const auto earlier = store.findAnsweredCalibration(plan.canonical.dump(), calibrationId);
     if (!earlier || !earlier->answerJson) return std::nullopt;
     json answer = json::parse(*earlier->answerJson, nullptr, false);
@@ -168,16 +168,17 @@ json earlierCandidates(db::Store& store, const json& answer) {
 // to then fails the calibration at once with the range measured, instead of failing every
 // design run, and the next request for it is refused at POST (422). The packing is stored, so
 // the design's runs take it from the cache.
-std::optional<std::string> unpackableSample(RunBroker& broker, const service::CalibrationPlan& plan,
+std::optional<std::string> unpackableSample(RunBroker& broker,
+                                            const calibration::CalibrationPlan& plan,
                                             const std::function<bool()>& cancelled) {
-    if (!service::asksPorosity(plan.baseSpec)) return std::nullopt;
+    if (!lab::asksPorosity(plan.baseSpec)) return std::nullopt;
     std::vector<std::uint64_t> seeds;
     for (int seed = 1; seed <= plan.request.budget.replicates; ++seed)
         seeds.push_back(std::uint64_t(seed));
-    if (const auto known = service::knownUnpackable(plan.baseSpec, seeds, broker.store()))
+    if (const auto known = lab::knownUnpackable(plan.baseSpec, seeds, broker.store()))
         return known->message;
-    const auto packed = broker.runAll({service::packingTestOf(plan.baseSpec, 1)}, cancelled);
-    if (const auto known = service::knownUnpackable(plan.baseSpec, seeds, broker.store()))
+    const auto packed = broker.runAll({lab::packingTestOf(plan.baseSpec, 1)}, cancelled);
+    if (const auto known = lab::knownUnpackable(plan.baseSpec, seeds, broker.store()))
         return known->message;
     const db::RunRecord& run = packed.front().run;
     if (run.status == db::JobStatus::failed && run.failureReason &&
@@ -189,7 +190,7 @@ std::optional<std::string> unpackableSample(RunBroker& broker, const service::Ca
 }  // namespace
 
 json runCalibration(RunBroker& broker, std::int64_t calibrationId,
-                    const service::CalibrationPlan& plan, const StudyHooks& hooks) {
+                    const calibration::CalibrationPlan& plan, const StudyHooks& hooks) {
     auto& store = broker.store();
     const auto start = std::chrono::steady_clock::now();
     try {
@@ -231,7 +232,7 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                 if (hooks.progress) hooks.progress(progress);
             },
             hooks.cancelled);
-        json answer = service::calibrationAnswer(result, plan);
+        json answer = calibration::calibrationAnswer(result, plan);
         answer["calibration_id"] = calibrationId;
         answer["run_ids"] = laboratory.runIds();
         // What would settle an unsettled target in grains per sample (SD ∝ 1/√grains).

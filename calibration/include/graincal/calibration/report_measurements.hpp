@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace graincal::service {
+namespace graincal::calibration {
 
 /// The particle parameters of an object that names them as the API does ("friction_deg",
 /// "E_MPa", "poisson", "rolling_resistance"): a lab spec's material, an answer's parameters.
@@ -27,4 +27,4 @@ nlohmann::json withParticleParameters(nlohmann::json spec,
 /// converted); `fromCache` is left false.
 std::vector<calibration::Measurement> measurementsOf(const nlohmann::json& result);
 
-}  // namespace graincal::service
+}  // namespace graincal::calibration

@@ -1,5 +1,5 @@
 #pragma once
-// The calibration request (JSON, the public contract) read into the optimizer's structs, and the
+// The calibration request (JSON, the public contract) read into calibration's structs, and the
 // lab spec every DEM run of the calibration starts from. Units as the API speaks them: degrees,
 // MPa, kPa. Refused before anything runs with the JSON pointer of the field at fault.
 //
@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace graincal::service {
+namespace graincal::calibration {
 
 struct CalibrationPlan {
     calibration::CalibrationRequest request;
@@ -36,4 +36,4 @@ CalibrationPlan readCalibrationSpec(const nlohmann::json& spec);
 nlohmann::json calibrationAnswer(const calibration::CalibrationResult& result,
                                  const CalibrationPlan& plan);
 
-}  // namespace graincal::service
+}  // namespace graincal::calibration

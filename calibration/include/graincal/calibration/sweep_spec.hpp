@@ -13,7 +13,7 @@
 
 #include <vector>
 
-namespace graincal::service {
+namespace graincal::calibration {
 
 struct SweepPlan {
     nlohmann::json baseSpec;  ///< canonical lab spec; parameters, seed and stress set per run
@@ -30,4 +30,4 @@ nlohmann::json sweepRunSpec(const SweepPlan& plan, const calibration::Measuremen
 /// {"friction_deg", "E_MPa", "poisson", "rolling_resistance", "seed", "confining_kPa"}.
 nlohmann::json requestParameters(const calibration::MeasurementRequest& request);
 
-}  // namespace graincal::service
+}  // namespace graincal::calibration

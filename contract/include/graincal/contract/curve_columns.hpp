@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 struct CurveColumn {
     std::string name;  ///< the key in the result (a shear stage's "curve", an oedometer stage)
@@ -27,4 +27,4 @@ const std::vector<CurveColumn>& oedometerCurveColumns();
 /// "oedometer": [names in order]}, "x-units": {"shear": {name: unit}, "oedometer": {...}}}.
 nlohmann::json curveColumnsComponent();
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 /// One shape of a contract: the lab spec's test in its mode ("biaxial" in "plane_strain"), a
 /// calibration's test, a sweep design's kind. Rows say which variants have them.
@@ -167,4 +167,4 @@ nlohmann::json fieldListing(const SpecTable& table);
 /// A Markdown table: field, unit, default, allowed, where, what.
 std::string markdownListing(const SpecTable& table);
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

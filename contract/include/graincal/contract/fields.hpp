@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 /// An interval for a number; `open` ends exclude their bound. Infinite bounds print as inf.
 struct Range {
@@ -89,4 +89,4 @@ class Fields {
     nlohmann::json canonical_ = nlohmann::json::object();
 };
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

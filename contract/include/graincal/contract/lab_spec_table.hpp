@@ -5,7 +5,7 @@
 
 #include "graincal/contract/field_table.hpp"
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 const SpecTable& labSpecTable();
 
@@ -23,4 +23,4 @@ FieldRow shearStudyTestRow();
 /// are null. Everything else is left to the table.
 nlohmann::json withOneDensity(nlohmann::json spec);
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

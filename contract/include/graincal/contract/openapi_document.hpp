@@ -4,12 +4,12 @@
 
 #include <string_view>
 
-namespace graincal::server {
+namespace graincal::contract {
 
 std::string_view openApiDocument();
 
 /// The hand-kept parts of it (contract/openapi_source.json) that the tables' schemas are added
-/// to (graincal::service::openApiFromTables).
+/// to (graincal::contract::openApiFromTables).
 std::string_view openApiSource();
 
-}  // namespace graincal::server
+}  // namespace graincal::contract

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-namespace graincal::service::result {
+namespace graincal::contract::result {
 
 // The names, shared by the writer (lab_report.cpp) and the paths below.
 inline constexpr const char* kStages = "stages";
@@ -116,4 +116,4 @@ std::optional<double> readNumber(const nlohmann::json& object, const Field& fiel
 /// A string; throws ResultFieldError when missing or not a string.
 std::string readText(const nlohmann::json& object, const Field& field, std::string_view where = "");
 
-}  // namespace graincal::service::result
+}  // namespace graincal::contract::result

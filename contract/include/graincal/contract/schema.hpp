@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-namespace graincal::service {
+namespace graincal::contract {
 
 /// The lab spec as OpenAPI 3.1 components (JSON Schema 2020-12, keeping to the keywords draft-07
 /// shares): "LabSpec" is one of "LabSpec.<variant>", one object schema per test and mode with
@@ -34,4 +34,4 @@ nlohmann::ordered_json openApiFromTables();
 /// "<!-- NAME:begin -->" and "<!-- NAME:end -->") and the Markdown it holds.
 std::vector<std::pair<std::string, std::string>> readmeListings();
 
-}  // namespace graincal::service
+}  // namespace graincal::contract

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace graincal::service {
+namespace graincal::contract {
 
 /// A spec that cannot run: names the field (JSON pointer, e.g. "/material/E_MPa") and says what
 /// is allowed. Raised before any simulation starts.
@@ -24,4 +24,4 @@ class SpecError : public std::invalid_argument {
     std::string message_;
 };
 
-}  // namespace graincal::service
+}  // namespace graincal::contract

@@ -8,7 +8,7 @@
 
 #include "graincal/contract/field_table.hpp"
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 /// Variants: the sweep's test, "biaxial" (plane strain) or "triaxial" (3D). Its /design is
 /// embedded: kept as given, read by sweepDesignTable().
@@ -18,4 +18,4 @@ const SpecTable& sweepRequestTable();
 /// /kind.
 const SpecTable& sweepDesignTable();
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

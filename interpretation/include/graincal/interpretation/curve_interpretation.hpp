@@ -1,7 +1,7 @@
 #pragma once
-// graincal::interpretation — curve interpretation: what a soil laboratory reads from the curves of
-// the virtual tests, as pure numerics (no engine, db or service). Include this header for all of
-// it.
+// graincal::interpretation — curve interpretation: what a soil laboratory reads from the curves
+// of the virtual tests, as pure numerics (no engine, db or service). Include this header for all
+// of it.
 //
 // What is here (each header states its model, equation and reference):
 //   hyperbola_pulse.hpp                        the study's model of both shear curves, a

@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-namespace graincal::service::detail {
+namespace graincal::lab::detail {
 
 struct LabPlan {
     std::string test;  ///< packing, oedometer, biaxial, triaxial
@@ -32,9 +32,9 @@ struct LabPlan {
 };
 
 /// The test and mode a spec asks for (refused with its own message when they disagree).
-Variant labSpecVariant(const nlohmann::json& spec);
+contract::detail::Variant labSpecVariant(const nlohmann::json& spec);
 
 /// Validates and reads a spec; throws SpecError naming the field.
 LabPlan readLabSpec(const nlohmann::json& spec);
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::lab::detail

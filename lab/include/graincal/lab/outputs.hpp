@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 /// Writes the result's curves; returns the files written.
 std::vector<std::filesystem::path> writeCurvesCsv(const nlohmann::json& result,
@@ -21,4 +21,4 @@ std::vector<std::filesystem::path> writeCurvesCsv(const nlohmann::json& result,
 std::vector<std::filesystem::path> writeVtkSnapshot(const lab::Snapshot& snapshot,
                                                     const std::filesystem::path& directory);
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 struct Unpackable {
     std::uint64_t seed = 0;
@@ -39,4 +39,4 @@ bool asksPorosity(const nlohmann::json& canonicalLabSpec);
 /// and its trials land where knownUnpackable looks.
 nlohmann::json packingTestOf(const nlohmann::json& canonicalLabSpec, std::uint64_t seed);
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -7,10 +7,10 @@
 
 #include <string>
 
-namespace graincal::service::detail {
+namespace graincal::lab::detail {
 
 /// `source` says which: "file PATH", "cache KEY" or "generated KEY".
 lab::Packing obtainPacking(const LabPlan& plan, const LabHooks& hooks,
                            const lab::RunControl& generation, std::string& source);
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::lab::detail

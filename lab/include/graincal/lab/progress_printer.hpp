@@ -9,13 +9,13 @@
 #include <cstdio>
 #include <string>
 
-namespace graincal::cli {
+namespace graincal::lab {
 
 class ProgressPrinter {
   public:
     ProgressPrinter() : terminal_(isatty(fileno(stderr))) {}
 
-    void operator()(const service::LabProgress& p) {
+    void operator()(const lab::LabProgress& p) {
         const auto now = std::chrono::steady_clock::now();
         if (p.phase == last_ && now - printed_ < std::chrono::seconds(1)) return;
         printed_ = now;
@@ -45,4 +45,4 @@ class ProgressPrinter {
     std::chrono::steady_clock::time_point printed_{};
 };
 
-}  // namespace graincal::cli
+}  // namespace graincal::lab

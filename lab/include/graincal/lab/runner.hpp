@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 /// The version of the physics (graincal/engine/version.hpp) and of the interpretation of its
 /// curves (graincal/interpretation/interpretation_version.hpp): a stored result is served from the
@@ -79,4 +79,4 @@ struct LabHooks {
 /// run had reached. Throws SpecError only if the spec is not valid.
 nlohmann::json runLab(const nlohmann::json& canonicalSpec, const LabHooks& hooks = {});
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

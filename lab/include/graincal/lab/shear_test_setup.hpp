@@ -12,7 +12,7 @@
 
 #include <string>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 struct ShearTestSetup {
     lab::Mode mode = lab::Mode::PlaneStrain;
@@ -26,4 +26,4 @@ struct ShearTestSetup {
 /// asks for another test.
 ShearTestSetup shearTestSetup(const nlohmann::json& spec, const LabHooks& hooks = {});
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

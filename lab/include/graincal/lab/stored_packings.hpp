@@ -9,11 +9,11 @@
 #include <functional>
 #include <string>
 
-namespace graincal::service {
+namespace graincal::lab {
 
 /// Points the packing hooks at `store` (which must outlive them).
 void usePackingStore(LabHooks& hooks, db::Store& store,
                      const std::string& version = engineVersion(),
                      std::function<void(const std::string&)> log = {});
 
-}  // namespace graincal::service
+}  // namespace graincal::lab

@@ -1,5 +1,5 @@
 // A fitted micro–macro correlation drawn over the data it was fitted to: the law as a curve over
-// the range it holds for, the sweep's measurements as points (optimizer/correlations.hpp gives
+// the range it holds for, the sweep's measurements as points (calibration/correlations.hpp gives
 // the forms). Pure: correlation + measurements → a plot description for lineChart.
 //
 //   peak_friction, residual_friction   φ = a + b φ_μ/(c + φ_μ)             against φ_μ

@@ -19,11 +19,11 @@ namespace graincal::server {
 
 /// Runs a canonical spec on the calling thread, reporting progress and polling cancellation
 /// through the hooks; returns the result JSON with "status": "ok" or "failed".
-using LabRunner = std::function<nlohmann::json(const nlohmann::json& canonicalSpec,
-                                               const service::LabHooks& hooks)>;
+using LabRunner =
+    std::function<nlohmann::json(const nlohmann::json& canonicalSpec, const lab::LabHooks& hooks)>;
 
 struct RunBackend {
-    /// Validates a spec and returns its canonical form; throws service::SpecError.
+    /// Validates a spec and returns its canonical form; throws contract::SpecError.
     std::function<nlohmann::json(const nlohmann::json& spec)> canonicalSpec;
     /// The virtual test a canonical spec runs ("triaxial", ...), stored as the run's kind.
     std::function<std::string(const nlohmann::json& canonicalSpec)> testKind;

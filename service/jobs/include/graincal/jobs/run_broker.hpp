@@ -38,7 +38,7 @@ class RunBroker {
 
     /// Canonicalises and submits every spec, then waits for all of them. When `cancelled` turns
     /// true the runs still pending are cancelled and returned as they end. `progress` hears how
-    /// many have finished. Throws service::SpecError for a spec the laboratory refuses.
+    /// many have finished. Throws contract::SpecError for a spec the laboratory refuses.
     std::vector<BrokeredRun> runAll(
         const std::vector<nlohmann::json>& specs, const std::function<bool()>& cancelled = {},
         const std::function<void(std::size_t, std::size_t)>& progress = {});

@@ -27,7 +27,7 @@ struct StudyHooks {
 };
 
 /// Queues every run of the sweep in one transaction; returns the sweep's id.
-std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan);
+std::int64_t createSweep(RunBroker& broker, const calibration::SweepPlan& plan);
 
 /// Waits for the sweep's runs, fits and stores its correlations, marks it finished; returns the
 /// result: {"sweep_id", "status", "runs": [{"run_id", "parameters", "status", "result"}],
@@ -46,6 +46,6 @@ db::Correlation storedCorrelation(const calibration::Correlation& correlation,
 /// "verified", "scatter", "runs_used", "wall_seconds", "explanation", ...). A failure is stored
 /// and rethrown.
 nlohmann::json runCalibration(RunBroker& broker, std::int64_t calibrationId,
-                              const service::CalibrationPlan& plan, const StudyHooks& hooks);
+                              const calibration::CalibrationPlan& plan, const StudyHooks& hooks);
 
 }  // namespace graincal::server
