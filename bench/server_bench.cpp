@@ -12,8 +12,8 @@
 #include "load_generator.hpp"
 #include "loopback_server.hpp"
 
-using namespace graincal::server;
-using namespace graincal::server::testing;
+using namespace graincal::service;
+using namespace graincal::service::testing;
 
 namespace {
 

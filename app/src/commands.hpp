@@ -12,11 +12,11 @@ void addRunCommand(CLI::App& app, int& exitCode);
 /// graincal sweep SWEEP.json [--out RESULT.json] [--db PATH] [--workers N] [--run-timeout S]
 /// [--rank-silence S]
 void addSweepCommand(CLI::App& app, int& exitCode,
-                     server::RunBackend laboratory = server::demRunBackend());
+                     service::RunBackend laboratory = service::demRunBackend());
 /// graincal calibrate TARGETS.json [--out RESULT.json] [--db PATH] [--workers N] [--run-timeout S]
 /// [--rank-silence S]
 void addCalibrateCommand(CLI::App& app, int& exitCode,
-                         server::RunBackend laboratory = server::demRunBackend());
+                         service::RunBackend laboratory = service::demRunBackend());
 /// graincal store check [--db P] | graincal store backup --db P --to Q
 void addStoreCommand(CLI::App& app, int& exitCode);
 /// graincal schema [--markdown] [--openapi FILE] [--readme FILE]

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     graincal::cli::addCalibrateCommand(app, exitCode);
     graincal::cli::addSchemaCommand(app, exitCode);
     graincal::cli::addStoreCommand(app, exitCode);
-    graincal::server::addServeCommand(app);
+    graincal::service::addServeCommand(app);
     CLI11_PARSE(app, argc, argv);
     return exitCode;
 }

@@ -32,8 +32,8 @@ int check(const StoreOptions& options) {
         std::cout << "  " << check.keptOutcomes
                   << " finished-run outcomes wait in the spill file; the next start records them\n";
     }
-    if (!check.intact) return server::kExitStoreDamaged;
-    if (check.schemaVersion > check.newestKnownVersion) return server::kExitStoreNewer;
+    if (!check.intact) return service::kExitStoreDamaged;
+    if (check.schemaVersion > check.newestKnownVersion) return service::kExitStoreNewer;
     return 0;
 }
 
@@ -45,7 +45,7 @@ int backup(const StoreOptions& options) {
         return 0;
     } catch (const db::StoreError& error) {
         std::cerr << "graincal store backup: " << error.what() << "\n";
-        return server::storeRefusalExitCode(error);
+        return service::storeRefusalExitCode(error);
     }
 }
 

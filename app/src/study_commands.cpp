@@ -58,12 +58,12 @@ void addStudyOptions(CLI::App* command, StudyOptions& options, const std::string
 // (run()); the others serve runs until it is done. The broker, whose pool uses the remote
 // slots, is gone by the time run() returns, so the ranks can be stopped.
 template <class Study>
-int runStudy(const StudyOptions& options, const server::RunBackend& laboratory, const char* name,
+int runStudy(const StudyOptions& options, const service::RunBackend& laboratory, const char* name,
              Study study) {
-    std::unique_ptr<server::Cluster> cluster;
+    std::unique_ptr<service::Cluster> cluster;
     try {
-        cluster = server::Cluster::joinIfLaunched();
-    } catch (const server::ClusterError& e) {
+        cluster = service::Cluster::joinIfLaunched();
+    } catch (const service::ClusterError& e) {
         std::cerr << "graincal " << name << ": " << e.what() << "\n";
         return 1;
     }
@@ -71,7 +71,7 @@ int runStudy(const StudyOptions& options, const server::RunBackend& laboratory, 
         cluster->serveRuns(laboratory.run, options.workers);
         return 0;
     }
-    server::RemoteWorkers remote;
+    service::RemoteWorkers remote;
     if (cluster) {
         remote = cluster->remoteWorkers(
             std::chrono::milliseconds(static_cast<long long>(options.rankSilenceSeconds * 1000)),
@@ -82,7 +82,7 @@ int runStudy(const StudyOptions& options, const server::RunBackend& laboratory, 
     return exitCode;
 }
 
-std::string workersText(const StudyOptions& options, const server::RemoteWorkers& remote) {
+std::string workersText(const StudyOptions& options, const service::RemoteWorkers& remote) {
     std::string text = std::to_string(options.workers) + " workers";
     if (remote.count > 0) text += " and " + std::to_string(remote.count) + " on other ranks";
     return text;
@@ -122,17 +122,17 @@ std::optional<db::Store> openStudyStore(const StudyOptions& options, const char*
         return store;
     } catch (const db::StoreError& error) {
         std::cerr << "graincal " << command << ": "
-                  << server::storeRefusalMessage(error, options.database) << "\n";
-        refusal = server::storeRefusalExitCode(error);
+                  << service::storeRefusalMessage(error, options.database) << "\n";
+        refusal = service::storeRefusalExitCode(error);
         return std::nullopt;
     }
 }
 
 int sweep(const StudyOptions& options, const calibration::SweepPlan& plan, db::Store& store,
-          const server::RunBackend& laboratory, server::RemoteWorkers remote) {
+          const service::RunBackend& laboratory, service::RemoteWorkers remote) {
     const std::string workers = workersText(options, remote);
     auto broker =
-        server::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
+        service::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
     std::int64_t id = 0;
     if (const auto unfinished = unfinishedSweep(store, plan.canonical)) {
         id = *unfinished;
@@ -141,9 +141,9 @@ int sweep(const StudyOptions& options, const calibration::SweepPlan& plan, db::S
         broker->wake();
     } else {
         std::cerr << "graincal sweep: " << plan.requests.size() << " runs on " << workers << "\n";
-        id = server::createSweep(*broker, plan);
+        id = service::createSweep(*broker, plan);
     }
-    server::StudyHooks hooks;
+    service::StudyHooks hooks;
     std::size_t shown = 0;
     hooks.progress = [&](const nlohmann::json& p) {
         const std::size_t done = p["runs_done"];
@@ -151,7 +151,7 @@ int sweep(const StudyOptions& options, const calibration::SweepPlan& plan, db::S
         shown = done;
         std::cerr << "  " << done << " / " << p["runs_total"] << " runs finished\n";
     };
-    const auto result = server::completeSweep(*broker, id, hooks);
+    const auto result = service::completeSweep(*broker, id, hooks);
     broker.reset();
     if (!writeJsonFile(options.out, result)) {
         std::cerr << "graincal sweep: cannot write " << options.out << "\n";
@@ -163,15 +163,15 @@ int sweep(const StudyOptions& options, const calibration::SweepPlan& plan, db::S
 }
 
 int calibrate(const StudyOptions& options, const calibration::CalibrationPlan& plan,
-              db::Store& store, const server::RunBackend& laboratory,
-              server::RemoteWorkers remote) {
+              db::Store& store, const service::RunBackend& laboratory,
+              service::RemoteWorkers remote) {
     if (remote.count > 0) {
         std::cerr << "graincal calibrate: on " << workersText(options, remote) << "\n";
     }
     auto broker =
-        server::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
+        service::RunBroker::withOwnWorkers(store, laboratory, options.workers, std::move(remote));
     const auto record = store.createCalibration(plan.canonical.dump());
-    server::StudyHooks hooks;
+    service::StudyHooks hooks;
     hooks.progress = [](const nlohmann::json& p) {
         std::cerr << "  " << p["phase"].get<std::string>() << ": " << p["runs_done"]
                   << " DEM runs, best verified error "
@@ -180,7 +180,7 @@ int calibrate(const StudyOptions& options, const calibration::CalibrationPlan& p
     };
     nlohmann::json answer;
     try {
-        answer = server::runCalibration(*broker, record.id, plan, hooks);
+        answer = service::runCalibration(*broker, record.id, plan, hooks);
         broker.reset();
     } catch (const std::exception& e) {
         std::cerr << "graincal calibrate: failed: " << e.what() << "\n";
@@ -200,21 +200,21 @@ int calibrate(const StudyOptions& options, const calibration::CalibrationPlan& p
 // rank 0 starts from the request `read` reads and the store: 2 for a bad request, the store's
 // refusal code for a store it cannot open.
 template <class Read, class Plan>
-void addStudyCommand(CLI::App& app, int& exitCode, const server::RunBackend& laboratory,
+void addStudyCommand(CLI::App& app, int& exitCode, const service::RunBackend& laboratory,
                      const std::string& name, const std::string& description,
                      const std::string& request, Read read,
                      int (*study)(const StudyOptions&, const Plan&, db::Store&,
-                                  const server::RunBackend&, server::RemoteWorkers)) {
+                                  const service::RunBackend&, service::RemoteWorkers)) {
     const auto added = addSubcommand<StudyOptions>(
         app, exitCode, name, description,
         [laboratory, name, read, study](const StudyOptions& options) {
-            const server::RunBackend limited =
+            const service::RunBackend limited =
                 options.runTimeoutSeconds > 0
-                    ? server::withWallTimeLimit(
+                    ? service::withWallTimeLimit(
                           laboratory, std::chrono::milliseconds(
                                           static_cast<long long>(options.runTimeoutSeconds * 1000)))
                     : laboratory;
-            return runStudy(options, limited, name.c_str(), [&](server::RemoteWorkers remote) {
+            return runStudy(options, limited, name.c_str(), [&](service::RemoteWorkers remote) {
                 const std::optional<Plan> plan = readRequest(options.request, read, name.c_str());
                 if (!plan) return 2;
                 int refusal = 1;
@@ -228,14 +228,14 @@ void addStudyCommand(CLI::App& app, int& exitCode, const server::RunBackend& lab
 
 }  // namespace
 
-void addSweepCommand(CLI::App& app, int& exitCode, server::RunBackend laboratory) {
+void addSweepCommand(CLI::App& app, int& exitCode, service::RunBackend laboratory) {
     addStudyCommand(app, exitCode, laboratory, "sweep",
                     "Run a lab spec over a design of particle parameters (grid or Latin "
                     "hypercube) and fit the micro-macro correlations",
                     "The sweep: a lab spec plus a \"design\"", calibration::readSweepSpec, sweep);
 }
 
-void addCalibrateCommand(CLI::App& app, int& exitCode, server::RunBackend laboratory) {
+void addCalibrateCommand(CLI::App& app, int& exitCode, service::RunBackend laboratory) {
     addStudyCommand(app, exitCode, laboratory, "calibrate",
                     "Find particle parameters whose DEM tests reproduce target soil properties "
                     "(friction angle, Young's modulus, Poisson's ratio)",

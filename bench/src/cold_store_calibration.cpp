@@ -16,16 +16,16 @@ ColdStoreCalibration::ColdStoreCalibration(const std::string& folderPrefix, bool
     : folder_{std::filesystem::temp_directory_path() /
               (folderPrefix + std::to_string(std::random_device{}()))},
       store_(folder_.path / "store.sqlite"),
-      laboratory_(server::demRunBackend()),
+      laboratory_(service::demRunBackend()),
       workers_(int(std::max(1u, std::thread::hardware_concurrency()))),
-      broker_(server::RunBroker::withOwnWorkers(store_, laboratory_, workers_)) {
+      broker_(service::RunBroker::withOwnWorkers(store_, laboratory_, workers_)) {
     if (!quiet)
         hooks_.progress = [](const nlohmann::json& p) { std::cerr << "  " << p.dump() << "\n"; };
 }
 
 nlohmann::json ColdStoreCalibration::calibrate(const calibration::CalibrationPlan& plan) {
     const auto record = store_.createCalibration(plan.canonical.dump());
-    return server::runCalibration(*broker_, record.id, plan, hooks_);
+    return service::runCalibration(*broker_, record.id, plan, hooks_);
 }
 
 }  // namespace graincal::bench

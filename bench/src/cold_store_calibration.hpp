@@ -37,10 +37,10 @@ class ColdStoreCalibration {
     };
     RemovedFolder folder_;
     db::Store store_;
-    server::RunBackend laboratory_;
+    service::RunBackend laboratory_;
     int workers_;
-    std::unique_ptr<server::RunBroker> broker_;
-    server::StudyHooks hooks_;
+    std::unique_ptr<service::RunBroker> broker_;
+    service::StudyHooks hooks_;
 };
 
 }  // namespace graincal::bench

@@ -20,7 +20,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-server::RunBackend instantRunBackend() {
+service::RunBackend instantRunBackend() {
     return {
         .canonicalSpec = [](const json& spec) { return spec; },
         .testKind = [](const json&) { return std::string("packing"); },
@@ -36,8 +36,8 @@ server::RunBackend instantRunBackend() {
 
 std::optional<json> schedulingBench(const SchedulingBenchOptions& options) {
     const int runs = options.runs, workers = options.workers;
-    const server::RunBackend laboratory = instantRunBackend();
-    const auto cluster = server::Cluster::joinIfLaunched();
+    const service::RunBackend laboratory = instantRunBackend();
+    const auto cluster = service::Cluster::joinIfLaunched();
     if (cluster && cluster->rank() != 0) {
         cluster->serveRuns(laboratory.run, workers);
         return std::nullopt;
@@ -48,10 +48,10 @@ std::optional<json> schedulingBench(const SchedulingBenchOptions& options) {
     json out;
     {
         db::Store store(folder / "bench.sqlite");
-        server::RemoteWorkers remote;
+        service::RemoteWorkers remote;
         if (cluster) remote = cluster->remoteWorkers(std::chrono::seconds(60), laboratory.run);
         const int slots = workers + remote.count;
-        auto broker = server::RunBroker::withOwnWorkers(store, laboratory, workers, remote);
+        auto broker = service::RunBroker::withOwnWorkers(store, laboratory, workers, remote);
         std::vector<json> specs;
         for (int index = 0; index < runs; ++index)
             specs.push_back({{"index", index}});

@@ -5,7 +5,7 @@
 
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 TEST(Access, BindingBeyondLoopbackWithoutATokenIsRefused) {
@@ -74,4 +74,4 @@ TEST(Access, AnEmptyTokenIsRefused) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -11,7 +11,7 @@
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -90,4 +90,4 @@ TEST_F(CalibrationProgress, TheRunsOfAStepAreCountedAsTheyEnd) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

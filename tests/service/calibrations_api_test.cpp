@@ -13,7 +13,7 @@
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -354,4 +354,4 @@ TEST_F(CalibrationsApi, AFieldLeftOutIsStoredWithTheSchemasDefault) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

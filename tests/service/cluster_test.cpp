@@ -23,7 +23,7 @@
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -474,4 +474,4 @@ TEST_F(ClusterTest, RunsThatNeverEndFailAtTheirWallTimeLimitOnEveryRank) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

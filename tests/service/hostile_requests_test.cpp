@@ -5,7 +5,7 @@
 
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 constexpr const char* kToken = "correct-horse-battery-staple";
@@ -258,4 +258,4 @@ TEST(HostileFields, SqlInAFreeTextFieldIsStoredVerbatimAndHarmless) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

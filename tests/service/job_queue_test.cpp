@@ -7,7 +7,7 @@
 
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -175,4 +175,4 @@ TEST_F(JobQueue, RunsOutlivingTheGraceGoBackToTheQueueAndFinishAfterRestart) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -7,7 +7,7 @@
 
 #include "loopback_server.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 double LoadResult::percentileMs(double fraction) const {
     if (latenciesMs.empty()) return 0;
@@ -51,4 +51,4 @@ LoadResult runLoad(int port, int clients, int requestsPerClient,
     return result;
 }
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 struct LoadResult {
     std::vector<double> latenciesMs;  // one per request, in no particular order
@@ -24,4 +24,4 @@ LoadResult runLoad(int port, int clients, int requestsPerClient,
                    const std::function<std::string(int client, int index)>& request,
                    const std::function<int(int client, int index)>& expectedStatus);
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -6,7 +6,7 @@
 #include "load_generator.hpp"
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 TEST(Load, FiftyClientsOnCachedResultsWhileARunGoes) {
@@ -43,4 +43,4 @@ TEST(Load, FiftyClientsOnCachedResultsWhileARunGoes) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

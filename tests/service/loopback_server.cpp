@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 TemporaryDirectory::TemporaryDirectory() {
     std::string pattern = (std::filesystem::temp_directory_path() / "graincal-server-XXXXXX");
@@ -162,4 +162,4 @@ RunStatusPoll pollRunStatus(int port, std::int64_t runId, const std::set<std::st
     return poll;
 }
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

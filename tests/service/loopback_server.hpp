@@ -17,7 +17,7 @@
 #include "graincal/http/server.hpp"
 #include "scripted_run_backend.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 class TemporaryDirectory {
   public:
@@ -80,4 +80,4 @@ struct RunStatusPoll {
 RunStatusPoll pollRunStatus(int port, std::int64_t runId, const std::set<std::string>& statuses,
                             std::chrono::milliseconds timeout = std::chrono::seconds(10));
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -16,7 +16,7 @@
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -148,4 +148,4 @@ TEST_F(MaterialApi, YadeBuildsTheMaterialAndItsContactsRestituteAsGraincals) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -15,7 +15,7 @@
 #include "graincal/export/material_export.hpp"
 #include "graincal/lab/runner.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 using nlohmann::json;
@@ -210,4 +210,4 @@ TEST(MaterialExport, RefusesWhatItCannotExport) {
 }
 
 }  // namespace
-}  // namespace graincal::server
+}  // namespace graincal::service

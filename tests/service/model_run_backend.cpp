@@ -8,7 +8,7 @@
 #include "graincal/contract/result_fields.hpp"
 #include "graincal/lab/runner.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -100,4 +100,4 @@ RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control) {
     };
 }
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

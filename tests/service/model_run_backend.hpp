@@ -19,7 +19,7 @@
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/jobs/run_backend.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 inline constexpr const char* kSyntheticEngineVersion = "synthetic-lab-1";
 inline constexpr const char* kSyntheticInterpretationVersion = "synthetic-interpretation-1";
@@ -37,4 +37,4 @@ double syntheticPoissonRatio(const calibration::ParticleParameters& particles);
 
 RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control);
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

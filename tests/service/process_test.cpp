@@ -12,7 +12,7 @@
 
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -297,4 +297,4 @@ TEST(ServeProcess, SigtermAfterTheGraceRequeuesTheRunAndExitsZero) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -6,7 +6,7 @@
 #include "graincal/store/store.hpp"
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -287,4 +287,4 @@ TEST(RunsApiVersions, ARerunOfAnOlderEnginesRunRunsItsSpecUnderTheCurrentVersion
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

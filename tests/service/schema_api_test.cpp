@@ -7,7 +7,7 @@
 #include "graincal/contract/schema.hpp"
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -70,4 +70,4 @@ TEST_F(SchemaApi, TheSchemaRouteGivesEveryFieldItsDefaultAndBoundsPerTest) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

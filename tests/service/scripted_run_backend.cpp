@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -132,4 +132,4 @@ RunBackend scriptedRunBackend(std::shared_ptr<LabCalls> calls) {
     };
 }
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

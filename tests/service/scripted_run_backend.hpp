@@ -21,7 +21,7 @@
 
 #include "graincal/jobs/run_backend.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 inline constexpr const char* kTestEngineVersion = "test-lab-1";
 inline constexpr const char* kTestInterpretationVersion = "test-interpretation-1";
@@ -33,4 +33,4 @@ struct LabCalls {
 
 RunBackend scriptedRunBackend(std::shared_ptr<LabCalls> calls = std::make_shared<LabCalls>());
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

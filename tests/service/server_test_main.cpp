@@ -21,7 +21,7 @@
 
 namespace {
 
-using graincal::server::RunBackend;
+using graincal::service::RunBackend;
 
 RunBackend loggingRuns(RunBackend laboratory) {
     const char* log = std::getenv("GRAINCAL_TEST_RUN_LOG");
@@ -43,12 +43,12 @@ int main(int argc, char** argv) {
     CLI::App app{"graincal serve, sweep and calibrate with test laboratories"};
     app.require_subcommand(1);
     int exitCode = 0;
-    auto control = std::make_shared<graincal::server::testing::SyntheticLabControl>();
+    auto control = std::make_shared<graincal::service::testing::SyntheticLabControl>();
     if (const char* milliseconds = std::getenv("GRAINCAL_TEST_RUN_MS"))
         control->runMilliseconds = std::atoi(milliseconds);
-    const RunBackend synthetic = loggingRuns(graincal::server::testing::modelRunBackend(control));
-    graincal::server::addServeCommand(app,
-                                      loggingRuns(graincal::server::testing::scriptedRunBackend()));
+    const RunBackend synthetic = loggingRuns(graincal::service::testing::modelRunBackend(control));
+    graincal::service::addServeCommand(
+        app, loggingRuns(graincal::service::testing::scriptedRunBackend()));
     graincal::cli::addSweepCommand(app, exitCode, synthetic);
     graincal::cli::addCalibrateCommand(app, exitCode, synthetic);
     CLI11_PARSE(app, argc, argv);

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 std::vector<char*> argumentVector(std::vector<std::string>& arguments) {
     std::vector<char*> argv;
@@ -107,4 +107,4 @@ std::vector<std::string> databaseSnapshot(const std::filesystem::path& database)
     return snapshot;
 }
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

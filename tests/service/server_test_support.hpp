@@ -16,7 +16,7 @@
 
 #include "loopback_server.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 /// execv's argument vector over `arguments` (which must outlive it), null-terminated; built
 /// before fork, since the child of a threaded process should not allocate.
@@ -64,4 +64,4 @@ std::vector<std::string> queryRows(const std::filesystem::path& database, const 
 /// The schema and every row of runs, curves and studies: equal snapshots mean nothing changed.
 std::vector<std::string> databaseSnapshot(const std::filesystem::path& database);
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

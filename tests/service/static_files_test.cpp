@@ -5,7 +5,7 @@
 
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 class StaticFiles : public ::testing::Test {
@@ -74,4 +74,4 @@ TEST(StaticFilesWithoutRoot, MissingWebRootRefusesToStart) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

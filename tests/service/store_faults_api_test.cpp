@@ -20,7 +20,7 @@
 #include "lock_holder.hpp"
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using db::testing::LockHolder;
@@ -265,4 +265,4 @@ TEST_F(StoreFaultsApi, ANewerSchemaIsRefusedAtStartWithItsOwnExitCode) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -6,7 +6,7 @@
 
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 StudyApiTest::StudyApiTest(std::string collection) : collection_(std::move(collection)) {
     start();
@@ -111,4 +111,4 @@ void waitForRunCount(int port, const std::string& status, int count,
     ADD_FAILURE() << "fewer than " << count << " runs " << status << "; last: " << page;
 }
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -17,7 +17,7 @@
 #include "model_run_backend.hpp"
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 /// A started Server with the synthetic laboratory.
 class StudyServer {
@@ -96,4 +96,4 @@ nlohmann::json waitForStatus(int port, const std::string& path,
 void waitForRunCount(int port, const std::string& status, int count,
                      std::chrono::milliseconds timeout = std::chrono::seconds(10));
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -7,7 +7,7 @@
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -48,4 +48,4 @@ TEST_F(SweepMeasurements, EveryRunWithItsPointAndWhatTheModelGives) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -12,7 +12,7 @@
 #include "server_test_support.hpp"
 #include "study_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 namespace {
 
 using nlohmann::json;
@@ -303,4 +303,4 @@ TEST(SweepRequest, ADesignParameterLeftOutIsTheMaterialsValue) {
 }
 
 }  // namespace
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -9,7 +9,7 @@
 #include "graincal/calibration/report_measurements.hpp"
 #include "graincal/lab/packability.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 using nlohmann::json;
@@ -179,4 +179,4 @@ TEST_F(StudyTest, BadCalibrationRequestsAreRefusedBeforeAnythingRuns) {
 }
 
 }  // namespace
-}  // namespace graincal::server
+}  // namespace graincal::service

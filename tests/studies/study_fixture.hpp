@@ -10,7 +10,7 @@
 #include <memory>
 #include <random>
 
-namespace graincal::server {
+namespace graincal::service {
 
 class StudyTest : public ::testing::Test {
   protected:
@@ -42,4 +42,4 @@ class StudyTest : public ::testing::Test {
     std::unique_ptr<RunBroker> broker_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

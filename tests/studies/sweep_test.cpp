@@ -2,7 +2,7 @@
 // correlations fitted from them, and the same sweep again answered from the cache.
 #include "study_fixture.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 using nlohmann::json;
@@ -56,4 +56,4 @@ TEST_F(StudyTest, BadSweepsAreRefusedNamingTheField) {
 }
 
 }  // namespace
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -16,7 +16,7 @@
 
 #include "material_text.hpp"
 
-namespace graincal::server::detail {
+namespace graincal::service::detail {
 
 namespace {
 
@@ -80,4 +80,4 @@ std::string liggghtsText(const CalibratedMaterial& m, const std::vector<std::str
     return out.str();
 }
 
-}  // namespace graincal::server::detail
+}  // namespace graincal::service::detail

@@ -9,7 +9,7 @@
 #include "graincal/engine/contact_laws/profiles.hpp"
 #include "material_text.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -268,4 +268,4 @@ std::string headerComment(const CalibratedMaterial& m, const std::vector<std::st
 
 }  // namespace detail
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace graincal::server::detail {
+namespace graincal::service::detail {
 
 struct CalibratedMaterial {
     std::int64_t calibrationId = 0;
@@ -53,4 +53,4 @@ std::string liggghtsText(const CalibratedMaterial& material,
 /// A number as the codes read it: up to 10 significant digits, no trailing noise.
 std::string number(double value);
 
-}  // namespace graincal::server::detail
+}  // namespace graincal::service::detail

@@ -26,7 +26,7 @@
 
 #include "material_text.hpp"
 
-namespace graincal::server::detail {
+namespace graincal::service::detail {
 
 namespace {
 
@@ -161,4 +161,4 @@ std::string yadeText(const CalibratedMaterial& m, const std::vector<std::string>
     return out.str();
 }
 
-}  // namespace graincal::server::detail
+}  // namespace graincal::service::detail

@@ -6,7 +6,7 @@
 #include <array>
 #include <cctype>
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // Walks the whole of what was given whatever it holds, so the time depends only on its length.
@@ -54,4 +54,4 @@ bool carriesBearerToken(const httplib::Request& request, const std::string& toke
            equalInConstantTime(std::string_view(header).substr(space + 1), token);
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// "localhost", 127.0.0.0/8 and ::1.
 bool isLoopbackHost(std::string_view host);
@@ -25,4 +25,4 @@ bool changesState(std::string_view method);
 /// time wherever the first difference is, so timing does not reveal the token.
 bool carriesBearerToken(const httplib::Request& request, const std::string& token);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

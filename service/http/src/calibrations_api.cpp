@@ -12,7 +12,7 @@
 #include "request_parameters.hpp"
 #include "study_json.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 using nlohmann::json;
@@ -180,4 +180,4 @@ void CalibrationsApi::calibrate(std::int64_t calibrationId,
     runCalibration(broker_, calibrationId, plan, hooks);
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

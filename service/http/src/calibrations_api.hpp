@@ -21,7 +21,7 @@
 #include "graincal/store/store.hpp"
 #include "router.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class CalibrationsApi {
   public:
@@ -48,4 +48,4 @@ class CalibrationsApi {
     std::mutex submission_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

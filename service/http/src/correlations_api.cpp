@@ -4,7 +4,7 @@
 #include "request_parameters.hpp"
 #include "study_json.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 CorrelationsApi::CorrelationsApi(db::Store& store) : store_(store) {}
 
@@ -32,4 +32,4 @@ void CorrelationsApi::list(const httplib::Request& request, httplib::Response& r
     sendJson(response, 200, {{"items", std::move(items)}});
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

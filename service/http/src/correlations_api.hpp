@@ -7,7 +7,7 @@
 #include "graincal/store/store.hpp"
 #include "router.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class CorrelationsApi {
   public:
@@ -21,4 +21,4 @@ class CorrelationsApi {
     db::Store& store_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

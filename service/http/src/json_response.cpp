@@ -1,6 +1,6 @@
 #include "json_response.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 void sendJson(httplib::Response& response, int status, const nlohmann::json& body) {
     response.status = status;
@@ -18,4 +18,4 @@ void sendError(httplib::Response& response, int status, const std::string& messa
     sendJson(response, status, body);
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -13,7 +13,7 @@
 
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class ApiError : public std::runtime_error {
   public:
@@ -45,4 +45,4 @@ void sendPage(httplib::Response& response, const db::Page<Record>& page, const d
               {"offset", paging.offset}});
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

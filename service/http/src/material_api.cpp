@@ -5,7 +5,7 @@
 #include "json_response.hpp"
 #include "request_parameters.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -58,4 +58,4 @@ void MaterialApi::show(const httplib::Request& request, httplib::Response& respo
               {"warnings", material.warnings}});
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -8,7 +8,7 @@
 #include "graincal/store/store.hpp"
 #include "router.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class MaterialApi {
   public:
@@ -22,4 +22,4 @@ class MaterialApi {
     db::Store& store_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

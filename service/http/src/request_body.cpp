@@ -6,7 +6,7 @@
 
 #include "json_response.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 bool isJsonMediaType(std::string contentType) {
@@ -56,4 +56,4 @@ nlohmann::json parseJsonObjectBody(const httplib::Request& request) {
     return body;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

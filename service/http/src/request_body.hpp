@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// Objects and arrays nested deeper than this are refused: nothing the API takes needs more,
 /// and unbounded depth would let a small body exhaust the stack of code that recurses.
@@ -18,4 +18,4 @@ inline constexpr int kMaxJsonDepth = 32;
 /// nesting or a value that is not an object.
 nlohmann::json parseJsonObjectBody(const httplib::Request& request);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -5,7 +5,7 @@
 #include "graincal/store/store.hpp"
 #include "json_response.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // A write the database refused for a reason of its own (its disk, its lock) is neither the
@@ -118,4 +118,4 @@ std::string transportErrorMessage(int status, std::size_t maxBodyBytes) {
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

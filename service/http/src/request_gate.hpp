@@ -13,7 +13,7 @@
 
 #include "router.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class RequestGate {
   public:
@@ -38,4 +38,4 @@ bool refuseUnboundedBody(const httplib::Request& request, httplib::Response& res
 /// over the limit, 400 for a broken request line, and so on.
 std::string transportErrorMessage(int status, std::size_t maxBodyBytes);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -6,7 +6,7 @@
 
 #include "json_response.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 std::optional<std::int64_t> parseDecimal(std::string_view text) {
@@ -88,4 +88,4 @@ db::Paging pagingParameters(const httplib::Request& request) {
     };
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -13,7 +13,7 @@
 
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 inline constexpr std::int64_t kDefaultPageSize = 50;
 inline constexpr std::int64_t kMaxPageSize = 500;
@@ -36,4 +36,4 @@ std::optional<db::JobStatus> statusParameter(const httplib::Request& request);
 /// limit (0 to kMaxPageSize, default kDefaultPageSize) and offset (0 or more, default 0).
 db::Paging pagingParameters(const httplib::Request& request);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -4,7 +4,7 @@
 
 #include "json_response.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 std::vector<std::string> splitPath(std::string_view path) {
@@ -75,4 +75,4 @@ void Router::dispatch(const httplib::Request& request, httplib::Response& respon
     throw ApiError(405, request.method + " is not allowed on " + request.path + "; use " + allow);
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

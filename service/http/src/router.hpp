@@ -15,7 +15,7 @@
 
 #include "request_parameters.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// The values of a pattern's {name} segments, in order.
 using PathParameters = std::vector<std::string>;
@@ -67,4 +67,4 @@ class Router {
 /// The API's prefix: paths under it are routes, all others the web page's files.
 inline constexpr std::string_view kApiPrefix = "/api/";
 
-}  // namespace graincal::server
+}  // namespace graincal::service

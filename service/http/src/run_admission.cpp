@@ -5,7 +5,7 @@
 #include "json_response.hpp"
 #include "run_counts.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 RunAdmission::RunAdmission(db::Store& store, std::int64_t queueLimit)
     : store_(store), queueLimit_(queueLimit) {}
@@ -19,4 +19,4 @@ void RunAdmission::refuseWhileFull() {
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -10,7 +10,7 @@
 
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class RunAdmission {
   public:
@@ -33,4 +33,4 @@ class RunAdmission {
     std::mutex mutex_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

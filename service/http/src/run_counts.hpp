@@ -5,7 +5,7 @@
 
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 inline std::int64_t countRuns(db::Store& store, db::JobStatus status) {
     db::RunFilter filter;
@@ -14,4 +14,4 @@ inline std::int64_t countRuns(db::Store& store, db::JobStatus status) {
     return store.listRuns(filter).total;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

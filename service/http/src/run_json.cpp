@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <ctime>
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 template <class Value, class Convert>
@@ -58,4 +58,4 @@ nlohmann::json runToJson(const db::RunRecord& run, RunView view, const RunBacken
     return json;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

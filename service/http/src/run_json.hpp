@@ -12,7 +12,7 @@
 #include "graincal/jobs/run_backend.hpp"
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 enum class RunView { full, summary };
 
@@ -21,4 +21,4 @@ nlohmann::json runToJson(const db::RunRecord& run, RunView view, const RunBacken
 /// "2024-05-01T12:00:00.123Z" for unix milliseconds.
 std::string formatTimestamp(std::int64_t unixMilliseconds);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

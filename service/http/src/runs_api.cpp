@@ -7,7 +7,7 @@
 #include "request_parameters.hpp"
 #include "run_json.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // Kinds are short identifiers ("triaxial"); a filter that could not be one is a mistake.
@@ -128,4 +128,4 @@ void RunsApi::cancel(httplib::Response& response, std::int64_t runId) {
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -11,7 +11,7 @@
 #include "router.hpp"
 #include "run_admission.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class RunsApi {
   public:
@@ -33,4 +33,4 @@ class RunsApi {
     RunAdmission& admission_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -15,7 +15,7 @@
 #include "graincal/jobs/log.hpp"
 #include "graincal/jobs/store_refusal.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // SIGINT and SIGTERM are blocked in every thread and taken synchronously with sigwait, so the
@@ -171,4 +171,4 @@ void addServeCommand(CLI::App& app, RunBackend laboratory) {
     });
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -25,7 +25,7 @@
 #include "sweeps_api.hpp"
 #include "system_api.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // Handler threads read through the store's reader pool; a few more readers than the default
@@ -282,4 +282,4 @@ const ServerOptions& Server::options() const {
     return impl_->options;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

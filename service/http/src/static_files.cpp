@@ -10,7 +10,7 @@
 #include "graincal/http/server.hpp"
 #include "json_response.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 constexpr std::array<std::pair<std::string_view, std::string_view>, 16> kContentTypes{{
@@ -104,4 +104,4 @@ void StaticFiles::serve(const httplib::Request& request, httplib::Response& resp
     response.set_header("X-Content-Type-Options", "nosniff");
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <optional>
 
-namespace graincal::server {
+namespace graincal::service {
 
 class StaticFiles {
   public:
@@ -24,4 +24,4 @@ class StaticFiles {
     std::optional<std::filesystem::path> root_;  // canonical
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

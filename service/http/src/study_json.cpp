@@ -5,7 +5,7 @@
 
 #include "run_json.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 using nlohmann::json;
@@ -99,4 +99,4 @@ json calibrationToJson(const db::CalibrationRecord& calibration, CalibrationView
     return out;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

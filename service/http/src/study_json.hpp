@@ -10,7 +10,7 @@
 
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// id, status, spec, created_at, finished_at and progress: the runs by status, their total and
 /// the percentage finished.
@@ -28,4 +28,4 @@ enum class CalibrationView { full, summary };
 /// carries the whole answer.
 nlohmann::json calibrationToJson(const db::CalibrationRecord& calibration, CalibrationView view);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

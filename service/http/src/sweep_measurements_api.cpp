@@ -6,7 +6,7 @@
 #include "json_response.hpp"
 #include "request_parameters.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -64,4 +64,4 @@ void SweepMeasurementsApi::show(httplib::Response& response, std::int64_t sweepI
     sendJson(response, 200, {{"sweep_id", sweepId}, {"items", std::move(items)}});
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -9,7 +9,7 @@
 #include "graincal/store/store.hpp"
 #include "router.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class SweepMeasurementsApi {
   public:
@@ -22,4 +22,4 @@ class SweepMeasurementsApi {
     db::Store& store_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -11,7 +11,7 @@
 #include "request_parameters.hpp"
 #include "study_json.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 using nlohmann::json;
@@ -121,4 +121,4 @@ void SweepsApi::follow(std::int64_t sweepId, const StudySignals& signals) {
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -14,7 +14,7 @@
 #include "router.hpp"
 #include "run_admission.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class SweepsApi {
   public:
@@ -36,4 +36,4 @@ class SweepsApi {
     RunAdmission& admission_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

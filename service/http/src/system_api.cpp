@@ -7,7 +7,7 @@
 
 #include "graincal/contract/schema.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 constexpr std::chrono::seconds kIntegrityVerdictLifetime{30};
@@ -80,4 +80,4 @@ void SystemApi::health(httplib::Response& response) {
               {"interpretation_version", laboratory_.interpretationVersion}});
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -13,7 +13,7 @@
 #include "graincal/store/store.hpp"
 #include "router.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class SystemApi {
   public:
@@ -32,4 +32,4 @@ class SystemApi {
     bool integrityOk_ = false;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

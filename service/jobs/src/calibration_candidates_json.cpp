@@ -4,7 +4,7 @@
 
 #include "graincal/calibration/candidates.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -32,4 +32,4 @@ json candidatesJson(const calibration::CalibrationRequest& request,
     return out;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

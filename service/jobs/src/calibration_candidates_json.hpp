@@ -13,11 +13,11 @@
 
 #include "graincal/calibration/calibration.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// `runIds[k]` is the run that gave `measurements[k]`.
 nlohmann::json candidatesJson(const calibration::CalibrationRequest& request,
                               const std::vector<calibration::Measurement>& measurements,
                               const std::vector<std::int64_t>& runIds);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -8,7 +8,7 @@
 #include "rank_worker.hpp"
 #endif
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // What Open MPI's mpirun, PMIx launchers (srun --mpi=pmix) and PMI-1/2 launchers (MPICH's
@@ -105,4 +105,4 @@ Cluster::Cluster(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 Cluster::~Cluster() = default;
 
-}  // namespace graincal::server
+}  // namespace graincal::service

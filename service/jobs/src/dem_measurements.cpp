@@ -6,7 +6,7 @@
 
 #include "graincal/calibration/report_measurements.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -96,4 +96,4 @@ std::vector<calibration::Measurement> DemMeasurements::known() {
     return out;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

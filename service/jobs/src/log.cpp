@@ -4,7 +4,7 @@
 #include <mutex>
 #include <string>
 
-namespace graincal::server {
+namespace graincal::service {
 
 void logLine(std::string_view message) {
     static std::mutex mutex;
@@ -13,4 +13,4 @@ void logLine(std::string_view message) {
     std::cerr << line << std::flush;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

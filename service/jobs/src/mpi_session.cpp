@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-namespace graincal::server::mpi {
+namespace graincal::service::mpi {
 
 struct Session::PendingSend {
     std::string bytes;
@@ -79,4 +79,4 @@ void Session::abort(int exitCode) {
     std::_Exit(exitCode);
 }
 
-}  // namespace graincal::server::mpi
+}  // namespace graincal::service::mpi

@@ -16,7 +16,7 @@
 #include <optional>
 #include <string>
 
-namespace graincal::server::mpi {
+namespace graincal::service::mpi {
 
 struct Message {
     int source = 0;
@@ -54,4 +54,4 @@ class Session {
     std::list<std::unique_ptr<PendingSend>> pending_;
 };
 
-}  // namespace graincal::server::mpi
+}  // namespace graincal::service::mpi

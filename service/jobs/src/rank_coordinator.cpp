@@ -8,7 +8,7 @@
 #include "graincal/jobs/log.hpp"
 #include "rank_messages.hpp"
 
-namespace graincal::server::ranks {
+namespace graincal::service::ranks {
 namespace {
 
 using nlohmann::json;
@@ -241,4 +241,4 @@ void Coordinator::communicate() {
     }
 }
 
-}  // namespace graincal::server::ranks
+}  // namespace graincal::service::ranks

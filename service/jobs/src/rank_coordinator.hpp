@@ -27,7 +27,7 @@
 #include "graincal/jobs/run_backend.hpp"
 #include "mpi_session.hpp"
 
-namespace graincal::server::ranks {
+namespace graincal::service::ranks {
 
 class Coordinator {
   public:
@@ -81,4 +81,4 @@ class Coordinator {
     std::thread communication_;
 };
 
-}  // namespace graincal::server::ranks
+}  // namespace graincal::service::ranks

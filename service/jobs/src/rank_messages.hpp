@@ -25,7 +25,7 @@
 
 #include "graincal/lab/runner.hpp"
 
-namespace graincal::server::ranks {
+namespace graincal::service::ranks {
 
 using Clock = std::chrono::steady_clock;
 
@@ -69,4 +69,4 @@ inline lab::StoredPacking packingFromJson(const nlohmann::json& json) {
             .coordinationNumber = json.at("coordination_number").get<double>()};
 }
 
-}  // namespace graincal::server::ranks
+}  // namespace graincal::service::ranks

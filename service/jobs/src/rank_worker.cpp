@@ -14,7 +14,7 @@
 
 #include "rank_messages.hpp"
 
-namespace graincal::server::ranks {
+namespace graincal::service::ranks {
 namespace {
 
 using nlohmann::json;
@@ -162,4 +162,4 @@ void serveRuns(mpi::Session& session, const LabRunner& laboratory, int slots) {
     }
 }
 
-}  // namespace graincal::server::ranks
+}  // namespace graincal::service::ranks

@@ -7,9 +7,9 @@
 #include "graincal/jobs/run_backend.hpp"
 #include "mpi_session.hpp"
 
-namespace graincal::server::ranks {
+namespace graincal::service::ranks {
 
 /// Serves runs until rank 0 says stop; the runs still going are then cancelled.
 void serveRuns(mpi::Session& session, const LabRunner& laboratory, int slots);
 
-}  // namespace graincal::server::ranks
+}  // namespace graincal::service::ranks

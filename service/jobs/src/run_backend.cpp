@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // A run's wall-time limit from its step budget: every stage (the packing, the consolidation,
@@ -49,4 +49,4 @@ RunBackend demRunBackend() {
     };
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

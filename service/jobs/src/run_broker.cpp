@@ -5,7 +5,7 @@
 
 #include "graincal/jobs/worker_pool.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 struct RunBroker::OwnWorkers {
     std::unique_ptr<WorkerPool> pool;
@@ -84,4 +84,4 @@ std::vector<BrokeredRun> RunBroker::waitFor(
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -8,7 +8,7 @@
 #include "graincal/jobs/log.hpp"
 #include "graincal/lab/stored_packings.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -159,4 +159,4 @@ void executeRun(db::Store& store, const RunBackend& laboratory, const db::RunRec
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -1,6 +1,6 @@
 #include "graincal/jobs/store_refusal.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 int storeRefusalExitCode(const db::StoreError& error) {
     if (dynamic_cast<const db::NewerSchemaError*>(&error)) return kExitStoreNewer;
@@ -44,4 +44,4 @@ std::string storeRefusalMessage(const db::StoreError& error, const std::string& 
     return std::string(error.what()) + (advice.empty() ? "" : "\n  " + advice);
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

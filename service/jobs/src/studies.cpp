@@ -13,7 +13,7 @@
 #include "graincal/jobs/dem_measurements.hpp"
 #include "graincal/lab/packability.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -262,4 +262,4 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -5,7 +5,7 @@
 
 #include "graincal/jobs/log.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 StudyQueue::StudyQueue(int threads, std::size_t waitingLimit)
     : threadCount_(std::max(1, threads)), waitingLimit_(waitingLimit) {}
@@ -97,4 +97,4 @@ void StudyQueue::work() {
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -4,7 +4,7 @@
 
 #include "graincal/jobs/log.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // How often an idle worker looks at the store without being woken, and how long it backs off
@@ -118,4 +118,4 @@ void WorkerPool::work(const RunBackend& laboratory) {
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

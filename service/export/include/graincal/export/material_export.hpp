@@ -24,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-namespace graincal::server {
+namespace graincal::service {
 
 enum class MaterialFormat { graincal, yade, liggghts };
 
@@ -57,4 +57,4 @@ class MaterialExportError : public std::runtime_error {
 MaterialExport exportMaterial(std::int64_t calibrationId, const nlohmann::json& request,
                               const nlohmann::json& answer, MaterialFormat format);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -9,10 +9,10 @@ namespace CLI {
 class App;
 }
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// Registers the `serve` subcommand on app. Test executables pass a laboratory of their own;
 /// the graincal command uses the service's.
 void addServeCommand(CLI::App& app, RunBackend laboratory = demRunBackend());
 
-}  // namespace graincal::server
+}  // namespace graincal::service

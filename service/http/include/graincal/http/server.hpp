@@ -28,7 +28,7 @@
 #include "graincal/jobs/run_backend.hpp"
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// The server cannot start: it refuses its options or cannot bind.
 class ServerError : public std::runtime_error {
@@ -84,4 +84,4 @@ class Server {
     std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -13,7 +13,7 @@
 
 #include "graincal/jobs/run_backend.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// Workers beyond a pool's own threads: the other ranks' slots.
 struct RemoteWorkers {
@@ -53,4 +53,4 @@ class Cluster {
     std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

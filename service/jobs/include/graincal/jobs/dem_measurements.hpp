@@ -13,7 +13,7 @@
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/jobs/run_broker.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class DemMeasurements : public calibration::MeasurementSource {
   public:
@@ -53,4 +53,4 @@ class DemMeasurements : public calibration::MeasurementSource {
     int particleRuns_ = 0;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

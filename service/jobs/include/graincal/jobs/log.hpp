@@ -4,8 +4,8 @@
 
 #include <string_view>
 
-namespace graincal::server {
+namespace graincal::service {
 
 void logLine(std::string_view message);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

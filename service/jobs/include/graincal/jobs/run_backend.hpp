@@ -15,7 +15,7 @@
 
 #include "graincal/lab/runner.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// Runs a canonical spec on the calling thread, reporting progress and polling cancellation
 /// through the hooks; returns the result JSON with "status": "ok" or "failed".
@@ -44,4 +44,4 @@ RunBackend withWallTimeLimit(RunBackend laboratory, std::chrono::milliseconds li
 /// interpretationVersion() and runLab, its wall-time limit from the spec's step budget.
 RunBackend demRunBackend();
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -17,7 +17,7 @@
 #include "graincal/jobs/run_backend.hpp"
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 struct BrokeredRun {
     db::RunRecord run;       ///< finished (ok, failed or cancelled), with its result
@@ -60,4 +60,4 @@ class RunBroker {
     std::unique_ptr<OwnWorkers> own_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -23,7 +23,7 @@
 #include "graincal/jobs/run_backend.hpp"
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 /// Set from other threads while the run goes; read by the lab's cancellation hook.
 struct RunSignals {
@@ -36,4 +36,4 @@ struct RunSignals {
 void executeRun(db::Store& store, const RunBackend& laboratory, const db::RunRecord& run,
                 RunSignals& signals, std::chrono::milliseconds progressInterval) noexcept;
 
-}  // namespace graincal::server
+}  // namespace graincal::service

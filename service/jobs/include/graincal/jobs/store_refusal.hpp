@@ -8,7 +8,7 @@
 
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 inline constexpr int kExitStoreDamaged = 3;
 inline constexpr int kExitStoreNewer = 4;
@@ -20,4 +20,4 @@ int storeRefusalExitCode(const db::StoreError& error);
 /// The refusal with what to do about it, for stderr.
 std::string storeRefusalMessage(const db::StoreError& error, const std::string& databasePath);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

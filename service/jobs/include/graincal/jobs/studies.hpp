@@ -18,7 +18,7 @@
 #include "graincal/calibration/sweep_spec.hpp"
 #include "graincal/jobs/run_broker.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 struct StudyHooks {
     std::function<bool()> cancelled;
@@ -48,4 +48,4 @@ db::Correlation storedCorrelation(const calibration::Correlation& correlation,
 nlohmann::json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                               const calibration::CalibrationPlan& plan, const StudyHooks& hooks);
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -29,7 +29,7 @@
 #include <utility>
 #include <vector>
 
-namespace graincal::server {
+namespace graincal::service {
 
 struct StudySignals {
     std::atomic<bool> cancelRequested{false};
@@ -85,4 +85,4 @@ class StudyQueue {
     std::vector<std::thread> threads_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -28,7 +28,7 @@
 #include "graincal/jobs/run_execution.hpp"
 #include "graincal/store/store.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 class WorkerPool {
   public:
@@ -70,4 +70,4 @@ class WorkerPool {
     std::vector<std::thread> threads_;
 };
 
-}  // namespace graincal::server
+}  // namespace graincal::service
