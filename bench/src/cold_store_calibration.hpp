@@ -25,7 +25,7 @@ class ColdStoreCalibration {
 
     /// Records the request in the store and runs it: the answer as the API gives it. Calibrating
     /// the same plan again finds its DEM runs cached.
-    nlohmann::json calibrate(const service::CalibrationPlan& plan);
+    nlohmann::json calibrate(const calibration::CalibrationPlan& plan);
 
     int workers() const { return workers_; }
 
@@ -37,10 +37,10 @@ class ColdStoreCalibration {
     };
     RemovedFolder folder_;
     db::Store store_;
-    server::RunBackend laboratory_;
+    service::RunBackend laboratory_;
     int workers_;
-    std::unique_ptr<server::RunBroker> broker_;
-    server::StudyHooks hooks_;
+    std::unique_ptr<service::RunBroker> broker_;
+    service::StudyHooks hooks_;
 };
 
 }  // namespace graincal::bench

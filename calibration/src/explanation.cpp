@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-namespace graincal::optimizer::detail {
+namespace graincal::calibration::detail {
 
 namespace {
 
@@ -22,7 +22,7 @@ constexpr double kSmoothSphereCeilingDeg = 42.0;
 /// The default upper end of bounds.friction_deg, as the request table declares it: as rough as
 /// grains get.
 double maxFrictionDeg() {
-    static const double deg = service::detail::calibrationRequestTable()
+    static const double deg = contract::detail::calibrationRequestTable()
                                   .row("/bounds/friction_deg")
                                   .fallback.at({})
                                   ->at(1)
@@ -585,4 +585,4 @@ std::string explainCalibration(const ExplanationInput& in) {
     return text;
 }
 
-}  // namespace graincal::optimizer::detail
+}  // namespace graincal::calibration::detail

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-namespace graincal::service::detail {
+namespace graincal::contract::detail {
 
 namespace {
 
@@ -413,4 +413,4 @@ FieldRow shearStudyTestRow() {
             .doc = "the test every run is: biaxial (plane strain) or triaxial (3D)"};
 }
 
-}  // namespace graincal::service::detail
+}  // namespace graincal::contract::detail

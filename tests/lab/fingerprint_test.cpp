@@ -20,7 +20,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace graincal::service {
+namespace graincal::lab {
 namespace {
 
 using nlohmann::json;
@@ -143,11 +143,11 @@ TEST(Fingerprint, TheInterpretationOfFixedCurvesChangesOnlyWithTheInterpretation
           "/biaxial/envelope/peak/friction_angle_deg", "/oedometer/lambda",
           "/oedometer/preconsolidation_kPa"})
         summary[pointer] = output.at(json::json_pointer(pointer));
-    checkPin({"interpretation", optimizer::kInterpretationVersion,
+    checkPin({"interpretation", interpretation::kInterpretationVersion,
               "interpretation/include/graincal/interpretation/interpretation_version.hpp",
               "kInterpretationVersion"},
              output, summary);
 }
 
 }  // namespace
-}  // namespace graincal::service
+}  // namespace graincal::lab

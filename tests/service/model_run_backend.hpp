@@ -1,6 +1,6 @@
 #pragma once
 // A laboratory for the tests of sweeps and calibrations: its specs are the real lab's
-// (service::canonicalLabSpec, so requests are read and cached exactly as in production) and
+// (lab::canonicalLabSpec, so requests are read and cached exactly as in production) and
 // its runs answer from a closed-form micro→macro model resembling the study (SPEC §3), in the
 // result format the calibration reads (service/measurements.hpp), one stage per confining
 // stress:
@@ -19,7 +19,7 @@
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/jobs/run_backend.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 inline constexpr const char* kSyntheticEngineVersion = "synthetic-lab-1";
 inline constexpr const char* kSyntheticInterpretationVersion = "synthetic-interpretation-1";
@@ -30,10 +30,11 @@ struct SyntheticLabControl {
     std::atomic<int> runMilliseconds{0};  ///< how long each run lasts
 };
 
-double syntheticPeakFrictionDeg(const optimizer::ParticleParameters& particles);
-double syntheticSecantModulusPa(const optimizer::ParticleParameters& particles, double confiningPa);
-double syntheticPoissonRatio(const optimizer::ParticleParameters& particles);
+double syntheticPeakFrictionDeg(const calibration::ParticleParameters& particles);
+double syntheticSecantModulusPa(const calibration::ParticleParameters& particles,
+                                double confiningPa);
+double syntheticPoissonRatio(const calibration::ParticleParameters& particles);
 
 RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control);
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

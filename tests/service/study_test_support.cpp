@@ -6,7 +6,7 @@
 
 #include "server_test_support.hpp"
 
-namespace graincal::server::testing {
+namespace graincal::service::testing {
 
 StudyApiTest::StudyApiTest(std::string collection) : collection_(std::move(collection)) {
     start();
@@ -68,13 +68,13 @@ json sweepRequest() {
             {"design", {{"kind", "grid"}, {"friction_deg", {10, 20, 30, 45}}, {"E_MPa", {800}}}}};
 }
 
-optimizer::ParticleParameters calibrationTruth() {
+calibration::ParticleParameters calibrationTruth() {
     return {
         .frictionDeg = 35.0, .youngModulusPa = 2e9, .poissonRatio = 0.25, .rollingResistance = 0.0};
 }
 
 json calibrationRequest() {
-    const optimizer::ParticleParameters truth = calibrationTruth();
+    const calibration::ParticleParameters truth = calibrationTruth();
     return {{"targets",
              {{"friction_deg", syntheticPeakFrictionDeg(truth)},
               {"E_MPa", syntheticSecantModulusPa(truth, 100e3) / 1e6},
@@ -111,4 +111,4 @@ void waitForRunCount(int port, const std::string& status, int count,
     ADD_FAILURE() << "fewer than " << count << " runs " << status << "; last: " << page;
 }
 
-}  // namespace graincal::server::testing
+}  // namespace graincal::service::testing

@@ -9,7 +9,7 @@
 #include "graincal/engine/contact_laws/profiles.hpp"
 #include "material_text.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -100,19 +100,19 @@ std::string describeTargets(const json& request) {
            detail::number(targets.value("reference_confining_kPa", 100.0)) + " kPa";
 }
 
-optimizer::ParticleParameters answerParameters(std::int64_t calibrationId, const json& answer) {
+calibration::ParticleParameters answerParameters(std::int64_t calibrationId, const json& answer) {
     if (!answer.is_object() || !answer.contains("parameters") || !answer["parameters"].is_object())
         throw MaterialExportError("calibration " + std::to_string(calibrationId) +
                                   " has no answer to export yet");
-    return service::particleParametersFrom(answer["parameters"]);
+    return calibration::particleParametersFrom(answer["parameters"]);
 }
 
 // The calibration's lab spec (its test and sample at the reference stress, first packing) with
 // the particle parameters found: what `graincal run` takes.
-json calibratedSpec(const json& request, const optimizer::ParticleParameters& parameters) {
-    const service::CalibrationPlan plan = service::readCalibrationSpec(request);
+json calibratedSpec(const json& request, const calibration::ParticleParameters& parameters) {
+    const calibration::CalibrationPlan plan = calibration::readCalibrationSpec(request);
     const double referenceKPa = plan.request.targets.referenceConfiningPa / 1e3;
-    return service::withParticleParameters(plan.baseSpec, parameters, 1, {referenceKPa});
+    return calibration::withParticleParameters(plan.baseSpec, parameters, 1, {referenceKPa});
 }
 
 std::string unsettledWarning(const std::string& outcome) {
@@ -123,7 +123,7 @@ std::string unsettledWarning(const std::string& outcome) {
 
 detail::CalibratedMaterial readMaterial(std::int64_t calibrationId, const json& request,
                                         const json& answer) {
-    const optimizer::ParticleParameters parameters = answerParameters(calibrationId, answer);
+    const calibration::ParticleParameters parameters = answerParameters(calibrationId, answer);
     detail::CalibratedMaterial m;
     m.calibrationId = calibrationId;
     m.outcome = answer.value("status", std::string("unknown"));
@@ -268,4 +268,4 @@ std::string headerComment(const CalibratedMaterial& m, const std::vector<std::st
 
 }  // namespace detail
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -7,7 +7,7 @@
 #include "request_parameters.hpp"
 #include "run_json.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // Kinds are short identifiers ("triaxial"); a filter that could not be one is a mistake.
@@ -24,7 +24,7 @@ db::RunRequest toRunRequest(const RunBackend& laboratory, const nlohmann::json& 
                 .engineVersion = laboratory.engineVersion,
                 .kind = laboratory.testKind(canonical),
                 .interpretationVersion = laboratory.interpretationVersion};
-    } catch (const service::SpecError& error) {
+    } catch (const contract::SpecError& error) {
         throw ApiError(400, error.what(), error.field());
     } catch (const nlohmann::json::exception& error) {
         throw ApiError(400, std::string("the spec does not fit the laboratory: ") + error.what());
@@ -128,4 +128,4 @@ void RunsApi::cancel(httplib::Response& response, std::int64_t runId) {
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -6,7 +6,7 @@
 #include "json_response.hpp"
 #include "request_parameters.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -44,9 +44,9 @@ void SweepMeasurementsApi::show(httplib::Response& response, std::int64_t sweepI
         const std::optional<db::RunRecord> run =
             db::isFinished(sweepRun.status) ? store_.getRun(sweepRun.runId) : std::nullopt;
         if (run && run->resultJson) {
-            const auto measured = service::measurementsOf(json::parse(*run->resultJson));
+            const auto measured = calibration::measurementsOf(json::parse(*run->resultJson));
             if (!measured.empty()) {
-                const optimizer::MacroResponse& r = measured.front().response;
+                const calibration::MacroResponse& r = measured.front().response;
                 item["ok"] = r.ok;
                 if (!r.ok) item["reason"] = r.reason;
                 item["peak_friction_deg"] = finiteOrNull(r.peakFrictionDeg);
@@ -64,4 +64,4 @@ void SweepMeasurementsApi::show(httplib::Response& response, std::int64_t sweepI
     sendJson(response, 200, {{"sweep_id", sweepId}, {"items", std::move(items)}});
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

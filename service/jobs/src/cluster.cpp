@@ -8,7 +8,7 @@
 #include "rank_worker.hpp"
 #endif
 
-namespace graincal::server {
+namespace graincal::service {
 namespace {
 
 // What Open MPI's mpirun, PMIx launchers (srun --mpi=pmix) and PMI-1/2 launchers (MPICH's
@@ -52,7 +52,7 @@ RemoteWorkers Cluster::remoteWorkers(std::chrono::milliseconds runTimeout, LabRu
         std::make_unique<ranks::Coordinator>(impl_->session, runTimeout, std::move(local));
     ranks::Coordinator* coordinator = impl_->coordinator.get();
     return {.count = coordinator->slots(),
-            .run = [coordinator](const nlohmann::json& spec, const service::LabHooks& hooks) {
+            .run = [coordinator](const nlohmann::json& spec, const lab::LabHooks& hooks) {
                 return coordinator->run(spec, hooks);
             }};
 }
@@ -105,4 +105,4 @@ Cluster::Cluster(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 Cluster::~Cluster() = default;
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -6,7 +6,7 @@
 
 #include "graincal/calibration/report_measurements.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
@@ -26,12 +26,12 @@ json DemMeasurements::sampleKey(json spec) {
     return spec;
 }
 
-std::vector<optimizer::Measurement> DemMeasurements::measure(
-    const std::vector<optimizer::MeasurementRequest>& requests) {
+std::vector<calibration::Measurement> DemMeasurements::measure(
+    const std::vector<calibration::MeasurementRequest>& requests) {
     std::vector<json> specs;
     for (const auto& r : requests)
-        specs.push_back(service::withParticleParameters(baseSpec_, r.parameters, r.seed,
-                                                        {r.confiningPa / 1e3}));
+        specs.push_back(calibration::withParticleParameters(baseSpec_, r.parameters, r.seed,
+                                                            {r.confiningPa / 1e3}));
     // The broker reports at every look; only a change is news.
     std::optional<std::size_t> reported;
     const auto runs = broker_.runAll(specs, cancelled_, [&](std::size_t finished, std::size_t all) {
@@ -39,16 +39,16 @@ std::vector<optimizer::Measurement> DemMeasurements::measure(
         reported = finished;
         runsFinished_(finished, all);
     });
-    std::vector<optimizer::Measurement> out;
+    std::vector<calibration::Measurement> out;
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const auto& run = runs[k].run;
         runIds_.push_back(run.id);
-        optimizer::Measurement m;
+        calibration::Measurement m;
         m.request = requests[k];
         m.fromCache = runs[k].fromCache;
         if (run.resultJson) {
             const json result = json::parse(*run.resultJson);
-            const auto measured = service::measurementsOf(result);
+            const auto measured = calibration::measurementsOf(result);
             if (!measured.empty()) m.response = measured.front().response;
             const json particles =
                 result.value("packing", json::object()).value("particles", json());
@@ -69,8 +69,8 @@ std::size_t DemMeasurements::parallelism() const {
     return std::max(1u, std::thread::hardware_concurrency());
 }
 
-std::vector<optimizer::Measurement> DemMeasurements::known() {
-    std::vector<optimizer::Measurement> out;
+std::vector<calibration::Measurement> DemMeasurements::known() {
+    std::vector<calibration::Measurement> out;
     auto& store = broker_.store();
     db::RunFilter filter;
     filter.status = db::JobStatus::ok;
@@ -86,7 +86,7 @@ std::vector<optimizer::Measurement> DemMeasurements::known() {
             if (sampleKey(json::parse(listed.specJson)) != baseKey_) continue;
             const auto run = listed.resultJson ? listed : store.getRun(listed.id).value_or(listed);
             if (!run.resultJson) continue;
-            for (auto& m : service::measurementsOf(json::parse(*run.resultJson))) {
+            for (auto& m : calibration::measurementsOf(json::parse(*run.resultJson))) {
                 m.fromCache = true;
                 out.push_back(m);
             }
@@ -96,4 +96,4 @@ std::vector<optimizer::Measurement> DemMeasurements::known() {
     return out;
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

@@ -8,7 +8,7 @@
 #include "graincal/jobs/log.hpp"
 #include "rank_messages.hpp"
 
-namespace graincal::server::ranks {
+namespace graincal::service::ranks {
 namespace {
 
 using nlohmann::json;
@@ -105,7 +105,7 @@ int Coordinator::acquireSlot(std::unique_lock<std::mutex>& lock) {
     return chosen;
 }
 
-json Coordinator::run(const json& spec, const service::LabHooks& hooks) {
+json Coordinator::run(const json& spec, const lab::LabHooks& hooks) {
     for (;;) {
         std::unique_lock lock(mutex_);
         const int rank = acquireSlot(lock);
@@ -241,4 +241,4 @@ void Coordinator::communicate() {
     }
 }
 
-}  // namespace graincal::server::ranks
+}  // namespace graincal::service::ranks

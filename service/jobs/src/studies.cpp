@@ -13,26 +13,26 @@
 #include "graincal/jobs/dem_measurements.hpp"
 #include "graincal/lab/packability.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 using nlohmann::json;
 
-std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan) {
+std::int64_t createSweep(RunBroker& broker, const calibration::SweepPlan& plan) {
     const auto& laboratory = broker.laboratory();
     db::SweepRequest request;
     request.specJson = plan.canonical.dump();
     for (const auto& r : plan.requests) {
-        const auto spec = service::sweepRunSpec(plan, r);
+        const auto spec = calibration::sweepRunSpec(plan, r);
         request.points.push_back({{spec.dump(), laboratory.engineVersion, laboratory.testKind(spec),
                                    laboratory.interpretationVersion},
-                                  service::requestParameters(r).dump()});
+                                  calibration::requestParameters(r).dump()});
     }
     const auto detail = broker.store().createSweep(request);
     broker.wake();
     return detail.sweep.id;
 }
 
-json correlationJson(const optimizer::Correlation& c) {
+json correlationJson(const calibration::Correlation& c) {
     json parameters = json::object();
     for (const auto& [name, value] : c.parameters)
         parameters[name] = value;
@@ -55,7 +55,7 @@ json correlationJson(const optimizer::Correlation& c) {
             {"checks", checks}};
 }
 
-db::Correlation storedCorrelation(const optimizer::Correlation& c, std::int64_t sweepId) {
+db::Correlation storedCorrelation(const calibration::Correlation& c, std::int64_t sweepId) {
     const json j = correlationJson(c);
     json range = {{"ranges", j["ranges"]},
                   {"validity", c.validity},
@@ -81,7 +81,7 @@ json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& ho
         if (hooks.progress)
             hooks.progress({{"phase", "running"}, {"runs_done", done}, {"runs_total", all}});
     });
-    std::vector<optimizer::Measurement> measurements;
+    std::vector<calibration::Measurement> measurements;
     json list = json::array();
     std::size_t failed = 0;
     for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -95,7 +95,7 @@ json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& ho
         }
         if (run.resultJson) {
             const json result = json::parse(*run.resultJson);
-            for (auto& m : service::measurementsOf(result))
+            for (auto& m : calibration::measurementsOf(result))
                 measurements.push_back(m);
             if (withResults) entry["result"] = result;
         }
@@ -104,7 +104,7 @@ json completeSweep(RunBroker& broker, std::int64_t sweepId, const StudyHooks& ho
     const bool cancelled = hooks.cancelled && hooks.cancelled();
     json correlations = json::array();
     std::vector<db::Correlation> stored;
-    for (const auto& c : optimizer::fitCorrelations(measurements)) {
+    for (const auto& c : calibration::fitCorrelations(measurements)) {
         correlations.push_back(correlationJson(c));
         stored.push_back(storedCorrelation(c, sweepId));
     }
@@ -130,13 +130,13 @@ namespace {
 // more replicates.
 std::optional<json> earlierAnswer(db::Store& store, const RunBackend& laboratory,
                                   std::int64_t calibrationId,
-                                  const service::CalibrationPlan& plan) {
+                                  const calibration::CalibrationPlan& plan) {
     const auto earlier = store.findAnsweredCalibration(plan.canonical.dump(), calibrationId);
     if (!earlier || !earlier->answerJson) return std::nullopt;
     json answer = json::parse(*earlier->answerJson, nullptr, false);
     if (!answer.is_object() || answer.value("engine_version", "") != laboratory.engineVersion ||
         answer.value("interpretation_version", "") != laboratory.interpretationVersion ||
-        answer.value("calibration_version", "") != optimizer::kCalibrationMethodVersion)
+        answer.value("calibration_version", "") != calibration::kCalibrationMethodVersion)
         return std::nullopt;
     const std::string status = answer.value("status", "");
     if (status != "converged" && status != "infeasible") return std::nullopt;
@@ -168,16 +168,17 @@ json earlierCandidates(db::Store& store, const json& answer) {
 // to then fails the calibration at once with the range measured, instead of failing every
 // design run, and the next request for it is refused at POST (422). The packing is stored, so
 // the design's runs take it from the cache.
-std::optional<std::string> unpackableSample(RunBroker& broker, const service::CalibrationPlan& plan,
+std::optional<std::string> unpackableSample(RunBroker& broker,
+                                            const calibration::CalibrationPlan& plan,
                                             const std::function<bool()>& cancelled) {
-    if (!service::asksPorosity(plan.baseSpec)) return std::nullopt;
+    if (!lab::asksPorosity(plan.baseSpec)) return std::nullopt;
     std::vector<std::uint64_t> seeds;
     for (int seed = 1; seed <= plan.request.budget.replicates; ++seed)
         seeds.push_back(std::uint64_t(seed));
-    if (const auto known = service::knownUnpackable(plan.baseSpec, seeds, broker.store()))
+    if (const auto known = lab::knownUnpackable(plan.baseSpec, seeds, broker.store()))
         return known->message;
-    const auto packed = broker.runAll({service::packingTestOf(plan.baseSpec, 1)}, cancelled);
-    if (const auto known = service::knownUnpackable(plan.baseSpec, seeds, broker.store()))
+    const auto packed = broker.runAll({lab::packingTestOf(plan.baseSpec, 1)}, cancelled);
+    if (const auto known = lab::knownUnpackable(plan.baseSpec, seeds, broker.store()))
         return known->message;
     const db::RunRecord& run = packed.front().run;
     if (run.status == db::JobStatus::failed && run.failureReason &&
@@ -189,7 +190,7 @@ std::optional<std::string> unpackableSample(RunBroker& broker, const service::Ca
 }  // namespace
 
 json runCalibration(RunBroker& broker, std::int64_t calibrationId,
-                    const service::CalibrationPlan& plan, const StudyHooks& hooks) {
+                    const calibration::CalibrationPlan& plan, const StudyHooks& hooks) {
     auto& store = broker.store();
     const auto start = std::chrono::steady_clock::now();
     try {
@@ -218,9 +219,9 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                 progress["step_runs"] = {{"finished", finished}, {"total", total}};
                 store.updateCalibrationProgress(calibrationId, progress.dump());
             });
-        const auto result = optimizer::calibrate(
+        const auto result = calibration::calibrate(
             plan.request, laboratory,
-            [&](const optimizer::CalibrationProgress& p) {
+            [&](const calibration::CalibrationProgress& p) {
                 progress = {{"phase", p.phase},
                             {"runs_done", p.runsDone},
                             {"iteration", p.iteration},
@@ -231,7 +232,7 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
                 if (hooks.progress) hooks.progress(progress);
             },
             hooks.cancelled);
-        json answer = service::calibrationAnswer(result, plan);
+        json answer = calibration::calibrationAnswer(result, plan);
         answer["calibration_id"] = calibrationId;
         answer["run_ids"] = laboratory.runIds();
         // What would settle an unsettled target in grains per sample (SD ∝ 1/√grains).
@@ -246,10 +247,10 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
         }
         answer["engine_version"] = broker.laboratory().engineVersion;
         answer["interpretation_version"] = broker.laboratory().interpretationVersion;
-        answer["calibration_version"] = optimizer::kCalibrationMethodVersion;
+        answer["calibration_version"] = calibration::kCalibrationMethodVersion;
         answer["best_error"] =
             std::isfinite(result.weightedError) ? json(result.weightedError) : json();
-        const auto status = result.status == optimizer::CalibrationStatus::Cancelled
+        const auto status = result.status == calibration::CalibrationStatus::Cancelled
                                 ? db::JobStatus::cancelled
                                 : db::JobStatus::ok;
         store.finishCalibration(calibrationId, {status, answer.dump(), std::nullopt});
@@ -261,4 +262,4 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
     }
 }
 
-}  // namespace graincal::server
+}  // namespace graincal::service

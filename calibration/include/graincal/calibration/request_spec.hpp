@@ -1,5 +1,5 @@
 #pragma once
-// The calibration request (JSON, the public contract) read into the optimizer's structs, and the
+// The calibration request (JSON, the public contract) read into calibration's structs, and the
 // lab spec every DEM run of the calibration starts from. Units as the API speaks them: degrees,
 // MPa, kPa. Refused before anything runs with the JSON pointer of the field at fault.
 //
@@ -17,10 +17,10 @@
 
 #include <nlohmann/json.hpp>
 
-namespace graincal::service {
+namespace graincal::calibration {
 
 struct CalibrationPlan {
-    optimizer::CalibrationRequest request;
+    calibration::CalibrationRequest request;
     /// A canonical lab spec: the sample and test every run uses; particle parameters, seed and
     /// confining stress are set per run.
     nlohmann::json baseSpec;
@@ -33,7 +33,7 @@ CalibrationPlan readCalibrationSpec(const nlohmann::json& spec);
 
 /// The answer in the API's units and names ("status", "parameters", "predicted", "verified",
 /// "scatter", "runs_used", "wall_seconds", "explanation", ...).
-nlohmann::json calibrationAnswer(const optimizer::CalibrationResult& result,
+nlohmann::json calibrationAnswer(const calibration::CalibrationResult& result,
                                  const CalibrationPlan& plan);
 
-}  // namespace graincal::service
+}  // namespace graincal::calibration

@@ -18,7 +18,7 @@
 #include "graincal/calibration/sweep_spec.hpp"
 #include "graincal/jobs/run_broker.hpp"
 
-namespace graincal::server {
+namespace graincal::service {
 
 struct StudyHooks {
     std::function<bool()> cancelled;
@@ -27,7 +27,7 @@ struct StudyHooks {
 };
 
 /// Queues every run of the sweep in one transaction; returns the sweep's id.
-std::int64_t createSweep(RunBroker& broker, const service::SweepPlan& plan);
+std::int64_t createSweep(RunBroker& broker, const calibration::SweepPlan& plan);
 
 /// Waits for the sweep's runs, fits and stores its correlations, marks it finished; returns the
 /// result: {"sweep_id", "status", "runs": [{"run_id", "parameters", "status", "result"}],
@@ -36,15 +36,16 @@ nlohmann::json completeSweep(RunBroker& broker, std::int64_t sweepId, const Stud
                              bool withResults = true);
 
 /// A correlation as the API shows it.
-nlohmann::json correlationJson(const optimizer::Correlation& correlation);
+nlohmann::json correlationJson(const calibration::Correlation& correlation);
 /// ... and as the store keeps it.
-db::Correlation storedCorrelation(const optimizer::Correlation& correlation, std::int64_t sweepId);
+db::Correlation storedCorrelation(const calibration::Correlation& correlation,
+                                  std::int64_t sweepId);
 
 /// Runs a calibration recorded as `calibrationId` (queued in the store): progress and the answer
 /// go to the store; returns the answer (the "status", "parameters", "predicted",
 /// "verified", "scatter", "runs_used", "wall_seconds", "explanation", ...). A failure is stored
 /// and rethrown.
 nlohmann::json runCalibration(RunBroker& broker, std::int64_t calibrationId,
-                              const service::CalibrationPlan& plan, const StudyHooks& hooks);
+                              const calibration::CalibrationPlan& plan, const StudyHooks& hooks);
 
-}  // namespace graincal::server
+}  // namespace graincal::service
