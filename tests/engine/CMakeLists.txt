@@ -9,4 +9,5 @@ add_executable(engine_tests
   particle_order_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE graincal_engine GTest::gtest_main)
+target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # loose_lattice.hpp
 gtest_discover_tests(engine_tests TEST_PREFIX "engine." DISCOVERY_TIMEOUT 60)

@@ -4,11 +4,11 @@
 // friction the stress inside varies along the sample and a volume average need not equal the
 // mean of the boundary stresses.)
 #include "graincal/engine/simulation.hpp"
+#include "loose_lattice.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 namespace graincal {
 namespace {
@@ -22,21 +22,10 @@ TEST(ServoPacking, ReachesGoalStressInEquilibriumAndLoveWeberStressAgrees) {
     const int grainMaterial = sim.addMaterial(grains);
     const int wallMaterial = sim.addMaterial(walls);
 
-    // The study's grading (SPEC §2) by number, on a loose lattice.
-    const double diameters[] = {0.6e-3, 0.9e-3, 1.2e-3, 1.5e-3, 1.8e-3, 2.1e-3, 2.4e-3};
-    const double byNumber[] = {0.011, 0.224, 0.447, 0.239, 0.065, 0.012, 0.002};
-    std::mt19937_64 random(3);
-    std::uniform_real_distribution<double> uniform(0, 1);
     const int columns = 14, rows = 28;
     const double pitch = 2.5e-3;
-    for (int k = 0; k < columns * rows; ++k) {
-        double u = uniform(random), cumulative = byNumber[0];
-        int size = 0;
-        while (u > cumulative && size < 6)
-            cumulative += byNumber[++size];
-        sim.addParticle({pitch * (0.5 + k % columns), pitch * (0.5 + k / columns)},
-                        0.5 * diameters[size], grainMaterial);
-    }
+    for (const auto& g : testing::looseLattice(columns, rows, pitch, 3))
+        sim.addParticle({g.x, g.y}, g.radius, grainMaterial);
     const double width = pitch * columns, height = pitch * rows;
     sim.addWall(0, WallSide::Lower, 0.0, wallMaterial);
     sim.addWall(0, WallSide::Upper, width, wallMaterial);

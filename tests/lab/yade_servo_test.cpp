@@ -5,54 +5,60 @@
 // between the axes as 3 L_axis / (sum of the sides, the slab's thickness one of them). Checked
 // against that law step by step, then to equilibrium on a plane-strain bed.
 #include "graincal/lab/sample.hpp"
+#include "loose_lattice.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 namespace graincal::lab {
 namespace {
 
-Packing looseLattice() {
-    // The study's grading (SPEC §2) by number, on a loose lattice the walls have to close in on.
-    const double diameters[] = {0.6e-3, 0.9e-3, 1.2e-3, 1.5e-3, 1.8e-3, 2.1e-3, 2.4e-3};
-    const double byNumber[] = {0.011, 0.224, 0.447, 0.239, 0.065, 0.012, 0.002};
-    std::mt19937_64 random(5);
-    std::uniform_real_distribution<double> uniform(0, 1);
-    const int columns = 10, rows = 20;
-    const double pitch = 2.45e-3;
+// A loose bed of the study's grading with its four walls under Yade's servo toward 100 kPa.
+struct YadeServoBed {
+    TestConditions conditions;
     Packing packing;
-    packing.mode = Mode::PlaneStrain;
-    for (int k = 0; k < columns * rows; ++k) {
-        double u = uniform(random), cumulative = byNumber[0];
-        int size = 0;
-        while (u > cumulative && size < 6)
-            cumulative += byNumber[++size];
-        packing.centres.push_back({pitch * (0.5 + k % columns), pitch * (0.5 + k / columns), 0});
-        packing.radii.push_back(0.5 * diameters[size]);
+    Sample<2> sample;
+    static constexpr double goal = 100e3;
+
+    static TestConditions yadeConditions() {
+        TestConditions conditions;
+        conditions.material.frictionAngle = radians(30);
+        conditions.yadeServo = true;
+        return conditions;
     }
-    packing.box.upper = {pitch * columns, pitch * rows, 0};
-    return packing;
-}
+    static Packing lattice() {
+        Packing packing;
+        packing.mode = Mode::PlaneStrain;
+        const int columns = 10, rows = 20;
+        const double pitch = 2.45e-3;
+        for (const auto& g : testing::looseLattice(columns, rows, pitch, 5)) {
+            packing.centres.push_back({g.x, g.y, 0});
+            packing.radii.push_back(g.radius);
+        }
+        packing.box.upper = {pitch * columns, pitch * rows, 0};
+        return packing;
+    }
+    YadeServoBed()
+        : conditions(yadeConditions()),
+          packing(lattice()),
+          sample(buildSample<2>(packing, conditions, Space<2>::Vec::Zero())) {
+        for (int a = 0; a < 2; ++a)
+            for (const int w : {sample.lower[a], sample.upper[a]})
+                sample.sim.setWallStressGoal(
+                    w, goal, sample.servoFor(goal, conditions, packing.meanDiameter(), a));
+    }
+};
 
 TEST(YadeServo, EachStepMovesAWallByThreePercentOfTheCorrectionPlusFourFifthsOfTheLast) {
-    const Packing packing = looseLattice();
-    TestConditions conditions;
-    conditions.material.frictionAngle = radians(30);
-    conditions.yadeServo = true;
-    auto sample = buildSample<2>(packing, conditions, Space<2>::Vec::Zero());
-    auto& sim = sample.sim;
-    const double goal = 100e3;
-    for (int a = 0; a < 2; ++a)
-        for (const int w : {sample.lower[a], sample.upper[a]})
-            sim.setWallStressGoal(w, goal,
-                                  sample.servoFor(goal, conditions, packing.meanDiameter(), a));
+    YadeServoBed bed;
+    auto& sim = bed.sample.sim;
+    const double goal = bed.goal;
 
     // Yade's controller, like graincal's servo, runs after this step's contact forces and before
     // the integrator: the error is the one those forces give.
-    const int top = sample.upper[1];
+    const int top = bed.sample.upper[1];
     const double maxVelocity =
         3.0 * sim.extent(1) / (sim.extent(0) + sim.extent(1) + sim.thickness()) * 1.0;
     int clipped = 0, touching = 0;
@@ -81,16 +87,9 @@ TEST(YadeServo, EachStepMovesAWallByThreePercentOfTheCorrectionPlusFourFifthsOfT
 }
 
 TEST(YadeServo, BringsALooseBedToTheGoalStressInEquilibrium) {
-    const Packing packing = looseLattice();
-    TestConditions conditions;
-    conditions.material.frictionAngle = radians(30);
-    conditions.yadeServo = true;
-    auto sample = buildSample<2>(packing, conditions, Space<2>::Vec::Zero());
-    const double goal = 100e3;
-    for (int a = 0; a < 2; ++a)
-        for (const int w : {sample.lower[a], sample.upper[a]})
-            sample.sim.setWallStressGoal(
-                w, goal, sample.servoFor(goal, conditions, packing.meanDiameter(), a));
+    YadeServoBed bed;
+    auto& sample = bed.sample;
+    const double goal = bed.goal;
     const auto settled = settle(sample, 0.01, 0.01, 2'000'000, RunControl{});
     ASSERT_FALSE(sample.sim.failed()) << sample.sim.failure()->message;
     EXPECT_TRUE(settled.reached) << "after " << settled.steps << " steps, unbalanced "
