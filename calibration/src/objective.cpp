@@ -17,6 +17,30 @@ double modulusOf(const MacroResponse& response, ModulusDefinition definition) {
     return kNotMeasured;
 }
 
+double frictionOf(const MacroResponse& response, FrictionDefinition definition) {
+    switch (definition) {
+        case FrictionDefinition::MeasuredPeak:
+            return response.measuredPeakFrictionDeg;
+        case FrictionDefinition::FittedPeak:
+            return response.peakFrictionDeg;
+        case FrictionDefinition::Residual:
+            return response.residualFrictionDeg;
+    }
+    return kNotMeasured;
+}
+
+double poissonOf(const MacroResponse& response, PoissonDefinition definition) {
+    switch (definition) {
+        case PoissonDefinition::Initial:
+            return response.poissonRatio;
+        case PoissonDefinition::Secant50:
+            return response.poissonSecant50;
+        case PoissonDefinition::UnloadReload:
+            return response.poissonUnloadReload;
+    }
+    return kNotMeasured;
+}
+
 }  // namespace graincal::calibration
 
 namespace graincal::calibration::detail {
@@ -55,9 +79,7 @@ std::optional<double> observedValue(const TargetSpec& target, const MacroRespons
     double value = 0.0;
     switch (target.kind) {
         case TargetKind::PeakFriction:
-            value = target.friction == FrictionDefinition::MeasuredPeak
-                        ? response.measuredPeakFrictionDeg
-                        : response.peakFrictionDeg;
+            value = frictionOf(response, target.friction);
             break;
         case TargetKind::ResidualFriction:
             value = response.residualFrictionDeg;
@@ -67,17 +89,7 @@ std::optional<double> observedValue(const TargetSpec& target, const MacroRespons
             if (!(value > 0.0)) return std::nullopt;
             break;
         case TargetKind::Poisson:
-            switch (target.poisson) {
-                case PoissonDefinition::Initial:
-                    value = response.poissonRatio;
-                    break;
-                case PoissonDefinition::Secant50:
-                    value = response.poissonSecant50;
-                    break;
-                case PoissonDefinition::UnloadReload:
-                    value = response.poissonUnloadReload;
-                    break;
-            }
+            value = poissonOf(response, target.poisson);
             break;
     }
     if (!std::isfinite(value)) return std::nullopt;

@@ -325,18 +325,8 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
     json verification = json::array();
     for (const auto& m : result.verification) {
         const auto& r = m.response;
-        const double friction =
-            targets.frictionDefinition == calibration::FrictionDefinition::MeasuredPeak
-                ? r.measuredPeakFrictionDeg
-            : targets.frictionDefinition == calibration::FrictionDefinition::Residual
-                ? r.residualFrictionDeg
-                : r.peakFrictionDeg;
-        const double poisson =
-            targets.poissonDefinition == calibration::PoissonDefinition::Secant50
-                ? r.poissonSecant50
-            : targets.poissonDefinition == calibration::PoissonDefinition::UnloadReload
-                ? r.poissonUnloadReload
-                : r.poissonRatio;
+        const double friction = calibration::frictionOf(r, targets.frictionDefinition);
+        const double poisson = calibration::poissonOf(r, targets.poissonDefinition);
         verification.push_back(
             {{"seed", m.request.seed},
              {"confining_kPa", m.request.confiningPa / 1e3},

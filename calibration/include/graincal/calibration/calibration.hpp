@@ -165,8 +165,10 @@ inline constexpr FrictionDefinition kFrictionDefinitions[] = {
 inline constexpr PoissonDefinition kPoissonDefinitions[] = {
     PoissonDefinition::Initial, PoissonDefinition::Secant50, PoissonDefinition::UnloadReload};
 
-/// A response's modulus under a definition.
+/// A response's modulus, friction angle and Poisson's ratio under a definition.
 double modulusOf(const MacroResponse& response, ModulusDefinition definition);
+double frictionOf(const MacroResponse& response, FrictionDefinition definition);
+double poissonOf(const MacroResponse& response, PoissonDefinition definition);
 
 struct CalibrationTargets {
     std::optional<double> peakFrictionDeg;
