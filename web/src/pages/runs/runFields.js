@@ -257,6 +257,15 @@ export const SPEC_FIELDS = [
     },
   },
   {
+    pointer: "/numerics/servo",
+    group: "numerics",
+    label: "Stress servo (how walls driven toward a stress move)",
+    labels: {
+      graincal: "graincal",
+      yade: "Yade (TriaxialStressController)",
+    },
+  },
+  {
     pointer: "/numerics/time_step_safety",
     group: "numerics",
     label: "Time step safety factor",

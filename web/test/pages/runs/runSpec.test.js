@@ -51,6 +51,7 @@ describe("the spec builder", () => {
       numerics: {
         contact_law: "hertz_mindlin",
         profile: "graincal",
+        servo: "graincal",
         time_step_safety: 0.5,
         unbalanced_force_max: 0.01,
         stress_tolerance: 0.01,
