@@ -35,6 +35,7 @@ void bindRunFilter(sqlite::Statement& statement, const RunFilter& filter,
 }  // namespace
 
 std::optional<RunRecord> Store::findCachedRun(const RunRequest& request) {
+    if (!request.reusable) return std::nullopt;
     const std::string specHash = impl_->options.specHasher(request.specJson);
     return impl_->pool.read("looking up the cache", [&](sqlite::Connection& connection) {
         return findFinishedRun(connection, request, specHash);

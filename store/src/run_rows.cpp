@@ -89,6 +89,8 @@ std::optional<RunRecord> findFinishedRun(sqlite::Connection& connection, const R
 
 RunSubmission submitRunIn(sqlite::Connection& connection, const RunRequest& request,
                           std::string_view specHash) {
+    if (!request.reusable)
+        return {insertQueuedRun(connection, request, specHash), RunOrigin::created};
     if (auto finished = findFinishedRun(connection, request, specHash)) {
         return {std::move(*finished), RunOrigin::cached};
     }

@@ -72,6 +72,20 @@ TEST_F(RunsApi, SecondSubmissionOfTheSameSpecComesFromTheCache) {
     EXPECT_EQ(server_.calls().runs, 1);
 }
 
+// A packing file may change under the same path: its runs are run again, never answered from
+// the cache or joined to another run of that path.
+TEST_F(RunsApi, ARunThatReadsAPackingFileIsRunAgainNotServedFromTheCache) {
+    const json spec = {{"test", "packing"}, {"steps", 2}, {"sample", {{"packing_file", "g.txt"}}}};
+    const std::int64_t first = submit(spec);
+    waitForRunStatus(port(), first, {"ok"});
+    const Reply again = postJson(port(), "/api/runs", spec.dump());
+    ASSERT_EQ(again.status, 202) << again.body;
+    EXPECT_NE(again.json()["id"], first);
+    EXPECT_EQ(again.json()["deduplicated"], false);
+    waitForRunStatus(port(), again.json()["id"].get<std::int64_t>(), {"ok"});
+    EXPECT_EQ(server_.calls().runs, 2);
+}
+
 TEST_F(RunsApi, IdenticalQueuedSpecJoinsTheQueuedRun) {
     const std::int64_t blocker = occupyWorker();
     const json spec = {{"test", "packing"}, {"label", "join me"}};

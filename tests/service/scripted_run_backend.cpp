@@ -36,7 +36,8 @@ json canonicalTestSpec(const json& spec) {
     if (!spec.is_object()) throw contract::SpecError("", "a lab spec is a JSON object");
     for (const auto& [name, value] : spec.items()) {
         if (name != "test" && name != "steps" && name != "step_ms" && name != "outcome" &&
-            name != "label" && name != "packing_key" && name != "hold_until_file") {
+            name != "label" && name != "packing_key" && name != "hold_until_file" &&
+            name != "sample") {
             throw contract::SpecError("/" + name, "unknown field");
         }
     }
@@ -55,6 +56,13 @@ json canonicalTestSpec(const json& spec) {
                       {"outcome", outcome},
                       {"label", textField(spec, "label", "")},
                       {"packing_key", textField(spec, "packing_key", "")}};
+    if (spec.contains("sample")) {  // only a packing file, as the lab spec's
+        const json& sample = spec.at("sample");
+        if (!sample.is_object() || sample.size() != 1 || !sample.contains("packing_file") ||
+            !sample.at("packing_file").is_string())
+            throw contract::SpecError("/sample", "holds only a packing_file here");
+        canonical["sample"] = sample;
+    }
     if (spec.contains("hold_until_file")) {
         const std::string path = textField(spec, "hold_until_file", "");
         if (path.empty()) throw contract::SpecError("/hold_until_file", "must not be empty");

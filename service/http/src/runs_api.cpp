@@ -20,10 +20,13 @@ bool looksLikeKind(const std::string& kind) {
 db::RunRequest toRunRequest(const RunBackend& laboratory, const nlohmann::json& spec) {
     try {
         const nlohmann::json canonical = laboratory.canonicalSpec(spec);
+        const nlohmann::json::json_pointer packingFile("/sample/packing_file");
         return {.specJson = canonical.dump(),
                 .engineVersion = laboratory.engineVersion,
                 .kind = laboratory.testKind(canonical),
-                .interpretationVersion = laboratory.interpretationVersion};
+                .interpretationVersion = laboratory.interpretationVersion,
+                .reusable =
+                    !(canonical.contains(packingFile) && canonical.at(packingFile).is_string())};
     } catch (const contract::SpecError& error) {
         throw ApiError(400, error.what(), error.field());
     } catch (const nlohmann::json::exception& error) {

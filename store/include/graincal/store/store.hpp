@@ -118,6 +118,9 @@ struct RunRequest {
     std::string engineVersion;
     std::string kind;  // the virtual test: "packing", "oedometer", "biaxial", "triaxial", ...
     std::string interpretationVersion;
+    // False for a spec whose result depends on more than its text (one that reads a packing
+    // file, which may have changed since): never answered from the cache nor joined to a run.
+    bool reusable = true;
 };
 
 struct RunRecord {
