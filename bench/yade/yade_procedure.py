@@ -5,9 +5,11 @@ Yade makes each packing and runs its test: 3D with ../shared/yade/triax3d.py (N 
 sequential addition, compacted frictionless to 10 kPa, then phi_mu on grains and walls, isotropic
 100 kPa at that friction, axial strain at 2/s), plane strain with biax2d.py here (the same stages
 for disks in a slab). graincal then runs the same test on the same grains (`sample.packing_file`,
-the isotropic stage at the test friction, Yade's walls E = 10 E_p, 2/s, no gravity) under each
-contact-law profile, with its walls where Yade's stood (the file's `# box lower .. upper ..`
-line) and, for comparison, at the grains' bounding box (the default for a file without a box).
+the isotropic stage at the test friction, Yade's walls E = 10 E_p, 2/s, no gravity) for each
+variant profile/walls/servo: a contact-law profile; the walls where Yade's stood (the file's
+`# box lower .. upper ..` line) or at the grains' bounding box (the default for a file without
+a box); the isotropic stage under Yade's TriaxialStressController (`numerics.servo` "yade") or
+graincal's own servo. Runs are kept per friction angle, mode and seed in --work.
 
 Peak = max asin(q / (s1 + s3)) over the curve; E50 = (q_max / 2) / e50 with e50 interpolated on
 the curve from the isotropic state (0, 0), the same for both codes (triax3d.py's own E50 reads the
@@ -15,7 +17,7 @@ first record past q_max / 2 on a 0.001 strain grid, which is biased low by up to
 
 Not part of the test suite (minutes per Yade run). Needs Debian's `yade` (2023.02) and python3:
     bench/yade/yade_procedure.py --graincal build-release/app/graincal --work /tmp/yade-procedure \
-        --modes 3d,plane_strain --seeds 2,3,4
+        --modes 3d,plane_strain --seeds 2,3,4,5,6 [--friction 60]
 Yade's runs and graincal's are kept in --work and reused; the table goes to stdout and table.json.
 """
 
@@ -38,7 +40,7 @@ def run(command, log, env=None):
 
 def yade_reference(args, mode, seed):
     """Yade's packing (with its box) and curve for one seed, made once."""
-    tag = "%s_seed%d" % (mode, seed)
+    tag = "%s_phi%g_seed%d" % (mode, args.friction, seed)
     out = os.path.join(args.work, "yade_%s.json" % tag)
     packing = os.path.join(args.work, "packing_%s.txt" % tag)
     if not os.path.exists(out):
@@ -89,7 +91,7 @@ def without_box(packing):
 
 
 def graincal_curve(args, mode, seed, packing, profile, walls, servo):
-    tag = "%s_seed%d_%s_%s" % (mode, seed, profile, walls)
+    tag = "%s_phi%g_seed%d_%s_%s" % (mode, args.friction, seed, profile, walls)
     if servo != "graincal":
         tag += "_servo-" + servo
     out = os.path.join(args.work, "graincal_%s.json" % tag)
