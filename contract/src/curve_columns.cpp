@@ -42,7 +42,7 @@ const std::vector<CurveColumn>& oedometerCurveColumns() {
         {"mechanical_coordination_number", "", "contacts per grain with two or more contacts"},
         {"mean_overlap_ratio", "", "mean overlap over the radius"},
         {"unbalanced_force", "", "unbalanced force ratio"},
-        {"steps", "", "DEM steps of the stage"},
+        {"steps", "", "DEM steps of the stage", true},
     };
     return columns;
 }

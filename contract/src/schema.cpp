@@ -9,6 +9,7 @@
 #include "graincal/contract/field_table.hpp"
 #include "graincal/contract/lab_spec_table.hpp"
 #include "graincal/contract/openapi_document.hpp"
+#include "graincal/contract/result_table.hpp"
 #include "graincal/contract/sweep_request_table.hpp"
 
 #include <algorithm>
@@ -449,6 +450,16 @@ nlohmann::json specSchemaDocument() {
             {"sweep_design", entry(detail::sweepDesignTable())}};
 }
 
+namespace {
+
+/// The results' tables, in the order the document and the README give them.
+std::vector<const detail::ResultTable*> resultTables() {
+    return {&detail::shearStageResultTable(), &detail::shearResultTable(),
+            &detail::oedometerResultTable()};
+}
+
+}  // namespace
+
 nlohmann::ordered_json openApiFromTables() {
     auto document = nlohmann::ordered_json::parse(contract::openApiSource());
     auto& schemas = document["components"]["schemas"];
@@ -459,6 +470,9 @@ nlohmann::ordered_json openApiFromTables() {
             schemas[name] = nlohmann::ordered_json::parse(schema.dump());
     }
     schemas["CurveColumns"] = nlohmann::ordered_json::parse(detail::curveColumnsComponent().dump());
+    for (const auto* table : resultTables())
+        schemas[table->schemaName] =
+            nlohmann::ordered_json::parse(detail::resultComponent(*table).dump());
     return document;
 }
 
@@ -468,7 +482,14 @@ std::vector<std::pair<std::string, std::string>> readmeListings() {
         {"calibration-request-fields", detail::markdownListing(detail::calibrationRequestTable())},
         // The design's own table follows the request's: its rows are the request's /design.
         {"sweep-request-fields", detail::markdownListing(detail::sweepRequestTable()) + "\n" +
-                                     detail::markdownListing(detail::sweepDesignTable())}};
+                                     detail::markdownListing(detail::sweepDesignTable())},
+        // What a run reports: a shear stage, a shear result's top level, an oedometer result.
+        {"result-fields", [] {
+             std::string text;
+             for (const auto* table : resultTables())
+                 text.append(text.empty() ? "" : "\n").append(detail::resultMarkdown(*table));
+             return text;
+         }()}};
 }
 
 std::string labSpecMarkdown() {

@@ -10,6 +10,7 @@ add_executable(lab_tests
   packing_test.cpp
   profile_test.cpp
   result_fields_test.cpp
+  result_table_test.cpp
   yade_servo_test.cpp
 )
 # The definitions and result-field tests also read reports back as the calibration does.

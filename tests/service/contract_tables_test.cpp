@@ -13,6 +13,7 @@
 #include "source_file.hpp"
 
 #include <functional>
+#include <set>
 
 namespace graincal::contract::detail {
 namespace {
@@ -134,6 +135,33 @@ TEST(ContractTables, TheCurveColumnsAreDeclaredInTheDocument) {
     EXPECT_EQ(columns["x-columns"]["shear"][0], "axial_strain");
     ASSERT_EQ(columns["x-columns"]["oedometer"].size(), 13u);
     EXPECT_EQ(columns["x-columns"]["oedometer"][0], "goal_kPa");
+}
+
+TEST(ContractTables, ARunsResultIsDescribedKeyByKey) {
+    const json schemas = json::parse(openApiFromTables().dump())["components"]["schemas"];
+    const json& result = schemas["Run"]["allOf"][1]["properties"]["result"];
+    std::set<std::string> references;
+    for (const auto& choice : result["anyOf"])
+        if (choice.contains("$ref")) references.insert(choice["$ref"].get<std::string>());
+    EXPECT_EQ(references, (std::set<std::string>{"#/components/schemas/ShearResult",
+                                                 "#/components/schemas/OedometerResult"}));
+    EXPECT_EQ(schemas["ShearResult"]["properties"]["stages"]["items"]["$ref"],
+              "#/components/schemas/ShearStage");
+    // A key of a nested object, with its unit and "not measured" as null.
+    const json& e50 = schemas["ShearStage"]["properties"]["definitions"]["properties"]["E_MPa"]
+                             ["properties"]["E50"];
+    EXPECT_EQ(e50["type"], json({"number", "null"}));
+    EXPECT_EQ(e50["x-unit"], "MPa");
+    EXPECT_EQ(schemas["ShearStage"]["additionalProperties"], false);
+    EXPECT_EQ(
+        schemas["OedometerResult"]["properties"]["stages"]["items"]["properties"]["steps"]["type"],
+        "integer");
+    bool listed = false;
+    for (const auto& [name, markdown] : readmeListings())
+        listed = listed || (name == "result-fields" &&
+                            markdown.find("| `/definitions/E_MPa/E50` | number or null | MPa |") !=
+                                std::string::npos);
+    EXPECT_TRUE(listed) << "the README's result listing has no row for E50";
 }
 
 TEST(ContractTables, TheReadmeHoldsEveryGeneratedListing) {

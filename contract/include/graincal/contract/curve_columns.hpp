@@ -15,6 +15,7 @@ struct CurveColumn {
     std::string name;  ///< the key in the result (a shear stage's "curve", an oedometer stage)
     std::string unit;  ///< "" for a ratio or a count
     std::string doc;
+    bool count = false;  ///< a whole number (the result writes it as an integer)
 };
 
 /// One column per entry of a shear stage's "curve", one row per record.
