@@ -43,6 +43,58 @@ void addCurve(std::vector<ResultRow>& rows, const std::string& prefix, const std
     }
 }
 
+/// A key among several of one object, written under the same condition: its key, unit, whether
+/// it may be null, what it is, its type.
+struct Parameter {
+    const char* key;
+    const char* unit;
+    bool nullable;
+    const char* doc;
+    ResultType type = ResultType::number;
+};
+
+/// The rows of `parameters` under `prefix`, each written when `when` says.
+void addUnder(std::vector<ResultRow>& rows, const std::string& prefix, const std::string& when,
+              const std::vector<Parameter>& parameters) {
+    for (const auto& p : parameters)
+        rows.push_back({prefix + "/" + p.key, p.type, p.unit, p.nullable, when, p.doc});
+}
+
+/// The rows of a fitted model at `prefix`: which model (the first of `models` keeps the pulse),
+/// its equation, the symbols of the equation (a key ending in _kPa is in kPa), what else it
+/// gives, its R² and quality.
+void addFit(std::vector<ResultRow>& rows, const std::string& prefix, const std::string& equation,
+            const std::vector<std::string>& models, const std::vector<std::string>& symbols,
+            const std::vector<Parameter>& more) {
+    rows.push_back({prefix, T::object, "", false, "", equation});
+    rows.push_back({prefix + "/model", T::string, "", false, "",
+                    models.front() + ": the pulse is kept; " + models.back() + ": it is not",
+                    T::number, models});
+    rows.push_back({prefix + "/equation", T::string, "", false, "", "the model"});
+    for (const auto& symbol : symbols) {
+        const bool kPa = symbol.ends_with("_kPa");
+        rows.push_back({prefix + "/" + symbol, T::number, kPa ? "kPa" : "", false, "",
+                        "the equation's " + (kPa ? symbol.substr(0, symbol.size() - 4) : symbol)});
+    }
+    addUnder(rows, prefix, "", more);
+    rows.push_back({prefix + "/r2", T::number, "", true, "", "R²; null when not finite"});
+    addQuality(rows, prefix + "/quality");
+}
+
+/// The rows of a point read from the curve (a peak, the residual) at `/key`: q, the strain,
+/// `more`, the friction angle mobilised there and how it was read; null when there is none.
+void addPoint(std::vector<ResultRow>& rows, const char* key, const std::string& doc,
+              const std::vector<Parameter>& more) {
+    const std::string prefix = at("", key);
+    rows.push_back({prefix, T::object, "", true, "", doc});
+    addUnder(rows, prefix, "",
+             {{"q_kPa", "kPa", false, "q there"}, {"axial_strain", "", false, "the strain there"}});
+    addUnder(rows, prefix, "", more);
+    rows.push_back({at(prefix, kFrictionAngleDeg), T::number, "deg", false, "",
+                    "the friction angle mobilised there"});
+    rows.push_back({prefix + "/from", T::string, "", false, "", "how it was read"});
+}
+
 const char* const kFitted = "the curve has 6 points or more and a positive last strain (fitted)";
 const char* const kFittedPeak = "the deviator fit is usable and has a positive peak";
 const char* const kLoop = "the spec asks for an unload-reload loop";
@@ -97,15 +149,10 @@ std::vector<ResultRow> shearStageRows() {
     addCurve(r, "/curve",
              "the records, one entry per record in each array (the columns of the curve's CSV), "
              "compression positive");
-    r.push_back({at("", kMeasuredPeak), T::object, "", true, "",
-                 "the largest sigma1/sigma3 of the records, each the mean of those within "
-                 "+-0.25 % axial strain, sigma3 as the walls measure it; null when none"});
-    r.push_back({"/measured_peak/q_kPa", T::number, "kPa", false, "", "q there"});
-    r.push_back({"/measured_peak/axial_strain", T::number, "", false, "", "the strain there"});
-    r.push_back({"/measured_peak/stress_ratio", T::number, "", false, "", "sigma1/sigma3 there"});
-    r.push_back({at("/measured_peak", kFrictionAngleDeg), T::number, "deg", false, "",
-                 "the friction angle mobilised there"});
-    r.push_back({"/measured_peak/from", T::string, "", false, "", "how it was read"});
+    addPoint(r, kMeasuredPeak,
+             "the largest sigma1/sigma3 of the records, each the mean of those within +-0.25 % "
+             "axial strain, sigma3 as the walls measure it; null when none",
+             {{"stress_ratio", "", false, "sigma1/sigma3 there"}});
     r.push_back({at("", kDefinitions), T::object, "", false, "",
                  "each quantity under each definition a calibration target can name, the soil's "
                  "values (plane strain converted, E with the nu of its own definition); null: "
@@ -158,42 +205,25 @@ std::vector<ResultRow> shearStageRows() {
                  "why there is none",
                  T::number,
                  {"loop_not_completed", "loop_not_elastic"}});
-    r.push_back(
-        {"/unload_reload/top_q_kPa", T::number, "kPa", false, kLoopDone, "q at the loop's top"});
-    r.push_back({"/unload_reload/bottom_q_kPa", T::number, "kPa", false, kLoopDone,
-                 "q at the loop's bottom"});
-    r.push_back({"/unload_reload/loading_slope_MPa", T::number, "MPa", true, kLoopDone,
-                 "dq/de1 over the first half of the unloading branch"});
-    r.push_back({"/unload_reload/volumetric_slope", T::number, "", true, kLoopDone,
-                 "dev/de1 over the same points"});
-    r.push_back({"/unload_reload/elastic_points", T::integer, "", false, kLoopDone,
-                 "the points the slopes are fitted to"});
-    r.push_back({"/unload_reload/chord_slope_MPa", T::number, "MPa", true, kLoopDone,
-                 "the old chord's dq/de1 (B to the mean of A and C)"});
-    r.push_back({"/unload_reload/chord_volumetric_slope", T::number, "", true, kLoopDone,
-                 "the old chord's dev/de1"});
-    r.push_back({"/unload_reload/E_ur_MPa", T::number, "MPa", true, kLoopDone,
-                 "the soil's unload-reload modulus; null when the loop is not elastic"});
-    r.push_back({"/unload_reload/poisson_ratio", T::number, "", true, kLoopDone,
-                 "the soil's unload-reload Poisson's ratio; null when the loop is not elastic"});
+    addUnder(
+        r, "/unload_reload", kLoopDone,
+        {{"top_q_kPa", "kPa", false, "q at the loop's top"},
+         {"bottom_q_kPa", "kPa", false, "q at the loop's bottom"},
+         {"loading_slope_MPa", "MPa", true, "dq/de1 over the first half of the unloading branch"},
+         {"volumetric_slope", "", true, "dev/de1 over the same points"},
+         {"elastic_points", "", false, "the points the slopes are fitted to", T::integer},
+         {"chord_slope_MPa", "MPa", true, "the old chord's dq/de1 (B to the mean of A and C)"},
+         {"chord_volumetric_slope", "", true, "the old chord's dev/de1"},
+         {"E_ur_MPa", "MPa", true,
+          "the soil's unload-reload modulus; null when the loop is not elastic"},
+         {"poisson_ratio", "", true,
+          "the soil's unload-reload Poisson's ratio; null when the loop is not elastic"}});
     r.push_back({"/unload_reload/message", T::string, "", false,
                  "the loop was completed and is not elastic", "why not"});
-    r.push_back({at("", kPeak), T::object, "", true, "",
-                 "the fitted deviator curve's peak; null when the fit gives none"});
-    r.push_back({"/peak/q_kPa", T::number, "kPa", false, "", "q at the peak"});
-    r.push_back({"/peak/axial_strain", T::number, "", false, "", "the strain at the peak"});
-    r.push_back({at("/peak", kFrictionAngleDeg), T::number, "deg", false, "",
-                 "the friction angle mobilised at the peak"});
-    r.push_back({"/peak/from", T::string, "", false, "", "how it was read"});
-    r.push_back({at("", kResidual), T::object, "", true, "",
-                 "the fitted curve at the largest strain; null when the fit gives no peak"});
-    r.push_back({"/residual/q_kPa", T::number, "kPa", false, "", "q there"});
-    r.push_back({"/residual/axial_strain", T::number, "", false, "", "the largest strain"});
-    r.push_back(
-        {"/residual/asymptote_q_kPa", T::number, "kPa", false, "", "the fitted curve's asymptote"});
-    r.push_back({at("/residual", kFrictionAngleDeg), T::number, "deg", false, "",
-                 "the friction angle mobilised there"});
-    r.push_back({"/residual/from", T::string, "", false, "", "how it was read"});
+    addPoint(r, kPeak, "the fitted deviator curve's peak; null when the fit gives none", {});
+    addPoint(r, kResidual,
+             "the fitted curve at the largest strain; null when the fit gives no peak",
+             {{"asymptote_q_kPa", "kPa", false, "the fitted curve's asymptote"}});
     r.push_back({at("", kElasticity), T::object, "", true, "",
                  "the soil's E and nu from the initial slopes; null when they are not usable"});
     r.push_back({at("/elasticity", kYoungModulusMPa), T::number, "MPa", true, "",
@@ -227,7 +257,7 @@ std::vector<ResultRow> shearStageRows() {
                  "",
                  false,
                  "",
-                 "whether E and nu are a soil's (nu in (-1, 0.5))",
+                 "whether the slopes admit an isotropic elastic solid",
                  T::number,
                  {},
                  "",
@@ -236,7 +266,7 @@ std::vector<ResultRow> shearStageRows() {
                  T::string,
                  "",
                  false,
-                 "they are not a soil's",
+                 "the slopes admit no isotropic elastic solid",
                  "why not",
                  T::number,
                  {},
@@ -251,50 +281,16 @@ std::vector<ResultRow> shearStageRows() {
     r.push_back({at("", kPoissonRatio), T::number, "", true, "",
                  "the soil's initial nu, from the volumetric curve's tangent at the origin"});
     r.push_back({"/interpretation_note", T::string, "", false,
-                 "the curve is too short to fit (fewer than 6 points)", "why nothing was fitted"});
+                 "the curve has fewer than 6 points or a last strain <= 0 (not fitted)",
+                 "why nothing was fitted"});
     r.push_back({"/fits", T::object, "", false, kFitted, "the fitted models"});
-    r.push_back({"/fits/deviator", T::object, "", false, "",
-                 "q = e / (1/E_h + e/sigma_res) + c e exp(-(e/b)^a)"});
-    r.push_back({"/fits/deviator/model",
-                 T::string,
-                 "",
-                 false,
-                 "",
-                 "softening: the pulse is kept; hyperbola: it is not",
-                 T::number,
-                 {"softening", "hyperbola"}});
-    r.push_back({"/fits/deviator/equation", T::string, "", false, "", "the model"});
-    r.push_back({"/fits/deviator/E_h_kPa", T::number, "kPa", false, "", "E_h"});
-    r.push_back({"/fits/deviator/sigma_res_kPa", T::number, "kPa", false, "", "sigma_res"});
-    r.push_back({"/fits/deviator/c_kPa", T::number, "kPa", false, "", "c"});
-    r.push_back({"/fits/deviator/a", T::number, "", false, "", "a"});
-    r.push_back({"/fits/deviator/b", T::number, "", false, "", "b"});
-    r.push_back({"/fits/deviator/initial_tangent_modulus_MPa", T::number, "MPa", false, "",
-                 "the model's tangent at the origin"});
-    r.push_back({"/fits/deviator/r2", T::number, "", true, "", "R²; null when not finite"});
-    addQuality(r, "/fits/deviator/quality");
-    r.push_back({"/fits/volumetric", T::object, "", false, "",
-                 "ev = e / (1/s + e/ev_res) + h e exp(-(e/g)^f)"});
-    r.push_back({"/fits/volumetric/model",
-                 T::string,
-                 "",
-                 false,
-                 "",
-                 "transient: the pulse is kept; hyperbola: it is not",
-                 T::number,
-                 {"transient", "hyperbola"}});
-    r.push_back({"/fits/volumetric/equation", T::string, "", false, "", "the model"});
-    r.push_back({"/fits/volumetric/s", T::number, "", false, "", "s"});
-    r.push_back({"/fits/volumetric/ev_res", T::number, "", false, "", "ev_res"});
-    r.push_back({"/fits/volumetric/h", T::number, "", false, "", "h"});
-    r.push_back({"/fits/volumetric/g", T::number, "", false, "", "g"});
-    r.push_back({"/fits/volumetric/f", T::number, "", false, "", "f"});
-    r.push_back({"/fits/volumetric/initial_slope", T::number, "", false, "",
-                 "the model's slope at the origin"});
-    r.push_back({"/fits/volumetric/poisson_ratio", T::number, "", true, "",
-                 "nu from the model's own features"});
-    r.push_back({"/fits/volumetric/r2", T::number, "", true, "", "R²; null when not finite"});
-    addQuality(r, "/fits/volumetric/quality");
+    addFit(r, "/fits/deviator", "q = e / (1/E_h + e/sigma_res) + c e exp(-(e/b)^a)",
+           {"softening", "hyperbola"}, {"E_h_kPa", "sigma_res_kPa", "c_kPa", "a", "b"},
+           {{"initial_tangent_modulus_MPa", "MPa", false, "the model's tangent at the origin"}});
+    addFit(r, "/fits/volumetric", "ev = e / (1/s + e/ev_res) + h e exp(-(e/g)^f)",
+           {"transient", "hyperbola"}, {"s", "ev_res", "h", "g", "f"},
+           {{"initial_slope", "", false, "the model's slope at the origin"},
+            {"poisson_ratio", "", true, "nu from the model's own features"}});
     r.push_back({"/initial_slopes", T::object, "", false, kFitted,
                  "the tangents at the origin E_initial_MPa and poisson_ratio come from"});
     r.push_back({"/initial_slopes/axial_strain_up_to", T::number, "", false, "",
@@ -353,9 +349,9 @@ std::vector<ResultRow> shearResultRows() {
         r.push_back({p + "/r2", T::number, "", true, "", "R² of the fit"});
         r.push_back({p + "/tests", T::integer, "", false, "", "the stages it goes through"});
         r.push_back({p + "/from_single_test", T::boolean, "", false, "",
-                     "one stage: the line through the origin"});
+                     "only one stage: its mobilised friction, c = 0 by assumption"});
         r.push_back({p + "/cohesion_assumed_zero", T::boolean, "", false, "",
-                     "the cohesion was taken as 0"});
+                     "c = 0 was imposed, not measured"});
         addQuality(r, p + "/quality");
     }
     addJanbu(r, "/janbu", true, "",
@@ -372,7 +368,7 @@ std::vector<ResultRow> oedometerResultRows() {
         r.push_back({"/stages/[]/" + column.name, column.count ? T::integer : T::number,
                      column.unit, false, "", column.doc});
     r.push_back({"/stages/[]/unloading", T::boolean, "", false, "",
-                 "whether the stage unloads (its goal is below an earlier one)"});
+                 "whether the stage is on an unloading branch"});
     r.push_back({"/stages/[]/soft_grains", T::boolean, "", false, "",
                  "flagged: the void ratio is <= 0 or the mean overlap beyond 1 % of the radius"});
     r.push_back({"/soft_grain_warnings", T::array, "", false, "", "one message per flagged stage",
@@ -386,7 +382,8 @@ std::vector<ResultRow> oedometerResultRows() {
                  "preconsolidation stress from the vertical strain"});
     const char* const interpreted = "the loading stages are 5 or more, their stress increasing";
     r.push_back({"/interpretation_note", T::string, "", false,
-                 "the loading stages are too few to read indices", "why nothing was read"});
+                 "the loading stages are fewer than 5 or their stress not increasing",
+                 "why nothing was read"});
     r.push_back({"/kappa_strain", T::number, "", true, interpreted,
                  "recompression index from the vertical strain (reliable with soft grains)"});
     r.push_back({"/lambda_strain", T::number, "", true, interpreted,
@@ -406,21 +403,10 @@ std::vector<ResultRow> oedometerResultRows() {
 // ---- schemas, listings, the check ----
 
 const char* typeName(ResultType type) {
-    switch (type) {
-        case T::number:
-            return "number";
-        case T::integer:
-            return "integer";
-        case T::boolean:
-            return "boolean";
-        case T::string:
-            return "string";
-        case T::object:
-            return "object";
-        case T::array:
-            return "array";
-    }
-    return "null";
+    // In ResultType's order.
+    static constexpr const char* names[] = {"number", "integer", "boolean",
+                                            "string", "object",  "array"};
+    return names[static_cast<int>(type)];
 }
 
 std::string parentOf(const std::string& pointer) {
@@ -489,22 +475,10 @@ const char* jsonTypeOf(const json& value) {
     return "null";
 }
 
+/// Whether `value` is of `type` (an integer is a number too).
 bool hasType(const json& value, ResultType type) {
-    switch (type) {
-        case T::number:
-            return value.is_number();
-        case T::integer:
-            return value.is_number_integer();
-        case T::boolean:
-            return value.is_boolean();
-        case T::string:
-            return value.is_string();
-        case T::object:
-            return value.is_object();
-        case T::array:
-            return value.is_array();
-    }
-    return false;
+    const std::string_view is = jsonTypeOf(value);
+    return is == typeName(type) || (type == T::number && is == "integer");
 }
 
 struct Checker {
@@ -565,34 +539,30 @@ struct Checker {
 
 }  // namespace
 
-const ResultTable& shearStageResultTable() {
-    static const ResultTable table{
-        "ShearStage", "result.stages[k] (biaxial, triaxial)",
-        "One confining stress of a biaxial or triaxial result (result.stages[k]): how it was "
-        "sheared, its curve, and what was read from it. A null value is not measured: the curve "
-        "did not give it.",
-        false, shearStageRows()};
-    return table;
+const std::vector<ResultTable>& resultTables() {
+    static const std::vector<ResultTable> tables = {
+        {"ShearStage", "result.stages[k] (biaxial, triaxial)",
+         "One confining stress of a biaxial or triaxial result (result.stages[k]): how it was "
+         "sheared, its curve, and what was read from it. A null value is not measured: the "
+         "curve did not give it.",
+         false, shearStageRows()},
+        {"ShearResult", "result (biaxial, triaxial)",
+         "A biaxial or triaxial run's result: besides the fields every result has (status, "
+         "reason, spec, packing, versions, wall_seconds), its stages and what is read across "
+         "them.",
+         true, shearResultRows()},
+        {"OedometerResult", "result (oedometer)",
+         "An oedometer run's result: besides the fields every result has (status, reason, "
+         "spec, packing, versions, wall_seconds, steps), its load stages and what is read from "
+         "them. A null value is not measured.",
+         true, oedometerResultRows()}};
+    return tables;
 }
 
-const ResultTable& shearResultTable() {
-    static const ResultTable table{
-        "ShearResult", "result (biaxial, triaxial)",
-        "A biaxial or triaxial run's result: besides the fields every result has (status, "
-        "reason, spec, packing, versions, wall_seconds), its stages and what is read across "
-        "them.",
-        true, shearResultRows()};
-    return table;
-}
-
-const ResultTable& oedometerResultTable() {
-    static const ResultTable table{
-        "OedometerResult", "result (oedometer)",
-        "An oedometer run's result: besides the fields every result has (status, reason, spec, "
-        "packing, versions, wall_seconds, steps), its load stages and what is read from them. "
-        "A null value is not measured.",
-        true, oedometerResultRows()};
-    return table;
+const ResultTable& resultTable(std::string_view schemaName) {
+    for (const auto& table : resultTables())
+        if (table.schemaName == schemaName) return table;
+    throw std::logic_error("no result table is " + std::string(schemaName));
 }
 
 json resultComponent(const ResultTable& table) {

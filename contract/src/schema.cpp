@@ -450,16 +450,6 @@ nlohmann::json specSchemaDocument() {
             {"sweep_design", entry(detail::sweepDesignTable())}};
 }
 
-namespace {
-
-/// The results' tables, in the order the document and the README give them.
-std::vector<const detail::ResultTable*> resultTables() {
-    return {&detail::shearStageResultTable(), &detail::shearResultTable(),
-            &detail::oedometerResultTable()};
-}
-
-}  // namespace
-
 nlohmann::ordered_json openApiFromTables() {
     auto document = nlohmann::ordered_json::parse(contract::openApiSource());
     auto& schemas = document["components"]["schemas"];
@@ -470,9 +460,9 @@ nlohmann::ordered_json openApiFromTables() {
             schemas[name] = nlohmann::ordered_json::parse(schema.dump());
     }
     schemas["CurveColumns"] = nlohmann::ordered_json::parse(detail::curveColumnsComponent().dump());
-    for (const auto* table : resultTables())
-        schemas[table->schemaName] =
-            nlohmann::ordered_json::parse(detail::resultComponent(*table).dump());
+    for (const auto& table : detail::resultTables())
+        schemas[table.schemaName] =
+            nlohmann::ordered_json::parse(detail::resultComponent(table).dump());
     return document;
 }
 
@@ -486,8 +476,8 @@ std::vector<std::pair<std::string, std::string>> readmeListings() {
         // What a run reports: a shear stage, a shear result's top level, an oedometer result.
         {"result-fields", [] {
              std::string text;
-             for (const auto* table : resultTables())
-                 text.append(text.empty() ? "" : "\n").append(detail::resultMarkdown(*table));
+             for (const auto& table : detail::resultTables())
+                 text.append(text.empty() ? "" : "\n").append(detail::resultMarkdown(table));
              return text;
          }()}};
 }

@@ -80,17 +80,18 @@ TEST(ResultTable, TheShearReportWritesExactlyTheDeclaredKeys) {
     for (const bool planeStrain : {true, false}) {
         const std::string mode = planeStrain ? "plane_strain" : "3d";
         const json report = detail::shearReport(shear, planeStrain);
-        EXPECT_EQ(mismatches(contract::shearResultTable(), report, mode, seenResult), "") << mode;
+        EXPECT_EQ(mismatches(contract::resultTable("ShearResult"), report, mode, seenResult), "")
+            << mode;
         for (std::size_t k = 0; k < report["stages"].size(); ++k)
-            EXPECT_EQ(
-                mismatches(contract::shearStageResultTable(), report["stages"][k], mode, seenStage),
-                "")
+            EXPECT_EQ(mismatches(contract::resultTable("ShearStage"), report["stages"][k], mode,
+                                 seenStage),
+                      "")
                 << mode << ", stage " << k;
     }
     // A single stage leaves the Janbu law null; the envelopes' rows are reached above.
     lab::ShearTestResult single;
     single.stages = {testing::shortStage(50e3)};
-    EXPECT_EQ(mismatches(contract::shearResultTable(), detail::shearReport(single, true),
+    EXPECT_EQ(mismatches(contract::resultTable("ShearResult"), detail::shearReport(single, true),
                          "plane_strain", seenResult),
               "");
 
@@ -98,12 +99,12 @@ TEST(ResultTable, TheShearReportWritesExactlyTheDeclaredKeys) {
     // deviator fit's message, an elasticity that is not a soil's).
     const std::set<std::string> unreached = {"/fits/deviator/quality/message",
                                              "/elasticity/message"};
-    for (const auto& row : contract::shearStageResultTable().rows) {
+    for (const auto& row : contract::resultTable("ShearStage").rows) {
         if (unreached.contains(row.pointer)) continue;
         EXPECT_TRUE(seenStage.contains(row.pointer))
             << row.pointer << " is declared and no stage writes it";
     }
-    for (const auto& row : contract::shearResultTable().rows) {
+    for (const auto& row : contract::resultTable("ShearResult").rows) {
         if (row.pointer.ends_with("/quality/message")) continue;
         EXPECT_TRUE(seenResult.contains(row.pointer))
             << row.pointer << " is declared and no result writes it";
@@ -113,16 +114,16 @@ TEST(ResultTable, TheShearReportWritesExactlyTheDeclaredKeys) {
 TEST(ResultTable, TheOedometerReportWritesExactlyTheDeclaredKeys) {
     std::set<std::string> seen;
     const auto full = testing::syntheticOedometer();
-    EXPECT_EQ(
-        mismatches(contract::oedometerResultTable(), detail::oedometerReport(full), "3d", seen),
-        "");
+    EXPECT_EQ(mismatches(contract::resultTable("OedometerResult"), detail::oedometerReport(full),
+                         "3d", seen),
+              "");
     // Too few loading stages to read anything.
     auto shortRun = full;
     shortRun.stages.resize(3);
-    EXPECT_EQ(
-        mismatches(contract::oedometerResultTable(), detail::oedometerReport(shortRun), "3d", seen),
-        "");
-    for (const auto& row : contract::oedometerResultTable().rows)
+    EXPECT_EQ(mismatches(contract::resultTable("OedometerResult"),
+                         detail::oedometerReport(shortRun), "3d", seen),
+              "");
+    for (const auto& row : contract::resultTable("OedometerResult").rows)
         EXPECT_TRUE(seen.contains(row.pointer)) << row.pointer << " is declared and not written";
 }
 
@@ -130,13 +131,14 @@ TEST(ResultTable, AKeyTheTableDoesNotDeclareOrAMissingOneOrAnotherTypeIsNamed) {
     lab::ShearTestResult shear;
     shear.stages = {testing::syntheticStage(100e3)};
     json stage = detail::shearReport(shear, true)["stages"][0];
-    ASSERT_TRUE(contract::resultMismatches(contract::shearStageResultTable(), stage, "plane_strain")
-                    .empty());
+    ASSERT_TRUE(
+        contract::resultMismatches(contract::resultTable("ShearStage"), stage, "plane_strain")
+            .empty());
     stage["peak"]["extra_kPa"] = 1.0;
     stage.erase("E50_MPa");
     stage["definitions"]["poisson"]["initial"] = "0.3";
     const auto lines =
-        contract::resultMismatches(contract::shearStageResultTable(), stage, "plane_strain");
+        contract::resultMismatches(contract::resultTable("ShearStage"), stage, "plane_strain");
     const std::vector<std::string> expected = {
         "/E50_MPa: is declared and not written",
         "/definitions/poisson/initial: is a string, declared a number",
@@ -149,7 +151,7 @@ TEST(ResultTable, AKeyTheTableDoesNotDeclareOrAMissingOneOrAnotherTypeIsNamed) {
     json withPlaneStrainKey = threeD;
     withPlaneStrainKey["elasticity"]["plane_strain_modulus_MPa"] = 10.0;
     EXPECT_EQ(
-        contract::resultMismatches(contract::shearStageResultTable(), withPlaneStrainKey, "3d"),
+        contract::resultMismatches(contract::resultTable("ShearStage"), withPlaneStrainKey, "3d"),
         std::vector<std::string>{"/elasticity/plane_strain_modulus_MPa: is written and not "
                                  "declared"});
 }

@@ -51,12 +51,14 @@ struct ResultTable {
     std::vector<ResultRow> rows;
 };
 
-/// One confining stress of a biaxial or triaxial result: result.stages[k].
-const ResultTable& shearStageResultTable();
-/// A biaxial or triaxial result's own keys around its stages.
-const ResultTable& shearResultTable();
-/// An oedometer result's own keys.
-const ResultTable& oedometerResultTable();
+/// The tables, in the order the document and the README give them: "ShearStage" (one confining
+/// stress of a biaxial or triaxial result, result.stages[k]), "ShearResult" (a biaxial or
+/// triaxial result's own keys around its stages), "OedometerResult" (an oedometer result's own
+/// keys).
+const std::vector<ResultTable>& resultTables();
+
+/// The table of the component `schemaName`; throws std::logic_error for a name no table has.
+const ResultTable& resultTable(std::string_view schemaName);
 
 /// The OpenAPI component (JSON Schema) of the table: nested objects with their properties, the
 /// keys always written required, undeclared keys refused below the table's own object.
