@@ -16,7 +16,9 @@ StressServo Sample<D>::servoFor(double goalStress, const TestConditions& conditi
         // clipped at max_vel dt, plus 0.8 of its last step. As speed = s v_prev + (1 - s) g e / dt
         // with s = 0.8: g = 0.03 / 0.2. max_vel (1 m/s) is shared between the axes so that all
         // walls at their limit strain the box alike (max_vel1 = 3 width / (width + height +
-        // depth) max_vel); in plane strain the slab's thickness is Yade's third side.
+        // depth) max_vel); in plane strain the slab's thickness is Yade's third side. Yade
+        // recomputes it from the box every step; here it is the box's when the goal is set (a
+        // stage moves the walls by well under 1 % of the box).
         servo.gain = (1.0 - 0.97) / (1.0 - 0.8);
         servo.integralGain = 0.0;
         servo.smoothing = 0.8;
@@ -24,7 +26,8 @@ StressServo Sample<D>::servoFor(double goalStress, const TestConditions& conditi
         double sides = D == 2 ? sim.thickness() : 0.0;
         for (int a = 0; a < D; ++a)
             sides += sim.extent(a);
-        servo.maxSpeed = 3.0 * sim.extent(axis) / sides * 1.0;
+        constexpr double yadeMaxVelocity = 1.0;  // m/s, TriaxialStressController::max_vel
+        servo.maxSpeed = 3.0 * sim.extent(axis) / sides * yadeMaxVelocity;
         return servo;
     }
     const double rate =
