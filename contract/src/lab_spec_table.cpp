@@ -217,11 +217,13 @@ SpecTable makeLabSpecTable() {
          .doc = "the contact law"},
         {.pointer = "/numerics/profile",
          .type = choice,
-         .fallback = "graincal",
+         .fallback = "yade",
          .choices = contactProfileNames(),
          .doc = "contact-law profile: the tangential spring, Coulomb slider, wall contact and "
                 "damping conventions of a DEM code, so that the parameters carry over to it "
-                "(graincal: total tangential displacement, limit on the elastic normal force, "
+                "(default yade, the code the study used, and the only profile that meets Yade "
+                "within 1 deg of peak and 10 % of E50 at phi_mu 60 deg on Yade's own procedure; "
+                "graincal: total tangential displacement, limit on the elastic normal force, "
                 "walls R* = r; yade: Yade 2023's Law2_ScGeom_MindlinPhys_Mindlin - incremental "
                 "tangential force, limit on the total normal force, walls R* = r/2, no pull; "
                 "liggghts: LIGGGHTS' hertz tangential_history - total displacement, limit on "

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -14,6 +16,50 @@ double dampingRatioFromRestitution(double restitution) {
     if (restitution >= 1.0) return 0.0;
     const double l = std::log(restitution);
     return l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
+}
+
+namespace {
+
+// Rebound of the dimensionless clipped Hertzian impact x'' = −x^{3/2} − 2 β' √(3/2) x^{1/4} x',
+// x(0) = 0, x'(0) = 1, the contact ending where its force first vanishes: e = −x' there.
+// Fourth-order Runge–Kutta; the step is 1/2000 of the contact's dimensionless duration (~3.2).
+double clippedHertzRestitution(double ratio) {
+    const double damping = 2.0 * ratio * std::sqrt(1.5);
+    const auto acceleration = [damping](double x, double v) {
+        const double overlap = std::max(x, 0.0);
+        return -std::pow(overlap, 1.5) - damping * std::pow(overlap, 0.25) * v;
+    };
+    constexpr double step = 1e-3;
+    double x = 0.0;
+    double v = 1.0;
+    for (int k = 0; k < 1'000'000; ++k) {
+        const double a1 = acceleration(x, v);
+        const double a2 = acceleration(x + 0.5 * step * v, v + 0.5 * step * a1);
+        const double a3 = acceleration(x + 0.5 * step * (v + 0.5 * step * a1), v + 0.5 * step * a2);
+        const double a4 = acceleration(x + step * (v + 0.5 * step * a2), v + step * a3);
+        x += step * (v + step * (a1 + a2 + a3) / 6.0);
+        v += step * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0;
+        if (v < 0.0 && (x <= 0.0 || acceleration(x, v) >= 0.0)) return -v;
+    }
+    return 0.0;
+}
+
+}  // namespace
+
+double clippedHertzDampingRatio(double restitution) {
+    if (restitution >= 1.0) return 0.0;
+    // Each solve costs a few ms; a simulation combines its material pairs again at every stage.
+    static std::mutex mutex;
+    static std::map<double, double> solved;
+    const std::lock_guard lock(mutex);
+    if (const auto found = solved.find(restitution); found != solved.end()) return found->second;
+    double low = 0.0;
+    double high = 4.0;
+    for (int k = 0; k < 40; ++k) {
+        const double middle = 0.5 * (low + high);
+        (clippedHertzRestitution(middle) > restitution ? low : high) = middle;
+    }
+    return solved[restitution] = 0.5 * (low + high);
 }
 
 namespace {
@@ -44,10 +90,15 @@ HertzMindlin::Parameters HertzMindlin::combine(const Material& a, const Material
     const double stiffnessRatio = options.tangentialDamping == TangentialDamping::NormalDashpot
                                       ? 1.0
                                       : std::sqrt(4.0 * effectiveShear / effectiveYoung);
+    // factor·β = 2β' in Yade's terms (β' = −√(5/6) β).
+    const double normalDamping =
+        options.clipAttractiveNormalForce && options.restitutionAfterClipping
+            ? 2.0 * clippedHertzDampingRatio(std::min(a.restitutionNormal, b.restitutionNormal))
+            : factor * betaN;
     return {effectiveYoung,
             effectiveShear,
             pairFriction(a, b),
-            factor * betaN,
+            normalDamping,
             factor * betaT * stiffnessRatio,
             options.clipAttractiveNormalForce};
 }
@@ -140,6 +191,7 @@ const std::vector<ContactProfile>& contactProfiles() {
         yade.clipAttractiveNormalForce = true;
         yade.slider = CoulombSlider::SpringOnTotalNormal;
         yade.wallContact = WallContact::Sphere;
+        yade.restitutionAfterClipping = true;
         LawOptions liggghts;
         liggghts.tangentialDamping = TangentialDamping::NormalRestitution;
         liggghts.slider = CoulombSlider::SpringOnTotalNormal;

@@ -3,6 +3,7 @@
 //   δ_max = (15 m* v² / (16 E* √R*))^{2/5},   t_c = 2.87 (m*² / (R* E*² v))^{1/5},
 // the restitution of the viscous damping of SPEC §1, and the damped linear oscillator for the
 // linear spring–dashpot: t_c = π / √(k/m* − (γ/2m*)²), e exact.
+#include "graincal/engine/contact_laws/profiles.hpp"
 #include "graincal/engine/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -35,12 +36,12 @@ Material glassLike(double restitution) {
 /// Two equal spheres approach head-on at relative speed v; the signed overlap is sampled every
 /// step and the contact start and end are interpolated between steps.
 template <int D>
-ImpactRecord headOnImpact(double restitution, double speed, double radius = 1e-3,
-                          ContactLaw law = HertzMindlin{}, bool clip = false) {
+ImpactRecord headOnImpact(double restitution, double speed, double radius, ContactLaw law,
+                          const LawOptions& options, double* smallestForce = nullptr) {
     using Vec = typename Space<D>::Vec;
     SimulationSettings<D> settings;
     settings.contactLaw = law;
-    settings.lawOptions.clipAttractiveNormalForce = clip;
+    settings.lawOptions = options;
     settings.timeStepSafety = 0.05;
     settings.timeStepInterval = 1;
     Simulation<D> sim(settings);
@@ -67,6 +68,8 @@ ImpactRecord headOnImpact(double restitution, double speed, double radius = 1e-3
     for (int s = 0; s < 2'000'000 && end < 0; ++s) {
         sim.step();
         const double now = overlap();
+        if (smallestForce && now > 0)
+            *smallestForce = std::min(*smallestForce, sim.particles().force[1][0]);
         if (previous <= 0 && now > 0)
             start = previousTime + (sim.time() - previousTime) * (-previous) / (now - previous);
         if (start >= 0 && previous > 0 && now <= 0)
@@ -81,6 +84,14 @@ ImpactRecord headOnImpact(double restitution, double speed, double radius = 1e-3
     record.speedAfter = (p.velocity[1] - p.velocity[0])[0];
     record.kineticAfter = sim.kineticEnergy();
     return record;
+}
+
+template <int D>
+ImpactRecord headOnImpact(double restitution, double speed, double radius = 1e-3,
+                          ContactLaw law = HertzMindlin{}, bool clip = false) {
+    LawOptions options;
+    options.clipAttractiveNormalForce = clip;
+    return headOnImpact<D>(restitution, speed, radius, law, options);
 }
 
 double effectiveYoung(const Material& m) {
@@ -191,6 +202,27 @@ TEST(HertzImpact, ClippingTheAttractiveTailRaisesTheRestitution) {
     // SPEC §1: with F_n ≥ 0 enforced, e_n = 0.2 rebounds at ≈ 0.32 and 0.5 at ≈ 0.55.
     EXPECT_NEAR(headOnImpact<3>(0.2, 0.1, 1e-3, HertzMindlin{}, true).speedAfter / 0.1, 0.32, 0.03);
     EXPECT_NEAR(headOnImpact<3>(0.5, 0.1, 1e-3, HertzMindlin{}, true).speedAfter / 0.1, 0.55, 0.03);
+}
+
+TEST(HertzImpact, YadesProfileClipsTheForceAndStillReboundsAtTheRestitution) {
+    // Yade's en: in Yade 2023.02 two grains given en 0.2 and 0.5 rebound at 0.2002 and 0.49998,
+    // their force never pulling; the yade profile's damping does the same at every velocity.
+    const LawOptions yade = contactProfileNamed("yade").options;
+    ASSERT_TRUE(yade.clipAttractiveNormalForce);
+    for (const double e : {0.2, 0.5, 0.9}) {
+        for (const double v : {0.01, 0.1, 1.0}) {
+            double smallestForce = 0.0;
+            const auto r = headOnImpact<3>(e, v, 1e-3, HertzMindlin{}, yade, &smallestForce);
+            EXPECT_NEAR(r.speedAfter / r.speedBefore, e, 0.005) << "e = " << e << ", v = " << v;
+            EXPECT_GE(smallestForce, 0.0) << "the contact pulled, e = " << e << ", v = " << v;
+        }
+    }
+    // The damping ratio itself, beside the plain one (0.197): without the attractive end the same
+    // e needs more damping.
+    EXPECT_NEAR(clippedHertzDampingRatio(0.5), 0.233, 0.002);
+    EXPECT_GT(clippedHertzDampingRatio(0.5),
+              -std::sqrt(5.0 / 6.0) * dampingRatioFromRestitution(0.5));
+    EXPECT_EQ(clippedHertzDampingRatio(1.0), 0.0);
 }
 
 TEST(LinearSpringDashpot, ContactDurationAndRestitutionMatchTheDampedOscillator) {

@@ -18,7 +18,7 @@ using nlohmann::json;
 TEST(ContactProfile, TheProfileIsInTheCanonicalSpecSoItChangesTheCacheKey) {
     EXPECT_EQ(contactProfileNames(), (std::vector<std::string>{"graincal", "yade", "liggghts"}));
     const json byDefault = canonicalLabSpec({{"test", "biaxial"}});
-    EXPECT_EQ(byDefault["numerics"]["profile"], "graincal");
+    EXPECT_EQ(byDefault["numerics"]["profile"], "yade");
     std::set<std::string> texts;
     for (const std::string& name : contactProfileNames()) {
         const json canonical =

@@ -43,10 +43,12 @@ TEST_F(MaterialApi, ExportsEachFormatAndRefusesWhatItCannot) {
         const json material = reply.json();
         EXPECT_EQ(material["calibration_id"], id);
         EXPECT_EQ(material["format"], format);
-        EXPECT_EQ(material["profile"], "graincal");
+        // A request that names no profile is calibrated under the default, Yade's: only the
+        // LIGGGHTS block warns that its code's conventions differ.
+        EXPECT_EQ(material["profile"], "yade");
         EXPECT_EQ(material["native_profile"], format);
         EXPECT_FALSE(material["text"].get<std::string>().empty());
-        EXPECT_EQ(material["warnings"].empty(), std::string(format) == "graincal")
+        EXPECT_EQ(material["warnings"].empty(), std::string(format) != "liggghts")
             << material["warnings"];
     }
     const json spec = json::parse(

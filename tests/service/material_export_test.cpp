@@ -12,6 +12,7 @@
 #include <string>
 
 #include "graincal/calibration/request_spec.hpp"
+#include "graincal/engine/contact_laws/contact.hpp"
 #include "graincal/export/material_export.hpp"
 #include "graincal/lab/runner.hpp"
 
@@ -175,14 +176,18 @@ TEST(MaterialExport, AYadeProfileCalibrationCarriesOverToYadeAndSaysSoElsewhere)
     EXPECT_EQ(yade.profile, "yade");
     EXPECT_TRUE(yade.warnings.empty()) << yade.warnings.front();
     EXPECT_NE(yade.text.find("contact-law profile \"yade\""), std::string::npos) << yade.text;
-    // The yade profile clips the attractive normal force as Yade does, so Yade's betan is
-    // graincal's dashpot as it is: -sqrt(5/6) ln e / sqrt(ln^2 e + pi^2), e = 0.4.
-    const double logE = std::log(0.4);
+    // The yade profile clips the attractive normal force as Yade does, with the dashpot that
+    // still rebounds at e = 0.4, so Yade's betan is that dashpot's ratio, not the plain
+    // -sqrt(5/6) ln e / sqrt(ln^2 e + pi^2) of an unclipped contact.
     char betan[64];
-    std::snprintf(betan, sizeof betan, "betan=%.10g,",
+    std::snprintf(betan, sizeof betan, "betan=%.10g,", clippedHertzDampingRatio(0.4));
+    EXPECT_NE(yade.text.find(betan), std::string::npos) << betan << "\n" << yade.text;
+    const double logE = std::log(0.4);
+    char plain[64];
+    std::snprintf(plain, sizeof plain, "betan=%.10g,",
                   -std::sqrt(5.0 / 6.0) * logE /
                       std::sqrt(logE * logE + std::numbers::pi * std::numbers::pi));
-    EXPECT_NE(yade.text.find(betan), std::string::npos) << betan << "\n" << yade.text;
+    EXPECT_EQ(yade.text.find(plain), std::string::npos) << plain << "\n" << yade.text;
 
     const MaterialExport liggghts =
         exportMaterial(7, calibrated, answer(), MaterialFormat::liggghts);

@@ -153,6 +153,7 @@ detail::CalibratedMaterial readMaterial(std::int64_t calibrationId, const json& 
     m.gravity = spec.value("gravity", true);
     m.clipAttractiveNormalForce = spec["numerics"].value("clip_attractive_normal_force", false) ||
                                   contactProfileNamed(m.profile).options.clipAttractiveNormalForce;
+    m.restitutionAfterClipping = contactProfileNamed(m.profile).options.restitutionAfterClipping;
     m.cundallDamping = spec["numerics"].value("cundall_damping", 0.0);
     m.timeStepSafety = spec["numerics"].value("time_step_safety", 0.5);
     m.referenceConfiningPa = reference;

@@ -29,6 +29,8 @@ struct CalibratedMaterial {
     bool planeStrain = true;
     bool gravity = true;
     bool clipAttractiveNormalForce = false;
+    /// The profile damps a clipped impact so that it still rebounds at e_n (LawOptions).
+    bool restitutionAfterClipping = false;
     double cundallDamping = 0.0;
     double timeStepSafety = 0.5;  ///< of the critical step
     double referenceConfiningPa = 0.0;

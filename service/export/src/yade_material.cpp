@@ -11,8 +11,10 @@
 // impact that ends when its force reaches zero rebounds at graincal's restitution: in
 // dimensionless form x'' = −x^{3/2} − 2 β' √(3/2) x^{1/4} x', x(0) = 0, x'(0) = 1, rebound
 // e = −x' where the force first vanishes (velocity-independent, as for Hertz it must be),
-// solved for β' by bisection. (This is what Thornton et al. 2013, eq. B6-B7, fit for Yade's en.)
-// When graincal itself clipped the normal force, β' = −√(5/6) β_n is graincal's law as it was.
+// solved for β' by bisection (engine: clippedHertzDampingRatio; Yade's own `en` does the same:
+// en 0.5 rebounds at 0.49998 in Yade 2023.02, the force never pulling). The `yade` profile damps
+// its clipped contacts that way too. When graincal clipped the normal force with the plain β_n
+// (clip_attractive_normal_force under another profile), β' = −√(5/6) β_n is its law as it was.
 //
 // Rolling resistance. Yade's moment law (includeMoment) is a spring of fixed stiffness krot
 // capped at eta·R̄·|Fn| (R̄ the mean radius); graincal's k_r = 2.25 k_n (μ_r R*)² capped at
@@ -24,46 +26,18 @@
 #include <cmath>
 #include <sstream>
 
+#include "graincal/engine/contact_laws/contact.hpp"
 #include "material_text.hpp"
 
 namespace graincal::service::detail {
 
 namespace {
 
-// Rebound of the dimensionless Hertzian impact above with damping ratio `ratio`, the contact
-// ending where its force first vanishes. Fourth-order Runge-Kutta.
-double clippedHertzRestitution(double ratio) {
-    const double damping = 2.0 * ratio * std::sqrt(1.5);
-    const auto acceleration = [damping](double x, double v) {
-        const double overlap = std::max(x, 0.0);
-        return -std::pow(overlap, 1.5) - damping * std::pow(overlap, 0.25) * v;
-    };
-    constexpr double step = 1e-3;
-    double x = 0.0;
-    double v = 1.0;
-    for (int k = 0; k < 1'000'000; ++k) {
-        const double a1 = acceleration(x, v);
-        const double a2 = acceleration(x + 0.5 * step * v, v + 0.5 * step * a1);
-        const double a3 = acceleration(x + 0.5 * step * (v + 0.5 * step * a1), v + 0.5 * step * a2);
-        const double a4 = acceleration(x + step * (v + 0.5 * step * a2), v + step * a3);
-        x += step * (v + step * (a1 + a2 + a3) / 6.0);
-        v += step * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0;
-        if (v < 0.0 && (x <= 0.0 || acceleration(x, v) >= 0.0)) return -v;
-    }
-    return 0.0;
-}
-
 // Yade's betan for graincal's normal restitution (see the header).
 double normalDampingRatio(const CalibratedMaterial& m) {
-    if (m.clipAttractiveNormalForce) return hertzDampingRatio(m.restitutionNormal);
-    if (m.restitutionNormal >= 1.0) return 0.0;
-    double low = 0.0;
-    double high = 4.0;
-    for (int k = 0; k < 30; ++k) {
-        const double middle = 0.5 * (low + high);
-        (clippedHertzRestitution(middle) > m.restitutionNormal ? low : high) = middle;
-    }
-    return 0.5 * (low + high);
+    if (m.clipAttractiveNormalForce && !m.restitutionAfterClipping)
+        return hertzDampingRatio(m.restitutionNormal);
+    return clippedHertzDampingRatio(m.restitutionNormal);
 }
 
 // graincal's k_r for two median grains at the reference stress (see the header).

@@ -7,6 +7,6 @@
 
 namespace graincal {
 
-inline constexpr const char* kEngineVersion = "5";
+inline constexpr const char* kEngineVersion = "6";
 
 }  // namespace graincal

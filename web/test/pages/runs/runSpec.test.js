@@ -50,7 +50,7 @@ describe("the spec builder", () => {
       gravity: true,
       numerics: {
         contact_law: "hertz_mindlin",
-        profile: "graincal",
+        profile: "yade",
         servo: "graincal",
         time_step_safety: 0.5,
         unbalanced_force_max: 0.01,

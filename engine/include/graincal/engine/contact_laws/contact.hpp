@@ -58,6 +58,10 @@ struct LawOptions {
     /// Keep F_n ≥ 0 (off by default: the slightly attractive tail of a damped impact is what makes
     /// the rebound restitution equal e_n at every velocity, as in LIGGGHTS).
     bool clipAttractiveNormalForce = false;
+    /// With the normal force clipped, damp it so that an impact still rebounds at e_n (Yade's
+    /// `en`: two grains given en 0.5 rebound at 0.49998 in Yade 2023.02, their force never
+    /// pulling). Off, a clipped impact rebounds above e_n (SPEC §1: 0.5 → ≈ 0.55).
+    bool restitutionAfterClipping = false;
     TangentialDamping tangentialDamping = TangentialDamping::TangentialRestitution;
     CoulombSlider slider = CoulombSlider::DampedOnElasticNormal;
     WallContact wallContact = WallContact::Plane;
@@ -71,5 +75,10 @@ struct LawOptions {
 /// β = ln e / √(ln² e + π²), the damping ratio (negative) that gives restitution e to a linear
 /// spring–dashpot. Returns 0 for e = 1.
 double dampingRatioFromRestitution(double restitution);
+
+/// The fraction of critical damping β' (Yade's betan: c = 2 β' √(m* k_n), k_n the Hertzian
+/// tangent stiffness) at which a Hertzian impact whose force is clipped at zero rebounds at e.
+/// Velocity-independent, as for Hertz it must be; 0 for e = 1.
+double clippedHertzDampingRatio(double restitution);
 
 }  // namespace graincal

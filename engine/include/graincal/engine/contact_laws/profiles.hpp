@@ -12,7 +12,8 @@
 //             gran_sub_mod_tangential.cpp, but with the elastic normal force in the limit).
 //   yade      mindlin/force, limit μ|F_n| on the spring alone, no dashpot while sliding,
 //             walls R* = r/2, γ_t from e_t (the betas graincal's material export writes),
-//             F_n ≥ 0 (Yade 2023.02: Law2_ScGeom_MindlinPhys_Mindlin and
+//             F_n ≥ 0 with the normal dashpot that still rebounds at e_n, as Yade's `en`
+//             (Yade 2023.02: Law2_ScGeom_MindlinPhys_Mindlin and
 //             Ip2_FrictMat_FrictMat_MindlinPhys in pkg/dem/HertzMindlin.cpp; walls by
 //             Ig2_Box_Sphere_ScGeom, pkg/dem/Ig2_Box_Sphere_ScGeom.cpp, radius1 = radius2 = r).
 //   liggghts  mindlin (tangential_history), limit μ|F_n| on the spring alone, no dashpot while
