@@ -119,6 +119,20 @@ CalibrationRequest requestAt(const HardModel& model, const ParticleParameters& t
     return r;
 }
 
+/// What the tolerance alone implies for a parameter's interval at the answer (as `graincal bench
+/// --recovery` prints it): 2 tolerances over the strongest target's sensitivity
+/// (tolerances per step: 1° of φ_μ, 10 % of E_p, so in degrees or in ln E_p); NaN when no target
+/// moves it.
+double impliedWidth(const CalibrationResult& result, Parameter parameter) {
+    double strongest = 0.0;
+    for (const Sensitivity& s : result.uncertainty.sensitivities) {
+        if (s.parameter == parameter)
+            strongest = std::max(strongest, std::abs(s.tolerancesPerStep));
+    }
+    const double step = parameter == Parameter::Modulus ? std::log(1.1) : 1.0;
+    return strongest > 0.0 ? 2.0 * step / strongest : std::nan("");
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? std::nan("") : v[v.size() / 2];
@@ -136,6 +150,10 @@ TEST(CalibrationHardLab, CoversTheTruthConvergesOnlyWhenTrueAndNeverCallsReachab
     std::vector<double> modulusFactors;
     std::vector<double> frictionRatios;  ///< φ_μ width / the true set's
     std::vector<double> modulusRatios;   ///< ln(upper/lower) of E_p / the true set's
+    // Where the targets pin the parameter (its interval inside the bounds): its width over what
+    // the tolerance alone implies at the answer.
+    std::vector<double> frictionImplied;
+    std::vector<double> modulusImplied;
     for (int k = 0; k < kCases; ++k) {
         const Case c = drawCase(k, random);
         HardMeasurements lab(c.model);
@@ -158,6 +176,12 @@ TEST(CalibrationHardLab, CoversTheTruthConvergesOnlyWhenTrueAndNeverCallsReachab
             modulusFactors.push_back(e.upper / e.lower);
             frictionRatios.push_back((f.upper - f.lower) / box.frictionWidth);
             modulusRatios.push_back(std::log(e.upper / e.lower) / std::log(box.modulusRatio));
+            if (f.identified)
+                frictionImplied.push_back((f.upper - f.lower) /
+                                          impliedWidth(result, Parameter::Friction));
+            if (e.identified)
+                modulusImplied.push_back(std::log(e.upper / e.lower) /
+                                         impliedWidth(result, Parameter::Modulus));
         }
     }
     const double coverage = double(covered) / kCases;
@@ -170,6 +194,11 @@ TEST(CalibrationHardLab, CoversTheTruthConvergesOnlyWhenTrueAndNeverCallsReachab
         kCases, covered, 100.0 * coverage, converged, convergedTrue, 100.0 * truthRate, infeasible,
         median(runs), median(frictionWidths), median(frictionRatios), median(modulusFactors),
         median(modulusRatios));
+    std::printf(
+        "[ hard lab ] where pinned, interval over the tolerance-implied width: φ_μ %.2f (%zu "
+        "cases), E_p %.2f (%zu cases, of ln width)\n",
+        median(frictionImplied), frictionImplied.size(), median(modulusImplied),
+        modulusImplied.size());
     EXPECT_GE(coverage, 0.85);
     EXPECT_GE(truthRate, 0.90);
     // Not vacuous: a good share of them converge at all.
@@ -243,9 +272,16 @@ TEST(CalibrationHardLab, FlatFrictionIsNotIdentifiedAndTheIntervalSaysSo) {
 
 // DISABLED: it fails today, and says what is left of issue 19. Here the second calibration's
 // E_p interval is 1.7–100 GPa against the first's 1.08–4.78 GPa (and φ_μ 2.3–70° against
-// 17–70°): with more runs the model's hyperparameters are chosen again and its variance far from
-// the runs grows, so the region widens instead of narrowing. Enable it once the hyperparameters
-// are integrated over (or held once the data are many) rather than re-chosen.
+// 17–70°). Not the hyperparameters' doing: integrating h, σ_f and ℓ over the mode's grid
+// neighbourhood (posterior weights, a moment-matched mixture) finds the weights nearly flat and
+// the models agreeing, and the regions barely move. The second region runs along the ridge of
+// low φ_μ and high E_p (φ_μ ≈ 5–15°, E_p 6–40 GPa), where E50 is truly near its target and only
+// peak friction rules it out, and where there are no runs: of its 20 runs, 18 are at or beside the
+// answer (φ_μ 39–43°) and 2 at 17.5°, which came out high (35.5°, 30.9° against 31.4° of the law),
+// so the extrapolated friction rose there by more than its scale (30.3 ± 1.1° at 10°, 10 GPa,
+// against 27.8° of the law). The runs go where they raise the answer's probability, none where
+// they would close the region; over 20 such repeats (other truths and streams) the second is no
+// wider (and overlaps) in 13. Enable it once runs are also spent where they narrow the intervals.
 TEST(CalibrationHardLab, DISABLED_ASecondCalibrationFromTheFirstsRunsNarrowsAndDoesNotContradict) {
     // The same targets again, starting from every run the first paid for, with a budget of
     // its own: its intervals are no wider and overlap the first's, and its answer lies inside
