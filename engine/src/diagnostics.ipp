@@ -123,6 +123,10 @@ double Simulation<D>::elasticEnergy() const {
     std::visit(
         [&](const auto& law) {
             using Law = std::decay_t<decltype(law)>;
+            // Once per material pair, as the force loop does (a profile's combine may solve for
+            // its damping), not once per contact.
+            const auto table = lawTable<D, Law>(materials_, settings_.lawOptions);
+            const std::size_t materials = materials_.size();
             for (const auto& c : pairContacts()) {
                 if (!c.touching()) continue;
                 const std::size_t i = c.first, j = c.second;
@@ -134,9 +138,7 @@ double Simulation<D>::elasticEnergy() const {
                                         ri * rj / (ri + rj),
                                         p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])};
                 energy += Law::elasticEnergy(
-                    Law::combine(materials_[p.material[i]], materials_[p.material[j]],
-                                 settings_.lawOptions),
-                    g);
+                    table[std::size_t(p.material[i]) * materials + std::size_t(p.material[j])], g);
             }
             for (const auto& c : wallContacts()) {
                 if (!c.touching()) continue;
@@ -144,10 +146,9 @@ double Simulation<D>::elasticEnergy() const {
                 const double r = p.radius[i];
                 const ContactGeometry g{
                     c.overlap, 0.0, r, r, settings_.lawOptions.wallEffectiveRadius(r), p.mass[i]};
-                energy += Law::elasticEnergy(
-                    Law::combine(materials_[p.material[i]], materials_[walls_[c.second].material],
-                                 settings_.lawOptions),
-                    g);
+                energy += Law::elasticEnergy(table[std::size_t(p.material[i]) * materials +
+                                                   std::size_t(walls_[c.second].material)],
+                                             g);
             }
         },
         settings_.contactLaw);
