@@ -182,11 +182,16 @@ json scatterBench(const ScatterBenchOptions& options, db::Store* store) {
                     if (std::isfinite(valueOf(stage, column))) continue;
                     const std::string definition = column.definition;
                     const bool loop = definition == "unload_reload" || definition == "E_ur";
+                    const bool secant50 = definition == "secant50" || definition == "E50";
                     std::string why = "null";
                     if (loop)
                         why = stage.contains("unload_reload")
                                   ? stage["unload_reload"].value("reason_code", "null")
                                   : "no_loop";
+                    else if (secant50)
+                        why = stage.contains("secant50") && stage["secant50"].is_object()
+                                  ? stage["secant50"].value("reason_code", "null")
+                                  : "no_deviator_fit";
                     missing[std::string(column.quantity) + " " + definition].push_back(
                         "seed " + std::to_string(jobs[j].seed) + ": " + why);
                 }

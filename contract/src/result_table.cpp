@@ -341,6 +341,16 @@ std::vector<ResultRow> shearStageRows() {
     r.push_back({"/secant50/volumetric_slope", T::number, "", true, "", "ev/e1 there"});
     r.push_back(
         {"/secant50/poisson_ratio", T::number, "", true, "", "its nu; null outside (-1, 0.5)"});
+    r.push_back({"/secant50/reason_code",
+                 T::string,
+                 "",
+                 false,
+                 "poisson_ratio is null",
+                 "why nu50 and E50 are null",
+                 T::number,
+                 {"secant50_not_reached", "secant50_not_isotropic"}});
+    r.push_back({"/secant50/message", T::string, "", false, "poisson_ratio is null",
+                 "why, with the slope and the nu it gives"});
     return r;
 }
 

@@ -287,6 +287,22 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
                            {"fitted_curve_modulus_MPa", f.secantModulus50Pa / MPa},
                            {"volumetric_slope", finite(slope50)},
                            {"poisson_ratio", ok50 ? json(poisson50) : json(nullptr)}};
+        // ν50 and E50 (converted with it) are null together; a calibration or a scatter table
+        // that meets the null must be able to say why (on dense rough grains the sample already
+        // dilates at half the peak faster than an isotropic elastic solid can).
+        if (!(strain50 > 0)) {
+            out["secant50"]["reason_code"] = "secant50_not_reached";
+            out["secant50"]["message"] = "the records never reach half the fitted peak";
+        } else if (!ok50) {
+            std::ostringstream why;
+            why << "the volumetric secant " << slope50
+                << " at half the peak gives nu = " << poisson50
+                << ", outside (-1, 0.5): the sample "
+                << (poisson50 >= 0.5 ? "already dilates" : "contracts") << " there faster than "
+                << "an isotropic elastic solid can";
+            out["secant50"]["reason_code"] = "secant50_not_isotropic";
+            out["secant50"]["message"] = why.str();
+        }
         const double nu = ok50 ? poisson50 : NAN;
         out["definitions"]["E_MPa"]["E50"] =
             finite(secant50Pa * (planeStrain ? 1 - nu * nu : 1.0) / MPa);

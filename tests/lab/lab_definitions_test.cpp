@@ -34,12 +34,12 @@ lab::ShearRecord record(double e1, double ev, double deviator, double sigma3) {
     return r;
 }
 
-nlohmann::json syntheticStage() {
+nlohmann::json syntheticStage(double volumetricSlope = 0.6) {
     lab::ShearStage stage;
     stage.confiningPa = 100e3;
     for (int k = 0; k <= 190; ++k) {
         const double e = k <= 100 ? 1e-4 * k : 0.01 + 1e-3 * (k - 100);
-        stage.curve.push_back(record(e, 0.6 * e - 20 * e * e, q(e), 101e3));
+        stage.curve.push_back(record(e, volumetricSlope * e - 20 * e * e, q(e), 101e3));
     }
     lab::UnloadReloadLoop loop;
     loop.done = true;
@@ -105,6 +105,23 @@ TEST(ResultDefinitions, EachPoissonAndModulusDefinitionMatchesItsHandValue) {
     EXPECT_DOUBLE_EQ(stage["unload_reload"]["bottom_q_kPa"].get<double>(), 60.0);
     EXPECT_NEAR(stage["unload_reload"]["stiffness_mismatch"].get<double>(), 0.0, 1e-9);
     EXPECT_EQ(stage["unload_reload"]["reloading"]["start_index"], 2);
+}
+
+TEST(ResultDefinitions, ANu50OutsideTheElasticRangeSaysWhyItAndE50AreNull) {
+    // ε_v = 0.1 ε − 20 ε²: at ε50 = 0.00588 the secant is 0.1 − 20 ε50 = −0.0176, which in plane
+    // strain gives ν = (1 − s)/(2 − s) = 0.5044 — already dilating faster than an elastic solid.
+    const auto stage = syntheticStage(0.1);
+    const double e50 = 93.75e3 / (E * (1 - 93.75 / 200));
+    const double s50 = 0.1 - 20 * e50;
+    ASSERT_GT((1 - s50) / (2 - s50), 0.5);
+    EXPECT_TRUE(stage["definitions"]["poisson"]["secant50"].is_null());
+    EXPECT_TRUE(stage["definitions"]["E_MPa"]["E50"].is_null());
+    EXPECT_EQ(stage["secant50"]["reason_code"], "secant50_not_isotropic");
+    EXPECT_NE(stage["secant50"]["message"].get<std::string>().find("already dilates"),
+              std::string::npos);
+    EXPECT_NEAR(stage["secant50"]["volumetric_slope"].get<double>(), s50, 1e-5);
+    // The dense default (0.6) is measured and carries no reason.
+    EXPECT_FALSE(syntheticStage()["secant50"].contains("reason_code"));
 }
 
 TEST(ResultDefinitions, TheCalibrationReadsEveryDefinitionOfAResult) {

@@ -8,6 +8,6 @@
 
 namespace graincal::interpretation {
 
-inline constexpr const char* kInterpretationVersion = "8";
+inline constexpr const char* kInterpretationVersion = "9";
 
 }  // namespace graincal::interpretation
