@@ -20,6 +20,7 @@ graincal_stage_library(graincal_store
   src/sqlite.cpp
   src/store.cpp
   src/stored_correlations.cpp
+  src/soil_reports.cpp
   src/sweeps.cpp
   PUBLIC Threads::Threads
   PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json

@@ -149,12 +149,39 @@ constexpr const char* kRequeueReason = R"sql(
 ALTER TABLE runs ADD COLUMN requeue_reason TEXT;
 )sql";
 
+// A soil report (issue 23) is a campaign of runs like a sweep's: its runs are linked in order,
+// each with what it is in the report (test, seed, stress) and whether the cache answered it when
+// the report was made; its progress is counted from the runs' statuses, never stored twice.
+constexpr const char* kSoilReports = R"sql(
+CREATE TABLE soil_reports (
+    id             INTEGER PRIMARY KEY,
+    request_json   TEXT    NOT NULL CHECK (json_valid(request_json)),
+    status         TEXT    NOT NULL
+                   CHECK (status IN ('queued', 'running', 'ok', 'failed', 'cancelled')),
+    report_json    TEXT    CHECK (report_json IS NULL OR json_valid(report_json)),
+    failure_reason TEXT,
+    created_at     INTEGER NOT NULL,
+    finished_at    INTEGER
+) STRICT;
+
+CREATE TABLE soil_report_runs (
+    soil_report_id INTEGER NOT NULL REFERENCES soil_reports (id),
+    position       INTEGER NOT NULL CHECK (position >= 0),
+    run_id         INTEGER NOT NULL REFERENCES runs (id),
+    role_json      TEXT    NOT NULL CHECK (json_valid(role_json)),
+    from_cache     INTEGER NOT NULL CHECK (from_cache IN (0, 1)),
+    PRIMARY KEY (soil_report_id, position)
+) WITHOUT ROWID, STRICT;
+CREATE INDEX soil_report_runs_by_run ON soil_report_runs (run_id);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "initial schema: packings, runs, curves, sweeps, correlations, calibrations",
      kInitialSchema},
     {2, "runs record the interpretation version", kInterpretationVersion},
     {3, "packing_trials: what the generation friction search learns", kPackingTrials},
     {4, "runs say why they were re-queued", kRequeueReason},
+    {5, "soil_reports: Hardening Soil campaigns and their runs", kSoilReports},
 };
 
 }  // namespace

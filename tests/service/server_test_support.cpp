@@ -98,6 +98,8 @@ std::vector<std::string> databaseSnapshot(const std::filesystem::path& database)
         "SELECT * FROM sweep_runs ORDER BY sweep_id, position",
         "SELECT * FROM correlations ORDER BY id",
         "SELECT * FROM calibrations ORDER BY id",
+        "SELECT * FROM soil_reports ORDER BY id",
+        "SELECT * FROM soil_report_runs ORDER BY soil_report_id, position",
     };
     std::vector<std::string> snapshot = queryRows(database, "SELECT sql FROM sqlite_master");
     for (const char* sql : kContents) {

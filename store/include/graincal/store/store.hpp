@@ -249,6 +249,45 @@ struct CalibrationFilter {
     Paging paging;
 };
 
+// A soil report: its runs are submitted like a sweep's points, each with its role in the report
+// (e.g. {"test": "shear", "seed": 1, "confining_kPa": 50}) as JSON text.
+struct SoilReportRunRequest {
+    RunRequest run;
+    std::string roleJson;
+};
+
+struct SoilReportRecord {
+    std::int64_t id = 0;
+    std::string requestJson;
+    JobStatus status = JobStatus::queued;
+    std::optional<std::string> reportJson;
+    std::optional<std::string> failureReason;
+    std::int64_t createdAtMs = 0;
+    std::optional<std::int64_t> finishedAtMs;
+    StatusCounts runCounts;  // the status of each of its runs
+};
+
+struct SoilReportRun {
+    std::int64_t position = 0;
+    std::int64_t runId = 0;
+    std::string roleJson;
+    bool fromCache = false;  // a finished run answered it when the report was made
+    JobStatus status = JobStatus::queued;
+    double progress = 0;
+};
+
+struct SoilReportDetail {
+    SoilReportRecord report;
+    std::vector<SoilReportRun> runs;  // in the plan's order
+};
+
+// ok needs reportJson; failed needs failureReason; cancelled may carry either.
+struct SoilReportOutcome {
+    JobStatus status = JobStatus::ok;
+    std::optional<std::string> reportJson;
+    std::optional<std::string> failureReason;
+};
+
 // key: a hash of everything that made the packing, engine version included; the spec is kept
 // so a key collision is refused at put instead of handing back a wrong packing.
 struct Packing {
@@ -374,6 +413,15 @@ class Store {
     /// `except` (the one asking): the answer an identical request already has.
     std::optional<CalibrationRecord> findAnsweredCalibration(std::string_view targetsJson,
                                                              std::int64_t except = 0);
+
+    // Soil reports: every run is submitted like submitRun and linked, all in one transaction.
+    // Queued at creation, running when its study begins, finished once.
+    SoilReportDetail createSoilReport(std::string_view requestJson,
+                                      const std::vector<SoilReportRunRequest>& runs);
+    void markSoilReportRunning(std::int64_t soilReportId);
+    void finishSoilReport(std::int64_t soilReportId, const SoilReportOutcome& outcome);
+    std::optional<SoilReportDetail> getSoilReport(std::int64_t soilReportId);
+    Page<SoilReportRecord> listSoilReports(const Paging& paging);  // newest first
 
     // Packings: returns false when the key already holds this packing (the first one is kept).
     bool putPacking(const Packing& packing);
