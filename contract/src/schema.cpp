@@ -448,14 +448,16 @@ nlohmann::json specSchemaDocument() {
     return {{"lab_spec", entry(detail::labSpecTable())},
             {"calibration_request", entry(detail::calibrationRequestTable())},
             {"sweep_request", entry(detail::sweepRequestTable())},
-            {"sweep_design", entry(detail::sweepDesignTable())}};
+            {"sweep_design", entry(detail::sweepDesignTable())},
+            {"soil_report_request", entry(detail::soilReportRequestTable())}};
 }
 
 nlohmann::ordered_json openApiFromTables() {
     auto document = nlohmann::ordered_json::parse(contract::openApiSource());
     auto& schemas = document["components"]["schemas"];
-    for (const auto* table : {&detail::labSpecTable(), &detail::calibrationRequestTable(),
-                              &detail::sweepRequestTable(), &detail::sweepDesignTable()}) {
+    for (const auto* table :
+         {&detail::labSpecTable(), &detail::calibrationRequestTable(), &detail::sweepRequestTable(),
+          &detail::sweepDesignTable(), &detail::soilReportRequestTable()}) {
         const nlohmann::json components = detail::schemaComponents(*table);
         for (const auto& [name, schema] : components.items())
             schemas[name] = nlohmann::ordered_json::parse(schema.dump());
@@ -474,8 +476,7 @@ std::vector<std::pair<std::string, std::string>> readmeListings() {
         // The design's own table follows the request's: its rows are the request's /design.
         {"sweep-request-fields", detail::markdownListing(detail::sweepRequestTable()) + "\n" +
                                      detail::markdownListing(detail::sweepDesignTable())},
-        {"soil-report-request-fields",
-         detail::markdownListing(detail::soilReportRequestTable())},
+        {"soil-report-request-fields", detail::markdownListing(detail::soilReportRequestTable())},
         // What a run reports: a shear stage, a shear result's top level, an oedometer result.
         {"result-fields", [] {
              std::string text;

@@ -24,6 +24,7 @@ graincal_stage_library(graincal_http
   src/static_files.cpp
   src/study_json.cpp
   src/sweep_measurements_api.cpp
+  src/soil_reports_api.cpp
   src/sweeps_api.cpp
   src/system_api.cpp
   PUBLIC graincal_jobs graincal_export graincal_contract graincal_store nlohmann_json::nlohmann_json Threads::Threads

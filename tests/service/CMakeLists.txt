@@ -4,7 +4,8 @@
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(server_test_backends STATIC model_run_backend.cpp scripted_run_backend.cpp)
+add_library(server_test_backends STATIC hardening_soil_run_backend.cpp model_run_backend.cpp
+                                        scripted_run_backend.cpp)
 target_link_libraries(server_test_backends PUBLIC graincal_http)
 
 # serve, sweep and calibrate with the test laboratories, for the tests that kill and restart a
@@ -40,6 +41,7 @@ add_executable(server_tests
   runs_api_test.cpp
   contract_tables_test.cpp
   schema_api_test.cpp
+  soil_reports_api_test.cpp
   static_files_test.cpp
   store_faults_api_test.cpp
   sweep_measurements_test.cpp

@@ -20,6 +20,7 @@
 #include "router.hpp"
 #include "run_admission.hpp"
 #include "runs_api.hpp"
+#include "soil_reports_api.hpp"
 #include "static_files.hpp"
 #include "sweep_measurements_api.hpp"
 #include "sweeps_api.hpp"
@@ -82,6 +83,7 @@ struct Server::Impl {
     std::unique_ptr<CalibrationsApi> calibrations;
     std::unique_ptr<MaterialApi> material;
     std::unique_ptr<SweepMeasurementsApi> sweepMeasurements;
+    std::unique_ptr<SoilReportsApi> soilReports;
     std::unique_ptr<SystemApi> system;
     std::unique_ptr<StaticFiles> staticFiles;
     Router router;
@@ -106,6 +108,7 @@ void Server::Impl::buildRoutes() {
     calibrations = std::make_unique<CalibrationsApi>(*store, *broker, *studies);
     material = std::make_unique<MaterialApi>(*store);
     sweepMeasurements = std::make_unique<SweepMeasurementsApi>(*store);
+    soilReports = std::make_unique<SoilReportsApi>(*store, *broker, *studies, *admission);
     system = std::make_unique<SystemApi>(*store, *pool, laboratory);
     runs->addRoutes(router);
     sweeps->addRoutes(router);
@@ -113,6 +116,7 @@ void Server::Impl::buildRoutes() {
     calibrations->addRoutes(router);
     material->addRoutes(router);
     sweepMeasurements->addRoutes(router);
+    soilReports->addRoutes(router);
     system->addRoutes(router);
     router.setFallback([this](const httplib::Request& request, httplib::Response& response) {
         staticFiles->serve(request, response);
@@ -223,6 +227,7 @@ int Server::start() {
     // Studies the last process left unfinished wait in the queue until the threads start.
     impl.calibrations->resumeInterrupted();
     impl.sweeps->resumeUnfinished();
+    impl.soilReports->resumeUnfinished();
     impl.configureHttp();
     impl.bind();
     impl.started = true;

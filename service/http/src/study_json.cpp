@@ -79,6 +79,39 @@ json correlationToJson(const db::CorrelationRecord& record) {
             {"fitted_at", formatTimestamp(record.fittedAtMs)}};
 }
 
+json soilReportSummaryToJson(const db::SoilReportRecord& report) {
+    const json stored = optionalStored(report.reportJson);
+    json progress = progressToJson(report.runCounts);
+    progress["runs_total"] = report.runCounts.total();
+    progress["runs_done"] =
+        report.runCounts.ok + report.runCounts.failed + report.runCounts.cancelled;
+    return {{"id", report.id},
+            {"status", std::string(db::statusName(report.status))},
+            {"request", json::parse(report.requestJson)},
+            {"reason", report.failureReason ? json(*report.failureReason) : json(nullptr)},
+            {"created_at", formatTimestamp(report.createdAtMs)},
+            {"finished_at", optionalTimestamp(report.finishedAtMs)},
+            {"progress", std::move(progress)},
+            {"outcome",
+             stored.is_object() && stored.contains("status") ? stored["status"] : json(nullptr)}};
+}
+
+json soilReportToJson(const db::SoilReportDetail& detail) {
+    json out = soilReportSummaryToJson(detail.report);
+    json runs = json::array();
+    for (const db::SoilReportRun& run : detail.runs) {
+        json entry = json::parse(run.roleJson);
+        entry["run_id"] = run.runId;
+        entry["status"] = std::string(db::statusName(run.status));
+        entry["progress_percent"] = run.progress;
+        entry["from_cache"] = run.fromCache;
+        runs.push_back(std::move(entry));
+    }
+    out["runs"] = std::move(runs);
+    out["report"] = optionalStored(detail.report.reportJson);
+    return out;
+}
+
 json calibrationToJson(const db::CalibrationRecord& calibration, CalibrationView view) {
     const json answer = optionalStored(calibration.answerJson);
     json out = {

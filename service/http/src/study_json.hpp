@@ -23,6 +23,14 @@ nlohmann::json sweepToJson(const db::SweepDetail& detail,
 /// The stored fit with its ranges, validity and checks taken out of the stored JSON.
 nlohmann::json correlationToJson(const db::CorrelationRecord& record);
 
+/// id, status, request, reason, created_at, finished_at, progress (the runs by status, their
+/// total, runs_done and runs_total, the percentage finished) and "outcome": the report's own
+/// status ("ok", "partial"), null before it is read.
+nlohmann::json soilReportSummaryToJson(const db::SoilReportRecord& report);
+/// The summary with every run (its test, seed, stress, status, progress, from_cache) and the
+/// report, null until it is read.
+nlohmann::json soilReportToJson(const db::SoilReportDetail& detail);
+
 enum class CalibrationView { full, summary };
 /// The summary names the answer's own status ("converged", ...) as "outcome"; the full view
 /// carries the whole answer.

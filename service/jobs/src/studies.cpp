@@ -1,5 +1,6 @@
 #include "graincal/jobs/studies.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -268,6 +269,57 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
     }
 }
 
+namespace {
+
+std::string soilRunTest(const calibration::SoilReportRun& run) {
+    return run.kind == calibration::SoilReportRun::Kind::oedometer ? "oedometer" : "shear";
+}
+
+// What a run is in the report: its test, packing and stress.
+json soilRunRole(const calibration::SoilReportRun& run) {
+    return {{"test", soilRunTest(run)},
+            {"seed", run.seed},
+            {"confining_kPa", run.kind == calibration::SoilReportRun::Kind::shear
+                                  ? json(run.confiningKPa)
+                                  : json(nullptr)}};
+}
+
+// The report read from the plan's runs (finished, in the plan's order) and whether the cache
+// answered each: calibration::soilReport's fields plus the request, the runs and the status.
+json soilReportOfRuns(const calibration::SoilReportPlan& plan, const std::vector<BrokeredRun>& runs,
+                      const std::vector<bool>& fromCache) {
+    std::vector<json> results;
+    json runList = json::array();
+    std::size_t cached = 0;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const auto& record = runs[i].run;
+        json result =
+            record.resultJson ? json::parse(*record.resultJson, nullptr, false) : json(nullptr);
+        if (!result.is_object())
+            result = {{"status", "failed"}, {"reason", record.failureReason.value_or("no result")}};
+        results.push_back(result);
+        cached += fromCache[i] ? 1 : 0;
+        json entry = soilRunRole(plan.runs[i]);
+        entry["run_id"] = record.id;
+        entry["status"] = std::string(db::statusName(record.status));
+        entry["from_cache"] = bool(fromCache[i]);
+        entry["wall_seconds"] = record.wallSeconds ? json(*record.wallSeconds) : json(nullptr);
+        runList.push_back(entry);
+    }
+    json report = calibration::soilReport(plan, results);
+    report["request"] = plan.canonical;
+    report["runs"] = runList;
+    report["runs_from_cache"] = cached;
+    report["status"] = report["problems"].empty() ? "ok" : "partial";
+    return report;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
 json runSoilReport(RunBroker& broker, const calibration::SoilReportPlan& plan,
                    const StudyHooks& hooks) {
     const auto start = std::chrono::steady_clock::now();
@@ -281,38 +333,75 @@ json runSoilReport(RunBroker& broker, const calibration::SoilReportPlan& plan,
             hooks.progress({{"phase", "running"}, {"runs_done", done}, {"runs_total", total}});
     };
     const auto runs = broker.runAll(specs, hooks.cancelled, progress);
-    std::vector<json> results;
-    json runList = json::array();
-    std::size_t fromCache = 0;
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-        const auto& record = runs[i].run;
-        json result =
-            record.resultJson ? json::parse(*record.resultJson, nullptr, false) : json(nullptr);
-        if (!result.is_object())
-            result = {{"status", "failed"}, {"reason", record.failureReason.value_or("no result")}};
-        results.push_back(result);
-        fromCache += runs[i].fromCache ? 1 : 0;
-        const auto& planned = plan.runs[i];
-        runList.push_back(
-            {{"run_id", record.id},
-             {"test",
-              planned.kind == calibration::SoilReportRun::Kind::oedometer ? "oedometer" : "shear"},
-             {"seed", planned.seed},
-             {"confining_kPa", planned.kind == calibration::SoilReportRun::Kind::shear
-                                   ? json(planned.confiningKPa)
-                                   : json(nullptr)},
-             {"status", std::string(db::statusName(record.status))},
-             {"from_cache", runs[i].fromCache},
-             {"wall_seconds", record.wallSeconds ? json(*record.wallSeconds) : json(nullptr)}});
-    }
-    json report = calibration::soilReport(plan, results);
-    report["request"] = plan.canonical;
-    report["runs"] = runList;
-    report["runs_from_cache"] = fromCache;
-    report["wall_seconds"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    report["status"] = report["problems"].empty() ? "ok" : "partial";
+    std::vector<bool> fromCache;
+    for (const auto& run : runs)
+        fromCache.push_back(run.fromCache);
+    json report = soilReportOfRuns(plan, runs, fromCache);
+    report["wall_seconds"] = secondsSince(start);
     return report;
+}
+
+std::int64_t createSoilReport(RunBroker& broker, const calibration::SoilReportPlan& plan) {
+    const auto& laboratory = broker.laboratory();
+    std::vector<db::SoilReportRunRequest> runs;
+    for (const auto& run : plan.runs) {
+        const json spec = laboratory.canonicalSpec(run.spec);
+        runs.push_back({{spec.dump(), laboratory.engineVersion, laboratory.testKind(spec),
+                         laboratory.interpretationVersion},
+                        soilRunRole(run).dump()});
+    }
+    const auto detail = broker.store().createSoilReport(plan.canonical.dump(), runs);
+    broker.wake();
+    return detail.report.id;
+}
+
+json completeSoilReport(RunBroker& broker, std::int64_t soilReportId,
+                        const calibration::SoilReportPlan& plan, const StudyHooks& hooks) {
+    auto& store = broker.store();
+    const auto start = std::chrono::steady_clock::now();
+    const auto detail = store.getSoilReport(soilReportId);
+    if (!detail) throw std::runtime_error("no soil report " + std::to_string(soilReportId));
+    if (detail->runs.size() != plan.runs.size())
+        throw std::runtime_error("soil report " + std::to_string(soilReportId) + " has " +
+                                 std::to_string(detail->runs.size()) + " runs, its plan " +
+                                 std::to_string(plan.runs.size()));
+    store.markSoilReportRunning(soilReportId);
+    std::vector<std::int64_t> ids;
+    std::vector<bool> fromCache;
+    for (const auto& run : detail->runs) {
+        ids.push_back(run.runId);
+        fromCache.push_back(run.fromCache);
+    }
+    try {
+        const auto runs =
+            broker.waitFor(ids, hooks.cancelled, [&](std::size_t done, std::size_t all) {
+                if (hooks.progress)
+                    hooks.progress(
+                        {{"phase", "running"}, {"runs_done", done}, {"runs_total", all}});
+            });
+        if (hooks.cancelled && hooks.cancelled()) {
+            store.finishSoilReport(soilReportId,
+                                   {db::JobStatus::cancelled, std::nullopt, "cancelled"});
+            return {{"soil_report_id", soilReportId}, {"status", "cancelled"}};
+        }
+        json report = soilReportOfRuns(plan, runs, fromCache);
+        report["soil_report_id"] = soilReportId;
+        report["wall_seconds"] = secondsSince(start);
+        const bool everyRunFailed = std::ranges::none_of(
+            runs, [](const BrokeredRun& run) { return run.run.status == db::JobStatus::ok; });
+        store.finishSoilReport(
+            soilReportId,
+            {everyRunFailed ? db::JobStatus::failed : db::JobStatus::ok, report.dump(),
+             everyRunFailed
+                 ? std::optional<std::string>("every run failed; the first: " +
+                                              runs.front().run.failureReason.value_or("no reason"))
+                 : std::nullopt});
+        return report;
+    } catch (const std::exception& e) {
+        store.finishSoilReport(soilReportId,
+                               {db::JobStatus::failed, std::nullopt, std::string(e.what())});
+        throw;
+    }
 }
 
 }  // namespace graincal::service

@@ -70,7 +70,10 @@ void StudyQueue::stop() {
 }
 
 std::string StudyQueue::describe(const Key& key) {
-    return (key.first == StudyKind::sweep ? "sweep " : "calibration ") + std::to_string(key.second);
+    const char* kind = key.first == StudyKind::sweep         ? "sweep "
+                       : key.first == StudyKind::calibration ? "calibration "
+                                                             : "soil report ";
+    return kind + std::to_string(key.second);
 }
 
 void StudyQueue::work() {

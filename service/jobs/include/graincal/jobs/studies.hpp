@@ -57,4 +57,16 @@ nlohmann::json runCalibration(RunBroker& broker, std::int64_t calibrationId,
 nlohmann::json runSoilReport(RunBroker& broker, const calibration::SoilReportPlan& plan,
                              const StudyHooks& hooks);
 
+/// Queues every run of the soil report in one transaction (answered from the cache where they
+/// ran before, joined where queued) and records it queued; returns its id. The HTTP API's way:
+/// the sample's packability is its caller's to check first (lab::knownUnpackable).
+std::int64_t createSoilReport(RunBroker& broker, const calibration::SoilReportPlan& plan);
+
+/// Waits for a soil report's runs, reads the report (runSoilReport's fields, "runs_from_cache"
+/// counting the runs the cache answered when it was created, "wall_seconds" this wait's) and
+/// stores it: ok, failed when every run failed, cancelled (no report) when `hooks.cancelled`
+/// turned true. Returns the report.
+nlohmann::json completeSoilReport(RunBroker& broker, std::int64_t soilReportId,
+                                  const calibration::SoilReportPlan& plan, const StudyHooks& hooks);
+
 }  // namespace graincal::service

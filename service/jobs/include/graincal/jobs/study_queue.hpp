@@ -37,7 +37,7 @@ struct StudySignals {
     bool cancelledOrStopping() const { return cancelRequested || stopping; }
 };
 
-enum class StudyKind { sweep, calibration };
+enum class StudyKind { sweep, calibration, soilReport };
 
 class StudyQueue {
   public:
