@@ -1,5 +1,6 @@
-// The page: calibrate (#/), one calibration, sweeps and correlations, single runs, history
-// (routes.js). The forms live for the whole visit, so going back to one keeps what was typed.
+// The page: calibrate (#/), one calibration, sweeps and correlations, soil reports, single runs,
+// history (routes.js). The forms live for the whole visit, so going back to one keeps what was
+// typed.
 
 import "./styles.css";
 import { getHealth } from "./api/client.js";
@@ -14,6 +15,8 @@ import { calibrationUrl, parseRoute, runUrl, sectionOf } from "./routes.js";
 import { createRunDetail } from "./pages/runs/runDetail.js";
 import { createRunsHome } from "./pages/runs/runsHome.js";
 import { formValuesFromSpec } from "./pages/runs/runSpec.js";
+import { createSoilReportDetail } from "./pages/soil/soilDetail.js";
+import { createSoilHome } from "./pages/soil/soilHome.js";
 import { createSweepDetail } from "./pages/sweeps/sweepDetail.js";
 import { createSweepsHome } from "./pages/sweeps/sweepsHome.js";
 
@@ -51,6 +54,10 @@ function pageFor(route) {
       return createSweepsHome();
     case "sweep":
       return createSweepDetail(route.id);
+    case "soil":
+      return createSoilHome();
+    case "soil-report":
+      return createSoilReportDetail(route.id);
     case "runs":
       runsHome.start();
       return runsHome;

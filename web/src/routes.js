@@ -3,6 +3,8 @@
 //   #/calibrations/<id>     one calibration: its progress, then its answer and material
 //   #/sweeps                start a sweep; the sweeps and the cached correlations
 //   #/sweeps/<id>           one sweep: its runs and its correlations over their data
+//   #/soil                  start a soil report (Hardening Soil parameters); the reports
+//   #/soil/<id>             one soil report: its runs, then its parameters, fits and exports
 //   #/runs                  compose a single laboratory run; the runs
 //   #/runs/<id>             one run
 //   #/history               calibrations, sweeps and runs from the store, filterable
@@ -12,6 +14,8 @@ const PATTERNS = [
   [/^#\/calibrations\/(\d+)$/, "calibration"],
   [/^#\/sweeps$/, "sweeps"],
   [/^#\/sweeps\/(\d+)$/, "sweep"],
+  [/^#\/soil$/, "soil"],
+  [/^#\/soil\/(\d+)$/, "soil-report"],
   [/^#\/runs$/, "runs"],
   [/^#\/runs\/(\d+)$/, "run"],
   [/^#\/history$/, "history"],
@@ -29,11 +33,13 @@ export function parseRoute(hash) {
 export const calibrationUrl = (id) => `#/calibrations/${id}`;
 export const sweepUrl = (id) => `#/sweeps/${id}`;
 export const runUrl = (id) => `#/runs/${id}`;
+export const soilReportUrl = (id) => `#/soil/${id}`;
 
 /** The navigation entry a page belongs to. */
 export function sectionOf(page) {
   if (page === "calibrate" || page === "calibration") return "calibrate";
   if (page === "sweeps" || page === "sweep") return "sweeps";
+  if (page === "soil" || page === "soil-report") return "soil";
   if (page === "runs" || page === "run") return "runs";
   return page;
 }

@@ -122,4 +122,21 @@ export async function listCorrelations({ sweepId } = {}) {
   return (await request("GET", `/api/correlations${query}`)).body;
 }
 
+/** 202 {id, status, runs}; a 422 names the refused field. */
+export const submitSoilReport = (body) => request("POST", "/api/soil_reports", body);
+
+export const getSoilReport = async (id) => (await request("GET", `/api/soil_reports/${id}`)).body;
+
+export async function listSoilReports({ limit = 50, offset = 0 } = {}) {
+  const query = new URLSearchParams({ limit: String(limit), offset: String(offset) });
+  return (await request("GET", `/api/soil_reports?${query}`)).body;
+}
+
+export const cancelSoilReport = (id) => request("DELETE", `/api/soil_reports/${id}`);
+
+/** {soil_report_id, format, filename, media_type, text}; format "csv" or "plaxis". */
+export const getSoilReportExport = async (id, format) =>
+  (await request("GET", `/api/soil_reports/${id}/export?format=${encodeURIComponent(format)}`))
+    .body;
+
 export const isActive = (status) => status === "queued" || status === "running";
