@@ -213,6 +213,9 @@ TEST_F(SoilReportsApi, BadReportsAreRefusedAtTheFieldAndStoreNothing) {
     json negativeStress = reportRequest();
     negativeStress["p_ref_kPa"] = -100;
     expectRefused(negativeStress, "/p_ref_kPa");
+    json pRefAboveTheStages = reportRequest();
+    pRefAboveTheStages["p_ref_kPa"] = 1000;  // the default stages end at 512 kPa
+    expectRefused(pRefAboveTheStages, "/oedometer_stages_kPa");
     json badGrain = reportRequest();
     badGrain["material"] = {{"friction_deg", 95}};
     expectRefused(badGrain, "/material/friction_deg");

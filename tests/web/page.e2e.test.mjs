@@ -7,6 +7,8 @@
 //     their data, the material for Yade;
 //   - the history lists it and its URL reopens it;
 //   - a small sweep draws its fitted peak-friction law over its points;
+//   - a small soil report (two packings, three stresses) draws E50 against σ3 with each
+//     packing's fit and the envelope of the peaks, and offers the PLAXIS table;
 //   - a single biaxial run shows its q–ε1 plot and parameters (the run form, kept);
 //   - at phone width the calibrate page fits the screen.
 // A plot "carries data" when its uPlot data hold the points and its canvas has pixels in the
@@ -483,6 +485,85 @@ test("a small sweep draws its fitted friction law over its points", async () => 
     })
     .first()
     .waitFor();
+});
+
+test("a small soil report draws its fits over its points and offers its downloads", async () => {
+  await page.getByRole("link", { name: "Soil report", exact: true }).click();
+  const form = page.locator("form.soil-form");
+  await fill(
+    {
+      "/confining_kPa": "50, 100, 200",
+      "/replicates": "2",
+      "/oedometer_stages_kPa": "25, 50, 100, 200, 400",
+      "/axial_strain_max": "0.05",
+      "/sample/width_mm": "15",
+      "/sample/height_mm": "30",
+      "/sample/relative_density": "",
+      "/sample/porosity": "0.18",
+    },
+    form,
+  );
+  assert.match(
+    await page.locator('[data-testid="soil-count"]').textContent(),
+    /^8 DEM runs/,
+  );
+  await page.getByRole("button", { name: "Start the soil report" }).click();
+  await page.waitForURL(/#\/soil\/\d+$/, { timeout: 10000 });
+  const id = Number(/#\/soil\/(\d+)$/.exec(page.url())[1]);
+  const figure = page.locator('figure[data-chart="soil-e50"]');
+  await figure.waitFor({ timeout: 300000 });
+  const stored = await api(`/api/soil_reports/${id}`);
+  assert.equal(stored.status, "ok");
+  const { packings, parameters } = stored.report;
+  assert.equal(packings.length, 2);
+  assert.equal(
+    parameters.E50_ref_MPa.packings,
+    2,
+    JSON.stringify(stored.report.problems),
+  );
+  // What the report read, drawn: per packing its E50 points and its fitted law, and the mean
+  // parameters' law; a peak circle per packing and stress, and the envelope.
+  const readings = packings.flatMap((p) => p.stresses);
+  const e50Points = readings.filter((r) => Number.isFinite(r.E50_MPa)).length;
+  const e50 = await drawn(figure);
+  assert.equal(
+    e50.series,
+    2 + 2 + 1,
+    "two packings' points and fits, and the mean law",
+  );
+  assert.ok(
+    e50.points >= e50Points + 3 * 50,
+    `${e50.points} points: ${e50Points} and 3 curves`,
+  );
+  assert.ok(
+    e50.coloured > 10,
+    `${e50.coloured} pixels in the first packing's colour`,
+  );
+  const peaks = readings.filter((r) =>
+    Number.isFinite(r.peak_friction_deg),
+  ).length;
+  const envelope = await drawn(
+    page.locator('figure[data-chart="soil-envelope"]'),
+  );
+  assert.equal(
+    envelope.series,
+    peaks + 1,
+    "a circle per peak, and the envelope",
+  );
+  assert.match(
+    await page
+      .locator('[data-parameter="E50_ref_MPa"] [data-value="mean"]')
+      .textContent(),
+    / ± /,
+  );
+  const [download] = await Promise.all([
+    page.waitForEvent("download"),
+    page
+      .locator('[data-testid="soil-downloads"] button[data-format="plaxis"]')
+      .click(),
+  ]);
+  assert.equal(download.suggestedFilename(), `soil-report-${id}-plaxis.txt`);
+  await shot("soil-report");
 });
 
 test("a single biaxial run finishes and shows its q–ε1 plot and parameters", async () => {
