@@ -15,6 +15,7 @@ add_executable(store_tests
   run_cache_test.cpp
   run_listing_test.cpp
   run_queue_test.cpp
+  soil_report_test.cpp
   records_test.cpp
   store_faults_test.cpp
   store_opening_test.cpp
