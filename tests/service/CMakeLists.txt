@@ -1,6 +1,7 @@
 # The HTTP service's tests: real servers on loopback ports and real SQLite files in temporary
-# directories, with a small deterministic laboratory in place of the DEM one, and for sweeps and
-# calibrations a synthetic one that answers real lab specs from a closed-form model.
+# directories, with a small deterministic laboratory in place of the DEM one, for sweeps and
+# calibrations a synthetic one that answers real lab specs from a closed-form model, and for soil
+# reports one whose every test follows Hardening Soil exactly.
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 

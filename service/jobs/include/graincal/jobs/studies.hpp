@@ -3,10 +3,12 @@
 // worker pool and run broker, these studies, and the same over MPI ranks (cluster.hpp). It may
 // include calibration/, lab/, store/ and below; service/http/ and the command line drive it.
 //
-// Sweeps and calibrations: studies made of many DEM runs, all going through the store's queue
-// (RunBroker), so their runs are cached, visible in /api/runs and shared with every later study.
-// The command line (graincal sweep / calibrate) and the HTTP API (POST /api/sweeps,
-// /api/calibrations) call the same functions; they differ only in whose workers run the runs.
+// Sweeps, calibrations and soil reports: studies made of many DEM runs, all going through the
+// store's queue (RunBroker), so their runs are cached, visible in /api/runs and shared with every
+// later study. The command line (graincal sweep / calibrate / soil-report) and the HTTP API
+// (POST /api/sweeps, /api/calibrations, /api/soil_reports) call the same functions (a soil
+// report's reading alike; the API queues its runs with its record, the command asks for them);
+// they differ only in whose workers run the runs.
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 #pragma once
-// Sweeps and calibrations are studies: each follows many runs for minutes or hours on a thread
-// of its own that mostly waits, while the DEM runs it causes go through the workers' queue like
-// any other run. The study queue bounds those threads: at most `threads` studies at once, the
+// Sweeps, calibrations and soil reports are studies: each follows many runs for minutes or hours on
+// a thread of its own that mostly waits, while the DEM runs it causes go through the workers' queue
+// like any other run. The study queue bounds those threads: at most `threads` studies at once, the
 // others wait in the order they came, so a burst of POSTs does not become a burst of threads.
 //
 // Signals. A study polls its own: `cancelRequested` (DELETE on that study) and `stopping` (the
