@@ -1,7 +1,7 @@
 // Soil reports through the API, with a laboratory whose every test follows Hardening Soil
 // exactly (hardening_soil_run_backend.hpp): a report's runs are queued, run and read into the
 // parameters the curves were made from; its tables export as CSV and PLAXIS's; the same report
-// again runs nothing; bad requests are refused with 422 at the field's pointer, with nothing
+// again runs nothing; bad requests are refused with 400 at the field's pointer, with nothing
 // stored; a running report is cancelled with its runs; a stop leaves it to finish after the
 // restart.
 
@@ -53,7 +53,7 @@ class SoilReportsApi : public ::testing::Test {
     json finished(std::int64_t id) { return waitForStatus(port(), path(id), kFinished); }
     void expectRefused(const json& request, const std::string& field) {
         const Reply reply = postJson(port(), "/api/soil_reports", request.dump());
-        EXPECT_EQ(reply.status, 422) << request << " -> " << reply.body;
+        EXPECT_EQ(reply.status, 400) << request << " -> " << reply.body;
         EXPECT_EQ(reply.json().value("field", ""), field) << reply.body;
         EXPECT_FALSE(reply.json().value("error", "").empty()) << reply.body;
     }

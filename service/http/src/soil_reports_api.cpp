@@ -24,15 +24,15 @@ using nlohmann::json;
 // one read of the report's rows.
 constexpr std::chrono::milliseconds kSoilReportLook{100};
 
-// The command's refusals, with the field's pointer: the request is well-formed JSON that does
-// not make a soil report.
+// The command's refusals, with the field's pointer (400, as a sweep's or a calibration's): the
+// request is well-formed JSON that does not make a soil report.
 calibration::SoilReportPlan readPlan(const json& body) {
     try {
         return calibration::readSoilReportRequest(body);
     } catch (const contract::SpecError& error) {
-        throw ApiError(422, error.what(), error.field());
+        throw ApiError(400, error.what(), error.field());
     } catch (const json::exception& error) {
-        throw ApiError(422,
+        throw ApiError(400,
                        std::string("the soil report does not fit the laboratory: ") + error.what());
     }
 }
@@ -81,7 +81,7 @@ void SoilReportsApi::submit(const httplib::Request& request, httplib::Response& 
         try {
             return createSoilReport(broker_, plan);
         } catch (const contract::SpecError& error) {
-            throw ApiError(422, error.what(), error.field());
+            throw ApiError(400, error.what(), error.field());
         }
     });
     queueStudy(soilReportId, plan);
