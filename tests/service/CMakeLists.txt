@@ -1,10 +1,12 @@
 # The HTTP service's tests: real servers on loopback ports and real SQLite files in temporary
-# directories, with a small deterministic laboratory in place of the DEM one, and for sweeps and
-# calibrations a synthetic one that answers real lab specs from a closed-form model.
+# directories, with a small deterministic laboratory in place of the DEM one, for sweeps and
+# calibrations a synthetic one that answers real lab specs from a closed-form model, and for soil
+# reports one whose every test follows Hardening Soil exactly.
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(server_test_backends STATIC model_run_backend.cpp scripted_run_backend.cpp)
+add_library(server_test_backends STATIC hardening_soil_run_backend.cpp model_run_backend.cpp
+                                        scripted_run_backend.cpp)
 target_link_libraries(server_test_backends PUBLIC graincal_http)
 
 # serve, sweep and calibrate with the test laboratories, for the tests that kill and restart a
@@ -40,6 +42,7 @@ add_executable(server_tests
   runs_api_test.cpp
   contract_tables_test.cpp
   schema_api_test.cpp
+  soil_reports_api_test.cpp
   static_files_test.cpp
   store_faults_api_test.cpp
   sweep_measurements_test.cpp

@@ -3,10 +3,12 @@
 // worker pool and run broker, these studies, and the same over MPI ranks (cluster.hpp). It may
 // include calibration/, lab/, store/ and below; service/http/ and the command line drive it.
 //
-// Sweeps and calibrations: studies made of many DEM runs, all going through the store's queue
-// (RunBroker), so their runs are cached, visible in /api/runs and shared with every later study.
-// The command line (graincal sweep / calibrate) and the HTTP API (POST /api/sweeps,
-// /api/calibrations) call the same functions; they differ only in whose workers run the runs.
+// Sweeps, calibrations and soil reports: studies made of many DEM runs, all going through the
+// store's queue (RunBroker), so their runs are cached, visible in /api/runs and shared with every
+// later study. The command line (graincal sweep / calibrate / soil-report) and the HTTP API
+// (POST /api/sweeps, /api/calibrations, /api/soil_reports) call the same functions (a soil
+// report's reading alike; the API queues its runs with its record, the command asks for them);
+// they differ only in whose workers run the runs.
 
 #include <nlohmann/json.hpp>
 
@@ -56,5 +58,17 @@ nlohmann::json runCalibration(RunBroker& broker, std::int64_t calibrationId,
 /// status, from_cache), "runs_from_cache", "request" (canonical) and "wall_seconds".
 nlohmann::json runSoilReport(RunBroker& broker, const calibration::SoilReportPlan& plan,
                              const StudyHooks& hooks);
+
+/// Queues every run of the soil report in one transaction (answered from the cache where they
+/// ran before, joined where queued) and records it queued; returns its id. The HTTP API's way:
+/// the sample's packability is its caller's to check first (lab::knownUnpackable).
+std::int64_t createSoilReport(RunBroker& broker, const calibration::SoilReportPlan& plan);
+
+/// Waits for a soil report's runs, reads the report (runSoilReport's fields, "runs_from_cache"
+/// counting the runs the cache answered when it was created, "wall_seconds" this wait's) and
+/// stores it: ok, failed when every run failed, cancelled (no report) when `hooks.cancelled`
+/// turned true. Returns the report.
+nlohmann::json completeSoilReport(RunBroker& broker, std::int64_t soilReportId,
+                                  const calibration::SoilReportPlan& plan, const StudyHooks& hooks);
 
 }  // namespace graincal::service
