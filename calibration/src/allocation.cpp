@@ -15,7 +15,10 @@
 // (E[P'²] − P² = Var P', the expected fall of the uncertainty P(1 − P) of "the answer meets
 // every target": stepwise uncertainty reduction, Bect et al. 2012). The expectation is by
 // Gauss–Hermite quadrature (3 nodes per target, the targets' outcomes taken as independent and
-// the t as normal); per CPU-second, every run here being of one sample size, it is per run. The
+// the t as normal). Per second of cost: a run of the small sample (when the calibration may use
+// it) is scored too, with its own noise and packings and the model's link to the study size
+// (kriging.hpp), and every run's gain is divided by its expected cost in study-sized runs
+// (Campaign::smallCostRatio: the seconds measured so far, grains × steps before). The
 // answer needs `replicates` runs before it may converge; those come first. When no run gains
 // kNegligibleGain · P(1 − P) at the best answer, nothing more would decide, and the calibration has
 // settled (a target far out of reach gives P ≈ 0 everywhere, and no run changes that).
@@ -67,7 +70,7 @@ std::vector<MeasurementRequest> Campaign::nextRuns(std::size_t answer, std::size
     std::vector<MeasurementRequest> batch;
     gain = 0.0;
     const Verification& at = verifications_[answer];
-    // The answer's own replicates first: no verdict without them.
+    // The answer's own replicates first, study-sized: no verdict without them.
     const int held = at.runs.empty() ? 0 : static_cast<int>(at.runs.size());
     for (int k = held; k < request_.budget.replicates && batch.size() < slots; ++k)
         batch.push_back({at.parameters, reference(), nextSeed(at.parameters, batch)});
@@ -146,40 +149,49 @@ std::vector<MeasurementRequest> Campaign::nextRuns(std::size_t answer, std::size
         double gain;
     };
     std::vector<Scored> scored;
+    std::vector<Fidelity> fidelities = {Fidelity::Study};
+    if (lowFidelity_) fidelities.push_back(Fidelity::Small);
+    const double smallCost = smallCostRatio();
     for (const ParticleParameters& x : points) {
-        const std::uint64_t seed = nextSeed(x, batch);
-        std::vector<Kriging::RunInfluence> influence;
-        for (std::size_t k = 0; k < kept.size(); ++k) {
-            const TargetSurrogate& model = model_->target(kept[k]);
-            influence.push_back(model.kriging().influence(
-                models[k].whitened, model.prospectiveRun(x, reference(), seed)));
-        }
-        double expected = 0.0;
-        for (std::size_t c = 0; c < combinations; ++c) {
-            double weight = 1.0;
-            std::size_t code = c;
-            double best = 0.0;
-            std::vector<int> node(kept.size());
+        for (const Fidelity fidelity : fidelities) {
+            const bool small = fidelity == Fidelity::Small;
+            const std::uint64_t seed = nextSeed(x, batch, fidelity);
+            std::vector<Kriging::RunInfluence> influence;
             for (std::size_t k = 0; k < kept.size(); ++k) {
-                node[k] = static_cast<int>(code % 3);
-                code /= 3;
-                weight *= kWeights[node[k]];
+                const TargetSurrogate& model = model_->target(kept[k]);
+                influence.push_back(model.kriging().influence(
+                    models[k].whitened, model.prospectiveRun(x, reference(), seed, small)));
             }
-            for (std::size_t a = 0; a < points.size(); ++a) {
-                double p = 1.0;
-                for (std::size_t k = 0; k < kept.size() && p > best; ++k) {
-                    const double sdRun = std::sqrt(influence[k].runVariance);
-                    const double c1 = influence[k].covariance[static_cast<Eigen::Index>(a)] / sdRun;
-                    const double mean = models[k].mean[a] + c1 * kNodes[node[k]];
-                    const double variance = std::max(0.0, models[k].variance[a] - c1 * c1);
-                    p *= normalInterval(mean, std::sqrt(variance), models[k].band[a].first,
-                                        models[k].band[a].second);
+            double expected = 0.0;
+            for (std::size_t c = 0; c < combinations; ++c) {
+                double weight = 1.0;
+                std::size_t code = c;
+                double best = 0.0;
+                std::vector<int> node(kept.size());
+                for (std::size_t k = 0; k < kept.size(); ++k) {
+                    node[k] = static_cast<int>(code % 3);
+                    code /= 3;
+                    weight *= kWeights[node[k]];
                 }
-                best = std::max(best, p);
+                for (std::size_t a = 0; a < points.size(); ++a) {
+                    double p = 1.0;
+                    for (std::size_t k = 0; k < kept.size() && p > best; ++k) {
+                        const double sdRun = std::sqrt(influence[k].runVariance);
+                        const double c1 =
+                            influence[k].covariance[static_cast<Eigen::Index>(a)] / sdRun;
+                        const double mean = models[k].mean[a] + c1 * kNodes[node[k]];
+                        const double variance = std::max(0.0, models[k].variance[a] - c1 * c1);
+                        p *= normalInterval(mean, std::sqrt(variance), models[k].band[a].first,
+                                            models[k].band[a].second);
+                    }
+                    best = std::max(best, p);
+                }
+                expected += weight * best * best;
             }
-            expected += weight * best * best;
+            // Per second of cost, in study-sized runs.
+            scored.push_back({{x, reference(), seed, fidelity},
+                              (expected - now * now) / (small ? smallCost : 1.0)});
         }
-        scored.push_back({{x, reference(), seed}, expected - now * now});
     }
     std::stable_sort(scored.begin(), scored.end(),
                      [](const Scored& a, const Scored& b) { return a.gain > b.gain; });

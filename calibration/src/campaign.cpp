@@ -30,8 +30,24 @@ Campaign::Campaign(const CalibrationRequest& request, MeasurementSource& laborat
     for (const TargetSpec& t : targets_)
         weights_.push_back(t.weight);
     setRelaxed(std::vector<bool>(targets_.size(), false));
-    for (Measurement& m : laboratory_.known())
-        data_.push_back(std::move(m));
+    lowFidelity_ = request_.budget.lowFidelity && laboratory_.offersSmallSample();
+    for (Measurement& m : laboratory_.known()) {
+        if (m.request.fidelity == Fidelity::Study) {
+            ++studySpend_.known;
+            data_.push_back(std::move(m));
+        } else if (lowFidelity_) {
+            ++smallSpend_.known;
+            smallData_.push_back(std::move(m));
+        }
+    }
+}
+
+double Campaign::smallCostRatio() const {
+    const double prior = laboratory_.smallSampleCostRatio();
+    if (studySpend_.runs == 0 || smallSpend_.runs == 0 || !(studySpend_.seconds > 0.0) ||
+        !(smallSpend_.seconds > 0.0))
+        return prior;
+    return (smallSpend_.seconds / smallSpend_.runs) / (studySpend_.seconds / studySpend_.runs);
 }
 
 void Campaign::report(const std::string& phase) const {
@@ -48,14 +64,17 @@ void Campaign::refit() {
     // Choosing the hyperparameters costs a few hundred factorisations; between choices the
     // model is refitted on the same ones, so one run at a time stays cheap.
     std::size_t runs = 0;
-    for (const Measurement& m : data_)
-        runs += m.response.ok ? 1 : 0;
+    for (const auto* held : {&data_, &smallData_}) {
+        for (const Measurement& m : *held)
+            runs += m.response.ok ? 1 : 0;
+    }
     const bool choose = hyperparameters_.empty() ||
                         static_cast<double>(runs) >=
                             1.25 * static_cast<double>(hyperparameters_.front().fittedOn) + 1.0;
     model_.emplace(targets_, data_, reference(),
                    choose ? std::span<const ModelHyperparameters>{}
-                          : std::span<const ModelHyperparameters>(hyperparameters_));
+                          : std::span<const ModelHyperparameters>(hyperparameters_),
+                   smallData_);
     if (choose) {
         hyperparameters_.clear();
         for (std::size_t t = 0; t < model_->size(); ++t) {
@@ -88,9 +107,11 @@ void Campaign::refreshVerifications() {
 }
 
 std::uint64_t Campaign::nextSeed(const ParticleParameters& parameters,
-                                 const std::vector<MeasurementRequest>& planned) const {
+                                 const std::vector<MeasurementRequest>& planned,
+                                 Fidelity fidelity) const {
+    const std::vector<Measurement>& held = fidelity == Fidelity::Study ? data_ : smallData_;
     for (std::uint64_t seed = 1;; ++seed) {
-        const MeasurementRequest r{parameters, reference(), seed};
+        const MeasurementRequest r{parameters, reference(), seed, fidelity};
         const auto same = [&](const auto& x) {
             if constexpr (std::is_same_v<std::decay_t<decltype(x)>, Measurement>) {
                 return sameRequest(x.request, r);
@@ -98,7 +119,7 @@ std::uint64_t Campaign::nextSeed(const ParticleParameters& parameters,
                 return sameRequest(x, r);
             }
         };
-        if (std::none_of(data_.begin(), data_.end(), same) &&
+        if (std::none_of(held.begin(), held.end(), same) &&
             std::none_of(planned.begin(), planned.end(), same))
             return seed;
     }

@@ -105,9 +105,13 @@ class Campaign {
     Verification verificationAt(const ParticleParameters& parameters,
                                 std::vector<double> predicted) const;
     void refreshVerifications();
-    /// The lowest packing seed not yet run (nor planned) at these parameters.
+    /// The lowest packing seed not yet run (nor planned) at these parameters on this sample.
     std::uint64_t nextSeed(const ParticleParameters& parameters,
-                           const std::vector<MeasurementRequest>& planned) const;
+                           const std::vector<MeasurementRequest>& planned,
+                           Fidelity fidelity = Fidelity::Study) const;
+    /// A small run's expected cost in study-sized runs: the mean seconds of the new runs of
+    /// each sample so far, or the laboratory's ratio (grains × steps) before both were measured.
+    double smallCostRatio() const;
     /// The next batch (allocation.cpp): the answer first up to `replicates` runs, then the runs
     /// of the largest expected gain in the probability that the answer meets every target, per
     /// run; `gain` says the first's. Empty when no run gains kNegligibleGain.
@@ -179,7 +183,14 @@ class Campaign {
     std::vector<double> searchWeights_;  ///< weights_, the relaxed ones times kRelaxedWeight
     std::vector<TargetSpec> judged_;     ///< targets_, the relaxed ones monitored (weight 0)
     SearchSpace space_;
-    std::vector<Measurement> data_;
+    std::vector<Measurement> data_;  ///< the study size's runs
+    /// The small sample's runs (Fidelity::Small): they feed the model only (the verdicts, the
+    /// verifications and the noise behind the t-tests are the study size's).
+    std::vector<Measurement> smallData_;
+    /// Whether the calibration may spend runs on the small sample (asked for and offered).
+    bool lowFidelity_ = false;
+    CalibrationResult::FidelitySpend studySpend_;
+    CalibrationResult::FidelitySpend smallSpend_;
     std::optional<Surrogate> model_;
     std::vector<ModelHyperparameters> hyperparameters_;
     double batchSeconds_ = 0.0;  ///< wall time of the batches of new runs so far

@@ -87,6 +87,9 @@ std::string boundsReached(const ExplanationInput& in, std::size_t target,
 
 std::string runsAndTime(const CalibrationResult& r) {
     std::string text = plural(r.runsUsed, "new DEM run", "new DEM runs");
+    if (r.small.runs > 0)
+        text += " (" + std::to_string(r.small.runs) + " of them on the small sample, " +
+                format("%.3g", r.studyRunEquivalents) + " study-sized runs' worth in all)";
     if (r.runsFromCache > 0)
         text += " (" + std::to_string(r.runsFromCache) + " more from the cache)";
     return text + " in " + format("%.3g s", r.wallSeconds);

@@ -18,19 +18,27 @@ double Kriging::kernel(const Location& a, const Location& b) const {
     return signalVariance_ * std::exp(-0.5 * (a - b).squaredNorm() / (length_ * length_));
 }
 
+double Kriging::covariance(const Location& a, bool aSmall, const Location& b, bool bSmall) const {
+    double c = kernel(a, b) * (aSmall ? link_.scale : 1.0) * (bSmall ? link_.scale : 1.0);
+    if (aSmall && bSmall)
+        c += link_.biasVariance *
+             std::exp(-0.5 * (a - b).squaredNorm() / (link_.biasLength * link_.biasLength));
+    return c;
+}
+
 Kriging::Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMean,
                  const TrendFeatures& trendVariance, double signalVariance, double length,
-                 double scaleDegrees)
-    : points_(std::move(points)), signalVariance_(signalVariance), length_(length) {
+                 double scaleDegrees, const FidelityLink& link)
+    : points_(std::move(points)), signalVariance_(signalVariance), length_(length), link_(link) {
     const auto n = static_cast<Eigen::Index>(points_.size());
     Eigen::MatrixXd c(n, n);
-    Eigen::Matrix<double, Eigen::Dynamic, 5> f(n, 5);
+    Eigen::Matrix<double, Eigen::Dynamic, kTrendSize> f(n, kTrendSize);
     Eigen::VectorXd y(n);
     for (Eigen::Index i = 0; i < n; ++i) {
         const KrigingPoint& p = points_[static_cast<std::size_t>(i)];
         for (Eigen::Index j = 0; j <= i; ++j) {
             const KrigingPoint& q = points_[static_cast<std::size_t>(j)];
-            c(i, j) = kernel(p.z, q.z);
+            c(i, j) = covariance(p.z, p.small, q.z, q.small);
             if (p.packing >= 0 && p.packing == q.packing)
                 c(i, j) += p.packingDeviation * q.packingDeviation;
             c(j, i) = c(i, j);
@@ -47,14 +55,14 @@ Kriging::Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMea
     }
 
     const TrendFeatures priorPrecision = trendVariance.cwiseInverse();
-    Eigen::Matrix<double, 5, 5> a = priorPrecision.asDiagonal();
+    TrendMatrix a = priorPrecision.asDiagonal();
     Eigen::VectorXd whitenedY = y;
     if (n > 0) {
         whitenedTrend_ = covariance_.matrixL().solve(f);
         whitenedY = covariance_.matrixL().solve(y);
         a += whitenedTrend_.transpose() * whitenedTrend_;
     } else {
-        whitenedTrend_.resize(0, 5);
+        whitenedTrend_.resize(0, kTrendSize);
     }
     trendPrecision_.compute(a);
     const TrendFeatures rhs =
@@ -75,10 +83,10 @@ Kriging::Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMea
         for (Eigen::Index i = 0; i < n; ++i)
             logDeterminant += 2.0 * std::log(l(i, i));
     }
-    for (int j = 0; j < 5; ++j)
+    for (int j = 0; j < kTrendSize; ++j)
         logDeterminant += std::log(trendVariance[j]);
     const auto& la = trendPrecision_.matrixLLT();
-    for (int j = 0; j < 5; ++j)
+    for (int j = 0; j < kTrendSize; ++j)
         logDeterminant += 2.0 * std::log(la(j, j));
     const double count = static_cast<double>(n);
     if (scaleDegrees > 0.0) {
@@ -104,7 +112,8 @@ KrigingPrediction Kriging::predict(const Location& z, const TrendFeatures& f,
     out.degreesOfFreedom = degrees_;
     Eigen::VectorXd r(n);
     for (Eigen::Index i = 0; i < n; ++i) {
-        r[i] = kernel(z, points_[static_cast<std::size_t>(i)].z);
+        const KrigingPoint& p = points_[static_cast<std::size_t>(i)];
+        r[i] = covariance(z, false, p.z, p.small);
         out.mean += r[i] * weights_[i];
     }
     if (!withVariance) return out;
@@ -125,8 +134,10 @@ Kriging::Whitened Kriging::whiten(const Location& z, const TrendFeatures& f) con
     Whitened out;
     out.z = z;
     Eigen::VectorXd r(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-        r[i] = kernel(z, points_[static_cast<std::size_t>(i)].z);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const KrigingPoint& p = points_[static_cast<std::size_t>(i)];
+        r[i] = covariance(z, false, p.z, p.small);
+    }
     out.u = f;
     if (n > 0) {
         out.w = covariance_.matrixL().solve(r);
@@ -144,7 +155,7 @@ Kriging::RunInfluence Kriging::influence(const std::vector<Whitened>& at,
     Eigen::VectorXd r(n);
     for (Eigen::Index i = 0; i < n; ++i) {
         const KrigingPoint& p = points_[static_cast<std::size_t>(i)];
-        r[i] = kernel(run.z, p.z);
+        r[i] = covariance(run.z, run.small, p.z, p.small);
         if (run.packing >= 0 && run.packing == p.packing)
             r[i] += run.packingDeviation * p.packingDeviation;
     }
@@ -157,12 +168,14 @@ Kriging::RunInfluence Kriging::influence(const std::vector<Whitened>& at,
     const TrendFeatures au = trendPrecision_.solve(u);
     RunInfluence out;
     out.runVariance =
-        scale_ * std::max(1e-300, signalVariance_ + run.packingDeviation * run.packingDeviation +
+        scale_ * std::max(1e-300, covariance(run.z, run.small, run.z, run.small) +
+                                      run.packingDeviation * run.packingDeviation +
                                       run.noiseVariance - w.squaredNorm() + u.dot(au));
     out.covariance.resize(static_cast<Eigen::Index>(at.size()));
     for (std::size_t k = 0; k < at.size(); ++k) {
         const Whitened& a = at[k];
-        const double prior = kernel(a.z, run.z);  // the expected response has no packing term
+        // The study size's expected response has no packing term.
+        const double prior = covariance(a.z, false, run.z, run.small);
         out.covariance[static_cast<Eigen::Index>(k)] =
             scale_ * (prior - (n > 0 ? a.w.dot(w) : 0.0) + a.u.dot(au));
     }

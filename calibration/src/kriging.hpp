@@ -26,6 +26,24 @@
 // So the noise level the data show (too scattered for the noise model: ŝ² > 1) widens every
 // interval, and its own uncertainty (few runs: few degrees of freedom) fattens the tails. With
 // ν₀ = 0 the scale is taken as known (ŝ² = 1, a normal predictive).
+//
+// Two fidelities (autoregressive co-kriging, Kennedy & O'Hagan 2000, with the fidelities' roles
+// turned round). The quantity of interest is the study-sized sample's expected response
+// y_H(z) = f(z)ᵀβ + g(z) above; a small sample's run measures
+//     y_L(z) = λ y_H(z) + γ + d(z) + its own packing effect and noise,
+//     d ~ GP(0, s² σ_d² k_d),  k_d = exp(−|z − z'|²/(2ℓ_d²)),  γ ~ N(0, s² τ_γ²),
+// a scaled (λ), shifted (γ) and biased (d, any smooth function of the parameters: the small
+// sample's responses flatten and scatter otherwise) view of the same test. So the small
+// runs' trend features are (λ f(z), 1) — γ is the trend's sixth coefficient, 0 for study runs —
+// and the covariances are
+//     cov(y_H, y_H') = σ_f² k,   cov(y_L, y_H') = λ σ_f² k,   cov(y_L, y_L') = λ² σ_f² k + σ_d²
+//     k_d.
+// Kennedy & O'Hagan write y_H = ρ y_L + δ with δ independent of y_L; here d is independent of
+// y_H instead. Both are a bivariate Gaussian process with a proportional cross-covariance; this
+// way round the study size keeps its own prior (the study's laws are the study size's) and a
+// small sample is an instrument with a bias, which is what it is. λ, σ_d and ℓ_d are chosen by
+// the marginal likelihood with log-normal priors that keep them near "the same response, a
+// bias of the typical correction's size" until the data say otherwise.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -35,10 +53,21 @@
 namespace graincal::calibration::detail {
 
 using Location = Eigen::Vector4d;
-using TrendFeatures = Eigen::Matrix<double, 5, 1>;
+/// (1, s, L, ν_p − 0.25, t) of the study-sized response, and the small sample's offset γ.
+constexpr int kTrendSize = 6;
+using TrendFeatures = Eigen::Matrix<double, kTrendSize, 1>;
+using TrendMatrix = Eigen::Matrix<double, kTrendSize, kTrendSize>;
+
+/// The small sample's link to the study size: y_L = λ y_H + γ + d, d ~ GP(0, σ_d² k_d(ℓ_d)).
+struct FidelityLink {
+    double scale = 1.0;         ///< λ
+    double biasVariance = 0.0;  ///< σ_d²
+    double biasLength = 1.0;    ///< ℓ_d
+};
 
 struct KrigingPoint {
     Location z;
+    bool small = false;  ///< a run of the small sample (its f already carries λ and γ's 1)
     TrendFeatures f;
     double mean = 0.0;              ///< y_i (a run, or a mean of runs without a packing)
     double meanVariance = 0.0;      ///< N_i: the part of its noise no other point shares
@@ -49,6 +78,7 @@ struct KrigingPoint {
 /// A run not yet made: where, on which packing, and its noise (as KrigingPoint's).
 struct KrigingRun {
     Location z;
+    bool small = false;
     TrendFeatures f;
     int packing = -1;
     double packingDeviation = 0.0;
@@ -67,9 +97,10 @@ class Kriging {
     Kriging() = default;
     /// `trendMean` b and `trendVariance` diag(B); `signalVariance` σ_f², `length` ℓ;
     /// `scaleDegrees` ν₀ of the scale's prior (0: the scale is known, s² = 1).
+    /// `link`: how the small runs relate to the study size (unused without them).
     Kriging(std::vector<KrigingPoint> points, const TrendFeatures& trendMean,
             const TrendFeatures& trendVariance, double signalVariance, double length,
-            double scaleDegrees = 0.0);
+            double scaleDegrees = 0.0, const FidelityLink& link = {});
 
     /// log p(y | σ_f, ℓ, ρ, b, B), the scale integrated out.
     double logMarginalLikelihood() const { return logMarginalLikelihood_; }
@@ -98,16 +129,20 @@ class Kriging {
     RunInfluence influence(const std::vector<Whitened>& at, const KrigingRun& run) const;
 
   private:
+    /// The study size's kernel σ_f² k.
     double kernel(const Location& a, const Location& b) const;
+    /// The covariance of two responses' signal parts (no packing, no noise) by fidelity.
+    double covariance(const Location& a, bool aSmall, const Location& b, bool bSmall) const;
 
     std::vector<KrigingPoint> points_;
     double signalVariance_ = 0.0;
     double length_ = 1.0;
+    FidelityLink link_;
     double scale_ = 1.0;
     double degrees_ = std::numeric_limits<double>::infinity();
-    Eigen::LLT<Eigen::MatrixXd> covariance_;                  ///< of C
-    Eigen::Matrix<double, Eigen::Dynamic, 5> whitenedTrend_;  ///< G = L⁻¹ F
-    Eigen::LLT<Eigen::Matrix<double, 5, 5>> trendPrecision_;  ///< of A
+    Eigen::LLT<Eigen::MatrixXd> covariance_;                           ///< of C
+    Eigen::Matrix<double, Eigen::Dynamic, kTrendSize> whitenedTrend_;  ///< G = L⁻¹ F
+    Eigen::LLT<TrendMatrix> trendPrecision_;                           ///< of A
     TrendFeatures trend_ = TrendFeatures::Zero();
     Eigen::VectorXd weights_;  ///< C⁻¹ (y − F β̂)
     double logMarginalLikelihood_ = 0.0;

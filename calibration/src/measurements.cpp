@@ -16,10 +16,11 @@ std::vector<Measurement> Campaign::measure(const std::vector<MeasurementRequest>
     std::vector<Measurement> answers;
     std::vector<MeasurementRequest> missing;
     for (const MeasurementRequest& r : requests) {
-        const auto held = std::find_if(data_.begin(), data_.end(), [&](const Measurement& m) {
+        const std::vector<Measurement>& data = r.fidelity == Fidelity::Study ? data_ : smallData_;
+        const auto held = std::find_if(data.begin(), data.end(), [&](const Measurement& m) {
             return sameRequest(m.request, r);
         });
-        if (held != data_.end()) {
+        if (held != data.end()) {
             answers.push_back(*held);
         } else if (static_cast<int>(missing.size()) < remainingRuns()) {
             missing.push_back(r);
@@ -36,12 +37,16 @@ std::vector<Measurement> Campaign::measure(const std::vector<MeasurementRequest>
             m.response.reason = "the laboratory returned no measurement";
         }
         m.request = missing[i];  // our own copy: later look-ups compare exactly
+        const bool study = m.request.fidelity == Fidelity::Study;
         if (m.fromCache) {
             ++runsFromCache_;
         } else {
             ++runsUsed_;
+            CalibrationResult::FidelitySpend& spend = study ? studySpend_ : smallSpend_;
+            ++spend.runs;
+            spend.seconds += m.seconds;
         }
-        data_.push_back(m);
+        (study ? data_ : smallData_).push_back(m);
         answers.push_back(m);
     }
     return answers;
@@ -82,12 +87,14 @@ void Campaign::runInitialDesign() {
     // Distinct points already measured inside the bounds, and whether each free parameter has
     // spread among them.
     std::vector<ParticleParameters> held;
-    for (const Measurement& m : data_) {
-        if (!m.response.ok || !space_.contains(m.request.parameters, 1e-6)) continue;
-        if (std::none_of(held.begin(), held.end(), [&](const ParticleParameters& p) {
-                return sameParameters(p, m.request.parameters);
-            }))
-            held.push_back(m.request.parameters);
+    for (const auto* data : {&data_, &smallData_}) {
+        for (const Measurement& m : *data) {
+            if (!m.response.ok || !space_.contains(m.request.parameters, 1e-6)) continue;
+            if (std::none_of(held.begin(), held.end(), [&](const ParticleParameters& p) {
+                    return sameParameters(p, m.request.parameters);
+                }))
+                held.push_back(m.request.parameters);
+        }
     }
     bool spread = true;
     for (std::size_t k = 0; k < free; ++k) {
@@ -133,9 +140,11 @@ void Campaign::runInitialDesign() {
         }
     }
     report("initial design");
+    // With the small sample allowed, the design explores on it (about a quarter of the cost):
+    // the study size's runs go where the model then decides.
     std::vector<MeasurementRequest> requests;
     for (const ParticleParameters& p : design)
-        requests.push_back({p, reference(), 1});
+        requests.push_back({p, reference(), 1, lowFidelity_ ? Fidelity::Small : Fidelity::Study});
     measure(requests);
 }
 

@@ -77,6 +77,7 @@ calibration::CalibrationRequest bindRequest(const json& c) {
     money.maxRuns = c["budget"]["max_runs"];
     money.maxSeconds = 60 * c["budget"]["max_minutes"].get<double>();
     money.replicates = c["budget"]["replicates"];
+    money.lowFidelity = c["budget"]["low_fidelity"].get<std::string>() == "auto";
     return request;
 }
 
@@ -223,6 +224,26 @@ json uncertaintyJson(const calibration::CalibrationUncertainty& u) {
               {"poisson", 0.01},
               {"rolling_resistance", 0.01}}}};
 }
+/// The runs and seconds each sample size cost (the study size's, the small one's with its size).
+json fidelitiesJson(const calibration::CalibrationResult& result, const CalibrationPlan& plan) {
+    const json& sample = plan.baseSpec["sample"];
+    auto size = [&](double factor) {
+        json out = json::object();
+        for (const char* key : {"width_mm", "height_mm"}) {
+            if (sample.contains(key) && sample[key].is_number())
+                out[key] = sample[key].get<double>() * factor;
+        }
+        return out;
+    };
+    auto spend = [&](const calibration::CalibrationResult::FidelitySpend& s, double factor) {
+        json out = {{"runs", s.runs}, {"seconds", s.seconds}, {"known_runs", s.known}};
+        out.update(size(factor));
+        return out;
+    };
+    return {{"study", spend(result.study, 1.0)},
+            {"small", spend(result.small, 0.5)},
+            {"study_run_equivalents", result.studyRunEquivalents}};
+}
 }  // namespace
 
 json calibrationAnswer(const calibration::CalibrationResult& result, const CalibrationPlan& plan) {
@@ -232,6 +253,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
                    {"verdict_level", result.verdictLevel},
                    {"runs_used", result.runsUsed},
                    {"runs_from_cache", result.runsFromCache},
+                   {"fidelities", fidelitiesJson(result, plan)},
                    {"iterations", result.iterations},
                    {"wall_seconds", result.wallSeconds},
                    {"explanation", result.explanation},

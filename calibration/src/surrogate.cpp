@@ -16,6 +16,9 @@ struct Prior {
     double correction;
     TrendFeatures mean;
     TrendFeatures spread;
+    /// The small sample's scatter over the study size's (SPEC §4: 1.5–3° against 0.5° of peak
+    /// friction, 8–30 % against 9 % of E50), as a factor on the standard deviation.
+    double smallNoiseFactor;
 };
 
 // Peak and residual friction follow the same saturating law, a + b φ/(h + φ), and scatter alike
@@ -25,8 +28,9 @@ Prior frictionPrior(double offsetDeg, double riseDeg, double saturationDeg) {
     p.saturationDeg = saturationDeg;
     p.noise = 0.7;
     p.correction = 1.5;
-    p.mean << offsetDeg, riseDeg, 0.0, 0.0, 0.0;
-    p.spread << 30.0, 60.0, 2.0, 20.0, 60.0;
+    p.mean << offsetDeg, riseDeg, 0.0, 0.0, 0.0, 0.0;
+    p.spread << 30.0, 60.0, 2.0, 20.0, 60.0, 3.0;
+    p.smallNoiseFactor = 3.0;
     return p;
 }
 
@@ -45,15 +49,17 @@ Prior priorFor(TargetKind kind) {
             p.saturationDeg = 10.0;
             p.noise = 0.08;
             p.correction = 0.15;
-            p.mean << 0.0, 0.0, 1.0 / 3.0, 0.0, 0.0;
-            p.spread << 10.0, 10.0, 0.15, 5.0, 5.0;
+            p.mean << 0.0, 0.0, 1.0 / 3.0, 0.0, 0.0, 0.0;
+            p.spread << 10.0, 10.0, 0.15, 5.0, 5.0, 0.3;
+            p.smallNoiseFactor = 2.0;
             break;
         case TargetKind::Poisson:
             p.saturationDeg = 10.756 / 0.37;
             p.noise = 0.04;
             p.correction = 0.03;
-            p.mean << 0.4, -0.2, 0.0, 0.0, 0.0;
-            p.spread << 1.0, 1.0, 0.05, 1.0, 1.0;
+            p.mean << 0.4, -0.2, 0.0, 0.0, 0.0, 0.0;
+            p.spread << 1.0, 1.0, 0.05, 1.0, 1.0, 0.05;
+            p.smallNoiseFactor = 1.5;
             break;
     }
     return p;
@@ -82,6 +88,13 @@ constexpr int kCorrectionGrid = 11;  // σ_f = correction · e^{(k − 5)/2}, k 
 constexpr double kLengths[] = {0.25, 0.35, 0.5, 0.71, 1.0, 1.41, 2.0};
 // The packing's share of a run's scatter (ρ), flat prior over the grid.
 constexpr double kPackingShares[] = {0.0, 0.25, 0.5, 0.7, 0.85};
+// The small sample's link (kriging.hpp): λ on a grid with a log-normal prior around 1 (a fifth
+// of an e-fold: λ between 0.67 and 1.5 at two standard deviations, so with few study runs the
+// small runs are read as the same response), σ_d around the prior's correction (one e-fold),
+// ℓ_d as ℓ.
+constexpr double kLinkScales[] = {0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.25};
+constexpr double kLinkLogSpread = 0.2;
+constexpr int kBiasGrid = 7;  // σ_d = correction · e^{(k − 3)/2}, k = 0..6
 // Distinct φ_μ needed before h is fitted rather than taken from the study.
 constexpr std::size_t kPointsToFitSaturation = 4;
 constexpr double kRollingScale = 0.1;
@@ -97,40 +110,59 @@ double typicalReplicateVariance(TargetKind kind) {
 }
 
 TrendFeatures TargetSurrogate::features(const ParticleParameters& p, double confiningPa,
-                                        double saturationDeg) const {
+                                        double saturationDeg, bool small, double linkScale) const {
     const double friction = std::max(p.frictionDeg, 0.0);
     const double rolling = std::max(p.rollingResistance, 0.0);
     TrendFeatures f;
     f << 1.0, friction / (friction + saturationDeg), std::log(confiningPa / p.youngModulusPa),
-        p.poissonRatio - 0.25, rolling / (rolling + kRollingScale);
+        p.poissonRatio - 0.25, rolling / (rolling + kRollingScale), 0.0;
+    if (small) {
+        f *= linkScale;
+        f[kTrendSize - 1] = 1.0;
+    }
     return f;
 }
 
 TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measurement> data,
-                                 double focusConfiningPa, const ModelHyperparameters* reuse)
+                                 double focusConfiningPa, const ModelHyperparameters* reuse,
+                                 std::span<const Measurement> small)
     : kind_(target.kind) {
     const Prior prior = priorFor(kind_);
     saturationDeg_ = prior.saturationDeg;
     signalVariance_ = square(prior.correction);
+    link_ = {1.0, square(prior.correction), 1.0};
     double share = 0.0;
 
-    std::vector<MeasuredPoint> groups = groupByPoint(target, data);
-    for (const MeasuredPoint& g : groups)
-        pointCount_ += g.values.size();
-    // The focus stress first, then the latest first.
-    std::stable_sort(
-        groups.begin(), groups.end(), [&](const MeasuredPoint& a, const MeasuredPoint& b) {
-            const bool aFocus = std::abs(a.confiningPa / focusConfiningPa - 1.0) < 1e-6;
-            const bool bFocus = std::abs(b.confiningPa / focusConfiningPa - 1.0) < 1e-6;
-            if (aFocus != bFocus) return aFocus;
-            return a.latest > b.latest;
-        });
+    // Each fidelity's points, grouped by parameters and stress; the study size's then the small
+    // sample's, each the focus stress first, then the latest first.
+    struct Group {
+        MeasuredPoint point;
+        ReplicateGroup replicates;
+        bool small = false;
+    };
+    std::vector<Group> groups;
+    for (const bool isSmall : {false, true}) {
+        std::vector<MeasuredPoint> points = groupByPoint(target, isSmall ? small : data);
+        std::stable_sort(
+            points.begin(), points.end(), [&](const MeasuredPoint& a, const MeasuredPoint& b) {
+                const bool aFocus = std::abs(a.confiningPa / focusConfiningPa - 1.0) < 1e-6;
+                const bool bFocus = std::abs(b.confiningPa / focusConfiningPa - 1.0) < 1e-6;
+                if (aFocus != bFocus) return aFocus;
+                return a.latest > b.latest;
+            });
+        for (MeasuredPoint& g : points) {
+            (isSmall ? smallPointCount_ : pointCount_) += g.values.size();
+            const ReplicateGroup r = summarise(g);
+            groups.push_back({std::move(g), r, isSmall});
+        }
+    }
 
     if (!groups.empty()) {
         double lowRatio = std::numeric_limits<double>::infinity();
         double highRatio = 0.0;
         modulusRangePa_ = {std::numeric_limits<double>::infinity(), 0.0};
-        for (const MeasuredPoint& g : groups) {
+        for (const Group& group : groups) {
+            const MeasuredPoint& g = group.point;
             const double e = g.parameters.youngModulusPa;
             lowRatio = std::min(lowRatio, g.confiningPa / e);
             highRatio = std::max(highRatio, g.confiningPa / e);
@@ -140,36 +172,40 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
         stressRatioSpread_ = highRatio > lowRatio * 1.25;
     }
 
-    std::vector<ReplicateGroup> replicates;
-    for (const MeasuredPoint& g : groups)
-        replicates.push_back(summarise(g));
-    noise_ = NoiseModel(replicates, square(prior.noise), kNoisePriorDegrees);
+    // Each fidelity's own scatter (a packing of the small sample scatters more).
+    std::vector<ReplicateGroup> studyReplicates;
+    std::vector<ReplicateGroup> smallReplicates;
+    for (const Group& g : groups)
+        (g.small ? smallReplicates : studyReplicates).push_back(g.replicates);
+    noise_ = NoiseModel(studyReplicates, square(prior.noise), kNoisePriorDegrees);
+    smallNoise_ = NoiseModel(smallReplicates, square(prior.noise * prior.smallNoiseFactor),
+                             kNoisePriorDegrees);
     const double noiseFloor = kNoiseFloorFraction * square(prior.noise);
 
-    // Packings by seed, in order of first appearance.
-    auto packingOf = [&](std::uint64_t seed) {
-        const auto it = std::find(packings_.begin(), packings_.end(), seed);
-        if (it != packings_.end()) return static_cast<int>(it - packings_.begin());
-        packings_.push_back(seed);
-        return static_cast<int>(packings_.size() - 1);
-    };
-    for (const MeasuredPoint& g : groups) {
-        for (const std::uint64_t seed : g.seeds)
-            packingOf(seed);
+    // Packings by seed and fidelity, in order of first appearance.
+    for (const Group& g : groups) {
+        for (const std::uint64_t seed : g.point.seeds)
+            packingOf(seed, g.small);
     }
+    const bool anySmall = smallPointCount_ > 0;
 
-    auto pointsFor = [&](double saturationDeg, double packingShare, std::size_t limit) {
+    auto pointsFor = [&](double saturationDeg, double packingShare, double linkScale,
+                         std::size_t limit) {
         std::vector<KrigingPoint> points;
+        // The study size's runs first: they are what the answer is about.
         for (std::size_t k = 0; k < groups.size() && points.size() < limit; ++k) {
-            const MeasuredPoint& g = groups[k];
-            const double v = std::max(noise_.variance(replicates[k].z), noiseFloor);
+            const Group& group = groups[k];
+            const MeasuredPoint& g = group.point;
+            const double v = std::max(
+                (group.small ? smallNoise_ : noise_).variance(group.replicates.z), noiseFloor);
             for (std::size_t r = 0; r < g.values.size() && points.size() < limit; ++r) {
                 KrigingPoint p;
-                p.z = replicates[k].z;
-                p.f = features(g.parameters, g.confiningPa, saturationDeg);
+                p.z = group.replicates.z;
+                p.small = group.small;
+                p.f = features(g.parameters, g.confiningPa, saturationDeg, group.small, linkScale);
                 p.mean = g.values[r];
                 p.meanVariance = (1.0 - packingShare) * v;
-                p.packing = packingOf(g.seeds[r]);
+                p.packing = packingIndex(g.seeds[r], group.small);
                 p.packingDeviation = std::sqrt(packingShare * v);
                 points.push_back(p);
             }
@@ -177,20 +213,29 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
         return points;
     };
     const TrendFeatures trendVariance = prior.spread.cwiseProduct(prior.spread);
-    auto score = [&](double saturationDeg, double correction, double length, double packingShare) {
-        const Kriging k(pointsFor(saturationDeg, packingShare, kHyperparameterPoints), prior.mean,
-                        trendVariance, square(correction), length, kScaleDegrees);
-        return k.logMarginalLikelihood() -
-               0.5 * square(std::log(saturationDeg / prior.saturationDeg) / kSaturationLogSpread) -
-               0.5 * square(std::log(correction / prior.correction) / kCorrectionLogSpread) -
-               0.5 * square(std::log(length) / kLengthLogSpread);
+    auto score = [&](double saturationDeg, double correction, double length, double packingShare,
+                     const FidelityLink& link) {
+        const Kriging k(pointsFor(saturationDeg, packingShare, link.scale, kHyperparameterPoints),
+                        prior.mean, trendVariance, square(correction), length, kScaleDegrees, link);
+        double s =
+            k.logMarginalLikelihood() -
+            0.5 * square(std::log(saturationDeg / prior.saturationDeg) / kSaturationLogSpread) -
+            0.5 * square(std::log(correction / prior.correction) / kCorrectionLogSpread) -
+            0.5 * square(std::log(length) / kLengthLogSpread);
+        if (anySmall)
+            s -= 0.5 * square(std::log(link.scale) / kLinkLogSpread) +
+                 0.5 * square(0.5 * std::log(link.biasVariance / square(prior.correction)) /
+                              kCorrectionLogSpread) +
+                 0.5 * square(std::log(link.biasLength) / kLengthLogSpread);
+        return s;
     };
 
     std::vector<double> distinctFriction;
-    for (const MeasuredPoint& g : groups) {
-        if (std::none_of(distinctFriction.begin(), distinctFriction.end(),
-                         [&](double f) { return std::abs(f - g.parameters.frictionDeg) < 1e-9; }))
-            distinctFriction.push_back(g.parameters.frictionDeg);
+    for (const Group& g : groups) {
+        if (std::none_of(distinctFriction.begin(), distinctFriction.end(), [&](double f) {
+                return std::abs(f - g.point.parameters.frictionDeg) < 1e-9;
+            }))
+            distinctFriction.push_back(g.point.parameters.frictionDeg);
     }
     const bool fitSaturation = distinctFriction.size() >= kPointsToFitSaturation;
     auto chooseSaturation = [&] {
@@ -199,7 +244,7 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
         for (int k = 0; k < kSaturationGrid; ++k) {
             const double h = kSaturationMinDeg * std::pow(kSaturationMaxDeg / kSaturationMinDeg,
                                                           double(k) / (kSaturationGrid - 1));
-            const double s = score(h, std::sqrt(signalVariance_), length_, share);
+            const double s = score(h, std::sqrt(signalVariance_), length_, share, link_);
             if (s > best) {
                 best = s;
                 saturationDeg_ = h;
@@ -211,7 +256,7 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
         for (int k = 0; k < kCorrectionGrid; ++k) {
             const double correction = prior.correction * std::exp(0.5 * (k - kCorrectionGrid / 2));
             for (const double length : kLengths) {
-                const double s = score(saturationDeg_, correction, length, share);
+                const double s = score(saturationDeg_, correction, length, share, link_);
                 if (s > best) {
                     best = s;
                     signalVariance_ = square(correction);
@@ -222,44 +267,92 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
     };
     auto chooseShare = [&] {
         // The packing effect is seen only where one packing ran at two points or more.
-        if (packings_.size() >= pointCount_) return;
+        if (packings_.size() >= pointCount_ + smallPointCount_) return;
         double best = -std::numeric_limits<double>::infinity();
         for (const double rho : kPackingShares) {
-            const double s = score(saturationDeg_, std::sqrt(signalVariance_), length_, rho);
+            const double s = score(saturationDeg_, std::sqrt(signalVariance_), length_, rho, link_);
             if (s > best) {
                 best = s;
                 share = rho;
             }
         }
     };
+    auto chooseLink = [&] {
+        if (!anySmall) return;
+        double best = -std::numeric_limits<double>::infinity();
+        FidelityLink chosen = link_;
+        for (const double lambda : kLinkScales) {
+            FidelityLink l = link_;
+            l.scale = lambda;
+            const double s = score(saturationDeg_, std::sqrt(signalVariance_), length_, share, l);
+            if (s > best) {
+                best = s;
+                chosen = l;
+            }
+        }
+        link_ = chosen;
+        for (int k = 0; k < kBiasGrid; ++k) {
+            for (const double length : kLengths) {
+                FidelityLink l = link_;
+                l.biasVariance = square(prior.correction * std::exp(0.5 * (k - kBiasGrid / 2)));
+                l.biasLength = length;
+                const double s =
+                    score(saturationDeg_, std::sqrt(signalVariance_), length_, share, l);
+                if (s > best) {
+                    best = s;
+                    chosen = l;
+                }
+            }
+        }
+        link_ = chosen;
+    };
     if (reuse && reuse->fittedOn > 0) {
         saturationDeg_ = reuse->saturationDeg;
         signalVariance_ = reuse->signalVariance;
         length_ = reuse->length;
         share = reuse->packingShare;
+        link_ = reuse->link;
         hyper_ = *reuse;
     } else if (!groups.empty()) {
         chooseSaturation();
         chooseCorrection();
         chooseShare();
+        chooseLink();
         chooseSaturation();
         chooseCorrection();
-        hyper_ = {saturationDeg_, signalVariance_, length_, share, pointCount_};
+        chooseLink();
+        hyper_ = {saturationDeg_, signalVariance_, length_,
+                  share,          link_,           pointCount_ + smallPointCount_};
     } else {
-        hyper_ = {saturationDeg_, signalVariance_, length_, share, 0};
+        hyper_ = {saturationDeg_, signalVariance_, length_, share, link_, 0};
     }
-    kriging_ = Kriging(pointsFor(saturationDeg_, share, kModelPoints), prior.mean, trendVariance,
-                       signalVariance_, length_, groups.empty() ? 0.0 : kScaleDegrees);
+    kriging_ = Kriging(pointsFor(saturationDeg_, share, link_.scale, kModelPoints), prior.mean,
+                       trendVariance, signalVariance_, length_,
+                       groups.empty() ? 0.0 : kScaleDegrees, link_);
+}
+
+int TargetSurrogate::packingOf(std::uint64_t seed, bool small) {
+    const int known = packingIndex(seed, small);
+    if (known >= 0) return known;
+    packings_.push_back({seed, small});
+    return static_cast<int>(packings_.size() - 1);
+}
+
+int TargetSurrogate::packingIndex(std::uint64_t seed, bool small) const {
+    for (std::size_t i = 0; i < packings_.size(); ++i) {
+        if (packings_[i].first == seed && packings_[i].second == small) return static_cast<int>(i);
+    }
+    return -1;
 }
 
 KrigingRun TargetSurrogate::prospectiveRun(const ParticleParameters& parameters, double confiningPa,
-                                           std::uint64_t seed) const {
+                                           std::uint64_t seed, bool small) const {
     KrigingRun run;
     run.z = surrogateLocation(parameters, confiningPa);
-    run.f = features(parameters, confiningPa, saturationDeg_);
-    const double v = noise_.variance(run.z);
-    const auto it = std::find(packings_.begin(), packings_.end(), seed);
-    run.packing = it == packings_.end() ? -1 : static_cast<int>(it - packings_.begin());
+    run.small = small;
+    run.f = features(parameters, confiningPa, saturationDeg_, small, link_.scale);
+    const double v = (small ? smallNoise_ : noise_).variance(run.z);
+    run.packing = packingIndex(seed, small);
     run.packingDeviation = std::sqrt(hyper_.packingShare * v);
     run.noiseVariance = (1.0 - hyper_.packingShare) * v;
     return run;
@@ -290,11 +383,12 @@ PooledVariance TargetSurrogate::pooledScatter(const ParticleParameters& paramete
 }
 
 Surrogate::Surrogate(std::span<const TargetSpec> targets, std::span<const Measurement> data,
-                     double focusConfiningPa, std::span<const ModelHyperparameters> reuse) {
+                     double focusConfiningPa, std::span<const ModelHyperparameters> reuse,
+                     std::span<const Measurement> small) {
     models_.reserve(targets.size());
     for (std::size_t t = 0; t < targets.size(); ++t)
         models_.emplace_back(targets[t], data, focusConfiningPa,
-                             t < reuse.size() ? &reuse[t] : nullptr);
+                             t < reuse.size() ? &reuse[t] : nullptr, small);
 }
 
 std::vector<double> Surrogate::predict(const ParticleParameters& parameters,

@@ -20,7 +20,13 @@
 // heteroscedastic noise model of noise.hpp (a kernel pool of the replicate variances nearby,
 // with a prior of half a degree of freedom at a typical DEM scatter), of which a share ρ is the
 // packing's (seed's) own effect, shared by every run on that packing whatever its parameters.
-// The calibration's laboratory builds one sample size, so a packing is its seed.
+// A packing is a seed and a sample size (the study size's or the small one's).
+//
+// Two fidelities. Runs on the small sample (half the width and height) feed the same model
+// through a learnt link (kriging.hpp: y_small = λ y_study + γ + d(z), d a Gaussian process of its
+// own), each fidelity with its own heteroscedastic noise model and its own packings; λ, σ_d,
+// ℓ_d are chosen with the other hyperparameters. The model's expected response is always the
+// study size's.
 //
 // Correction and uncertainty. A Gaussian process with a squared-exponential kernel in
 // z = (φ_μ/30°, L/ln 10, ν_p/0.25, μ_r/0.1) on top of the trend, the trend's coefficients and
@@ -36,6 +42,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "graincal/calibration/calibration.hpp"
@@ -55,6 +62,7 @@ struct ModelHyperparameters {
     double signalVariance = 0.0;
     double length = 1.0;
     double packingShare = 0.0;  ///< ρ
+    FidelityLink link;          ///< the small sample's (kriging.hpp)
     std::size_t fittedOn = 0;   ///< the runs they were chosen on
 };
 
@@ -68,8 +76,11 @@ class TargetSurrogate {
 
     /// Fits to the measurements that report this target (failed runs and unusable fields are
     /// skipped). With no usable data the model is the prior trend.
+    /// `small`: the small sample's runs (Fidelity::Small), which the model links to the study
+    /// size's.
     TargetSurrogate(const TargetSpec& target, std::span<const Measurement> data,
-                    double focusConfiningPa, const ModelHyperparameters* reuse = nullptr);
+                    double focusConfiningPa, const ModelHyperparameters* reuse = nullptr,
+                    std::span<const Measurement> small = {});
 
     /// The target in its own units (Pa for a modulus: E_p exp(mean)).
     double predict(const ParticleParameters& parameters, double confiningPa) const;
@@ -80,9 +91,10 @@ class TargetSurrogate {
     double replicateVariance(const ParticleParameters& parameters, double confiningPa) const;
     /// The data's own pooled replicate variance there and its effective degrees of freedom.
     PooledVariance pooledScatter(const ParticleParameters& parameters, double confiningPa) const;
-    /// A run not yet made at these parameters on `seed`, for the model's influence().
+    /// A run not yet made at these parameters on `seed` (of the small sample with `small`),
+    /// for the model's influence().
     KrigingRun prospectiveRun(const ParticleParameters& parameters, double confiningPa,
-                              std::uint64_t seed) const;
+                              std::uint64_t seed, bool small = false) const;
     const Kriging& kriging() const { return kriging_; }
     TrendFeatures trendFeatures(const ParticleParameters& parameters, double confiningPa) const {
         return features(parameters, confiningPa, saturationDeg_);
@@ -100,6 +112,10 @@ class TargetSurrogate {
     /// The smallest and largest E_p among the data.
     std::array<double, 2> modulusRangePa() const { return modulusRangePa_; }
     std::size_t pointCount() const { return pointCount_; }
+    /// The small sample's runs in the model.
+    std::size_t smallPointCount() const { return smallPointCount_; }
+    /// λ, σ_d, ℓ_d: how the small sample's response relates to the study size's.
+    const FidelityLink& link() const { return link_; }
     /// The chosen hyperparameters: h [deg], σ_f, ℓ.
     double saturationDeg() const { return saturationDeg_; }
     double correctionScale() const { return std::sqrt(signalVariance_); }
@@ -107,17 +123,22 @@ class TargetSurrogate {
 
   private:
     TrendFeatures features(const ParticleParameters& parameters, double confiningPa,
-                           double saturationDeg) const;
+                           double saturationDeg, bool small = false, double linkScale = 1.0) const;
+    int packingOf(std::uint64_t seed, bool small);
+    int packingIndex(std::uint64_t seed, bool small) const;  ///< −1: not among the data's
 
     TargetKind kind_;
     ModelHyperparameters hyper_;
-    std::vector<std::uint64_t> packings_;  ///< seed of each packing index
+    std::vector<std::pair<std::uint64_t, bool>> packings_;  ///< (seed, small) of each packing
     double saturationDeg_ = 0.0;
     double signalVariance_ = 0.0;
     double length_ = 1.0;
+    FidelityLink link_;
     NoiseModel noise_;
+    NoiseModel smallNoise_;
     Kriging kriging_;
     std::size_t pointCount_ = 0;
+    std::size_t smallPointCount_ = 0;
     bool stressRatioSpread_ = false;
     std::array<double, 2> modulusRangePa_{0.0, 0.0};
 };
@@ -125,8 +146,10 @@ class TargetSurrogate {
 class Surrogate {
   public:
     /// `reuse`: per target, hyperparameters to keep instead of choosing them (empty: choose).
+    /// `small`: the small sample's runs (see TargetSurrogate).
     Surrogate(std::span<const TargetSpec> targets, std::span<const Measurement> data,
-              double focusConfiningPa, std::span<const ModelHyperparameters> reuse = {});
+              double focusConfiningPa, std::span<const ModelHyperparameters> reuse = {},
+              std::span<const Measurement> small = {});
 
     /// Every target's prediction, in target order.
     std::vector<double> predict(const ParticleParameters& parameters, double confiningPa) const;

@@ -73,6 +73,9 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
     CalibrationResult result;
     result.runsUsed = runsUsed_;
     result.runsFromCache = runsFromCache_;
+    result.study = studySpend_;
+    result.small = smallSpend_;
+    result.studyRunEquivalents = studySpend_.runs + smallSpend_.runs * smallCostRatio();
     result.iterations = iterations_;
     result.verdictLevel = kVerdictLevel;
     result.weightedError = std::numeric_limits<double>::quiet_NaN();

@@ -11,9 +11,9 @@ namespace graincal::calibration::detail {
 bool sameRequest(const MeasurementRequest& a, const MeasurementRequest& b) {
     const ParticleParameters& p = a.parameters;
     const ParticleParameters& q = b.parameters;
-    return a.seed == b.seed && a.confiningPa == b.confiningPa && p.frictionDeg == q.frictionDeg &&
-           p.youngModulusPa == q.youngModulusPa && p.poissonRatio == q.poissonRatio &&
-           p.rollingResistance == q.rollingResistance;
+    return a.seed == b.seed && a.fidelity == b.fidelity && a.confiningPa == b.confiningPa &&
+           p.frictionDeg == q.frictionDeg && p.youngModulusPa == q.youngModulusPa &&
+           p.poissonRatio == q.poissonRatio && p.rollingResistance == q.rollingResistance;
 }
 
 bool sameParameters(const ParticleParameters& p, const ParticleParameters& q) {

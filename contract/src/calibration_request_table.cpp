@@ -189,6 +189,14 @@ SpecTable makeCalibrationRequestTable() {
          .fallback = 3,
          .range = closed(1, 10),
          .doc = "DEM runs (packings) at the answer before it may be converged"},
+        {.pointer = "/budget/low_fidelity",
+         .type = choice,
+         .fallback = "off",
+         .choices = std::vector<std::string>{"auto", "off"},
+         .doc = "auto: the calibration may also run a small sample (half the width and height, "
+                "the same density; about a quarter of the grains and cost) where a run teaches "
+                "more per second, in one model with the study size's (an autoregressive "
+                "co-kriging); the verdict still rests on study-sized runs; off: study size only"},
 
         {.pointer = "/axial_strain_max",
          .fallback = nullptr,

@@ -5,6 +5,8 @@
 #include <thread>
 
 #include "graincal/calibration/report_measurements.hpp"
+#include "graincal/lab/packability.hpp"
+#include "graincal/lab/runner.hpp"
 
 namespace graincal::service {
 
@@ -16,7 +18,21 @@ DemMeasurements::DemMeasurements(RunBroker& broker, json baseSpec, std::function
       baseSpec_(std::move(baseSpec)),
       baseKey_(sampleKey(baseSpec_)),
       cancelled_(std::move(cancelled)),
-      runsFinished_(std::move(runsFinished)) {}
+      runsFinished_(std::move(runsFinished)) {
+    json& sample = baseSpec_["sample"];
+    if (!sample.is_object() || !sample["width_mm"].is_number() || !sample["height_mm"].is_number())
+        return;
+    try {
+        if (lab::asksPorosity(baseSpec_)) return;
+        json small = baseSpec_;
+        for (const char* key : {"width_mm", "height_mm"})
+            small["sample"][key] = 0.5 * sample[key].get<double>();
+        smallSpec_ = lab::canonicalLabSpec(small);
+        smallKey_ = sampleKey(smallSpec_);
+    } catch (const std::exception&) {  // too small to pack, or no sample to halve
+        smallSpec_ = nullptr;
+    }
+}
 
 json DemMeasurements::sampleKey(json spec) {
     for (const char* key : {"friction_deg", "E_MPa", "poisson", "rolling_resistance"})
@@ -29,9 +45,11 @@ json DemMeasurements::sampleKey(json spec) {
 std::vector<calibration::Measurement> DemMeasurements::measure(
     const std::vector<calibration::MeasurementRequest>& requests) {
     std::vector<json> specs;
-    for (const auto& r : requests)
-        specs.push_back(calibration::withParticleParameters(baseSpec_, r.parameters, r.seed,
-                                                            {r.confiningPa / 1e3}));
+    for (const auto& r : requests) {
+        const bool small = r.fidelity == calibration::Fidelity::Small && offersSmallSample();
+        specs.push_back(calibration::withParticleParameters(
+            small ? smallSpec_ : baseSpec_, r.parameters, r.seed, {r.confiningPa / 1e3}));
+    }
     // The broker reports at every look; only a change is news.
     std::optional<std::size_t> reported;
     const auto runs = broker_.runAll(specs, cancelled_, [&](std::size_t finished, std::size_t all) {
@@ -46,13 +64,14 @@ std::vector<calibration::Measurement> DemMeasurements::measure(
         calibration::Measurement m;
         m.request = requests[k];
         m.fromCache = runs[k].fromCache;
+        if (!m.fromCache) m.seconds = run.wallSeconds.value_or(0.0);
         if (run.resultJson) {
             const json result = json::parse(*run.resultJson);
             const auto measured = calibration::measurementsOf(result);
             if (!measured.empty()) m.response = measured.front().response;
             const json particles =
                 result.value("packing", json::object()).value("particles", json());
-            if (particles.is_number()) {
+            if (particles.is_number() && m.request.fidelity == calibration::Fidelity::Study) {
                 particleSum_ += particles.get<double>();
                 ++particleRuns_;
             }
@@ -83,11 +102,14 @@ std::vector<calibration::Measurement> DemMeasurements::known() {
             if (listed.engineVersion != broker_.laboratory().engineVersion ||
                 listed.interpretationVersion != broker_.laboratory().interpretationVersion)
                 continue;
-            if (sampleKey(json::parse(listed.specJson)) != baseKey_) continue;
+            const json key = sampleKey(json::parse(listed.specJson));
+            const bool small = offersSmallSample() && key == smallKey_;
+            if (key != baseKey_ && !small) continue;
             const auto run = listed.resultJson ? listed : store.getRun(listed.id).value_or(listed);
             if (!run.resultJson) continue;
             for (auto& m : calibration::measurementsOf(json::parse(*run.resultJson))) {
                 m.fromCache = true;
+                if (small) m.request.fidelity = calibration::Fidelity::Small;
                 out.push_back(m);
             }
         }

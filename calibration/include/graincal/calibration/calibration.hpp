@@ -84,7 +84,8 @@ namespace graincal::calibration {
 /// The calibration method's version: an earlier calibration's answer is reused only when it was
 /// made by the same method (its verdict and intervals are the method's). 2: one model of every
 /// run with a packing effect, runs one batch at a time, the model's verdict checked by DEM.
-inline constexpr const char* kCalibrationMethodVersion = "2";
+/// 3: two fidelities (the small sample's runs in the same model, chosen per second of cost).
+inline constexpr const char* kCalibrationMethodVersion = "3";
 
 /// The particle parameters a calibration searches.
 struct ParticleParameters {
@@ -113,16 +114,24 @@ struct MacroResponse {
     double porosity = 0.0;                          ///< after the isotropic stage
 };
 
+/// The sample a run is made on: the request's (the study size, the high fidelity), or the small
+/// one, half its width and height (about a quarter of the grains and of the cost) at the same
+/// density (porosity or D_r as the request names it): the low fidelity, a cheaper and noisier
+/// view of the same test.
+enum class Fidelity { Study, Small };
+
 struct MeasurementRequest {
     ParticleParameters parameters;
     double confiningPa = 100e3;
-    std::uint64_t seed = 1;  ///< the packing replicate
+    std::uint64_t seed = 1;  ///< the packing replicate (a packing is a seed and a fidelity)
+    Fidelity fidelity = Fidelity::Study;
 };
 
 struct Measurement {
     MeasurementRequest request;
     MacroResponse response;
     bool fromCache = false;  ///< answered without a new DEM run
+    double seconds = 0.0;    ///< what the run cost (its wall time on one worker); 0: unknown
 };
 
 /// "Run or fetch these tests." Implementations may run requests in parallel; they return the
@@ -144,6 +153,12 @@ class MeasurementSource {
     /// How many runs it runs at once (its workers): calibrate() hands out runs in batches of
     /// this many, one per worker, so that none waits on another's block.
     virtual std::size_t parallelism() const { return 1; }
+    /// Whether it can run the small sample (Fidelity::Small): a laboratory that cannot (a sample
+    /// too small to halve) is asked for the study size only, and its known() holds only those.
+    virtual bool offersSmallSample() const { return false; }
+    /// A small run's expected cost over a study-sized one's before any was measured: the ratio
+    /// of grains × steps (a quarter of the grains, the same steps to the same strain).
+    virtual double smallSampleCostRatio() const { return 0.25; }
 };
 
 /// The definitions a target names, as a laboratory report does (SPEC §4).
@@ -210,6 +225,9 @@ struct CalibrationBudget {
     int maxRuns = 60;         ///< new DEM runs (cached answers are free)
     double maxSeconds = 900;  ///< wall time
     int replicates = 3;       ///< DEM runs (packings) at the answer before it may converge
+    /// Whether the calibration may spend runs on the small sample (Fidelity::Small) where they
+    /// teach more per second than study-sized ones; off: study size only.
+    bool lowFidelity = false;
 };
 
 struct CalibrationRequest {
@@ -427,6 +445,18 @@ struct CalibrationResult {
     std::vector<TargetOutcome> targets;
     int runsUsed = 0;       ///< new DEM runs
     int runsFromCache = 0;  ///< answered by the laboratory's cache
+    /// New DEM runs and their seconds (as the laboratory measured them) per fidelity
+    /// (Fidelity::Study, Fidelity::Small); and the small runs of the store the model used.
+    struct FidelitySpend {
+        int runs = 0;
+        double seconds = 0.0;
+        int known = 0;  ///< runs the laboratory already held (known()) that fed the model
+    };
+    FidelitySpend study;
+    FidelitySpend small;
+    /// The cost in study-sized run-equivalents: study runs plus small runs × their cost ratio
+    /// (measured, or the laboratory's prior ratio before any was).
+    double studyRunEquivalents = 0.0;
     double wallSeconds = 0.0;
     int iterations = 0;  ///< verifications run
     /// sqrt(Σ w_t e_t² / Σ w_t) of the verified answer (see CalibrationProgress); NaN if none.

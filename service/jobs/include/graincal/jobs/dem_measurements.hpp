@@ -5,6 +5,11 @@
 // finished before costs nothing — and is read back as a Measurement. known() offers every
 // finished run in the store made on the same sample and test, whatever its particle parameters:
 // what earlier sweeps and calibrations paid for.
+//
+// The small sample (calibration::Fidelity::Small): the base spec's sample with half its width
+// and height, the rest as it is — offered only when the sample is set by a relative density
+// (D_r means the same at every size; a porosity does not, and may not pack at the other size)
+// or a generation friction, not read from a file. known() offers the small sample's runs too.
 
 #include <nlohmann/json.hpp>
 
@@ -29,13 +34,14 @@ class DemMeasurements : public calibration::MeasurementSource {
     /// The runs handed out at once: one per worker, as the service and the command line size
     /// their pools (a core each), so that none waits on another's batch.
     std::size_t parallelism() const override;
+    bool offersSmallSample() const override { return !smallSpec_.is_null(); }
 
     /// The runs measure() went through, in order (for the answer's "verification_runs").
     const std::vector<std::int64_t>& runIds() const { return runIds_; }
     /// What measure() returned, in the same order as runIds().
     const std::vector<calibration::Measurement>& measurements() const { return measurements_; }
-    /// The mean number of grains of the samples measure() ran (0 before any): what a factor on
-    /// the grains per sample multiplies.
+    /// The mean number of grains of the study-sized samples measure() ran (0 before any): what
+    /// a factor on the grains per sample multiplies.
     double meanParticles() const { return particleRuns_ > 0 ? particleSum_ / particleRuns_ : 0.0; }
 
   private:
@@ -45,6 +51,8 @@ class DemMeasurements : public calibration::MeasurementSource {
     RunBroker& broker_;
     nlohmann::json baseSpec_;
     nlohmann::json baseKey_;
+    nlohmann::json smallSpec_;  ///< null when the small sample is not offered
+    nlohmann::json smallKey_;
     std::function<bool()> cancelled_;
     RunsFinished runsFinished_;
     std::vector<std::int64_t> runIds_;
