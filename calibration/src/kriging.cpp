@@ -21,8 +21,9 @@ double Kriging::kernel(const Location& a, const Location& b) const {
 double Kriging::covariance(const Location& a, bool aSmall, const Location& b, bool bSmall) const {
     double c = kernel(a, b) * (aSmall ? link_.scale : 1.0) * (bSmall ? link_.scale : 1.0);
     if (aSmall && bSmall)
-        c += link_.biasVariance *
-             std::exp(-0.5 * (a - b).squaredNorm() / (link_.biasLength * link_.biasLength));
+        c += link_.offsetVariance +
+             link_.biasVariance *
+                 std::exp(-0.5 * (a - b).squaredNorm() / (link_.biasLength * link_.biasLength));
     return c;
 }
 

@@ -53,21 +53,23 @@
 namespace graincal::calibration::detail {
 
 using Location = Eigen::Vector4d;
-/// (1, s, L, ν_p − 0.25, t) of the study-sized response, and the small sample's offset γ.
-constexpr int kTrendSize = 6;
+/// (1, s, L, ν_p − 0.25, t) of the study-sized response.
+constexpr int kTrendSize = 5;
 using TrendFeatures = Eigen::Matrix<double, kTrendSize, 1>;
 using TrendMatrix = Eigen::Matrix<double, kTrendSize, kTrendSize>;
 
-/// The small sample's link to the study size: y_L = λ y_H + γ + d, d ~ GP(0, σ_d² k_d(ℓ_d)).
+/// The small sample's link to the study size: y_L = λ y_H + γ + d, γ ~ N(0, τ_γ²),
+/// d ~ GP(0, σ_d² k_d(ℓ_d)).
 struct FidelityLink {
-    double scale = 1.0;         ///< λ
-    double biasVariance = 0.0;  ///< σ_d²
-    double biasLength = 1.0;    ///< ℓ_d
+    double scale = 1.0;           ///< λ
+    double offsetVariance = 0.0;  ///< τ_γ²
+    double biasVariance = 0.0;    ///< σ_d²
+    double biasLength = 1.0;      ///< ℓ_d
 };
 
 struct KrigingPoint {
     Location z;
-    bool small = false;  ///< a run of the small sample (its f already carries λ and γ's 1)
+    bool small = false;  ///< a run of the small sample (its f already carries λ)
     TrendFeatures f;
     double mean = 0.0;              ///< y_i (a run, or a mean of runs without a packing)
     double meanVariance = 0.0;      ///< N_i: the part of its noise no other point shares

@@ -16,6 +16,8 @@ struct Prior {
     double correction;
     TrendFeatures mean;
     TrendFeatures spread;
+    /// The prior spread of the small sample's offset γ (kriging.hpp).
+    double offsetSpread;
     /// The small sample's scatter over the study size's (SPEC §4: 1.5–3° against 0.5° of peak
     /// friction, 8–30 % against 9 % of E50), as a factor on the standard deviation.
     double smallNoiseFactor;
@@ -28,8 +30,9 @@ Prior frictionPrior(double offsetDeg, double riseDeg, double saturationDeg) {
     p.saturationDeg = saturationDeg;
     p.noise = 0.7;
     p.correction = 1.5;
-    p.mean << offsetDeg, riseDeg, 0.0, 0.0, 0.0, 0.0;
-    p.spread << 30.0, 60.0, 2.0, 20.0, 60.0, 3.0;
+    p.mean << offsetDeg, riseDeg, 0.0, 0.0, 0.0;
+    p.spread << 30.0, 60.0, 2.0, 20.0, 60.0;
+    p.offsetSpread = 3.0;
     p.smallNoiseFactor = 3.0;
     return p;
 }
@@ -49,16 +52,18 @@ Prior priorFor(TargetKind kind) {
             p.saturationDeg = 10.0;
             p.noise = 0.08;
             p.correction = 0.15;
-            p.mean << 0.0, 0.0, 1.0 / 3.0, 0.0, 0.0, 0.0;
-            p.spread << 10.0, 10.0, 0.15, 5.0, 5.0, 0.3;
+            p.mean << 0.0, 0.0, 1.0 / 3.0, 0.0, 0.0;
+            p.spread << 10.0, 10.0, 0.15, 5.0, 5.0;
+            p.offsetSpread = 0.3;
             p.smallNoiseFactor = 2.0;
             break;
         case TargetKind::Poisson:
             p.saturationDeg = 10.756 / 0.37;
             p.noise = 0.04;
             p.correction = 0.03;
-            p.mean << 0.4, -0.2, 0.0, 0.0, 0.0, 0.0;
-            p.spread << 1.0, 1.0, 0.05, 1.0, 1.0, 0.05;
+            p.mean << 0.4, -0.2, 0.0, 0.0, 0.0;
+            p.spread << 1.0, 1.0, 0.05, 1.0, 1.0;
+            p.offsetSpread = 0.05;
             p.smallNoiseFactor = 1.5;
             break;
     }
@@ -115,11 +120,8 @@ TrendFeatures TargetSurrogate::features(const ParticleParameters& p, double conf
     const double rolling = std::max(p.rollingResistance, 0.0);
     TrendFeatures f;
     f << 1.0, friction / (friction + saturationDeg), std::log(confiningPa / p.youngModulusPa),
-        p.poissonRatio - 0.25, rolling / (rolling + kRollingScale), 0.0;
-    if (small) {
-        f *= linkScale;
-        f[kTrendSize - 1] = 1.0;
-    }
+        p.poissonRatio - 0.25, rolling / (rolling + kRollingScale);
+    if (small) f *= linkScale;
     return f;
 }
 
@@ -130,7 +132,7 @@ TargetSurrogate::TargetSurrogate(const TargetSpec& target, std::span<const Measu
     const Prior prior = priorFor(kind_);
     saturationDeg_ = prior.saturationDeg;
     signalVariance_ = square(prior.correction);
-    link_ = {1.0, square(prior.correction), 1.0};
+    link_ = {1.0, square(prior.offsetSpread), square(prior.correction), 1.0};
     double share = 0.0;
 
     // Each fidelity's points, grouped by parameters and stress; the study size's then the small

@@ -191,12 +191,14 @@ SpecTable makeCalibrationRequestTable() {
          .doc = "DEM runs (packings) at the answer before it may be converged"},
         {.pointer = "/budget/low_fidelity",
          .type = choice,
-         .fallback = "off",
+         .fallback = "auto",
          .choices = std::vector<std::string>{"auto", "off"},
          .doc = "auto: the calibration may also run a small sample (half the width and height, "
                 "the same density; about a quarter of the grains and cost) where a run teaches "
                 "more per second, in one model with the study size's (an autoregressive "
-                "co-kriging); the verdict still rests on study-sized runs; off: study size only"},
+                "co-kriging); the verdict still rests on study-sized runs; off: study size only. "
+                "Offered for a sample set by relative_density (or a generation friction), not a "
+                "porosity or a packing file; max_runs counts the small runs too"},
 
         {.pointer = "/axial_strain_max",
          .fallback = nullptr,
