@@ -222,12 +222,13 @@ struct ParameterBounds {
 };
 
 struct CalibrationBudget {
-    int maxRuns = 60;         ///< new DEM runs (cached answers are free)
+    int maxRuns = 60;         ///< new DEM runs, small ones too (cached answers are free)
     double maxSeconds = 900;  ///< wall time
     int replicates = 3;       ///< DEM runs (packings) at the answer before it may converge
     /// Whether the calibration may spend runs on the small sample (Fidelity::Small) where they
-    /// teach more per second than study-sized ones; off: study size only.
-    bool lowFidelity = false;
+    /// teach more per second than study-sized ones (and the laboratory offers it); off: study
+    /// size only. On by default, as the request table's "auto" (budget.low_fidelity).
+    bool lowFidelity = true;
 };
 
 struct CalibrationRequest {
