@@ -24,9 +24,10 @@ struct RunOptions {
 };
 
 int run(const RunOptions& options) {
-    nlohmann::json canonical;
+    nlohmann::json given, canonical;
     try {
-        canonical = lab::canonicalLabSpec(readJsonFile(options.spec));
+        given = readJsonFile(options.spec);
+        canonical = lab::canonicalLabSpec(given);
     } catch (const contract::SpecError& e) {
         std::cerr << "graincal run: bad spec at " << e.field() << ": " << e.what() << "\n";
         return 2;
@@ -56,7 +57,8 @@ int run(const RunOptions& options) {
         }
     }
 
-    const auto result = lab::runLab(canonical, hooks);
+    // The spec as given: its numerics.threads, which the canonical form leaves out.
+    const auto result = lab::runLab(given, hooks);
     printer.done();
     if (!options.csv.empty())
         for (auto& f : lab::writeCurvesCsv(result, options.csv))

@@ -276,7 +276,9 @@ SpecTable makeLabSpecTable() {
                 "the same for any count. 1: the service's worker pool runs one run per core "
                 "(--workers, by default the cores), so a run has one to itself; more pays for a "
                 "single run on an otherwise idle machine, and an oversubscribed one slows to "
-                "about one thread's speed (part of the spec, so of its cache key)"},
+                "about one thread's speed. Not part of the spec's identity: a stored result "
+                "made on any count answers a request on any other, and the canonical spec "
+                "leaves it out, so runs queued in the service run on one thread each"},
 
         {.pointer = "/confining_kPa",
          .type = numberList,

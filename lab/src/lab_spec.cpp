@@ -95,7 +95,7 @@ void readPacking(const CanonicalSpec& c, bool threeD, LabPlan& plan) {
         p.generationFriction = radians(*friction);
     p.porosityTolerance = c.number("/sample/porosity_tolerance");
     p.generationStress = c.number("/sample/generation_stress_kPa") * kPa;
-    p.threads = c.at("/numerics/threads").get<int>();
+    p.threads = plan.threads;
 }
 
 lab::TestConditions readConditions(const CanonicalSpec& c, const LabPlan& plan) {
@@ -117,7 +117,7 @@ lab::TestConditions readConditions(const CanonicalSpec& c, const LabPlan& plan) 
     t.maxStepsPerStage = c.at("/numerics/max_steps_per_stage").get<std::int64_t>();
     t.servoInertialNumber = c.number("/numerics/servo_inertial_number");
     t.yadeServo = c.at("/numerics/servo").get<std::string>() == "yade";
-    t.threads = c.at("/numerics/threads").get<int>();
+    t.threads = plan.threads;
     t.thickness = plan.packing.thickness;
     return t;
 }
@@ -196,6 +196,11 @@ LabPlan readLabSpec(const json& given) {
     plan.test = variant.test;
     plan.mode = variant.mode == "3d" ? lab::Mode::ThreeD : lab::Mode::PlaneStrain;
     plan.canonical = canonicalise(labSpecTable(), spec, variant);
+    // Results are bit for bit the same on any number of threads, so the count is checked and
+    // kept for the run but is no part of the spec's identity: a result made on one count serves
+    // a request on any other (stored runs, sweeps, calibrations).
+    plan.threads = plan.canonical.at("numerics").at("threads").get<int>();
+    plan.canonical["numerics"].erase("threads");
     const CanonicalSpec c(plan.canonical);
     const bool threeD = plan.mode == lab::Mode::ThreeD;
     const bool shearTest = plan.test == "biaxial" || plan.test == "triaxial";

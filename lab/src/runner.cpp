@@ -22,6 +22,9 @@ std::string interpretationVersion() {
     return interpretation::kInterpretationVersion;
 }
 
+// The canonical form leaves numerics.threads out (lab_spec.cpp): specs that differ only in the
+// thread count share one cache entry. runLab reads the count from the spec it is given, so a spec
+// run as given (graincal run) runs on its threads, a stored canonical one on one.
 json canonicalLabSpec(const json& spec) {
     return detail::readLabSpec(spec).canonical;
 }

@@ -4,12 +4,17 @@
 #include "graincal/contract/schema.hpp"
 #include "graincal/lab/packability.hpp"
 #include "graincal/lab/runner.hpp"
+#include "graincal/store/store.hpp"
 #include "source_file.hpp"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace graincal::lab {
 namespace {
@@ -234,6 +239,89 @@ TEST(LabSpec, APackingTestOfAShearSpecIsThePackingItsRunsTake) {
         // Another seed is another packing.
         EXPECT_NE(detail::readLabSpec(packingTestOf(spec, 2)).packingKey, shear.packingKey);
     }
+}
+
+json patched(json spec, const json& patch) {
+    spec.merge_patch(patch);
+    return spec;
+}
+
+// Results are bit for bit the same on any number of threads (tests/engine/threads_test.cpp), so
+// the count is how a run is executed, never what it is: two specs that differ only in
+// numerics.threads have one canonical text, so one stored result, whichever came first.
+TEST(LabSpec, TheThreadCountIsNoPartOfTheSpecsIdentity) {
+    const json sample = {{"width_mm", 20}, {"height_mm", 40}, {"porosity", 0.18}};
+    auto biaxialOn = [&](std::optional<int> threads) {
+        json spec = {{"test", "biaxial"}, {"sample", sample}, {"confining_kPa", {50}}};
+        if (threads)
+            spec["numerics"] = {{"threads", *threads}, {"cundall_damping", 0.7}};
+        else
+            spec["numerics"] = {{"cundall_damping", 0.7}};
+        return spec;
+    };
+    const json one = canonicalLabSpec(biaxialOn(1));
+    EXPECT_FALSE(one["numerics"].contains("threads")) << one["numerics"].dump();
+    EXPECT_EQ(one["numerics"]["cundall_damping"], 0.7);
+    for (const std::optional<int> threads :
+         {std::optional<int>{}, std::optional<int>{2}, {3}, {256}})
+        EXPECT_EQ(canonicalLabSpec(biaxialOn(threads)).dump(), one.dump()) << threads.value_or(0);
+    EXPECT_EQ(canonicalLabSpec(one).dump(), one.dump());
+    EXPECT_NE(
+        canonicalLabSpec(biaxialOn(2)).dump(),
+        canonicalLabSpec(patched(biaxialOn(2), {{"numerics", {{"cundall_damping", 0.6}}}})).dump());
+    // Still checked, and still how the run given it is executed.
+    expectRefused(biaxialOn(0), "/numerics/threads");
+    expectRefused(biaxialOn(257), "/numerics/threads");
+    const detail::LabPlan asked = detail::readLabSpec(biaxialOn(3));
+    EXPECT_EQ(asked.threads, 3);
+    EXPECT_EQ(asked.packing.threads, 3);
+    EXPECT_EQ(asked.shear.conditions.threads, 3);
+    EXPECT_EQ(detail::readLabSpec(asked.canonical).threads, 1);
+    EXPECT_EQ(asked.packingKey, detail::readLabSpec(biaxialOn(1)).packingKey);
+
+    // The store: a result made on 2 threads answers a request on 1, and one made on 1 answers 2.
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("graincal-threads-identity-" + std::to_string(::getpid()) + ".sqlite");
+    std::filesystem::remove(path);
+    {
+        db::Store store(path);
+        auto request = [&](const json& given) {
+            const json canonical = canonicalLabSpec(given);
+            return db::RunRequest{canonical.dump(), engineVersion(), testKind(canonical),
+                                  interpretationVersion()};
+        };
+        auto finishOk = [&](std::int64_t id) {
+            ASSERT_EQ(store.claimNextRun()->id, id);
+            db::RunOutcome outcome;
+            outcome.resultJson = R"({"status": "ok"})";
+            store.finishRun(id, outcome);
+        };
+        const db::RunSubmission onTwo = store.submitRun(request(biaxialOn(2)));
+        EXPECT_EQ(onTwo.origin, db::RunOrigin::created);
+        // Queued: the same run on another count joins it.
+        const db::RunSubmission joined = store.submitRun(request(biaxialOn(1)));
+        EXPECT_EQ(joined.origin, db::RunOrigin::deduplicated);
+        EXPECT_EQ(joined.run.id, onTwo.run.id);
+        finishOk(onTwo.run.id);
+        for (const std::optional<int> threads :
+             {std::optional<int>{}, std::optional<int>{1}, {2}, {4}}) {
+            const db::RunSubmission again = store.submitRun(request(biaxialOn(threads)));
+            EXPECT_EQ(again.origin, db::RunOrigin::cached) << threads.value_or(0);
+            EXPECT_EQ(again.run.id, onTwo.run.id) << threads.value_or(0);
+        }
+        // Stored under another engine, the same text is never served as current.
+        db::RunRequest older = request(biaxialOn(1));
+        older.engineVersion = engineVersion() + "-older";
+        const json otherSpec = patched(biaxialOn(1), {{"confining_kPa", {60}}});
+        older.specJson = canonicalLabSpec(otherSpec).dump();
+        const db::RunSubmission old = store.submitRun(older);
+        finishOk(old.run.id);
+        const db::RunSubmission current =
+            store.submitRun(request(patched(otherSpec, {{"numerics", {{"threads", 2}}}})));
+        EXPECT_EQ(current.origin, db::RunOrigin::created);
+        EXPECT_NE(current.run.id, old.run.id);
+    }
+    std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -22,7 +22,11 @@ struct LabPlan {
     std::optional<std::string> packingFile;
     lab::OedometerSpec oedometer;
     lab::ShearTestSpec shear;
+    /// The spec's identity (the cache key's text): every field, defaults filled in, but
+    /// numerics.threads, which changes how fast a run goes and never what it gives.
     nlohmann::json canonical;
+    /// numerics.threads as the spec gave it (1 when it did not): how this run is executed.
+    int threads = 1;
     /// What made the packing (mode, sample, grain elasticity, walls, engine version): its cache
     /// key.
     nlohmann::json packingKey;
