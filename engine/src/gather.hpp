@@ -69,15 +69,15 @@ struct Incidence {
 
 /// How a step's passes are cut over `parts` threads, rebuilt with the Verlet list. In the
 /// contact pass part c owns the grains [grainBegin[c], grainBegin[c + 1]) (the grains are in
-/// cell order, so a part is a compact region of the sample): it clears and adds onto them,
-/// computes the pair entries [pairBegin[c], pairBegin[c + 1]) (those whose lower slot is its own:
-/// the list is made cell by cell, in slot order, so they are one run of it) and the wall entries
-/// of its grains (wallRanges[c], in list order). A grain is `shared` when one of its pair entries
-/// joins it to a grain of another part: its contacts are computed by two parts, so they write
-/// shares, which the integrate pass gathers in list order. Every other grain's contacts are all
-/// in its own part's run, in list order: they add onto it as the one-thread loop does. The
-/// integrate pass has cuts of its own, integrateBegin (it reads what the contact pass left and
-/// writes only its own grains), a few grains off the contact pass's.
+/// cell order, so a part is a slab across the sample's longest extent, verlet_list.cpp): it clears
+/// and adds onto them, computes the pair entries [pairBegin[c], pairBegin[c + 1]) (those whose
+/// lower slot is its own: the list is made cell by cell, in slot order, so they are one run of it)
+/// and the wall entries of its grains (wallRanges[c], in list order). A grain is `shared` when one
+/// of its pair entries joins it to a grain of another part: its contacts are computed by two parts,
+/// so they write shares, which the integrate pass gathers in list order. Every other grain's
+/// contacts are all in its own part's run, in list order: they add onto it as the one-thread loop
+/// does. The integrate pass has cuts of its own, integrateBegin (it reads what the contact pass
+/// left and writes only its own grains), a few grains off the contact pass's.
 ///
 /// Each set of cuts is moved, every few steps, towards where the parts would take equal time
 /// (rebalance, from the time each part took): the same number of entries costs more in one part

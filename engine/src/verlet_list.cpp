@@ -46,14 +46,30 @@ void VerletList<D>::sortIntoCells(const Particles<D>& particles, double skin) {
         hi = hi.cwiseMax(particles.position[i]);
         maxRadius = std::max(maxRadius, particles.radius[i]);
     }
+    // The cells are numbered along the longest extent last, so that a run of slots (a thread's
+    // part, gather.hpp) is a slab across the longest extent, and the cut between two parts
+    // crosses the bed where it is narrowest: the bench's flat 3D bed (30 x 30 x 8 mm) cut across
+    // its height shares a third of its grains, cut across its width 9 %. The other axes keep their
+    // order, and a tie the last axis (a sample at least as tall as it is wide is numbered as it
+    // always was: the order of the list, so of each grain's sums, is unchanged there). The longest
+    // axis moves only to one a tenth longer, so that a square bed is not re-ordered from one axis
+    // to the other at every rebuild.
+    int longest = D - 1;
+    for (int a = D - 2; a >= 0; --a)
+        if (hi[a] - lo[a] > hi[longest] - lo[longest]) longest = a;
+    if (hi[longest] - lo[longest] > 1.1 * (hi[longest_] - lo[longest_])) longest_ = longest;
+    for (int a = 0, k = 0; a < D; ++a)
+        if (a != longest_) axis_[k++] = a;
+    axis_[D - 1] = longest_;
     // A cell as wide as the farthest reach of any pair: neighbours are in adjacent cells. In a
     // sparse gas the grid would be huge, so cells grow until there are at most ~2 per particle.
     double cell = 2.0 * maxRadius + skin;
     for (;;) {
         std::size_t total = 1;
-        for (int a = 0; a < D; ++a) {
-            count_[a] = std::size_t((hi[a] - lo[a]) / cell) + 1;
-            total *= count_[a];
+        for (int k = 0; k < D; ++k) {
+            const int a = axis_[k];
+            count_[k] = std::size_t((hi[a] - lo[a]) / cell) + 1;
+            total *= count_[k];
         }
         if (total <= 2 * n + 8) break;
         cell *= 1.5;
@@ -66,10 +82,11 @@ void VerletList<D>::sortIntoCells(const Particles<D>& particles, double skin) {
     cellStart_.assign(totalCells + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         std::size_t index = 0;
-        for (int a = D - 1; a >= 0; --a) {
+        for (int k = D - 1; k >= 0; --k) {
+            const int a = axis_[k];
             const auto c =
-                std::min(count_[a] - 1, std::size_t((particles.position[i][a] - lo[a]) / cell));
-            index = index * count_[a] + c;
+                std::min(count_[k] - 1, std::size_t((particles.position[i][a] - lo[a]) / cell));
+            index = index * count_[k] + c;
         }
         cellOf_[i] = std::uint32_t(index);
         ++cellStart_[index + 1];

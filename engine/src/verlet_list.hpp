@@ -50,7 +50,11 @@ class VerletList {
 
     std::vector<Vec> reference_;
     std::vector<double> wallReference_;
-    std::array<std::size_t, D> count_{};  ///< cells along each axis
+    /// The cell grid's axes from the fastest-varying cell index to the slowest (the particles'
+    /// longest extent), and the cells along each of them, in that order.
+    std::array<int, D> axis_{};
+    int longest_ = D - 1;
+    std::array<std::size_t, D> count_{};
     std::vector<std::uint32_t> cellOf_;
     std::vector<std::uint32_t> cellStart_;  ///< after reorder(): cell c is slots [start c, c + 1)
     std::vector<std::uint32_t> sorted_;     ///< the slots, cell by cell

@@ -10,9 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <numeric>
 #include <random>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -147,6 +149,63 @@ void expectTheSameGrainsWhateverTheOrderTheyWereAddedIn() {
     EXPECT_EQ(sa.wallContacts, sb.wallContacts);
     EXPECT_NEAR(sa.kineticEnergy, sb.kineticEnergy, 1e-9 * sa.kineticEnergy);
     EXPECT_LT(difference(a.averageStress(), b.averageStress()), 1e-9 * a.averageStress().norm());
+}
+
+/// The cell grid is numbered along the grains' longest extent last (verlet_list.cpp), whichever
+/// axis that is: on a jittered lattice `cells` grains across each axis, the first list holds
+/// exactly the pairs closer than r1 + r2 + skin, each once, found by comparing every pair.
+template <int D>
+void expectEveryPairWithinReachListed(const std::array<int, D>& cells) {
+    Simulation<D> sim{SimulationSettings<D>{}};
+    const int mat = sim.addMaterial(Material{});
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<double> size(0.5e-3, 0.6e-3), jitter(-0.1e-3, 0.1e-3);
+    const double spacing = 1.1e-3;
+    int count = 1;
+    for (const int c : cells)
+        count *= c;
+    std::vector<typename Space<D>::Vec> x;
+    std::vector<double> r;
+    for (int k = 0; k < count; ++k) {
+        typename Space<D>::Vec p;
+        for (int a = 0, rest = k; a < D; rest /= cells[a], ++a)
+            p[a] = spacing * (rest % cells[a]) + jitter(random);
+        x.push_back(p);
+        r.push_back(size(random));
+        sim.addParticle(p, r.back(), mat);
+    }
+    sim.run(1);
+    ASSERT_FALSE(sim.failed());
+    const double skin = sim.verletSkin();
+    ASSERT_GT(skin, 0.0);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+    for (const auto& c : sim.pairContacts())
+        EXPECT_TRUE(listed.insert({c.first, c.second}).second) << c.first << "-" << c.second;
+    std::size_t within = 0;
+    for (int i = 0; i < count; ++i)
+        for (int j = i + 1; j < count; ++j) {
+            const double reach = r[i] + r[j] + skin;
+            // Pairs at the edge of the reach either way are the round-off's: not asked about.
+            const double d2 = (x[i] - x[j]).squaredNorm();
+            if (std::abs(d2 - reach * reach) < 1e-12 * reach * reach) continue;
+            const bool close = d2 < reach * reach;
+            within += close;
+            EXPECT_EQ(listed.count({std::uint32_t(i), std::uint32_t(j)}), std::size_t(close))
+                << "pair " << i << "-" << j;
+        }
+    EXPECT_EQ(listed.size(), within);
+    EXPECT_GT(within, std::size_t(count));
+}
+
+TEST(ParticleOrder, TheListFindsEveryPairWithinReachWhicheverAxisIsLongestInPlaneStrain) {
+    for (const auto& cells : {std::array{40, 8}, std::array{8, 40}, std::array{20, 20}})
+        expectEveryPairWithinReachListed<2>(cells);
+}
+
+TEST(ParticleOrder, TheListFindsEveryPairWithinReachWhicheverAxisIsLongestIn3D) {
+    for (const auto& cells : {std::array{14, 14, 3}, std::array{24, 5, 5}, std::array{5, 24, 5},
+                              std::array{5, 5, 24}, std::array{9, 9, 9}})
+        expectEveryPairWithinReachListed<3>(cells);
 }
 
 TEST(ParticleOrder, OutputsFollowTheIdsInPlaneStrain) {

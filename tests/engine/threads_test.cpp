@@ -85,9 +85,11 @@ std::size_t touching(const Simulation<D>& sim) {
 }
 
 /// Grains of the study's size range on a jittered lattice in a box of servo walls at 100 kPa,
-/// so that the first thousands of steps compress it.
+/// so that the first thousands of steps compress it: taller than wide, or (`flat`) wider than
+/// tall, so that the cell grid runs along another axis first and the threads' parts are cut
+/// across a horizontal axis, not the height.
 template <int D>
-Simulation<D> sample(int threads, bool rolling) {
+Simulation<D> sample(int threads, bool rolling, bool flat = false) {
     SimulationSettings<D> settings;
     settings.threads = threads;
     settings.cundallDamping = rolling ? 0.2 : 0.0;
@@ -99,7 +101,8 @@ Simulation<D> sample(int threads, bool rolling) {
     if (rolling) grains.rollingResistance = 0.1;
     const int grainMaterial = sim.addMaterial(grains);
     const int wallMaterial = sim.addMaterial(wallMaterialFor(grains));
-    const int across = D == 2 ? 12 : 6, up = D == 2 ? 20 : 8;
+    const int across = flat ? (D == 2 ? 30 : 11) : (D == 2 ? 12 : 6);
+    const int up = flat ? (D == 2 ? 8 : 3) : (D == 2 ? 20 : 8);
     // Neighbours overlap from the start and every grain moves at ~0.5 m/s: contacts form and
     // break at once, and the grains soon move far enough to rebuild the list.
     const double pitch = 1.7e-3;
@@ -130,9 +133,9 @@ Simulation<D> sample(int threads, bool rolling) {
 }
 
 template <int D>
-void expectSameForAnyThreadCount(bool rolling) {
+void expectSameForAnyThreadCount(bool rolling, bool flat = false) {
     // Not trivially equal: as long as it takes the run to have contacts and rebuilt its list.
-    Simulation<D> one = sample<D>(1, rolling);
+    Simulation<D> one = sample<D>(1, rolling, flat);
     std::int64_t steps = 0;
     while (steps < 20000 && (touching(one) < one.particleCount() / 2 || one.verletRebuilds() < 4)) {
         one.run(1000);
@@ -143,7 +146,7 @@ void expectSameForAnyThreadCount(bool rolling) {
     ASSERT_GE(one.verletRebuilds(), 4);
     const auto expected = state(one);
     for (const int threads : {2, 3}) {
-        Simulation<D> split = sample<D>(threads, rolling);
+        Simulation<D> split = sample<D>(threads, rolling, flat);
         split.run(steps);
         const auto got = state(split);
         for (const auto& [what, values] : expected)
@@ -158,6 +161,14 @@ TEST(Threads, PlaneStrainWithRollingResistanceIsBitIdenticalOnOneTwoAndThreeThre
 
 TEST(Threads, ThreeDIsBitIdenticalOnOneTwoAndThreeThreads) {
     expectSameForAnyThreadCount<3>(false);
+}
+
+TEST(Threads, AFlatThreeDBedIsBitIdenticalOnOneTwoAndThreeThreads) {
+    expectSameForAnyThreadCount<3>(true, true);
+}
+
+TEST(Threads, AWidePlaneStrainSampleIsBitIdenticalOnOneTwoAndThreeThreads) {
+    expectSameForAnyThreadCount<2>(false, true);
 }
 
 TEST(Threads, ACopyRunsOnThreadsOfItsOwnAndStaysBitIdentical) {

@@ -7,6 +7,6 @@
 
 namespace graincal {
 
-inline constexpr const char* kEngineVersion = "7";
+inline constexpr const char* kEngineVersion = "8";
 
 }  // namespace graincal
