@@ -170,6 +170,26 @@ template <int D, class Model>
     }
 }
 
+/// What the contact loops read of the grains: the arrays' data, taken once before the loop, so
+/// that the pointers stay in registers (as the sinks' do) instead of being read again from the
+/// containers after every store of an addend or a history.
+template <int D>
+struct ParticleArrays {
+    const typename Space<D>::Vec* position;
+    const typename Space<D>::Vec* velocity;
+    const typename Space<D>::Ang* angularVelocity;
+    const double* radius;
+    const double* mass;
+    const std::uint16_t* material;
+    explicit ParticleArrays(const Particles<D>& p)
+        : position(p.position.data()),
+          velocity(p.velocity.data()),
+          angularVelocity(p.angularVelocity.data()),
+          radius(p.radius.data()),
+          mass(p.mass.data()),
+          material(p.material.data()) {}
+};
+
 /// Where a contact's addends go, on one thread: onto its grains, its wall and the stiffness sums
 /// as soon as it is computed, the plain scatter loop (no share written, none read back: on one
 /// thread the shares and the gather only cost, about 10 % in plane strain).
@@ -177,22 +197,26 @@ template <int D, bool Stiffness>
 struct OntoBodies {
     using Vec = typename Space<D>::Vec;
     using Ang = typename Space<D>::Ang;
-    Particles<D>& p;
-    std::vector<Wall<D>>& walls;
+    // The arrays' data, not the containers: the sink is passed by value and its pointers stay in
+    // registers (Eigen's packet stores may alias anything, so a pointer read through a reference
+    // or a std::vector would be read again after every store).
+    Vec* force;
+    Ang* torque;
+    Wall<D>* walls;
     StiffnessSums<D>* sums;
 
     void pairApart(std::size_t, std::uint32_t, std::uint32_t) {}
     void wallApart(std::size_t, std::uint32_t) {}
     void pair(std::size_t, std::uint32_t i, std::uint32_t j, const Vec& f, const Ang& leverI,
               const Ang& leverJ) {
-        p.force[j] += f;
-        p.force[i] -= f;
-        p.torque[i] -= leverI;
-        p.torque[j] -= leverJ;
+        force[j] += f;
+        force[i] -= f;
+        torque[i] -= leverI;
+        torque[j] -= leverJ;
     }
     void pairRolling(std::size_t, std::uint32_t i, std::uint32_t j, const Ang& m) {
-        p.torque[i] += m;
-        p.torque[j] -= m;
+        torque[i] += m;
+        torque[j] -= m;
     }
     void pairStiffness(std::size_t, std::uint32_t i, std::uint32_t j, const Vec& n, double kn,
                        double kt, double li, double lj, double rollingStiffness) {
@@ -203,13 +227,13 @@ struct OntoBodies {
     }
     void wall(std::size_t, std::uint32_t i, std::uint32_t w, const Vec& f, const Ang& lever,
               double normalForce, double normalStiffness) {
-        p.force[i] -= f;
-        p.torque[i] -= lever;
+        force[i] -= f;
+        torque[i] -= lever;
         walls[w].force += f;
         walls[w].normalForce += normalForce;
         walls[w].contactStiffness += normalStiffness;
     }
-    void wallRolling(std::size_t, std::uint32_t i, const Ang& m) { p.torque[i] += m; }
+    void wallRolling(std::size_t, std::uint32_t i, const Ang& m) { torque[i] += m; }
     void wallStiffness(std::size_t, std::uint32_t i, const Vec& n, double kn, double kt, double li,
                        double rollingStiffness) {
         sums->translation[i] += translationStiffness<D>(n, kn, kt);
@@ -227,7 +251,8 @@ template <int D, bool Stiffness>
 struct SplitSink {
     using Vec = typename Space<D>::Vec;
     using Ang = typename Space<D>::Ang;
-    Particles<D>& p;
+    Vec* force;  ///< the grains' (as OntoBodies)
+    Ang* torque;
     const std::uint8_t* shared;  ///< Split::shared
     const std::uint32_t* slot;   ///< Incidence::slot: entry k's shares at slot[2 k], slot[2 k + 1]
     GrainShare<D>* grainShares;
@@ -258,27 +283,27 @@ struct SplitSink {
             second.force = f;
             second.lever = leverJ;
         } else {
-            p.force[j] += f;
-            p.torque[j] -= leverJ;
+            force[j] += f;
+            torque[j] -= leverJ;
         }
         if (shared[i]) {
             GrainShare<D>& first = grainShares[slot[2 * k]];
             first.force = f;
             first.lever = leverI;
         } else {
-            p.force[i] -= f;
-            p.torque[i] -= leverI;
+            force[i] -= f;
+            torque[i] -= leverI;
         }
     }
     void pairRolling(std::size_t k, std::uint32_t i, std::uint32_t j, const Ang& m) {
         if (shared[i])
             grainRolling[slot[2 * k]] = m;
         else
-            p.torque[i] += m;
+            torque[i] += m;
         if (shared[j])
             grainRolling[slot[2 * k + 1]] = m;
         else
-            p.torque[j] -= m;
+            torque[j] -= m;
     }
     void pairStiffness(std::size_t k, std::uint32_t, std::uint32_t, const Vec& n, double kn,
                        double kt, double li, double lj, double rollingStiffness) {
@@ -294,13 +319,13 @@ struct SplitSink {
         wallShares[k].normalForce = normalForce;
         wallShares[k].normalStiffness = normalStiffness;
         if (!shared[i]) {
-            p.force[i] -= f;
-            p.torque[i] -= lever;
+            force[i] -= f;
+            torque[i] -= lever;
         }
     }
     void wallRolling(std::size_t k, std::uint32_t i, const Ang& m) {
         wallShares[k].rolling = m;
-        if (!shared[i]) p.torque[i] += m;
+        if (!shared[i]) torque[i] += m;
     }
     void wallStiffness(std::size_t k, std::uint32_t, const Vec& n, double kn, double kt, double li,
                        double rollingStiffness) {
@@ -322,13 +347,15 @@ struct SplitSink {
 // what the sink does with their addends (OntoBodies on one thread; SplitSink on several), so that
 // any split of a list over threads computes the same.
 template <int D, class Law, class Model, class Rolling, bool Stiffness, class Sink>
-[[gnu::flatten]] void particleContacts(const Particles<D>& p, ContactState<D>* pairs,
+[[gnu::flatten]] void particleContacts(const Particles<D>& grains, ContactState<D>* pairs,
                                        std::size_t begin, std::size_t end,
-                                       const ContactTables<D, Law>& tables, double dt, Sink& sink) {
+                                       const ContactTables<D, Law>& tables, double dt, Sink sink) {
     using S = Space<D>;
     using Vec = typename S::Vec;
     using Ang = typename S::Ang;
     const std::size_t nm = tables.materials;
+    const ParticleArrays<D> p(grains);
+    const auto* const laws = tables.law.data();
     for (std::size_t k = begin; k < end; ++k) {
         ContactState<D>& c = pairs[k];
         const std::uint32_t i = c.first, j = c.second;
@@ -349,7 +376,7 @@ template <int D, class Law, class Model, class Rolling, bool Stiffness, class Si
                       S::cross(Ang(li * p.angularVelocity[i] + lj * p.angularVelocity[j]), n);
         const ContactGeometry g{overlap, -v.dot(n), ri, rj, c.effectiveRadius, c.effectiveMass};
         const std::size_t pairIndex = p.material[i] * nm + p.material[j];
-        const auto& law = tables.law[pairIndex];
+        const auto& law = laws[pairIndex];
         const ContactResponse r = Law::evaluate(law, g);
         const Ang meanSpin = 0.5 * (p.angularVelocity[i] + p.angularVelocity[j]);
         const Tangential<D> t = tangentialForce<D, Model>(c, n, v, meanSpin, r, law.friction,
@@ -382,13 +409,15 @@ template <int D, class Law, class Model, class Rolling, bool Stiffness, class Si
 }
 
 template <int D, class Law, class Model, class Rolling, bool Stiffness, class Sink>
-[[gnu::flatten]] void wallContacts(const Particles<D>& p, const std::vector<Wall<D>>& walls,
+[[gnu::flatten]] void wallContacts(const Particles<D>& grains, const std::vector<Wall<D>>& walls,
                                    ContactState<D>* pairs, std::size_t begin, std::size_t end,
-                                   const ContactTables<D, Law>& tables, double dt, Sink& sink) {
+                                   const ContactTables<D, Law>& tables, double dt, Sink sink) {
     using S = Space<D>;
     using Vec = typename S::Vec;
     using Ang = typename S::Ang;
     const std::size_t nm = tables.materials;
+    const ParticleArrays<D> p(grains);
+    const auto* const laws = tables.law.data();
     for (std::size_t k = begin; k < end; ++k) {
         ContactState<D>& c = pairs[k];
         const std::uint32_t i = c.first;
@@ -410,7 +439,7 @@ template <int D, class Law, class Model, class Rolling, bool Stiffness, class Si
         const double effectiveRadius = tables.wallEffectiveRadius * ri;
         const ContactGeometry g{overlap, -v.dot(n), ri, ri, effectiveRadius, c.effectiveMass};
         const std::size_t pairIndex = p.material[i] * nm + wall.material;
-        const auto& law = tables.law[pairIndex];
+        const auto& law = laws[pairIndex];
         const ContactResponse r = Law::evaluate(law, g);
         const Tangential<D> t = tangentialForce<D, Model>(
             c, n, v, Ang(0.5 * p.angularVelocity[i]), r, law.friction, overlap, tables.slider, dt);

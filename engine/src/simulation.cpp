@@ -630,7 +630,9 @@ double Simulation<D>::contactForces(double dt, bool estimateTimeStep) {
                         using Model = std::decay_t<decltype(model)>;
                         const std::size_t np = m.pairs.size(), nw = m.wallPairs.size();
                         if (parts == 1) {
-                            detail::OntoBodies<D, stiffness> sink{particles_, walls_, &m.sums};
+                            detail::OntoBodies<D, stiffness> sink{particles_.force.data(),
+                                                                  particles_.torque.data(),
+                                                                  walls_.data(), &m.sums};
                             detail::particleContacts<D, Law, Model, Rolling, stiffness>(
                                 p, m.pairs.data(), 0, np, tables, dt, sink);
                             detail::wallContacts<D, Law, Model, Rolling, stiffness>(
@@ -638,13 +640,10 @@ double Simulation<D>::contactForces(double dt, bool estimateTimeStep) {
                             return;
                         }
                         detail::SplitSink<D, stiffness> sink{
-                            particles_,
-                            m.split.shared.data(),
-                            m.incidence.slot.data(),
-                            m.grainShares.data(),
-                            m.rolling ? m.grainRolling.data() : nullptr,
-                            m.wallShares.data(),
-                            m.pairStiffness.data(),
+                            particles_.force.data(), particles_.torque.data(),
+                            m.split.shared.data(),   m.incidence.slot.data(),
+                            m.grainShares.data(),    m.rolling ? m.grainRolling.data() : nullptr,
+                            m.wallShares.data(),     m.pairStiffness.data(),
                             m.wallStiffness.data()};
                         // Part k's pairs, then its walls': each part clears and adds onto its
                         // own grains only, and writes the shares of its own entries.
