@@ -18,7 +18,8 @@
 // the t as normal). Per second of cost: a run of the small sample (when the calibration may use
 // it) is scored too, with its own noise and packings and the model's link to the study size
 // (kriging.hpp), and every run's gain is divided by its expected cost in study-sized runs
-// (Campaign::smallCostRatio: the seconds measured so far, grains × steps before). The
+// (Campaign::smallCostRatio: the laboratory's grains × steps, so that the choice does not depend
+// on the machine's load). The
 // answer needs `replicates` runs before it may converge; those come first. When no run gains
 // kNegligibleGain · P(1 − P) at the best answer, nothing more would decide, and the calibration has
 // settled (a target far out of reach gives P ≈ 0 everywhere, and no run changes that).

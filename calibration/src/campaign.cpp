@@ -42,12 +42,13 @@ Campaign::Campaign(const CalibrationRequest& request, MeasurementSource& laborat
     }
 }
 
+// The laboratory's ratio of grains × steps, not the seconds measured: the runs chosen (and so the
+// answer) would otherwise depend on the machine's load, and the same request would not give the
+// same answer on ranks and alone, or again. On the DEM the two agree: at φ_μ 60°, E_p 3 GPa,
+// D_r 0.9, a 25 × 50 mm run took 0.25 of a 50 × 100 mm run's seconds (9.3 s against 38 s, the
+// mean of six packings each).
 double Campaign::smallCostRatio() const {
-    const double prior = laboratory_.smallSampleCostRatio();
-    if (studySpend_.runs == 0 || smallSpend_.runs == 0 || !(studySpend_.seconds > 0.0) ||
-        !(smallSpend_.seconds > 0.0))
-        return prior;
-    return (smallSpend_.seconds / smallSpend_.runs) / (studySpend_.seconds / studySpend_.runs);
+    return laboratory_.smallSampleCostRatio();
 }
 
 void Campaign::report(const std::string& phase) const {

@@ -30,7 +30,8 @@ using testing::PackingNoise;
 using testing::searchTheStudyBounds;
 
 constexpr double kReferencePa = 100e3;
-// What a run costs, in seconds: the small sample about a quarter (not exactly the prior's).
+// What a run costs, in seconds: the small sample about a quarter (not exactly the ratio the
+// calibration reckons with, the laboratory's declared 0.25).
 constexpr double kStudySeconds = 1.0;
 constexpr double kSmallSeconds = 0.27;
 
@@ -227,7 +228,9 @@ struct Tally {
             convergedTrue += trulyWithin(c, result.parameters) ? 1 : 0;
         }
         infeasible += result.status == CalibrationStatus::Infeasible ? 1 : 0;
-        cost.push_back(result.studyRunEquivalents);
+        // What the runs cost in this laboratory (a small run 0.27 of a study run), not what the
+        // calibration reckons (the laboratory's declared grains × steps ratio, 0.25).
+        cost.push_back(result.study.runs + result.small.runs * kSmallSeconds / kStudySeconds);
         studyRuns.push_back(result.study.runs);
         smallRuns.push_back(result.small.runs);
     }
@@ -258,10 +261,7 @@ TEST(CalibrationFidelity, TheSmallSampleCostsLessAndLosesNeitherCoverageNorTruth
         EXPECT_EQ(a.study.runs, lab.studyRuns);
         EXPECT_EQ(a.small.runs, lab.smallRuns);
         EXPECT_EQ(a.runsUsed, lab.studyRuns + lab.smallRuns);
-        EXPECT_NEAR(a.studyRunEquivalents,
-                    a.study.runs + a.small.runs * (a.study.runs > 0 && a.small.runs > 0
-                                                       ? kSmallSeconds / kStudySeconds
-                                                       : 0.25),
+        EXPECT_NEAR(a.studyRunEquivalents, a.study.runs + a.small.runs * lab.smallSampleCostRatio(),
                     1e-9);
         // The verdict rests on the study size: `replicates` study-sized runs at the answer.
         if (a.status == CalibrationStatus::Converged) {

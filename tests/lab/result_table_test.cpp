@@ -61,6 +61,14 @@ std::vector<lab::ShearStage> stages() {
         record = flat.curve[12];
     flat.unloadReload = still;
     out.push_back(flat);
+
+    // A sample that dilates from the start (dev/de1 = -0.5, plane strain nu 0.6): no nu50.
+    lab::ShearStage dilating = testing::syntheticStage(300e3);
+    for (auto& record : dilating.curve) {
+        record.volumetricStrain = -0.5 * record.axialStrain;
+        record.lateralStrain = record.volumetricStrain - record.axialStrain;
+    }
+    out.push_back(dilating);
     return out;
 }
 
