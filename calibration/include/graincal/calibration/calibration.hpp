@@ -227,8 +227,9 @@ struct CalibrationBudget {
     int replicates = 3;       ///< DEM runs (packings) at the answer before it may converge
     /// Whether the calibration may spend runs on the small sample (Fidelity::Small) where they
     /// teach more per second than study-sized ones (and the laboratory offers it); off: study
-    /// size only. On by default, as the request table's "auto" (budget.low_fidelity).
-    bool lowFidelity = true;
+    /// size only. Off by default, as the request table's "off" (budget.low_fidelity): on the
+    /// README's DEM example it cost more than the study size alone (README, Benchmarks).
+    bool lowFidelity = false;
 };
 
 struct CalibrationRequest {
