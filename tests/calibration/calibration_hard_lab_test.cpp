@@ -48,38 +48,13 @@ Case drawCase(int k, std::mt19937_64& random) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     c.truth.frictionDeg = 15.0 + 40.0 * unit(random);
     c.truth.youngModulusPa = std::pow(10.0, 8.7 + 1.6 * unit(random));
-    CalibrationRequest& r = c.request;
-    r.tolerances.frictionDeg = c.model.smallSample ? 1.5 : 1.0;
-    r.tolerances.modulusRelative = 0.15;
-    r.tolerances.poisson = 0.03;
-    // The truth meets the targets anywhere inside the tolerance, not only at its centre.
-    const auto offset = [&] { return unit(random) - 0.5; };
-    r.targets.peakFrictionDeg = c.model.peakFriction(c.truth) + offset() * r.tolerances.frictionDeg;
-    r.targets.youngModulusPa = c.model.secantModulus(c.truth, kReferencePa) *
-                               (1.0 + offset() * r.tolerances.modulusRelative);
-    if (k % 3 == 0) {
-        r.targets.poissonRatio =
-            c.model.poissonUnloadReload(c.truth) + offset() * r.tolerances.poisson;
-        r.targets.poissonDefinition = PoissonDefinition::UnloadReload;
-    }
-    r.targets.referenceConfiningPa = kReferencePa;
-    searchTheStudyBounds(r);
-    r.budget.maxRuns = 40;
-    r.budget.replicates = 3;
+    c.request = testing::drawnRequest(c.model, c.truth, k, c.model.smallSample ? 1.5 : 1.0, random);
     return c;
 }
 
 /// Whether the noise-free laws at `p` meet every target of the request.
 bool trulyWithin(const Case& c, const ParticleParameters& p) {
-    const CalibrationRequest& r = c.request;
-    bool ok =
-        std::abs(c.model.peakFriction(p) - *r.targets.peakFrictionDeg) <= r.tolerances.frictionDeg;
-    ok = ok && std::abs(c.model.secantModulus(p, kReferencePa) / *r.targets.youngModulusPa - 1.0) <=
-                   r.tolerances.modulusRelative;
-    if (r.targets.poissonRatio)
-        ok = ok && std::abs(c.model.poissonUnloadReload(p) - *r.targets.poissonRatio) <=
-                       r.tolerances.poisson;
-    return ok;
+    return testing::trulyWithin(c.model, c.request, p);
 }
 
 /// The true projections on φ_μ and ln E_p of the parameters whose noise-free responses meet

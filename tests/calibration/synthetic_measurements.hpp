@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <cstring>
 #include <numbers>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -310,11 +311,54 @@ class ModelMeasurements : public MeasurementSource {
 
 /// φ_μ in [0, 70]° and E_p in [100 MPa, 100 GPa]: the bounds the studies over many drawn truths
 /// search, wide enough for every truth they draw.
+/// The confining stress the drawn calibrations target.
+inline constexpr double kStudyReferencePa = 100e3;
+
 inline void searchTheStudyBounds(CalibrationRequest& request) {
     request.bounds.frictionDeg[0] = 0.0;
     request.bounds.frictionDeg[1] = 70.0;
     request.bounds.youngModulusPa[0] = 100e6;
     request.bounds.youngModulusPa[1] = 100e9;
+}
+
+/// A drawn calibration of a synthetic laboratory's truth: targets at the study size's noise-free
+/// laws of `model` (peakFriction, secantModulus, poissonUnloadReload), each moved anywhere inside
+/// its tolerance (the truth meets them there, not only at their centre), ν_ur targeted on every
+/// third case, the study bounds, 40 runs and 3 replicates.
+template <class Model>
+CalibrationRequest drawnRequest(const Model& model, const ParticleParameters& truth, int k,
+                                double frictionToleranceDeg, std::mt19937_64& random) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    CalibrationRequest r;
+    r.tolerances.frictionDeg = frictionToleranceDeg;
+    r.tolerances.modulusRelative = 0.15;
+    r.tolerances.poisson = 0.03;
+    const auto offset = [&] { return unit(random) - 0.5; };
+    r.targets.peakFrictionDeg = model.peakFriction(truth) + offset() * r.tolerances.frictionDeg;
+    r.targets.youngModulusPa = model.secantModulus(truth, kStudyReferencePa) *
+                               (1.0 + offset() * r.tolerances.modulusRelative);
+    if (k % 3 == 0) {
+        r.targets.poissonRatio = model.poissonUnloadReload(truth) + offset() * r.tolerances.poisson;
+        r.targets.poissonDefinition = PoissonDefinition::UnloadReload;
+    }
+    r.targets.referenceConfiningPa = kStudyReferencePa;
+    searchTheStudyBounds(r);
+    r.budget.maxRuns = 40;
+    r.budget.replicates = 3;
+    return r;
+}
+
+/// Whether `model`'s noise-free laws at `p` meet every target of `r`.
+template <class Model>
+bool trulyWithin(const Model& model, const CalibrationRequest& r, const ParticleParameters& p) {
+    bool ok =
+        std::abs(model.peakFriction(p) - *r.targets.peakFrictionDeg) <= r.tolerances.frictionDeg;
+    ok = ok && std::abs(model.secantModulus(p, kStudyReferencePa) / *r.targets.youngModulusPa -
+                        1.0) <= r.tolerances.modulusRelative;
+    if (r.targets.poissonRatio)
+        ok = ok && std::abs(model.poissonUnloadReload(p) - *r.targets.poissonRatio) <=
+                       r.tolerances.poisson;
+    return ok;
 }
 
 /// `visit(p)` at every point of a grid over the request's bounds: φ_μ from 0 to its upper bound
