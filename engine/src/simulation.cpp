@@ -83,18 +83,35 @@ namespace detail {
 /// busy with other runs, and the caller doing every chunk through the shares and the gather is
 /// slower than the one-thread loop (by about a fifth). Then the next `pause` steps take that
 /// loop, and a window looks again. Which loop a step takes changes no result.
+///
+/// The pause starts at one window and doubles with every absent window in a row, up to 1024
+/// steps; a window with the workers there starts it over. A worker the system took off its core
+/// for a few ms (another process's time slice: two thirds of a 64-step window on a small sample)
+/// so costs 64 one-thread steps, not 1024. With a fixed 1024 the 2-core bench's 3D bed ran about
+/// one step in twenty on one thread on a held machine (perf) and its two-thread figure spread over
+/// 20.7-26.1 M particle-steps/s in three runs. A run whose other core stays busy still settles at
+/// the longest pause.
 struct SplitChoice {
-    static constexpr int window = 64, pause = 1024;
+    static constexpr int window = 64, shortestPause = 64, longestPause = 1024;
     bool splitting = true;
     int stepsLeft = window;
+    int pause = shortestPause;                ///< the next pause's length
     std::uint64_t chunks = 0, byWorkers = 0;  ///< of the current window
 
     bool next(int threads) {
         if (stepsLeft == 0) {
-            const bool absent = splitting && 3 * byWorkers * std::uint64_t(threads) <
-                                                 chunks * std::uint64_t(threads - 1);
-            splitting = !absent;
-            stepsLeft = splitting ? window : pause;
+            if (!splitting) {
+                splitting = true;  // the pause is over: look again
+                stepsLeft = window;
+            } else if (3 * byWorkers * std::uint64_t(threads) <
+                       chunks * std::uint64_t(threads - 1)) {
+                splitting = false;
+                stepsLeft = pause;
+                pause = std::min(2 * pause, longestPause);
+            } else {
+                pause = shortestPause;
+                stepsLeft = window;
+            }
             chunks = byWorkers = 0;
         }
         --stepsLeft;
