@@ -89,9 +89,14 @@ struct Split {
     std::vector<std::size_t> pairBegin;
     std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> wallRanges;
     std::vector<std::uint8_t> shared;
+    /// The integrate pass's share of the walls' sums: part c gathers walls
+    /// [wallBegin[c], wallBegin[c + 1]), wall w from the entries [wallEntry[w], wallEntry[w + 1])
+    /// (the wall list is made wall by wall), cut where the entries before are a c-th of them.
+    std::vector<std::uint32_t> wallBegin, wallEntry;
 
     template <int D>
-    void rebuild(int partCount, std::size_t particles, const std::vector<ContactState<D>>& pairs,
+    void rebuild(int partCount, std::size_t particles, std::size_t walls,
+                 const std::vector<ContactState<D>>& pairs,
                  const std::vector<ContactState<D>>& wallPairs) {
         // The parts' measured densities carry over a rebuild (the re-ordering moves a grain by
         // a few slots at most): where the last cuts ran equal, the new ones do.
@@ -115,6 +120,7 @@ struct Split {
         contact_.cut(parts, grainBegin, 1.0);
         assign(particles, pairs, wallPairs);
         integrate_.cut(parts, integrateBegin, 1.0);
+        cutWalls(walls, wallPairs);
     }
 
     /// Moves both sets of cuts half way (against oscillation) towards where the parts would
@@ -132,6 +138,27 @@ struct Split {
     }
 
   private:
+    template <int D>
+    void cutWalls(std::size_t walls, const std::vector<ContactState<D>>& wallPairs) {
+        wallEntry.assign(walls + 1, std::uint32_t(wallPairs.size()));
+        for (std::size_t k = wallPairs.size(); k-- > 0;) {
+            if (k > 0 && wallPairs[k - 1].second > wallPairs[k].second)
+                throw std::logic_error("Split: the wall list is not in the order of its walls");
+            wallEntry[wallPairs[k].second] = std::uint32_t(k);
+        }
+        for (std::size_t w = walls; w-- > 0;)  // a wall without entries: where the next begins
+            wallEntry[w] = std::min(wallEntry[w], wallEntry[w + 1]);
+        wallBegin.assign(std::size_t(parts) + 1, std::uint32_t(walls));
+        wallBegin[0] = 0;
+        for (int c = 1; c < parts; ++c) {
+            const std::uint64_t goal = wallPairs.size() * std::uint64_t(c) / std::uint64_t(parts);
+            std::uint32_t w = wallBegin[c - 1];
+            while (w < walls && wallEntry[w] < goal)
+                ++w;
+            wallBegin[c] = w;
+        }
+    }
+
     /// A grain's weight in a pass, and the seconds per unit of weight each part took.
     struct Cuts {
         std::vector<std::uint32_t> weight;
@@ -294,20 +321,24 @@ inline void gatherStiffness(const Incidence& incidence, const StiffnessShare<D>*
     sums.rotation[i] = rotation;
 }
 
-/// The walls' measured force, normal force and stiffness, summed in list order.
+/// The measured force, normal force and stiffness of walls [split.wallBegin[part],
+/// split.wallBegin[part + 1]), each summed over its entries in list order (the additions of a
+/// loop over the whole list: a wall's entries are one run of it).
 template <int D>
-void gatherWalls(std::vector<Wall<D>>& walls, const std::vector<ContactState<D>>& wallPairs,
-                 const WallShare<D>* shares) {
-    for (auto& w : walls) {
-        w.normalForce = 0.0;
-        w.contactStiffness = 0.0;
-        w.force.setZero();
-    }
-    for (std::size_t k = 0; k < wallPairs.size(); ++k) {
-        Wall<D>& w = walls[wallPairs[k].second];
-        w.force += shares[k].force;
-        w.normalForce += shares[k].normalForce;
-        w.contactStiffness += shares[k].normalStiffness;
+void gatherWalls(std::vector<Wall<D>>& walls, const Split& split, const WallShare<D>* shares,
+                 int part) {
+    for (std::uint32_t wi = split.wallBegin[part]; wi < split.wallBegin[part + 1]; ++wi) {
+        Wall<D>& w = walls[wi];
+        typename Space<D>::Vec force = Space<D>::zero();
+        double normalForce = 0.0, stiffness = 0.0;
+        for (std::uint32_t k = split.wallEntry[wi]; k < split.wallEntry[wi + 1]; ++k) {
+            force += shares[k].force;
+            normalForce += shares[k].normalForce;
+            stiffness += shares[k].normalStiffness;
+        }
+        w.force = force;
+        w.normalForce = normalForce;
+        w.contactStiffness = stiffness;
     }
 }
 

@@ -584,7 +584,8 @@ void Simulation<D>::refreshNeighbours() {
         m.verlet.rebuild(particles_, m.order, walls_, skin_, m.pairs, m.wallPairs);
         if (settings_.threads > 1) {
             m.incidence.rebuild(particles_.size(), m.pairs, m.wallPairs);
-            m.split.rebuild(settings_.threads, particles_.size(), m.pairs, m.wallPairs);
+            m.split.rebuild(settings_.threads, particles_.size(), walls_.size(), m.pairs,
+                            m.wallPairs);
             m.contactSeconds.assign(std::size_t(settings_.threads), 0.0);
             m.integrateSeconds.assign(std::size_t(settings_.threads), 0.0);
             m.stepsTimed = 0;
@@ -843,16 +844,15 @@ void Simulation<D>::integrate(double dt) {
                     : integrateGrains<D, NoRolling, true>(
                           p, shared, m.incidence, m.grainShares.data(), m.grainRolling.data(),
                           m.wallShares.data(), reference, gravity, lambda, kick, dt, begin, end);
-            // The walls, in the same pass (nothing in it reads them): their sums in list order,
-            // the servo on them, and their motion, as on one thread.
-            if (k == 0) {
-                detail::gatherWalls<D>(walls_, m.wallPairs, m.wallShares.data());
-                servoWalls(dt);
-                moveWalls(walls_, dt);
-            }
+            // The walls' sums, in the same pass (nothing in it reads them): each part its own
+            // walls, each wall's in list order, as on one thread.
+            detail::gatherWalls<D>(walls_, m.split, m.wallShares.data(), int(k));
             m.integrateSeconds[k] +=
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         });
+        // The servo on the walls and their motion (a few walls: not worth a pass).
+        servoWalls(dt);
+        moveWalls(walls_, dt);
         // A maximum is exact: the same whichever way the grains were split.
         for (const double chunk : m.chunkMaxDisplacement2)
             m.maxDisplacement2 = std::max(m.maxDisplacement2, chunk);
@@ -911,7 +911,7 @@ void Simulation<D>::step() {
         settings_.threads > 1 && impl_->splitChoice.next(settings_.threads) ? settings_.threads : 1;
     prepareContactPass(estimateTimeStep);
     const double nextDt = contactForces(dt, estimateTimeStep);
-    // On threads, the integrate pass gathers the walls' sums and runs the servo.
+    // On threads, integrate() gathers the walls' sums in its pass, then runs the servo.
     if (impl_->stepThreads == 1) servoWalls(dt);
     integrate(dt);
     time_ += dt;
