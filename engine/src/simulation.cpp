@@ -83,18 +83,35 @@ namespace detail {
 /// busy with other runs, and the caller doing every chunk through the shares and the gather is
 /// slower than the one-thread loop (by about a fifth). Then the next `pause` steps take that
 /// loop, and a window looks again. Which loop a step takes changes no result.
+///
+/// The pause starts at one window and doubles with every absent window in a row, up to 1024
+/// steps; a window with the workers there starts it over. A worker the system took off its core
+/// for a few ms (another process's time slice: two thirds of a 64-step window on a small sample)
+/// so costs 64 one-thread steps, not 1024. With a fixed 1024 the 2-core bench's 3D bed ran about
+/// one step in twenty on one thread on a held machine (perf) and its two-thread figure spread over
+/// 20.7-26.1 M particle-steps/s in three runs. A run whose other core stays busy still settles at
+/// the longest pause.
 struct SplitChoice {
-    static constexpr int window = 64, pause = 1024;
+    static constexpr int window = 64, shortestPause = 64, longestPause = 1024;
     bool splitting = true;
     int stepsLeft = window;
+    int pause = shortestPause;                ///< the next pause's length
     std::uint64_t chunks = 0, byWorkers = 0;  ///< of the current window
 
     bool next(int threads) {
         if (stepsLeft == 0) {
-            const bool absent = splitting && 3 * byWorkers * std::uint64_t(threads) <
-                                                 chunks * std::uint64_t(threads - 1);
-            splitting = !absent;
-            stepsLeft = splitting ? window : pause;
+            if (!splitting) {
+                splitting = true;  // the pause is over: look again
+                stepsLeft = window;
+            } else if (3 * byWorkers * std::uint64_t(threads) <
+                       chunks * std::uint64_t(threads - 1)) {
+                splitting = false;
+                stepsLeft = pause;
+                pause = std::min(2 * pause, longestPause);
+            } else {
+                pause = shortestPause;
+                stepsLeft = window;
+            }
             chunks = byWorkers = 0;
         }
         --stepsLeft;
@@ -567,7 +584,8 @@ void Simulation<D>::refreshNeighbours() {
         m.verlet.rebuild(particles_, m.order, walls_, skin_, m.pairs, m.wallPairs);
         if (settings_.threads > 1) {
             m.incidence.rebuild(particles_.size(), m.pairs, m.wallPairs);
-            m.split.rebuild(settings_.threads, particles_.size(), m.pairs, m.wallPairs);
+            m.split.rebuild(settings_.threads, particles_.size(), walls_.size(), m.pairs,
+                            m.wallPairs);
             m.contactSeconds.assign(std::size_t(settings_.threads), 0.0);
             m.integrateSeconds.assign(std::size_t(settings_.threads), 0.0);
             m.stepsTimed = 0;
@@ -826,16 +844,15 @@ void Simulation<D>::integrate(double dt) {
                     : integrateGrains<D, NoRolling, true>(
                           p, shared, m.incidence, m.grainShares.data(), m.grainRolling.data(),
                           m.wallShares.data(), reference, gravity, lambda, kick, dt, begin, end);
-            // The walls, in the same pass (nothing in it reads them): their sums in list order,
-            // the servo on them, and their motion, as on one thread.
-            if (k == 0) {
-                detail::gatherWalls<D>(walls_, m.wallPairs, m.wallShares.data());
-                servoWalls(dt);
-                moveWalls(walls_, dt);
-            }
+            // The walls' sums, in the same pass (nothing in it reads them): each part its own
+            // walls, each wall's in list order, as on one thread.
+            detail::gatherWalls<D>(walls_, m.split, m.wallShares.data(), int(k));
             m.integrateSeconds[k] +=
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         });
+        // The servo on the walls and their motion (a few walls: not worth a pass).
+        servoWalls(dt);
+        moveWalls(walls_, dt);
         // A maximum is exact: the same whichever way the grains were split.
         for (const double chunk : m.chunkMaxDisplacement2)
             m.maxDisplacement2 = std::max(m.maxDisplacement2, chunk);
@@ -894,7 +911,7 @@ void Simulation<D>::step() {
         settings_.threads > 1 && impl_->splitChoice.next(settings_.threads) ? settings_.threads : 1;
     prepareContactPass(estimateTimeStep);
     const double nextDt = contactForces(dt, estimateTimeStep);
-    // On threads, the integrate pass gathers the walls' sums and runs the servo.
+    // On threads, integrate() gathers the walls' sums in its pass, then runs the servo.
     if (impl_->stepThreads == 1) servoWalls(dt);
     integrate(dt);
     time_ += dt;
