@@ -32,7 +32,10 @@ struct UncertaintyInput {
     std::vector<ParticleParameters> extra;
 };
 
-CalibrationUncertainty computeUncertainty(const UncertaintyInput& input);
+/// `ends`, when given, receives the region's outermost point at each end of each free
+/// parameter's interval (lower then upper, in Dimension order): where each interval is decided.
+CalibrationUncertainty computeUncertainty(const UncertaintyInput& input,
+                                          std::vector<ParticleParameters>* ends = nullptr);
 
 /// Whether `parameters` are plausible (see CalibrationUncertainty) for the included targets.
 bool plausible(const UncertaintyInput& input, const ParticleParameters& parameters);
