@@ -40,6 +40,8 @@ Campaign::Campaign(const CalibrationRequest& request, MeasurementSource& laborat
             smallData_.push_back(std::move(m));
         }
     }
+    pairStresses(data_);
+    pairStresses(smallData_);
 }
 
 // The laboratory's ratio of grains × steps, not the seconds measured: the runs chosen (and so the

@@ -77,6 +77,13 @@ class Campaign {
 
   private:
     double reference() const { return request_.targets.referenceConfiningPa; }
+    /// With an m target: every reference run has a twin at the second stress (measure()).
+    bool pairsStresses() const { return request_.targets.stressExponent.has_value(); }
+    double secondStress() const { return secondConfiningPaOf(request_.targets); }
+    MeasurementRequest twinOf(const MeasurementRequest& r) const;
+    bool atReference(const MeasurementRequest& r) const;
+    /// Sets MacroResponse::stressExponent on the reference runs of `data` whose twin it holds.
+    void pairStresses(std::vector<Measurement>& data) const;
     double seconds() const {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     }
@@ -85,7 +92,8 @@ class Campaign {
     void report(const std::string& phase) const;
 
     /// Answers from the data held, then asks the laboratory for the rest in one call, at most
-    /// remainingRuns() of them; returns what it got, in request order.
+    /// remainingRuns() of them (with the reference runs' twins, pairsStresses()); returns what it
+    /// got, in request order.
     std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests);
     void adoptKnownVerifications();
     void consider(std::size_t verification);

@@ -296,6 +296,8 @@ std::vector<std::pair<TargetSpec, std::string>> otherDefinitions(const TargetSpe
         case TargetKind::Poisson:
             each(kPoissonDefinitions, &TargetSpec::poisson, "poisson_definition");
             break;
+        case TargetKind::StressExponent:
+            break;
     }
     return out;
 }
@@ -304,7 +306,9 @@ std::vector<std::pair<TargetSpec, std::string>> otherDefinitions(const TargetSpe
 
 std::optional<UnmeasuredDefinition> Campaign::unmeasuredDefinition() const {
     for (std::size_t t = 0; t < targets_.size(); ++t) {
-        if (!calibrated(targets_[t])) continue;
+        // m is measured wherever E50 is at both stresses (E50's own check): a reference run
+        // without its twin (an earlier calibration's) is not a hole in m's definition.
+        if (!calibrated(targets_[t]) || targets_[t].kind == TargetKind::StressExponent) continue;
         UnmeasuredDefinition found;
         found.target = t;
         const auto others = otherDefinitions(targets_[t]);

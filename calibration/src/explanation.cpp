@@ -160,6 +160,28 @@ std::optional<BoundsRemedy> modulusRemedy(const ExplanationInput& in, std::size_
                         kNotEstimated};
 }
 
+// m = β0 + … + β2 ln(σ_c/E_p) on its surrogate: the E_p that moves the extreme onto the target,
+// when the trend has a slope that way and it lies within a factor of ten beyond the bound (m's
+// trend is a drift, not a law: further out the model does not know).
+std::optional<BoundsRemedy> stressExponentRemedy(const ExplanationInput& in, std::size_t i,
+                                                 bool tooHigh) {
+    const TargetSpec& t = in.targets[i];
+    const TargetRange& range = in.ranges[i];
+    const double slope = in.surrogate->target(i).stressExponent();
+    const double extreme = tooHigh ? range.max : range.min;
+    const ParticleParameters& at = tooHigh ? range.argMax : range.argMin;
+    if (!(std::abs(slope) > 1e-3) || !in.space->isFree(kLogModulus)) return std::nullopt;
+    // ΔL = Δm / β2, and L = ln(σ_c/E_p): E_p falls as L rises.
+    const double needed = at.youngModulusPa * std::exp(-(t.value - extreme) / slope);
+    const double(&bounds)[2] = in.request->bounds.youngModulusPa;
+    const double bound = needed < at.youngModulusPa ? bounds[0] : bounds[1];
+    if (!(needed > bound / 10.0 && needed < bound * 10.0)) return std::nullopt;
+    return BoundsRemedy{
+        boundsName(kLogModulus),
+        needed < at.youngModulusPa ? BoundsRemedy::End::Lower : BoundsRemedy::End::Upper, needed,
+        kNotEstimated};
+}
+
 std::optional<BoundsRemedy> poissonRemedy(const ExplanationInput& in) {
     // ν barely depends on ν_p in the study, so neither bound is sure to reach it: widen one.
     const int dimension = in.space->isFree(kPoisson) ? kFriction : kPoisson;
@@ -222,6 +244,21 @@ std::string poissonRemedySentence(const std::optional<BoundsRemedy>& remedy) {
     return text;
 }
 
+std::string stressExponentRemedySentence(const std::optional<BoundsRemedy>& remedy) {
+    std::string text =
+        " Hertz-Mindlin contacts give m = 1/3 where they stay elastic; sliding and the rebuilding "
+        "of the contact network add to it, and the model's m is what these bounds give.";
+    if (remedy) {
+        return text + " Moving bounds.E_MPa's " + std::string(toString(remedy->end)) +
+               " end to about " + describeModulus(remedy->value) +
+               " would reach it, by the model's trend of m with σ_c/E_p (an extrapolation).";
+    }
+    return text +
+           " No particle parameter within reach moves it that far: another contact law (a "
+           "stiffness that grows faster with the contact force) or another fabric (a looser "
+           "sample.relative_density may raise m) would.";
+}
+
 std::string unreachableSentence(const ExplanationInput& in, std::size_t i) {
     const TargetSpec& t = in.targets[i];
     const TargetRange& range = in.ranges[i];
@@ -241,6 +278,8 @@ std::string unreachableSentence(const ExplanationInput& in, std::size_t i) {
             return text + modulusRemedySentence(in, i, remedy);
         case TargetKind::Poisson:
             return text + poissonRemedySentence(remedy);
+        case TargetKind::StressExponent:
+            return text + stressExponentRemedySentence(remedy);
     }
     return text;
 }
@@ -455,6 +494,8 @@ std::optional<BoundsRemedy> remedyFor(const ExplanationInput& in, std::size_t i)
             return modulusRemedy(in, i, tooHigh);
         case TargetKind::Poisson:
             return poissonRemedy(in);
+        case TargetKind::StressExponent:
+            return stressExponentRemedy(in, i, tooHigh);
     }
     return std::nullopt;
 }

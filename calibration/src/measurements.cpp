@@ -12,42 +12,91 @@
 
 namespace graincal::calibration::detail {
 
+MeasurementRequest Campaign::twinOf(const MeasurementRequest& r) const {
+    MeasurementRequest twin = r;
+    twin.confiningPa = secondStress();
+    return twin;
+}
+
+bool Campaign::atReference(const MeasurementRequest& r) const {
+    return std::abs(r.confiningPa / reference() - 1.0) <= kSameStress;
+}
+
+void Campaign::pairStresses(std::vector<Measurement>& data) const {
+    if (!pairsStresses()) return;
+    const ModulusDefinition e50 = ModulusDefinition::Secant50;
+    for (Measurement& m : data) {
+        if (!atReference(m.request) || std::isfinite(m.response.stressExponent)) continue;
+        const auto twin = std::find_if(data.begin(), data.end(), [&](const Measurement& t) {
+            return t.request.seed == m.request.seed && t.request.fidelity == m.request.fidelity &&
+                   sameParameters(t.request.parameters, m.request.parameters) &&
+                   std::abs(t.request.confiningPa / secondStress() - 1.0) <= kSameStress;
+        });
+        if (twin == data.end() || !m.response.ok || !twin->response.ok) continue;
+        m.response.stressExponent =
+            pairedStressExponent(modulusOf(m.response, e50), m.request.confiningPa,
+                                 modulusOf(twin->response, e50), twin->request.confiningPa);
+    }
+}
+
 std::vector<Measurement> Campaign::measure(const std::vector<MeasurementRequest>& requests) {
-    std::vector<Measurement> answers;
-    std::vector<MeasurementRequest> missing;
-    for (const MeasurementRequest& r : requests) {
+    // With an m target, every run at the reference stress goes with its twin at the second
+    // stress on the same packing (both, or the reference run alone when the budget has room for
+    // one run only: E50^ref still learns from it).
+    const auto held = [&](const MeasurementRequest& r) -> const Measurement* {
         const std::vector<Measurement>& data = r.fidelity == Fidelity::Study ? data_ : smallData_;
-        const auto held = std::find_if(data.begin(), data.end(), [&](const Measurement& m) {
+        const auto found = std::find_if(data.begin(), data.end(), [&](const Measurement& m) {
             return sameRequest(m.request, r);
         });
-        if (held != data.end()) {
-            answers.push_back(*held);
-        } else if (static_cast<int>(missing.size()) < remainingRuns()) {
+        return found == data.end() ? nullptr : &*found;
+    };
+    std::vector<MeasurementRequest> missing;
+    const auto planned = [&](const MeasurementRequest& r) {
+        return std::any_of(missing.begin(), missing.end(),
+                           [&](const MeasurementRequest& q) { return sameRequest(q, r); });
+    };
+    for (const MeasurementRequest& r : requests) {
+        std::vector<MeasurementRequest> needed;
+        if (!held(r)) needed.push_back(r);
+        if (pairsStresses() && atReference(r)) {
+            const MeasurementRequest twin = twinOf(r);
+            if (!held(twin) && !planned(twin)) needed.push_back(twin);
+        }
+        const int room = remainingRuns() - static_cast<int>(missing.size());
+        if (static_cast<int>(needed.size()) <= room) {
+            missing.insert(missing.end(), needed.begin(), needed.end());
+        } else if (room > 0 && !needed.empty() && sameRequest(needed.front(), r)) {
             missing.push_back(r);
         }
     }
-    if (missing.empty()) return answers;
-    std::vector<Measurement> fresh = laboratory_.measure(missing);
-    const std::size_t returned = fresh.size();
-    fresh.resize(missing.size());
-    for (std::size_t i = 0; i < missing.size(); ++i) {
-        Measurement& m = fresh[i];
-        if (i >= returned) {  // a short answer: the missing ones count as failed runs
-            m.response.ok = false;
-            m.response.reason = "the laboratory returned no measurement";
+    if (!missing.empty()) {
+        std::vector<Measurement> fresh = laboratory_.measure(missing);
+        const std::size_t returned = fresh.size();
+        fresh.resize(missing.size());
+        for (std::size_t i = 0; i < missing.size(); ++i) {
+            Measurement& m = fresh[i];
+            if (i >= returned) {  // a short answer: the missing ones count as failed runs
+                m.response.ok = false;
+                m.response.reason = "the laboratory returned no measurement";
+            }
+            m.request = missing[i];  // our own copy: later look-ups compare exactly
+            const bool study = m.request.fidelity == Fidelity::Study;
+            if (m.fromCache) {
+                ++runsFromCache_;
+            } else {
+                ++runsUsed_;
+                CalibrationResult::FidelitySpend& spend = study ? studySpend_ : smallSpend_;
+                ++spend.runs;
+                spend.seconds += m.seconds;
+            }
+            (study ? data_ : smallData_).push_back(m);
         }
-        m.request = missing[i];  // our own copy: later look-ups compare exactly
-        const bool study = m.request.fidelity == Fidelity::Study;
-        if (m.fromCache) {
-            ++runsFromCache_;
-        } else {
-            ++runsUsed_;
-            CalibrationResult::FidelitySpend& spend = study ? studySpend_ : smallSpend_;
-            ++spend.runs;
-            spend.seconds += m.seconds;
-        }
-        (study ? data_ : smallData_).push_back(m);
-        answers.push_back(m);
+        pairStresses(data_);
+        pairStresses(smallData_);
+    }
+    std::vector<Measurement> answers;
+    for (const MeasurementRequest& r : requests) {
+        if (const Measurement* m = held(r)) answers.push_back(*m);
     }
     return answers;
 }
@@ -90,6 +139,8 @@ void Campaign::runInitialDesign() {
     for (const auto* data : {&data_, &smallData_}) {
         for (const Measurement& m : *data) {
             if (!m.response.ok || !space_.contains(m.request.parameters, 1e-6)) continue;
+            // With an m target, a point counts once it has a pair of stresses (m's data).
+            if (pairsStresses() && !std::isfinite(m.response.stressExponent)) continue;
             if (std::none_of(held.begin(), held.end(), [&](const ParticleParameters& p) {
                     return sameParameters(p, m.request.parameters);
                 }))

@@ -68,6 +68,10 @@ std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request) {
         add(TargetKind::Modulus, "E_MPa", *t.youngModulusPa, tol.modulusRelative,
             tol.modulusWeight);
     }
+    if (t.stressExponent) {
+        add(TargetKind::StressExponent, "m", *t.stressExponent, tol.stressExponent,
+            tol.stressExponentWeight);
+    }
     if (t.poissonRatio) {
         add(TargetKind::Poisson, "poisson", *t.poissonRatio, tol.poisson, tol.poissonWeight);
     }
@@ -91,9 +95,20 @@ std::optional<double> observedValue(const TargetSpec& target, const MacroRespons
         case TargetKind::Poisson:
             value = poissonOf(response, target.poisson);
             break;
+        case TargetKind::StressExponent:
+            value = response.stressExponent;
+            break;
     }
     if (!std::isfinite(value)) return std::nullopt;
     return value;
+}
+
+double pairedStressExponent(double modulus1Pa, double confining1Pa, double modulus2Pa,
+                            double confining2Pa) {
+    if (!(modulus1Pa > 0.0) || !(modulus2Pa > 0.0) || !std::isfinite(modulus1Pa) ||
+        !std::isfinite(modulus2Pa))
+        return kNotMeasured;
+    return std::log(modulus2Pa / modulus1Pa) / std::log(confining2Pa / confining1Pa);
 }
 
 double modelVariable(const TargetSpec& target, double value, const ParticleParameters& p) {
@@ -139,6 +154,7 @@ std::string describeValue(const TargetSpec& target, double value) {
         case TargetKind::Modulus:
             return describeModulus(value);
         case TargetKind::Poisson:
+        case TargetKind::StressExponent:
             std::snprintf(buffer, sizeof buffer, "%.3f", value);
             break;
     }
@@ -172,6 +188,7 @@ std::string describeDifference(const TargetSpec& target, double difference) {
             std::snprintf(buffer, sizeof buffer, "%.3g %%", 100.0 * difference);
             break;
         case TargetKind::Poisson:
+        case TargetKind::StressExponent:
             std::snprintf(buffer, sizeof buffer, "%.3g", difference);
             break;
     }
@@ -205,6 +222,8 @@ std::string describeTarget(const TargetSpec& target) {
                     return "Poisson's ratio ν_ur";
             }
             return "Poisson's ratio";
+        case TargetKind::StressExponent:
+            return "E50's stress exponent m";
     }
     return "target";
 }

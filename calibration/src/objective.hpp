@@ -16,7 +16,9 @@
 
 namespace graincal::calibration::detail {
 
-enum class TargetKind { PeakFriction, ResidualFriction, Modulus, Poisson };
+/// StressExponent: Hardening Soil's m of E50, per packing from a run and its twin at the second
+/// stress (MacroResponse::stressExponent); absolute tolerance, modelled as itself.
+enum class TargetKind { PeakFriction, ResidualFriction, Modulus, Poisson, StressExponent };
 
 struct TargetSpec {
     TargetKind kind = TargetKind::PeakFriction;
@@ -37,11 +39,16 @@ inline bool calibrated(const TargetSpec& target) {
     return target.weight > 0.0;
 }
 
-/// The request's targets in a fixed order: peak friction, residual friction, E, ν.
+/// The request's targets in a fixed order: peak friction, residual friction, E, m, ν.
 std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request);
 
 /// The measured value of a target, or nothing when the run failed or the field is unusable.
 std::optional<double> observedValue(const TargetSpec& target, const MacroResponse& response);
+
+/// m of E50 ∝ σ^m from a packing's E50 at two stresses: ln(E2/E1)/ln(σ2/σ1); NaN unless both
+/// moduli are positive and finite.
+double pairedStressExponent(double modulus1Pa, double confining1Pa, double modulus2Pa,
+                            double confining2Pa);
 
 /// What the surrogate models: the value itself, or ln(E/E_p) for a modulus (dimensionless, and
 /// its scatter relative).
@@ -62,7 +69,7 @@ std::string describeModulus(double pa);
 /// (relative for E), "0.001".
 std::string describeDifference(const TargetSpec& target, double difference);
 /// "peak friction", "measured peak friction", "residual friction", "E50", "E_initial", "E_ur",
-/// "Poisson's ratio", "ν50", "ν_ur".
+/// "Poisson's ratio", "ν50", "ν_ur", "E50's stress exponent m".
 std::string describeTarget(const TargetSpec& target);
 
 }  // namespace graincal::calibration::detail

@@ -58,14 +58,18 @@ calibration::CalibrationRequest bindRequest(const json& c) {
     t.poissonDefinition = definitionNamed(targets["poisson_definition"].get<std::string>(),
                                           calibration::kPoissonDefinitions);
     t.referenceConfiningPa = targets["reference_confining_kPa"].get<double>() * 1e3;
+    t.stressExponent = optionalNumber(targets["m"]);
+    t.secondConfiningPa = optionalNumber(targets["second_confining_kPa"], 1e3);
 
     auto& tol = request.tolerances;
     tol.frictionDeg = c["tolerances"]["friction_deg"];
     tol.modulusRelative = c["tolerances"]["E_relative"];
     tol.poisson = c["tolerances"]["poisson"];
+    tol.stressExponent = c["tolerances"]["m"];
     tol.frictionWeight = c["weights"]["friction"];
     tol.modulusWeight = c["weights"]["E"];
     tol.poissonWeight = c["weights"]["poisson"];
+    tol.stressExponentWeight = c["weights"]["m"];
 
     auto& b = request.bounds;
     readPair(c["bounds"]["friction_deg"], 1.0, b.frictionDeg);
@@ -88,7 +92,8 @@ void checkTargets(const calibration::CalibrationTargets& t) {
         throw contract::SpecError("/targets/residual_friction_deg",
                                   "friction_deg under friction_definition residual is already the "
                                   "residual friction: give one of them");
-    if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio)
+    if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio &&
+        !t.stressExponent)
         throw contract::SpecError("/targets",
                                   "names no target: give friction_deg, residual_friction_deg, "
                                   "E_MPa or poisson");
@@ -149,7 +154,7 @@ double parameterScale(calibration::Parameter p) {
     return p == calibration::Parameter::Modulus ? 1e-6 : 1.0;
 }
 const char* targetUnit(const std::string& name) {
-    return name == "E_MPa" ? "MPa" : name == "poisson" ? "1" : "deg";
+    return name == "E_MPa" ? "MPa" : name == "poisson" || name == "m" ? "1" : "deg";
 }
 const char* parameterUnit(calibration::Parameter p) {
     switch (p) {
@@ -333,8 +338,9 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
     answer["evidence"] = evidence;
     // The targets given up because they conflict with the others (see the explanation).
     answer["relaxed"] = relaxed;
-    // Each replicate's values under the request's definitions (friction_deg, E_MPa, poisson),
-    // and under every definition beside them.
+    // Each replicate's values under the request's definitions (friction_deg, E_MPa, poisson;
+    // m with its twin at the second stress, null without an m target), and under every
+    // definition beside them.
     const auto& targets = plan.request.targets;
     json verification = json::array();
     for (const auto& m : result.verification) {
@@ -353,6 +359,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
              {"E_initial_MPa", finiteOrNull(r.initialModulusPa / 1e6)},
              {"E_ur_MPa", finiteOrNull(r.unloadReloadModulusPa / 1e6)},
              {"poisson", finiteOrNull(poisson)},
+             {"m", finiteOrNull(r.stressExponent)},
              {"definitions",
               {{"friction_deg",
                 {{"measured_peak", finiteOrNull(r.measuredPeakFrictionDeg)},

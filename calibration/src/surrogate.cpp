@@ -66,6 +66,21 @@ Prior priorFor(TargetKind kind) {
             p.offsetSpread = 0.05;
             p.smallNoiseFactor = 1.5;
             break;
+        case TargetKind::StressExponent:
+            // m = β0 + β1 s + β2 L + …: Hertz's 1/3 in the elastic range, more where sliding
+            // contacts and a rebuilding network add to the stiffening (the study's E_i over its
+            // stresses: about 0.3–0.5). The paired ratio cancels most of the packing's own
+            // stiffness: about 0.05 between packings at σ2 = 2 p_ref (9 % of E50 per packing,
+            // most of it shared by the seed's two runs). β0 is broad: L ≈ −7 to −14 over the
+            // default bounds, and β2 is the drift of m with it.
+            p.saturationDeg = 10.0;
+            p.noise = 0.05;
+            p.correction = 0.05;
+            p.mean << 1.0 / 3.0, 0.05, 0.0, 0.0, 0.0;
+            p.spread << 0.5, 0.3, 0.05, 0.3, 0.3;
+            p.offsetSpread = 0.1;
+            p.smallNoiseFactor = 2.0;
+            break;
     }
     return p;
 }

@@ -45,7 +45,8 @@ void requireOrdered(const std::string& field, const double (&range)[2]) {
 }
 
 void validateTargets(const CalibrationTargets& t) {
-    if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio)
+    if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio &&
+        !t.stressExponent)
         refuse("targets",
                "at least one target (friction_deg, residual_friction_deg, E_MPa, "
                "poisson) is needed");
@@ -60,15 +61,33 @@ void validateTargets(const CalibrationTargets& t) {
     if (t.youngModulusPa) requirePositive("targets.E_MPa", *t.youngModulusPa, "Young's modulus");
     if (t.poissonRatio) requirePoisson("targets.poisson", *t.poissonRatio);
     requirePositive("targets.reference_confining_kPa", t.referenceConfiningPa, "confining stress");
+    if (!t.stressExponent) return;
+    // Hardening Soil's m: 0 < m ≤ 1 (0.5 for sands, 1 for soft clays; PLAXIS's range).
+    if (!std::isfinite(*t.stressExponent) || *t.stressExponent <= 0.0 || *t.stressExponent > 1.0)
+        refuse("targets.m",
+               formatNumber(*t.stressExponent) + " is not a stress exponent m of E50 in (0, 1]");
+    if (!t.youngModulusPa || t.modulusDefinition != ModulusDefinition::Secant50)
+        refuse("targets.m",
+               "m is E50's stress exponent: it needs E50^ref, targets.E_MPa under E_definition "
+               "E50 (at reference_confining_kPa)");
+    const double second = secondConfiningPaOf(t);
+    requirePositive("targets.second_confining_kPa", second, "confining stress");
+    if (std::abs(second / t.referenceConfiningPa - 1.0) < 0.1)
+        refuse("targets.second_confining_kPa",
+               formatNumber(second / 1e3) + " kPa must differ from reference_confining_kPa (" +
+                   formatNumber(t.referenceConfiningPa / 1e3) +
+                   " kPa) by at least 10 %: m is the slope between the two");
 }
 
 void validateTolerances(const CalibrationTolerances& t) {
     requirePositive("tolerances.friction_deg", t.frictionDeg, "tolerance");
     requirePositive("tolerances.E_relative", t.modulusRelative, "tolerance");
     requirePositive("tolerances.poisson", t.poisson, "tolerance");
+    requirePositive("tolerances.m", t.stressExponent, "tolerance");
     requireWeight("weights.friction", t.frictionWeight);
     requireWeight("weights.E", t.modulusWeight);
     requireWeight("weights.poisson", t.poissonWeight);
+    requireWeight("weights.m", t.stressExponentWeight);
 }
 
 void validateWeights(const CalibrationRequest& r) {
@@ -76,7 +95,8 @@ void validateWeights(const CalibrationRequest& r) {
     const CalibrationTolerances& w = r.tolerances;
     const bool anyWeighted =
         ((t.peakFrictionDeg || t.residualFrictionDeg) && w.frictionWeight > 0) ||
-        (t.youngModulusPa && w.modulusWeight > 0) || (t.poissonRatio && w.poissonWeight > 0);
+        (t.youngModulusPa && w.modulusWeight > 0) || (t.poissonRatio && w.poissonWeight > 0) ||
+        (t.stressExponent && w.stressExponentWeight > 0);
     if (!anyWeighted) refuse("weights", "every target has weight 0: there is nothing to calibrate");
 }
 

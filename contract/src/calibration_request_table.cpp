@@ -73,6 +73,8 @@ SpecTable makeCalibrationRequestTable() {
         "targets.residual_friction_deg: not with friction_deg under friction_definition "
         "residual (that is already the residual friction)",
         "weights: at least one given target weighs more than 0",
+        "targets.m: needs E_MPa under E_definition E50 (E50^ref at reference_confining_kPa)",
+        "targets.second_confining_kPa: differs from reference_confining_kPa by at least 10 %",
         "sample, numerics, walls: as a lab spec's (LabSpec) of the test's mode",
     };
     using Test = PerVariant<std::string>;
@@ -117,8 +119,25 @@ SpecTable makeCalibrationRequestTable() {
          .unit = "kPa",
          .fallback = 100.0,
          .range = above(0, 1e5),
-         .doc = "every calibration run is sheared at this confining stress"},
-
+         .doc = "every calibration run is sheared at this confining stress (p_ref of E50^ref "
+                "with a target m)"},
+        target("/targets/m", "", above(0, 1),
+               "Hardening Soil's stress exponent m of E50 = E50^ref (sigma3/p_ref)^m "
+               "(cohesionless, c = 0), E50^ref being E_MPa (E_definition E50) at "
+               "reference_confining_kPa; each run at the reference stress gets a twin on the same "
+               "packing at second_confining_kPa, and m is their paired ratio ln(E50(sigma2)/"
+               "E50(p_ref))/ln(sigma2/p_ref); null: not a target. Hertz contacts give about 1/3 "
+               "where they stay elastic, sands 0.4-0.6",
+               0.5),
+        {.pointer = "/targets/second_confining_kPa",
+         .unit = "kPa",
+         .fallback = nullptr,
+         .range = above(0, 1e5),
+         .nullable = true,
+         .doc = "sigma2, the second confining stress of an m target (every run at the reference "
+                "stress is also sheared here); null: 4 x reference_confining_kPa (the paired m "
+                "scatters as 1/ln(sigma2/p_ref): half of what 2 x gives, for the same runs); "
+                "unused without m"},
         {.pointer = "/tolerances",
          .type = object,
          .doc = "how close a verified mean must come to its target"},
@@ -135,6 +154,10 @@ SpecTable makeCalibrationRequestTable() {
          .fallback = 0.05,
          .range = above(0, 1),
          .doc = "absolute, for poisson"},
+        {.pointer = "/tolerances/m",
+         .fallback = 0.05,
+         .range = above(0, 1),
+         .doc = "absolute, for m"},
 
         {.pointer = "/weights",
          .type = object,
@@ -143,6 +166,7 @@ SpecTable makeCalibrationRequestTable() {
         weight("/weights/friction", "weight of friction_deg and residual_friction_deg"),
         weight("/weights/E", "weight of E_MPa"),
         weight("/weights/poisson", "weight of poisson"),
+        weight("/weights/m", "weight of m"),
 
         {.pointer = "/bounds",
          .type = object,
@@ -193,14 +217,15 @@ SpecTable makeCalibrationRequestTable() {
          .type = choice,
          .fallback = "off",
          .choices = std::vector<std::string>{"auto", "off"},
-         .doc = "auto: the calibration may also run a small sample (half the width and height, "
-                "the same density; about a quarter of the grains and cost) where a run teaches "
-                "more per second, in one model with the study size's (an autoregressive "
-                "co-kriging); the verdict still rests on study-sized runs; off: study size only. "
-                "Offered for a sample set by relative_density (or a generation friction), not a "
-                "porosity or a packing file; max_runs counts the small runs too. Off by default: on "
-                "the README's example it cost more (23 runs, 19.2 study-sized runs' worth, 509 s, "
-                "E_p interval x4.8) than the study size alone (13 runs, 404 s, x2.2)"},
+         .doc =
+             "auto: the calibration may also run a small sample (half the width and height, "
+             "the same density; about a quarter of the grains and cost) where a run teaches "
+             "more per second, in one model with the study size's (an autoregressive "
+             "co-kriging); the verdict still rests on study-sized runs; off: study size only. "
+             "Offered for a sample set by relative_density (or a generation friction), not a "
+             "porosity or a packing file; max_runs counts the small runs too. Off by default: on "
+             "the README's example it cost more (23 runs, 19.2 study-sized runs' worth, 509 s, "
+             "E_p interval x4.8) than the study size alone (13 runs, 404 s, x2.2)"},
 
         {.pointer = "/axial_strain_max",
          .fallback = nullptr,

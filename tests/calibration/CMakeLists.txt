@@ -4,6 +4,7 @@ add_executable(calibration_tests
   calibration_fidelity_test.cpp
   calibration_hard_lab_test.cpp
   calibration_request_test.cpp
+  calibration_stress_exponent_test.cpp
   calibration_test.cpp
   calibration_uncertainty_test.cpp
   correlations_test.cpp

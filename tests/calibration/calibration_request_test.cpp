@@ -8,6 +8,7 @@
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/calibration/request_spec.hpp"
 #include "graincal/contract/calibration_request_table.hpp"
+#include "graincal/contract/spec_error.hpp"
 #include "synthetic_measurements.hpp"
 
 namespace graincal::calibration {
@@ -73,6 +74,81 @@ TEST(CalibrationRequest, RefusesBadTolerancesNamingTheField) {
     // A weight of 0 is allowed while another target carries weight: it is reported only.
     EXPECT_EQ(refusal([](CalibrationRequest& r) { r.tolerances.poissonWeight = 0.0; }),
               "(accepted)");
+}
+
+TEST(CalibrationRequest, RefusesABadStressExponentTargetNamingTheField) {
+    EXPECT_EQ(refusal([](CalibrationRequest& r) { r.targets.stressExponent = 0.5; }), "(accepted)");
+    EXPECT_REFUSED_NAMING("targets.m", [](CalibrationRequest& r) { r.targets.stressExponent = 0; });
+    EXPECT_REFUSED_NAMING("targets.m",
+                          [](CalibrationRequest& r) { r.targets.stressExponent = 1.2; });
+    EXPECT_REFUSED_NAMING("targets.m",
+                          [](CalibrationRequest& r) { r.targets.stressExponent = NAN; });
+    // m is E50's exponent: without E50^ref (or with another definition of E) it is refused.
+    EXPECT_REFUSED_NAMING("targets.m", [](CalibrationRequest& r) {
+        r.targets.stressExponent = 0.5;
+        r.targets.youngModulusPa.reset();
+    });
+    EXPECT_REFUSED_NAMING("targets.m", [](CalibrationRequest& r) {
+        r.targets.stressExponent = 0.5;
+        r.targets.modulusDefinition = ModulusDefinition::Initial;
+    });
+    EXPECT_REFUSED_NAMING("targets.second_confining_kPa", [](CalibrationRequest& r) {
+        r.targets.stressExponent = 0.5;
+        r.targets.secondConfiningPa = r.targets.referenceConfiningPa;
+    });
+    EXPECT_REFUSED_NAMING("targets.second_confining_kPa", [](CalibrationRequest& r) {
+        r.targets.stressExponent = 0.5;
+        r.targets.secondConfiningPa = -1.0;
+    });
+    EXPECT_REFUSED_NAMING("tolerances.m", [](CalibrationRequest& r) {
+        r.targets.stressExponent = 0.5;
+        r.tolerances.stressExponent = 0.0;
+    });
+    EXPECT_REFUSED_NAMING("weights.m",
+                          [](CalibrationRequest& r) { r.tolerances.stressExponentWeight = -1; });
+    // Without an m target its second stress is unused and not checked.
+    EXPECT_EQ(refusal([](CalibrationRequest& r) {
+                  r.targets.secondConfiningPa = r.targets.referenceConfiningPa;
+              }),
+              "(accepted)");
+}
+
+/// The pointer of the SpecError that reading `spec` throws.
+std::string refusedPointer(const nlohmann::json& spec) {
+    try {
+        calibration::readCalibrationSpec(spec);
+    } catch (const contract::SpecError& e) {
+        return e.field();
+    }
+    return "(accepted)";
+}
+
+TEST(CalibrationRequest, TheServiceRefusesABadStressExponentWithItsPointer) {
+    using nlohmann::json;
+    EXPECT_EQ(refusedPointer({{"targets", {{"E_MPa", 60}, {"m", 0.5}}}}), "(accepted)");
+    EXPECT_EQ(refusedPointer({{"targets", {{"m", 0.5}}}}), "/targets/m");
+    EXPECT_EQ(refusedPointer({{"targets", {{"E_MPa", 60}, {"m", 1.5}}}}), "/targets/m");
+    EXPECT_EQ(refusedPointer({{"targets", {{"E_MPa", 60}, {"m", -0.1}}}}), "/targets/m");
+    EXPECT_EQ(
+        refusedPointer({{"targets", {{"E_MPa", 60}, {"m", 0.5}, {"E_definition", "initial"}}}}),
+        "/targets/m");
+    EXPECT_EQ(refusedPointer({{"targets",
+                               {{"E_MPa", 60},
+                                {"m", 0.5},
+                                {"reference_confining_kPa", 150},
+                                {"second_confining_kPa", 150}}}}),
+              "/targets/second_confining_kPa");
+    EXPECT_EQ(
+        refusedPointer({{"targets", {{"E_MPa", 60}, {"m", 0.5}}}, {"tolerances", {{"m", 0}}}}),
+        "/tolerances/m");
+    const auto read = calibration::readCalibrationSpec(
+                          {{"targets", {{"E_MPa", 60}, {"m", 0.55}, {"second_confining_kPa", 400}}},
+                           {"tolerances", {{"m", 0.04}}}})
+                          .request;
+    EXPECT_EQ(read.targets.stressExponent, 0.55);
+    EXPECT_EQ(read.targets.secondConfiningPa, 400e3);
+    EXPECT_EQ(secondConfiningPaOf(read.targets), 400e3);
+    EXPECT_EQ(read.tolerances.stressExponent, 0.04);
 }
 
 TEST(CalibrationRequest, RefusesBoundsOutsideThePhysicalRangesOrReversed) {
@@ -157,6 +233,12 @@ TEST(CalibrationRequestDefaults, TheStructsDefaultsAreTheTables) {
     EXPECT_EQ(structs.tolerances.frictionWeight, fallback("/weights/friction"));
     EXPECT_EQ(structs.tolerances.modulusWeight, fallback("/weights/E"));
     EXPECT_EQ(structs.tolerances.poissonWeight, fallback("/weights/poisson"));
+    EXPECT_EQ(structs.tolerances.stressExponent, fallback("/tolerances/m"));
+    EXPECT_EQ(structs.tolerances.stressExponentWeight, fallback("/weights/m"));
+    EXPECT_TRUE(fallback("/targets/second_confining_kPa").is_null());
+    EXPECT_FALSE(served.targets.secondConfiningPa.has_value());
+    EXPECT_EQ(secondConfiningPaOf(served.targets), 4.0 * served.targets.referenceConfiningPa);
+    EXPECT_FALSE(served.targets.stressExponent.has_value());
     for (int end = 0; end < 2; ++end) {
         EXPECT_EQ(structs.bounds.frictionDeg[end], fallback("/bounds/friction_deg")[end]);
         EXPECT_EQ(structs.bounds.youngModulusPa[end],

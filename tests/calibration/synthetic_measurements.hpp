@@ -250,6 +250,62 @@ struct HardModel {
     }
 };
 
+/// A laboratory for calibrations by E50^ref and m, harder than DEM's:
+///  - E50 = 1.1 E_p^(1−m) σ_c^m (1 − 0.8 exp(−φ_μ/9°))^1.5 with a stress exponent that varies
+///    with the particles, outside the model's trend family (which is linear in ln(σ_c/E_p)):
+///        m(φ_μ, E_p) = 0.45 − 0.16 exp(−φ_μ/14°) − 0.04 (1 + tanh(log10(E_p/3 GPa)))
+///    so m < 0.45 everywhere (0.22–0.45 over φ_μ 0–70°, E_p 0.1–100 GPa), where real sands
+///    reach 0.5–0.6;
+///  - peak friction 16° + 17° tanh(φ_μ/13°) + 0.8° log10(E_p/1 GPa) (HardModel's, flat above
+///    φ_μ ≈ 35°);
+///  - scatter between study-sized packings: 9 % of E50 and 0.5° of friction, of which a share
+///    `packingShare` of the variance is the packing's (the seed's) own effect, the same under
+///    any parameters and at every stress (a packing is built once and compressed to each
+///    stress), the rest the run's own.
+struct HardeningSoilModel {
+    double packingShare = 0.85;
+    std::uint64_t noiseStream = 0;
+
+    double stressExponent(const ParticleParameters& p) const {
+        return 0.45 - 0.16 * std::exp(-p.frictionDeg / 14.0) -
+               0.04 * (1.0 + std::tanh(std::log10(p.youngModulusPa / 3e9)));
+    }
+    double peakFriction(const ParticleParameters& p) const {
+        return 16.0 + 17.0 * std::tanh(p.frictionDeg / 13.0) +
+               0.8 * std::log10(p.youngModulusPa / 1e9);
+    }
+    double secantModulus(const ParticleParameters& p, double confiningPa) const {
+        const double m = stressExponent(p);
+        return 1.1 * std::pow(p.youngModulusPa, 1.0 - m) * std::pow(confiningPa, m) *
+               std::pow(1.0 - 0.8 * std::exp(-p.frictionDeg / 9.0), 1.5);
+    }
+
+    MacroResponse respond(const MeasurementRequest& r) const {
+        const ParticleParameters& p = r.parameters;
+        MeasurementRequest packingOnly;
+        packingOnly.seed = r.seed;
+        packingOnly.confiningPa = 0.0;
+        packingOnly.parameters = {0.0, 0.0, 0.0, 0.0};
+        std::uint64_t shared = PackingNoise::hash(packingOnly, noiseStream + 4242);
+        std::uint64_t own = PackingNoise::hash(r, noiseStream);
+        const double a = std::sqrt(packingShare);
+        const double b = std::sqrt(1.0 - packingShare);
+        auto draw = [&] {
+            return a * PackingNoise::normal(shared) + b * PackingNoise::normal(own);
+        };
+        MacroResponse out;
+        out.ok = true;
+        out.peakFrictionDeg = peakFriction(p) + 0.5 * draw();
+        out.residualFrictionDeg = out.peakFrictionDeg - 4.0;
+        const double e50 = secantModulus(p, r.confiningPa) * std::exp(0.09 * draw());
+        out.secantModulus50Pa = e50;
+        out.initialModulusPa = 1.7 * e50;
+        out.poissonRatio = 0.3;
+        out.porosity = 0.18;
+        return out;
+    }
+};
+
 template <typename Model>
 class ModelMeasurements : public MeasurementSource {
   public:
@@ -388,5 +444,6 @@ inline void targetPoisson(CalibrationRequest& request, double poisson) {
 using SyntheticMeasurements = ModelMeasurements<SyntheticModel>;
 using CoupledMeasurements = ModelMeasurements<CoupledModel>;
 using HardMeasurements = ModelMeasurements<HardModel>;
+using HardeningSoilMeasurements = ModelMeasurements<HardeningSoilModel>;
 
 }  // namespace graincal::calibration::testing

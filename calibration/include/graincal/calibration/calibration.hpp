@@ -69,6 +69,12 @@
 //     explanation is made from these fields: what was found, what each target alone would
 //     need, what would reach an unreachable one.
 //
+// Hardening Soil's m (targets.m): E50^ref is the E50 target at the reference stress (p_ref), and
+// every run there has a twin on the same packing at the second stress σ2; the pair gives the
+// packing's m = ln(E50(σ2)/E50(p_ref))/ln(σ2/p_ref) (common random numbers: the packing's own
+// stiffness, most of its scatter, cancels), a target with its own model, verdict, interval and
+// explanation like the others (the model at the reference stress; the E50 model sees both).
+//
 // Units: SI, angles in degrees where the name says Deg.
 
 #include <cstdint>
@@ -112,6 +118,10 @@ struct MacroResponse {
     double poissonSecant50 = kNotMeasured;          ///< ν from the strains at half the peak
     double poissonUnloadReload = kNotMeasured;      ///< ν_ur of the unload–reload loop
     double porosity = 0.0;                          ///< after the isotropic stage
+    /// m of E50 ∝ σ3^m between the reference stress and the second one, on the same packing:
+    /// ln(E50(σ2)/E50(p_ref)) / ln(σ2/p_ref). Not a run's own field: the calibration sets it on
+    /// a reference-stress run whose twin at the second stress it holds (NaN otherwise).
+    double stressExponent = kNotMeasured;
 };
 
 /// The sample a run is made on: the request's (the study size, the high fidelity), or the small
@@ -196,7 +206,21 @@ struct CalibrationTargets {
     std::optional<double> poissonRatio;
     PoissonDefinition poissonDefinition = PoissonDefinition::Secant50;
     double referenceConfiningPa = 100e3;
+    /// Hardening Soil's m of E50 = E50^ref (σ3/p_ref)^m (cohesionless: c = 0), p_ref being
+    /// referenceConfiningPa and E50^ref youngModulusPa (which it needs, under Secant50). Modelled
+    /// per packing as the paired ratio ln(E50(σ2)/E50(p_ref))/ln(σ2/p_ref) of one seed at both
+    /// stresses (common random numbers: the packing's own stiffness cancels), so every run at
+    /// the reference stress has a twin at secondConfiningPa.
+    std::optional<double> stressExponent;
+    /// σ2 (differs from referenceConfiningPa by ≥ 10 %); unset: 4 × referenceConfiningPa (the
+    /// paired m's scatter falls as 1/ln(σ2/p_ref): half of what 2 p_ref gives, for the same runs).
+    std::optional<double> secondConfiningPa;
 };
+
+/// The second stress of an m target: the request's, or 4 × the reference stress.
+inline double secondConfiningPaOf(const CalibrationTargets& targets) {
+    return targets.secondConfiningPa.value_or(4.0 * targets.referenceConfiningPa);
+}
 
 // The defaults of these request structs are the calibration request table's
 // (contract/src/calibration_request_table.cpp), in SI; a test holds them equal.
@@ -208,9 +232,11 @@ struct CalibrationTolerances {
     double frictionDeg = 1.0;
     double modulusRelative = 0.10;
     double poisson = 0.05;
+    double stressExponent = 0.05;  ///< absolute, for m
     double frictionWeight = 1.0;
     double modulusWeight = 1.0;
     double poissonWeight = 1.0;
+    double stressExponentWeight = 1.0;
 };
 
 /// [lower, upper] of each parameter; lower == upper fixes it.
@@ -309,7 +335,7 @@ std::string_view toString(BoundsRemedy::End end);
 /// Values are in SI like every struct here (Pa for E, even though `name` is the service's JSON
 /// key "E_MPa"); the service converts.
 struct TargetOutcome {
-    std::string name;  ///< "friction_deg", "E_MPa", "poisson", "residual_friction_deg"
+    std::string name;  ///< "friction_deg", "E_MPa", "poisson", "residual_friction_deg", "m"
     double target = 0.0;
     double tolerance = 0.0;  ///< absolute, relative for E
     /// The surrogate's prediction at the answer, made before DEM verified it.
@@ -488,9 +514,10 @@ struct CalibrationResult {
 /// throws std::invalid_argument for inconsistent requests (no target, bounds reversed,
 /// tolerances ≤ 0, ν ≥ 0.5, friction ≥ 90°, E ≤ 0), naming the field by its JSON name
 /// ("targets", "targets.friction_deg", "targets.residual_friction_deg", "targets.E_MPa",
-/// "targets.poisson", "targets.reference_confining_kPa", "tolerances.friction_deg",
-/// "tolerances.E_relative", "tolerances.poisson", "weights", "weights.friction", "weights.E",
-/// "weights.poisson", "bounds.friction_deg", "bounds.E_MPa", "bounds.poisson",
+/// "targets.poisson", "targets.reference_confining_kPa", "targets.m",
+/// "targets.second_confining_kPa", "tolerances.friction_deg", "tolerances.E_relative",
+/// "tolerances.poisson", "tolerances.m", "weights", "weights.friction", "weights.E",
+/// "weights.poisson", "weights.m", "bounds.friction_deg", "bounds.E_MPa", "bounds.poisson",
 /// "bounds.rolling_resistance", "budget.max_runs", "budget.max_seconds", "budget.replicates"),
 /// each message beginning "<field>: ".
 /// `progress` and `cancelled` are called on the calling thread between steps (not during a
