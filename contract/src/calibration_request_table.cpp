@@ -127,8 +127,7 @@ SpecTable makeCalibrationRequestTable() {
                "reference_confining_kPa; each run at the reference stress gets a twin on the same "
                "packing at second_confining_kPa, and m is their paired ratio ln(E50(sigma2)/"
                "E50(p_ref))/ln(sigma2/p_ref); null: not a target. Hertz contacts give about 1/3 "
-               "where they stay elastic, sands 0.4-0.6",
-               0.5),
+               "where they stay elastic, sands 0.4-0.6"),
         {.pointer = "/targets/second_confining_kPa",
          .unit = "kPa",
          .fallback = nullptr,
