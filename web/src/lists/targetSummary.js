@@ -29,6 +29,12 @@ export function summariseTargets(request) {
   }
   if (Number.isFinite(t.poisson))
     parts.push(`ν ${formatCompact(t.poisson)} ± ${formatCompact(tol.poisson ?? 0.05)}`);
+  if (Number.isFinite(t.m)) {
+    const second = t.second_confining_kPa ?? 4 * (t.reference_confining_kPa ?? 100);
+    parts.push(
+      `m ${formatCompact(t.m)} ± ${formatCompact(tol.m ?? 0.05)} (σ₂ ${formatCompact(second)} kPa)`,
+    );
+  }
   const stress = t.reference_confining_kPa ?? 100;
   return `${parts.join(", ")} at σ_c = ${formatCompact(stress)} kPa (${request?.test ?? "biaxial"})`;
 }

@@ -14,7 +14,7 @@ import { resolveFields } from "../../forms/fields.js";
 export const SMOOTH_SPHERE_FRICTION_LIMIT_DEG = 30;
 
 /** The targets a calibration may ask for: it needs at least one. */
-export const TARGETS = ["friction_deg", "residual_friction_deg", "E_MPa", "poisson"];
+export const TARGETS = ["friction_deg", "residual_friction_deg", "E_MPa", "poisson", "m"];
 
 const DEFINITION_LABELS = {
   measured_peak: "measured peak: the largest q recorded",
@@ -63,6 +63,18 @@ export const CALIBRATION_ENTRIES = [
     hint: "every calibration run is sheared at this σ₃",
   },
   {
+    pointer: "/targets/m",
+    group: "targets",
+    label: "Stress exponent m of E50",
+    hint: "Hardening Soil's E50 = E50^ref (σ₃/p_ref)^m, with E (E50) as E50^ref at the reference stress as p_ref; each run is also sheared at the second stress",
+  },
+  {
+    pointer: "/targets/second_confining_kPa",
+    group: "targets",
+    label: "Second confining stress σ₂ (for m)",
+    hint: "blank: 4 × the reference stress",
+  },
+  {
     pointer: "/targets/poisson",
     group: "targets",
     label: "Poisson's ratio ν",
@@ -79,8 +91,10 @@ export const CALIBRATION_ENTRIES = [
     hint: "0.1 is ±10 %",
   },
   { pointer: "/tolerances/poisson", group: "tolerances", label: "ν tolerance ±" },
+  { pointer: "/tolerances/m", group: "tolerances", label: "m tolerance ±" },
   { pointer: "/weights/friction", group: "weights", label: "Weight of friction" },
   { pointer: "/weights/E", group: "weights", label: "Weight of E" },
+  { pointer: "/weights/m", group: "weights", label: "Weight of m" },
   {
     pointer: "/weights/poisson",
     group: "weights",

@@ -133,6 +133,37 @@ describe("an answer per target", () => {
   });
 });
 
+describe("an answer by E50^ref and m", () => {
+  const byM = {
+    ...request,
+    targets: { ...request.targets, m: 0.45, second_confining_kPa: 400 },
+    tolerances: { ...request.tolerances, m: 0.04 },
+  };
+  const withM = {
+    ...answer,
+    verification: [
+      { ...answer.verification[0], m: 0.41 },
+      { ...answer.verification[1], m: 0.47 },
+      answer.verification[2],
+    ],
+    verified: { ...answer.verified, m: 0.44 },
+  };
+
+  it("has a row for m with its absolute tolerance and each packing's paired m", () => {
+    const rows = targetRows(withM, byM);
+    expect(rows.map((r) => r.name)).toEqual(["friction_deg", "E_MPa", "m"]);
+    expect(rows[2]).toMatchObject({ asked: 0.45, tolerance: 0.04, verified: 0.44, count: 2 });
+    expect(rows[2].lower).toBeCloseTo(0.41, 12);
+    expect(rows[2].replicates).toEqual([0.41, 0.47]);
+  });
+
+  it("names m and its second stress in the summary", () => {
+    expect(summariseTargets(byM)).toBe(
+      "φ_peak 28 ± 1.5°, E50 25 MPa ± 15 %, m 0.45 ± 0.04 (σ₂ 400 kPa) at σ_c = 100 kPa (biaxial)",
+    );
+  });
+});
+
 describe("the candidates map", () => {
   const candidates = [
     { friction_deg: 10, E_MPa: 500, error: 4.2, runs: 1, run_ids: [4], within_tolerance: false },

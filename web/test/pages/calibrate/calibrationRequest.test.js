@@ -25,11 +25,19 @@ describe("the calibration request builder", () => {
       poisson: 0.3,
       // A target the form leaves blank is sent as the contract's null: not a target.
       residual_friction_deg: null,
+      m: null,
+      // m's second stress left blank: the server's 4 x reference.
+      second_confining_kPa: null,
       // The definitions the server declares, with its defaults.
       friction_definition: "fitted_peak",
       poisson_definition: "secant50",
     });
-    expect(request.tolerances).toEqual({ friction_deg: 1, E_relative: 0.1, poisson: 0.05 });
+    expect(request.tolerances).toEqual({
+      friction_deg: 1,
+      E_relative: 0.1,
+      poisson: 0.05,
+      m: 0.05,
+    });
     expect(request.bounds).toEqual({
       friction_deg: [0, 89],
       E_MPa: [10, 100000],
@@ -127,6 +135,8 @@ describe("the calibration request builder", () => {
       friction_deg: null,
       residual_friction_deg: null,
       poisson: null,
+      m: null,
+      second_confining_kPa: null,
       friction_definition: "fitted_peak",
       poisson_definition: "secant50",
     });
