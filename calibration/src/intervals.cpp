@@ -157,10 +157,10 @@ std::vector<std::string> pinningTargets(const UncertaintyInput& in, Parameter pa
             // at a second stress separates φ_μ's effect from E_p's.
             if (!has(TargetKind::ResidualFriction)) out.push_back("residual friction");
             out.push_back("dilatancy");
-            out.push_back("E50 at a second confining stress");
+            if (!has(TargetKind::StressExponent)) out.push_back("E50 at a second confining stress");
             break;
         case Parameter::Modulus:
-            out.push_back("E50 at a second confining stress");
+            if (!has(TargetKind::StressExponent)) out.push_back("E50 at a second confining stress");
             if (!has(TargetKind::Modulus)) out.insert(out.begin(), "E50");
             break;
         case Parameter::Poisson:

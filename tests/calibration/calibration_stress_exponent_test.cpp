@@ -108,6 +108,12 @@ TEST(CalibrationStressExponent, RecoversATruthByFrictionE50refAndM) {
         EXPECT_TRUE(std::any_of(result.uncertainty.sensitivities.begin(),
                                 result.uncertainty.sensitivities.end(),
                                 [](const Sensitivity& s) { return s.target == "m"; }));
+        // m is E50 at a second stress: no interval asks for it as a target that would pin it.
+        for (const ParameterInterval& i : result.uncertainty.intervals) {
+            EXPECT_EQ(
+                std::find(i.wouldPin.begin(), i.wouldPin.end(), "E50 at a second confining stress"),
+                i.wouldPin.end());
+        }
         expectEveryReferenceRunPaired(lab, 4.0 * kReferencePa);
     }
 }
