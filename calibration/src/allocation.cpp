@@ -24,32 +24,15 @@
 // kNegligibleGain · P(1 − P) at the best answer, nothing more would decide, and the calibration has
 // settled (a target far out of reach gives P ≈ 0 everywhere, and no run changes that).
 //
-// Runs where the intervals are decided (Campaign::intervalRuns). The gain above is the answer's:
-// once it has converged, no run is worth much to it, and the runs held cluster at and beside it.
-// But an interval's end is where the plausible region (intervals.hpp) stops, and that is decided
-// by the targets' posterior there, which runs at the answer inform only through the model's
-// correlation: on a ridge (E50 rises with φ_μ as with E_p, so the region runs diagonally) the
-// ends lie far from every run, the posterior standard deviation there is two to three times the
-// answer's, and the region reaches out by z·sd beyond the tolerance (on the hard synthetic
-// laboratory, E_p intervals ×5–20 where the runs' own scatter at the answer allows ×2.6–3).
-// So before a converged answer is given, each end whose deciding target (the one nearest its
-// rejection there) has a standard deviation above kDecidedEnd times its own at the answer gets a
-// run (of the sample that narrows it most per cost), the least decided first, within the
-// run budget and the clock; the region is found again after each batch, and the answer's verdict
-// judged again on the grown model. Before the answer converges, once it holds its replicates, up
-// to kIntervalShare of the runs go there too, one a batch (campaign.cpp).
-//
 // A batch of k runs (the laboratory's parallelism) takes the k best candidates, one run per
 // point and seed (below the negligible gain too, once one is worth a run: an idle worker costs
 // the batch's time all the same); the model is refitted between batches.
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "campaign.hpp"
-#include "intervals.hpp"
 #include "statistics.hpp"
 
 namespace graincal::calibration::detail {
@@ -226,85 +209,6 @@ std::vector<MeasurementRequest> Campaign::nextRuns(std::size_t answer, std::size
     // making, the others get the next best ones.
     for (; !batch.empty() && next < scored.size() && batch.size() < slots; ++next)
         batch.push_back(scored[next].run);
-    return batch;
-}
-
-std::vector<MeasurementRequest> Campaign::intervalRuns(const Verification& at,
-                                                       std::size_t slots) const {
-    std::vector<MeasurementRequest> batch;
-    UncertaintyInput region;
-    region.surrogate = &*model_;
-    region.targets = targets_;
-    region.space = &space_;
-    region.confiningPa = reference();
-    region.level = kIntervalLevel;
-    region.answer = at.parameters;
-    region.extra = {at.parameters};
-    for (const TargetSpec& t : targets_)
-        region.include.push_back(calibrated(t));
-    std::vector<ParticleParameters> ends;
-    if (computeUncertainty(region, &ends).regionEmpty) return batch;
-
-    struct End {
-        ParticleParameters parameters;
-        double ratio;
-        std::size_t target;  ///< the one that decides it
-    };
-    std::vector<End> undecided;
-    for (const ParticleParameters& e : ends) {
-        if (sameParameters(e, at.parameters)) continue;
-        double nearest = -std::numeric_limits<double>::infinity();
-        double ratio = 0.0;
-        std::size_t deciding = 0;
-        for (std::size_t t = 0; t < targets_.size(); ++t) {
-            if (!region.include[t]) continue;
-            const TargetSurrogate& model = model_->target(t);
-            const KrigingPrediction there = model.posterior(e, reference());
-            const KrigingPrediction here = model.posterior(at.parameters, reference());
-            const auto [low, high] = toleranceBand(targets_[t], e);
-            const double sd = std::sqrt(there.variance);
-            if (!(sd > 0.0) || !(here.variance > 0.0)) continue;
-            // How far outside its band, in its own standard deviations (negative inside).
-            const double excess = std::max(low - there.mean, there.mean - high) / sd;
-            if (excess > nearest) {
-                nearest = excess;
-                ratio = sd / std::sqrt(here.variance);
-                deciding = t;
-            }
-        }
-        if (ratio <= kDecidedEnd) continue;
-        if (std::any_of(undecided.begin(), undecided.end(),
-                        [&](const End& u) { return sameParameters(u.parameters, e); }))
-            continue;
-        undecided.push_back({e, ratio, deciding});
-    }
-    std::stable_sort(undecided.begin(), undecided.end(),
-                     [](const End& a, const End& b) { return a.ratio > b.ratio; });
-    // The sample that narrows the end most per cost: a small run (when the calibration may use
-    // it) costs a fraction of a study-sized one, but tells of the study size only through the
-    // model's link; the fall in the deciding target's variance there (kriging.hpp, influence())
-    // per study-run-equivalent decides.
-    for (const End& e : undecided) {
-        if (batch.size() >= slots) break;
-        Fidelity fidelity = Fidelity::Study;
-        if (lowFidelity_) {
-            const TargetSurrogate& model = model_->target(e.target);
-            const std::vector<Kriging::Whitened> there = {
-                model.kriging().whiten(surrogateLocation(e.parameters, reference()),
-                                       model.trendFeatures(e.parameters, reference()))};
-            auto fall = [&](Fidelity f) {
-                const bool small = f == Fidelity::Small;
-                const Kriging::RunInfluence i = model.kriging().influence(
-                    there, model.prospectiveRun(e.parameters, reference(),
-                                                nextSeed(e.parameters, batch, f), small));
-                return i.covariance[0] * i.covariance[0] / i.runVariance /
-                       (small ? smallCostRatio() : 1.0);
-            };
-            if (fall(Fidelity::Small) > fall(Fidelity::Study)) fidelity = Fidelity::Small;
-        }
-        batch.push_back(
-            {e.parameters, reference(), nextSeed(e.parameters, batch, fidelity), fidelity});
-    }
     return batch;
 }
 

@@ -201,19 +201,11 @@ CalibrationResult Campaign::run() {
         const std::size_t answer = pinned_ ? *pinned_ : answerPoint(*last);
         best_ = answer;
         const Verification& v = verifications_[answer];
-        const bool converged = settledWithin(v);
-        // A converged answer is given once the runs decide its intervals' ends too (or the
-        // budget or the clock leave no batch for them).
-        std::vector<MeasurementRequest> batch;
-        if (converged && remainingRuns() > 0 && timeForABatch())
-            batch = intervalRuns(
-                v, std::min<std::size_t>(slots, static_cast<std::size_t>(remainingRuns())));
-        if (converged && batch.empty()) {
+        if (settledWithin(v)) {
             stop = StopReason::Converged;
             break;
         }
-        if (!converged && !pinned_ && settledWithin(v, true) &&
-            (challenged_ || remainingRuns() <= 0)) {
+        if (!pinned_ && settledWithin(v, true) && (challenged_ || remainingRuns() <= 0)) {
             // The kept targets are met; the relaxed ones are conceded once the other end of the
             // trade-off has been verified too.
             stop = StopReason::Converged;
@@ -229,29 +221,8 @@ CalibrationResult Campaign::run() {
             break;
         }
         double gain = 0.0;
-        if (!converged) {
-            batch = nextRuns(
-                answer, std::min<std::size_t>(slots, static_cast<std::size_t>(remainingRuns())),
-                gain);
-            // Before it converges too, once the answer holds its replicates: up to a share of
-            // the runs goes where the intervals are decided (allocation.cpp), one a batch, in
-            // place of the batch's least gainful run.
-            const int held = v.runs.empty() ? 0 : static_cast<int>(v.runs.size());
-            if (!batch.empty() && held >= request_.budget.replicates &&
-                intervalRunsUsed_ < kIntervalShare * (runsUsed_ + 1)) {
-                std::vector<MeasurementRequest> others(batch.begin(), batch.end() - 1);
-                const std::vector<MeasurementRequest> end = intervalRuns(v, 1);
-                if (!end.empty()) {
-                    others.push_back(end.front());
-                    others.back().seed =
-                        nextSeed(end.front().parameters, others, end.front().fidelity);
-                    batch = std::move(others);
-                    ++intervalRunsUsed_;
-                }
-            }
-        } else {
-            intervalRunsUsed_ += static_cast<int>(batch.size());
-        }
+        std::vector<MeasurementRequest> batch = nextRuns(
+            answer, std::min<std::size_t>(slots, static_cast<std::size_t>(remainingRuns())), gain);
         if (batch.empty() && !challenged_ && !settledWithin(v)) {
             // Nothing the model could run would raise the answer's chance: before conceding the
             // targets it misses, DEM at the other end of the trade-off.

@@ -59,15 +59,6 @@ constexpr std::size_t kEvidenceCandidates = 2;
 // When the targets conflict, the ones given up keep this fraction of their weight in the
 // search: enough to take them as close as the others allow, too little to trade the others.
 constexpr double kRelaxedWeight = 0.01;
-// An end of an interval is decided by the runs when the posterior standard deviation there of
-// the target that decides it (the one nearest its rejection) is at most this many times its
-// standard deviation at the answer: beyond it the end lies where the model's ignorance, not
-// the data, admits parameters (allocation.cpp, intervalRuns).
-constexpr double kDecidedEnd = 1.5;
-// Before the answer converges, at most this share of the runs goes to the intervals' ends (the
-// rest raise the answer's probability): the intervals are part of the answer, and the runs at
-// the answer pay less and less once it holds its replicates.
-constexpr double kIntervalShare = 0.25;
 // A target whose nearest reachable value misses it by more than this many tolerances is out of
 // reach for the search too: where ρ turns linear (search.cpp).
 constexpr double kFarOutOfReach = 3.0;
@@ -134,11 +125,6 @@ class Campaign {
     /// run; `gain` says the first's. Empty when no run gains kNegligibleGain.
     std::vector<MeasurementRequest> nextRuns(std::size_t answer, std::size_t slots,
                                              double& gain) const;
-    /// Once the answer has converged: runs at the ends of its intervals that the runs do not yet
-    /// decide (allocation.cpp), the least decided first, at most `slots`; empty when every end
-    /// is decided.
-    std::vector<MeasurementRequest> intervalRuns(const Verification& answer,
-                                                 std::size_t slots) const;
     /// The model's probability that target t's expected response at `p` is within tolerance.
     double probabilityWithin(std::size_t t, const ParticleParameters& p) const;
     /// The one-sided level each target is held to: 1 − (1 − kVerdictLevel)/T over the T
@@ -219,7 +205,6 @@ class Campaign {
     int batches_ = 0;
     std::vector<Verification> verifications_;
     int runsUsed_ = 0;
-    int intervalRunsUsed_ = 0;  ///< runs handed out by intervalRuns()
     int runsFromCache_ = 0;
     int iterations_ = 0;
     bool challenged_ = false;  ///< the other end of a trade-off was verified once

@@ -181,9 +181,7 @@ bool plausible(const UncertaintyInput& in, const ParticleParameters& parameters)
     return plausibleWith(in, zFor(in), parameters);
 }
 
-CalibrationUncertainty computeUncertainty(const UncertaintyInput& in,
-                                          std::vector<ParticleParameters>* ends) {
-    if (ends) ends->clear();
+CalibrationUncertainty computeUncertainty(const UncertaintyInput& in) {
     CalibrationUncertainty out;
     out.level = in.level;
     for (std::size_t t = 0; t < in.targets.size(); ++t) {
@@ -293,11 +291,9 @@ CalibrationUncertainty computeUncertainty(const UncertaintyInput& in,
             std::vector<double> at = lowestAt[k];
             at[k] = low;
             interval.lower = parameterValue(dimension, space.parameters(at));
-            if (ends) ends->push_back(space.parameters(at));
             at = highestAt[k];
             at[k] = high;
             interval.upper = parameterValue(dimension, space.parameters(at));
-            if (ends) ends->push_back(space.parameters(at));
             interval.atLowerBound = low <= 0.0;
             interval.atUpperBound = high >= 1.0;
         }

@@ -32,10 +32,7 @@ struct UncertaintyInput {
     std::vector<ParticleParameters> extra;
 };
 
-/// `ends`, when given, receives the region's outermost point at each end of each free
-/// parameter's interval (lower then upper, in Dimension order): where each interval is decided.
-CalibrationUncertainty computeUncertainty(const UncertaintyInput& input,
-                                          std::vector<ParticleParameters>* ends = nullptr);
+CalibrationUncertainty computeUncertainty(const UncertaintyInput& input);
 
 /// Whether `parameters` are plausible (see CalibrationUncertainty) for the included targets.
 bool plausible(const UncertaintyInput& input, const ParticleParameters& parameters);

@@ -183,9 +183,7 @@ TEST(CalibrationHardLab, CoversTheTruthConvergesOnlyWhenTrueAndNeverCallsReachab
     // Bounded widths: friction flattens above 35°, so φ_μ is often not pinned and the true set
     // itself is wide; the intervals are held to a small multiple of the true set's widths.
     EXPECT_LE(median(frictionRatios), 2.0);
-    // E_p: without runs at the intervals' ends (allocation.cpp, intervalRuns) the median was 1.85
-    // (×4.0); with them 1.59 (×3.4). The runs' own scatter at the answer allows about 1.5.
-    EXPECT_LE(median(modulusRatios), 1.7);
+    EXPECT_LE(median(modulusRatios), 2.0);
 }
 
 TEST(CalibrationModel, FollowsDenseRunsWithinTheirStandardError) {
@@ -247,19 +245,18 @@ TEST(CalibrationHardLab, FlatFrictionIsNotIdentifiedAndTheIntervalSaysSo) {
         << result.explanation;
 }
 
-// DISABLED: it fails, and says what is left of issue 19. Both calibrations end `unsettled` on
-// their run budget (12, then 20 more): peak friction scatters 2.2° a run against a tolerance of
-// 1.5°, and at φ_μ 39–43° (where the law is flat) the answer cannot settle in so few runs. With
-// the runs at the intervals' ends (method 4: up to a quarter of the runs once the answer holds
-// its replicates) the second's intervals are φ_μ 16.7–70° against the first's 17.4–70° (53.3°
-// wide against 52.6°, 0.24° over the 0.5° slack) and E_p 1.58–8.29 GPa against 1.08–4.78 GPa
-// (×5.3 against ×4.4); under method 3 they were φ_μ 2.3–70° and E_p 1.7–100 GPa. It does not
-// contradict the first: the intervals overlap, and its answer (40.1°, 3.42 GPa) lies inside the
-// first's. It is not narrower: the first's 12 runs (8 of them at φ_μ ≥ 43°) left a region that
-// the second's 20 (at and beside its answer, φ_μ 39–42°, and two at 17.5° that came out high,
-// 35.5° and 30.9° against 31.4° of the law) do not shrink but move. A region from more runs is
-// narrower on average, not in every draw (under method 3, over 20 such repeats the second was no
-// wider in 13); this test asks it of one draw.
+// DISABLED: it fails today, and says what is left of issue 19. Here the second calibration's
+// E_p interval is 1.7–100 GPa against the first's 1.08–4.78 GPa (and φ_μ 2.3–70° against
+// 17–70°). Not the hyperparameters' doing: integrating h, σ_f and ℓ over the mode's grid
+// neighbourhood (posterior weights, a moment-matched mixture) finds the weights nearly flat and
+// the models agreeing, and the regions barely move. The second region runs along the ridge of
+// low φ_μ and high E_p (φ_μ ≈ 5–15°, E_p 6–40 GPa), where E50 is truly near its target and only
+// peak friction rules it out, and where there are no runs: of its 20 runs, 18 are at or beside the
+// answer (φ_μ 39–43°) and 2 at 17.5°, which came out high (35.5°, 30.9° against 31.4° of the law),
+// so the extrapolated friction rose there by more than its scale (30.3 ± 1.1° at 10°, 10 GPa,
+// against 27.8° of the law). The runs go where they raise the answer's probability, none where
+// they would close the region; over 20 such repeats (other truths and streams) the second is no
+// wider (and overlaps) in 13. Enable it once runs are also spent where they narrow the intervals.
 TEST(CalibrationHardLab, DISABLED_ASecondCalibrationFromTheFirstsRunsNarrowsAndDoesNotContradict) {
     // The same targets again, starting from every run the first paid for, with a budget of
     // its own: its intervals are no wider and overlap the first's, and its answer lies inside

@@ -91,9 +91,7 @@ namespace graincal::calibration {
 /// made by the same method (its verdict and intervals are the method's). 2: one model of every
 /// run with a packing effect, runs one batch at a time, the model's verdict checked by DEM.
 /// 3: two fidelities (the small sample's runs in the same model, chosen per second of cost).
-/// 4: runs where the intervals are decided (their ends, where the model's standard deviation
-/// was more than 1.5 times the answer's), before and after the answer converges.
-inline constexpr const char* kCalibrationMethodVersion = "4";
+inline constexpr const char* kCalibrationMethodVersion = "3";
 
 /// The particle parameters a calibration searches.
 struct ParticleParameters {
