@@ -231,7 +231,11 @@ TEST_F(SoilReportsApi, CancellingARunningReportCancelsItsRuns) {
     control_->runMilliseconds = 20000;
     const std::int64_t id = submit(reportRequest());
     waitForRunCount(port(), "running", 1);
-    EXPECT_EQ(get(port(), path(id)).json()["status"], "running");
+    // The report turns running when its study's follower starts, which may come a moment after
+    // a worker has taken its first run.
+    const json running = waitForStatus(port(), path(id), {"running", "ok", "failed", "cancelled"},
+                                       std::chrono::seconds(20));
+    EXPECT_EQ(running["status"], "running");
     EXPECT_EQ(get(port(), path(id) + "/export?format=csv").status, 409);
 
     const Reply requested = deleteRequest(port(), path(id));
