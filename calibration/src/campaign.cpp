@@ -97,8 +97,7 @@ Verification Campaign::verificationAt(const ParticleParameters& parameters,
                                       std::vector<double> predicted) const {
     std::vector<Measurement> runs;
     for (const Measurement& m : data_) {
-        if (sameParameters(m.request.parameters, parameters) &&
-            std::abs(m.request.confiningPa / reference() - 1.0) <= kSameStress)
+        if (sameParameters(m.request.parameters, parameters) && atReference(m.request))
             runs.push_back(m);
     }
     return summarise(targets_, parameters, std::move(predicted), std::move(runs));

@@ -315,8 +315,7 @@ std::optional<UnmeasuredDefinition> Campaign::unmeasuredDefinition() const {
         std::vector<int> measured(others.size(), 0);
         for (const Measurement& m : data_) {
             // Runs at another stress and failed runs say nothing of the definition.
-            if (!m.response.ok || std::abs(m.request.confiningPa / reference() - 1.0) > kSameStress)
-                continue;
+            if (!m.response.ok || !atReference(m.request)) continue;
             ++found.runs;
             if (!observedValue(targets_[t], m.response)) ++found.missing;
             for (std::size_t o = 0; o < others.size(); ++o)

@@ -108,7 +108,7 @@ void Campaign::adoptKnownVerifications() {
     std::vector<std::vector<Measurement>> groups;
     for (const Measurement& m : data_) {
         if (!m.response.ok || !space_.contains(m.request.parameters, 1e-6) ||
-            std::abs(m.request.confiningPa / reference() - 1.0) > kSameStress)
+            !atReference(m.request))
             continue;
         auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
             return sameParameters(g.front().request.parameters, m.request.parameters);
@@ -207,7 +207,7 @@ std::vector<ParticleParameters> Campaign::searchStarts() const {
     double closestError = std::numeric_limits<double>::infinity();
     for (const Measurement& m : data_) {
         if (!m.response.ok || !space_.contains(m.request.parameters, 1e-6) ||
-            std::abs(m.request.confiningPa / reference() - 1.0) > kSameStress)
+            !atReference(m.request))
             continue;
         std::vector<double> values;
         for (const TargetSpec& t : targets_) {
