@@ -61,6 +61,35 @@ struct PackingNoise {
     }
 };
 
+/// One run's standard normal draws, each split into the packing's own effect (a share
+/// `packingShare` of the variance, a function of the seed and the stream alone: the same under
+/// any parameters and at every stress) and the run's own.
+class PackingDraws {
+  public:
+    PackingDraws(const MeasurementRequest& r, std::uint64_t stream, std::uint64_t packingStream,
+                 double packingShare)
+        : shared_(PackingNoise::hash(packingOnly(r.seed), packingStream)),
+          own_(PackingNoise::hash(r, stream)),
+          a_(std::sqrt(packingShare)),
+          b_(std::sqrt(1.0 - packingShare)) {}
+    double operator()() {
+        return a_ * PackingNoise::normal(shared_) + b_ * PackingNoise::normal(own_);
+    }
+
+  private:
+    static MeasurementRequest packingOnly(std::uint64_t seed) {
+        MeasurementRequest packing;
+        packing.seed = seed;
+        packing.confiningPa = 0.0;
+        packing.parameters = {0.0, 0.0, 0.0, 0.0};
+        return packing;
+    }
+    std::uint64_t shared_;
+    std::uint64_t own_;
+    double a_;
+    double b_;
+};
+
 struct SyntheticModel {
     double frictionBaseDeg = 9.0;
     double frictionGainDeg = 40.0;
@@ -224,18 +253,7 @@ struct HardModel {
 
     MacroResponse respond(const MeasurementRequest& r) const {
         const ParticleParameters& p = r.parameters;
-        // The packing's effect: a function of the seed (and the stream) alone.
-        MeasurementRequest packingOnly;
-        packingOnly.seed = r.seed;
-        packingOnly.confiningPa = 0.0;
-        packingOnly.parameters = {0.0, 0.0, 0.0, 0.0};
-        std::uint64_t shared = PackingNoise::hash(packingOnly, noiseStream + 7777);
-        std::uint64_t own = PackingNoise::hash(r, noiseStream);
-        const double a = std::sqrt(packingShare);
-        const double b = std::sqrt(1.0 - packingShare);
-        auto draw = [&] {
-            return a * PackingNoise::normal(shared) + b * PackingNoise::normal(own);
-        };
+        PackingDraws draw(r, noiseStream, noiseStream + 7777, packingShare);
         MacroResponse out;
         out.ok = true;
         out.peakFrictionDeg = peakFriction(p) + frictionScatterDeg() * draw();
@@ -282,17 +300,7 @@ struct HardeningSoilModel {
 
     MacroResponse respond(const MeasurementRequest& r) const {
         const ParticleParameters& p = r.parameters;
-        MeasurementRequest packingOnly;
-        packingOnly.seed = r.seed;
-        packingOnly.confiningPa = 0.0;
-        packingOnly.parameters = {0.0, 0.0, 0.0, 0.0};
-        std::uint64_t shared = PackingNoise::hash(packingOnly, noiseStream + 4242);
-        std::uint64_t own = PackingNoise::hash(r, noiseStream);
-        const double a = std::sqrt(packingShare);
-        const double b = std::sqrt(1.0 - packingShare);
-        auto draw = [&] {
-            return a * PackingNoise::normal(shared) + b * PackingNoise::normal(own);
-        };
+        PackingDraws draw(r, noiseStream, noiseStream + 4242, packingShare);
         MacroResponse out;
         out.ok = true;
         out.peakFrictionDeg = peakFriction(p) + 0.5 * draw();
