@@ -67,6 +67,7 @@ std::vector<TargetVerdict> Campaign::judge(const Verification& v) const {
         j.demCount = v.count[t];
         j.replicates = request_.budget.replicates;
         verdicts.push_back(judgeByModel(targets_[t], j, level));
+        verdicts.back().expected = responseValue(targets_[t], j.posterior.mean, v.parameters);
     }
     return verdicts;
 }

@@ -115,6 +115,10 @@ double modelVariable(const TargetSpec& target, double value, const ParticleParam
     return target.kind == TargetKind::Modulus ? std::log(value / p.youngModulusPa) : value;
 }
 
+double responseValue(const TargetSpec& target, double modelled, const ParticleParameters& p) {
+    return target.kind == TargetKind::Modulus ? p.youngModulusPa * std::exp(modelled) : modelled;
+}
+
 double normalisedError(const TargetSpec& target, double value) {
     if (target.kind == TargetKind::Modulus) {
         return std::log(value / target.value) / std::log1p(target.tolerance);

@@ -53,6 +53,9 @@ double pairedStressExponent(double modulus1Pa, double confining1Pa, double modul
 /// What the surrogate models: the value itself, or ln(E/E_p) for a modulus (dimensionless, and
 /// its scatter relative).
 double modelVariable(const TargetSpec& target, double value, const ParticleParameters& parameters);
+/// modelVariable's inverse: the value in the target's unit whose model variable is `modelled`.
+double responseValue(const TargetSpec& target, double modelled,
+                     const ParticleParameters& parameters);
 
 double normalisedError(const TargetSpec& target, double value);
 /// value − target, relative for E.

@@ -174,10 +174,12 @@ json parametersJson(const calibration::ParticleParameters& p) {
             {"rolling_resistance", p.rollingResistance}};
 }
 
-/// A target's verdict; the standard error in the target's unit (MPa for E).
+/// A target's verdict; the model's estimate and its standard error in the target's unit (MPa
+/// for E, the relative standard error times the target).
 json verdictJson(const calibration::TargetVerdict& v, const std::string& name, double target) {
     const double unit = name == "E_MPa" ? target * 1e-6 : 1.0;
     return {{"settled", std::string(calibration::toString(v.settled))},
+            {"expected", finiteOrNull(v.expected * targetScale(name))},
             {"standard_error", finiteOrNull(v.standardError * unit)},
             {"degrees_of_freedom", v.degreesOfFreedom},
             {"replicates_to_settle",

@@ -302,6 +302,10 @@ struct TargetVerdict {
     /// The model's standard error of the expected response at the point (its Student t's
     /// scale; relative for E); NaN when not verified.
     double standardError = 0.0;
+    /// The model's estimate of the expected response at the point (its posterior location, in
+    /// the target's SI unit; for E the median E_p e^μ of the modelled ln(E/E_p)): what the
+    /// standard error is the uncertainty of. NaN when not judged.
+    double expected = kNotMeasured;
     /// The Student t's degrees of freedom (the runs plus the scale prior's).
     double degreesOfFreedom = 0.0;
     /// Runs at the point in all that would settle the target if the model's location and the
