@@ -17,6 +17,7 @@
 #include "graincal/calibration/calibration.hpp"
 #include "objective.hpp"
 #include "result_lookups.hpp"
+#include "statistics.hpp"
 #include "synthetic_measurements.hpp"
 
 namespace graincal::calibration {
@@ -120,8 +121,10 @@ TEST(CalibrationStressExponent, RecoversATruthByFrictionE50refAndM) {
 
 // Over drawn truths and noise streams, each target moved anywhere inside its tolerance (the
 // truth meets them there, not only at their centre): a `converged` answer truly meets φ', E50^ref
-// and m on the noise-free laws in ≥ 90 % of cases, most cases converge, and a reachable m is never
-// called infeasible.
+// and m on the noise-free laws in ≥ 90 % of cases, most cases converge, a reachable m is never
+// called infeasible, and the model's 90 % interval of E50^ref and of m at the answer holds the
+// laws' value in ≥ 80 % of the cases (an overconfident SE, a third of the true one, would hold it
+// in about 40 %).
 TEST(CalibrationStressExponent, ConvergedAnswersTrulyMeetEveryTargetOverDrawnTruths) {
     constexpr int kCases = 40;
     std::mt19937_64 random(2323);
@@ -130,6 +133,10 @@ TEST(CalibrationStressExponent, ConvergedAnswersTrulyMeetEveryTargetOverDrawnTru
     int trulyMet = 0;
     int infeasible = 0;
     std::vector<double> runs;
+    constexpr const char* kJudged[] = {"friction_deg", "E_MPa", "m"};
+    int judged[3] = {};
+    int covered[3] = {};
+    std::vector<double> standardErrors[3];
     for (int k = 0; k < kCases; ++k) {
         HardeningSoilModel model;
         model.noiseStream = 1000 + static_cast<std::uint64_t>(k);
@@ -149,6 +156,21 @@ TEST(CalibrationStressExponent, ConvergedAnswersTrulyMeetEveryTargetOverDrawnTru
             trulyMet += trulyWithin(model, request, result.parameters) ? 1 : 0;
         }
         infeasible += result.status == CalibrationStatus::Infeasible ? 1 : 0;
+        // The model's estimate at the answer against the laws' expected response there.
+        const ParticleParameters& p = result.parameters;
+        const double truths[] = {model.peakFriction(p), model.secantModulus(p, kReferencePa),
+                                 model.stressExponent(p)};
+        for (int t = 0; t < 3; ++t) {
+            const TargetVerdict& v = outcome(result, kJudged[t]).verdict;
+            if (!std::isfinite(v.expected) || !(v.standardError > 0.0)) continue;
+            const double miss = t == 1 ? std::log(v.expected / truths[t]) : v.expected - truths[t];
+            ++judged[t];
+            covered[t] += std::abs(miss) <= detail::studentQuantile(0.95, v.degreesOfFreedom) *
+                                                v.standardError
+                              ? 1
+                              : 0;
+            standardErrors[t].push_back(v.standardError);
+        }
     }
     std::sort(runs.begin(), runs.end());
     std::printf("%d cases: %d converged, %d of them truly within; %d infeasible; median %g runs\n",
@@ -156,6 +178,25 @@ TEST(CalibrationStressExponent, ConvergedAnswersTrulyMeetEveryTargetOverDrawnTru
     EXPECT_GE(converged, kCases * 3 / 4);
     EXPECT_GE(trulyMet, 0.9 * converged);
     EXPECT_EQ(infeasible, 0);
+    // The standard errors the answer gives for E50^ref and m are honest: the model's 90 %
+    // interval at the answer (estimate ± t SE) holds the laws' expected response there about as
+    // often as it says — m's too, whose SE pools the pairs nearby and so falls below its
+    // replicates' scatter over the square root of their number. Friction's is printed, not
+    // held: it holds the truth in 29 of 40 here (37 of 40 with the packing share fixed at this
+    // lab's 0.85), because the share is the marginal likelihood's plug-in over about three
+    // packings, and a low one takes the packings' own effects for information about φ'.
+    for (int t = 0; t < 3; ++t) {
+        std::sort(standardErrors[t].begin(), standardErrors[t].end());
+        std::printf(
+            "%s: the model's 90 %% interval at the answer holds the truth in %d of %d "
+            "(median SE %.3g%s)\n",
+            kJudged[t], covered[t], judged[t], standardErrors[t][standardErrors[t].size() / 2],
+            t == 1 ? " relative" : "");
+        EXPECT_GE(judged[t], kCases * 3 / 4) << kJudged[t];
+        if (t > 0) {
+            EXPECT_GE(covered[t], 0.8 * judged[t]) << kJudged[t];
+        }
+    }
 }
 
 TEST(CalibrationStressExponent, AnMAboveWhatTheContactsGiveIsOutOfReachNotConverged) {

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include "graincal/calibration/request_spec.hpp"
 #include "graincal/contract/calibration_request_table.hpp"
 #include "graincal/lab/lab_spec.hpp"
@@ -128,6 +131,61 @@ TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
 
     const Reply again = deleteRequest(port(), path(id));
     EXPECT_EQ(again.status, 409) << again.body;
+}
+
+// A calibration by E50^ref and m through the API: the synthetic laboratory's E50 grows as
+// sigma3^(1/3) on every packing, so m = 1/3 is met, each reference run has its twin at the second
+// stress among the runs it stored, and an m of 0.6 is out of reach with the range it spans.
+TEST_F(CalibrationsApi, ACalibrationByE50RefAndMMeetsMAndPairsEveryReferenceRun) {
+    json request = calibrationRequest();
+    request["targets"].erase("poisson");
+    request["targets"]["m"] = 1.0 / 3.0;
+    request["targets"]["second_confining_kPa"] = 300;
+    const json done =
+        waitForStatus(port(), path(submit(request)), kFinished, std::chrono::seconds(120));
+    ASSERT_EQ(done["status"], "ok") << done;
+    const json& answer = done["answer"];
+    EXPECT_EQ(answer["status"], "converged") << answer["explanation"];
+    EXPECT_EQ(answer["verdicts"]["m"]["settled"], "within");
+    EXPECT_NEAR(answer["verified"]["m"].get<double>(), 1.0 / 3.0, 1e-6);
+    EXPECT_EQ(answer["reachable"]["m"], true);
+    EXPECT_EQ(done["request"]["tolerances"]["m"], 0.05);
+    // Every replicate at the answer carries its packing's paired m.
+    ASSERT_FALSE(answer["verification"].empty());
+    for (const json& replicate : answer["verification"]) {
+        EXPECT_EQ(replicate["confining_kPa"], 100);
+        EXPECT_NEAR(replicate["m"].get<double>(), 1.0 / 3.0, 1e-6) << replicate;
+    }
+    // The runs it went through: each at 100 kPa has a twin at 300 kPa on the same packing and
+    // particles, stored as a run like any other.
+    std::map<std::string, std::set<double>> stresses;  // particles and seed -> stresses run
+    for (const json& runId : answer["run_ids"]) {
+        const json run = get(port(), "/api/runs/" + runId.dump()).json();
+        ASSERT_EQ(run["status"], "ok") << run;
+        json packing = run["spec"];
+        const json confining = packing["confining_kPa"];
+        ASSERT_EQ(confining.size(), 1u) << confining;
+        packing.erase("confining_kPa");
+        stresses[packing.dump()].insert(confining[0].get<double>());
+    }
+    ASSERT_FALSE(stresses.empty());
+    for (const auto& [packing, run] : stresses)
+        EXPECT_EQ(run, (std::set<double>{100.0, 300.0})) << packing;
+
+    // m = 0.6: the contacts give 1/3 at every point, so it is out of reach and said so.
+    request["targets"]["m"] = 0.6;
+    const json beyond =
+        waitForStatus(port(), path(submit(request)), kFinished, std::chrono::seconds(120));
+    ASSERT_EQ(beyond["status"], "ok") << beyond;
+    const json& miss = beyond["answer"];
+    EXPECT_NE(miss["status"], "converged");
+    EXPECT_EQ(miss["reachable"]["m"], false);
+    EXPECT_LT(miss["reachable_range"]["m"]["max"].get<double>(), 0.6 - 0.05);
+    EXPECT_NE(miss["explanation"].get<std::string>().find("m "), std::string::npos)
+        << miss["explanation"];
+    // Friction and E50^ref are still met.
+    EXPECT_EQ(miss["within_tolerance"]["friction_deg"], true);
+    EXPECT_EQ(miss["within_tolerance"]["E_MPa"], true);
 }
 
 TEST_F(CalibrationsApi, CancellingARunningCalibrationCancelsItsRuns) {
