@@ -296,6 +296,8 @@ std::vector<std::pair<TargetSpec, std::string>> otherDefinitions(const TargetSpe
         case TargetKind::Poisson:
             each(kPoissonDefinitions, &TargetSpec::poisson, "poisson_definition");
             break;
+        case TargetKind::Dilatancy:
+            break;
         case TargetKind::StressExponent:
             break;
     }

@@ -182,6 +182,47 @@ std::optional<BoundsRemedy> stressExponentRemedy(const ExplanationInput& in, std
         kNotEstimated};
 }
 
+// Rolling resistance up to which ψ's remedy asks the model: the README's example opens it to 0.3,
+// where μ_r/(μ_r + 0.1) of the trend is 3/4 of the way to its ceiling.
+constexpr double kRollingReach = 0.3;
+
+// ψ rises with φ_μ and, in DEM, with rolling resistance: the first bound whose relaxing the
+// model says moves the extreme onto the target (its prior gives μ_r no sign, so only runs with
+// rolling resistance can say so); for a ψ below the range, a lower bound that is not at zero.
+// None: no particle parameter within reach gets there, and the sentence names the sample.
+std::optional<BoundsRemedy> dilatancyRemedy(const ExplanationInput& in, std::size_t i,
+                                            bool tooHigh) {
+    const TargetSpec& t = in.targets[i];
+    const TargetRange& range = in.ranges[i];
+    const SearchSpace& space = *in.space;
+    using End = BoundsRemedy::End;
+    if (!tooHigh) {
+        if (space.lower(kFriction) > 0.0)
+            return BoundsRemedy{boundsName(kFriction), End::Lower, kNotEstimated, kNotEstimated};
+        if (space.lower(kRolling) > 0.0)
+            return BoundsRemedy{boundsName(kRolling), End::Lower, kNotEstimated, kNotEstimated};
+        return std::nullopt;
+    }
+    const TargetSurrogate& model = in.surrogate->target(i);
+    const double confining = in.request->targets.referenceConfiningPa;
+    const auto reaches = [&](double reach) { return reach + t.tolerance >= t.value; };
+    if (space.upper(kFriction) < maxFrictionDeg()) {
+        ParticleParameters relaxed = range.argMax;
+        relaxed.frictionDeg = maxFrictionDeg();
+        const double reach = model.predict(relaxed, confining);
+        if (reaches(reach))
+            return BoundsRemedy{boundsName(kFriction), End::Upper, maxFrictionDeg(), reach};
+    }
+    if (space.upper(kRolling) < kRollingReach) {
+        ParticleParameters relaxed = range.argMax;
+        relaxed.rollingResistance = kRollingReach;
+        const double reach = model.predict(relaxed, confining);
+        if (reaches(reach))
+            return BoundsRemedy{boundsName(kRolling), End::Upper, kRollingReach, reach};
+    }
+    return std::nullopt;
+}
+
 std::optional<BoundsRemedy> poissonRemedy(const ExplanationInput& in) {
     // ν barely depends on ν_p in the study, so neither bound is sure to reach it: widen one.
     const int dimension = in.space->isFree(kPoisson) ? kFriction : kPoisson;
@@ -259,6 +300,39 @@ std::string stressExponentRemedySentence(const std::optional<BoundsRemedy>& reme
            "sample.relative_density may raise m) would.";
 }
 
+std::string dilatancyRemedySentence(const ExplanationInput& in, std::size_t i, bool tooHigh,
+                                    const std::optional<BoundsRemedy>& remedy) {
+    const TargetSpec& t = in.targets[i];
+    const SearchSpace& space = *in.space;
+    if (!tooHigh) {
+        if (!remedy)
+            return " Frictionless smooth grains already give this much here: a looser sample "
+                   "(a lower sample.relative_density) dilates less.";
+        const bool rolling = remedy->field == boundsName(kRolling);
+        return " Lowering the lower end of " + remedy->field + " (now " +
+               format(rolling ? "%.3g" : "%.3g°", space.lower(rolling ? kRolling : kFriction)) +
+               ") would lower it.";
+    }
+    if (!remedy) {
+        std::string text =
+            " No particle parameter within reach lifts it that far by the model's trend.";
+        if (space.upper(kRolling) <= 0.0)
+            text +=
+                " Rolling resistance (bounds.rolling_resistance) lifts the peak friction in DEM "
+                "and may lift ψ with it, but no run here had any.";
+        return text +
+               " A denser sample (a higher sample.relative_density) dilates more, as a denser "
+               "sand does (Bolton: ψ ≈ (φ_peak − φ_cv)/0.8 grows with the density index).";
+    }
+    if (remedy->field == boundsName(kFriction))
+        return " Raising the upper end of bounds.friction_deg to " +
+               format("%.3g°", remedy->value) + " would reach it (the surrogate predicts " +
+               describeValue(t, remedy->predicted) + ").";
+    return " Raising the upper end of bounds.rolling_resistance to " +
+           format("%.3g", remedy->value) + " would reach it (the surrogate predicts " +
+           describeValue(t, remedy->predicted) + ", by its trend of ψ with μ_r).";
+}
+
 std::string unreachableSentence(const ExplanationInput& in, std::size_t i) {
     const TargetSpec& t = in.targets[i];
     const TargetRange& range = in.ranges[i];
@@ -278,6 +352,8 @@ std::string unreachableSentence(const ExplanationInput& in, std::size_t i) {
             return text + modulusRemedySentence(in, i, remedy);
         case TargetKind::Poisson:
             return text + poissonRemedySentence(remedy);
+        case TargetKind::Dilatancy:
+            return text + dilatancyRemedySentence(in, i, tooHigh, remedy);
         case TargetKind::StressExponent:
             return text + stressExponentRemedySentence(remedy);
     }
@@ -494,6 +570,8 @@ std::optional<BoundsRemedy> remedyFor(const ExplanationInput& in, std::size_t i)
             return modulusRemedy(in, i, tooHigh);
         case TargetKind::Poisson:
             return poissonRemedy(in);
+        case TargetKind::Dilatancy:
+            return dilatancyRemedy(in, i, tooHigh);
         case TargetKind::StressExponent:
             return stressExponentRemedy(in, i, tooHigh);
     }

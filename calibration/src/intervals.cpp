@@ -156,7 +156,7 @@ std::vector<std::string> pinningTargets(const UncertaintyInput& in, Parameter pa
             // Residual friction and dilatancy keep rising with φ_μ where the peak saturates; E50
             // at a second stress separates φ_μ's effect from E_p's.
             if (!has(TargetKind::ResidualFriction)) out.push_back("residual friction");
-            out.push_back("dilatancy");
+            if (!has(TargetKind::Dilatancy)) out.push_back("dilatancy");
             if (!has(TargetKind::StressExponent)) out.push_back("E50 at a second confining stress");
             break;
         case Parameter::Modulus:
@@ -169,7 +169,7 @@ std::vector<std::string> pinningTargets(const UncertaintyInput& in, Parameter pa
             break;
         case Parameter::Rolling:
             if (!has(TargetKind::ResidualFriction)) out.push_back("residual friction");
-            out.push_back("dilatancy");
+            if (!has(TargetKind::Dilatancy)) out.push_back("dilatancy");
             break;
     }
     return out;

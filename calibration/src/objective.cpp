@@ -75,6 +75,10 @@ std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request) {
     if (t.poissonRatio) {
         add(TargetKind::Poisson, "poisson", *t.poissonRatio, tol.poisson, tol.poissonWeight);
     }
+    if (t.dilatancyDeg) {
+        add(TargetKind::Dilatancy, "psi_deg", *t.dilatancyDeg, tol.dilatancyDeg,
+            tol.dilatancyWeight);
+    }
     return specs;
 }
 
@@ -94,6 +98,9 @@ std::optional<double> observedValue(const TargetSpec& target, const MacroRespons
             break;
         case TargetKind::Poisson:
             value = poissonOf(response, target.poisson);
+            break;
+        case TargetKind::Dilatancy:
+            value = response.dilatancyAngleDeg;
             break;
         case TargetKind::StressExponent:
             value = response.stressExponent;
@@ -149,6 +156,7 @@ std::string describeValue(const TargetSpec& target, double value) {
     switch (target.kind) {
         case TargetKind::PeakFriction:
         case TargetKind::ResidualFriction:
+        case TargetKind::Dilatancy:
             std::snprintf(buffer, sizeof buffer, "%.1f°", value);
             break;
         case TargetKind::Modulus:
@@ -182,6 +190,7 @@ std::string describeDifference(const TargetSpec& target, double difference) {
     switch (target.kind) {
         case TargetKind::PeakFriction:
         case TargetKind::ResidualFriction:
+        case TargetKind::Dilatancy:
             std::snprintf(buffer, sizeof buffer, "%.3g°", difference);
             break;
         case TargetKind::Modulus:
@@ -222,6 +231,8 @@ std::string describeTarget(const TargetSpec& target) {
                     return "Poisson's ratio ν_ur";
             }
             return "Poisson's ratio";
+        case TargetKind::Dilatancy:
+            return "dilatancy angle ψ";
         case TargetKind::StressExponent:
             return "E50's stress exponent m";
     }

@@ -16,9 +16,18 @@
 
 namespace graincal::calibration::detail {
 
-/// StressExponent: Hardening Soil's m of E50, per packing from a run and its twin at the second
-/// stress (MacroResponse::stressExponent); absolute tolerance, modelled as itself.
-enum class TargetKind { PeakFriction, ResidualFriction, Modulus, Poisson, StressExponent };
+/// Dilatancy: ψ at the peak dilatancy rate (MacroResponse::dilatancyAngleDeg), absolute
+/// tolerance in degrees, modelled as itself. StressExponent: Hardening Soil's m of E50, per
+/// packing from a run and its twin at the second stress (MacroResponse::stressExponent);
+/// absolute tolerance, modelled as itself.
+enum class TargetKind {
+    PeakFriction,
+    ResidualFriction,
+    Modulus,
+    Poisson,
+    Dilatancy,
+    StressExponent
+};
 
 struct TargetSpec {
     TargetKind kind = TargetKind::PeakFriction;
@@ -39,7 +48,7 @@ inline bool calibrated(const TargetSpec& target) {
     return target.weight > 0.0;
 }
 
-/// The request's targets in a fixed order: peak friction, residual friction, E, m, ν.
+/// The request's targets in a fixed order: peak friction, residual friction, E, m, ν, ψ.
 std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request);
 
 /// The measured value of a target, or nothing when the run failed or the field is unusable.
@@ -69,7 +78,7 @@ std::string describeModulus(double pa);
 /// (relative for E), "0.001".
 std::string describeDifference(const TargetSpec& target, double difference);
 /// "peak friction", "measured peak friction", "residual friction", "E50", "E_initial", "E_ur",
-/// "Poisson's ratio", "ν50", "ν_ur", "E50's stress exponent m".
+/// "Poisson's ratio", "ν50", "ν_ur", "dilatancy angle ψ", "E50's stress exponent m".
 std::string describeTarget(const TargetSpec& target);
 
 }  // namespace graincal::calibration::detail

@@ -90,6 +90,10 @@ std::vector<calibration::Measurement> measurementsOf(const json& result) {
             r.poissonUnloadReload =
                 orNaN(result::readNumber(stage, def::poissonUnloadReload, where));
         }
+        // ψ, as the stage reads it (by its mode's flow rule), where the stage was interpreted.
+        // It does not make a run ok on its own: a request without ψ counts the runs it did.
+        if (stage.contains(result::kDilatancyAngleDeg))
+            r.dilatancyAngleDeg = orNaN(result::readNumber(stage, field::dilatancyAngleDeg, where));
         // A field the curve does not give (null: no clear peak, a volumetric curve without a
         // linear start) is skipped for its own target only: the run still tells the
         // calibration what it measured. A missing one is an error (result_fields.hpp).

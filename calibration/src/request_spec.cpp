@@ -57,6 +57,7 @@ calibration::CalibrationRequest bindRequest(const json& c) {
     t.poissonRatio = optionalNumber(targets["poisson"]);
     t.poissonDefinition = definitionNamed(targets["poisson_definition"].get<std::string>(),
                                           calibration::kPoissonDefinitions);
+    t.dilatancyDeg = optionalNumber(targets["psi_deg"]);
     t.referenceConfiningPa = targets["reference_confining_kPa"].get<double>() * 1e3;
     t.stressExponent = optionalNumber(targets["m"]);
     t.secondConfiningPa = optionalNumber(targets["second_confining_kPa"], 1e3);
@@ -65,10 +66,12 @@ calibration::CalibrationRequest bindRequest(const json& c) {
     tol.frictionDeg = c["tolerances"]["friction_deg"];
     tol.modulusRelative = c["tolerances"]["E_relative"];
     tol.poisson = c["tolerances"]["poisson"];
+    tol.dilatancyDeg = c["tolerances"]["psi_deg"];
     tol.stressExponent = c["tolerances"]["m"];
     tol.frictionWeight = c["weights"]["friction"];
     tol.modulusWeight = c["weights"]["E"];
     tol.poissonWeight = c["weights"]["poisson"];
+    tol.dilatancyWeight = c["weights"]["psi"];
     tol.stressExponentWeight = c["weights"]["m"];
 
     auto& b = request.bounds;
@@ -93,10 +96,10 @@ void checkTargets(const calibration::CalibrationTargets& t) {
                                   "friction_deg under friction_definition residual is already the "
                                   "residual friction: give one of them");
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio &&
-        !t.stressExponent)
+        !t.dilatancyDeg && !t.stressExponent)
         throw contract::SpecError("/targets",
                                   "names no target: give friction_deg, residual_friction_deg, "
-                                  "E_MPa or poisson");
+                                  "E_MPa, poisson, psi_deg or m");
 }
 
 }  // namespace
@@ -339,7 +342,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
     // The targets given up because they conflict with the others (see the explanation).
     answer["relaxed"] = relaxed;
     // Each replicate's values under the request's definitions (friction_deg, E_MPa, poisson;
-    // m with its twin at the second stress, null without an m target), and under every
+    // psi_deg; m with its twin at the second stress, null without an m target), and under every
     // definition beside them.
     const auto& targets = plan.request.targets;
     json verification = json::array();
@@ -359,6 +362,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
              {"E_initial_MPa", finiteOrNull(r.initialModulusPa / 1e6)},
              {"E_ur_MPa", finiteOrNull(r.unloadReloadModulusPa / 1e6)},
              {"poisson", finiteOrNull(poisson)},
+             {"psi_deg", finiteOrNull(r.dilatancyAngleDeg)},
              {"m", finiteOrNull(r.stressExponent)},
              {"definitions",
               {{"friction_deg",

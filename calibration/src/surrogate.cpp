@@ -66,6 +66,23 @@ Prior priorFor(TargetKind kind) {
             p.offsetSpread = 0.05;
             p.smallNoiseFactor = 1.5;
             break;
+        case TargetKind::Dilatancy:
+            // ψ = β0 + β1 s + β2 L + … in degrees, with the peak's saturation h: Bolton's
+            // ψ ≈ (φ_peak − φ_cv)/0.8 on the study's eq. 4.17 (peak) and 4.18 (residual, as φ_cv)
+            // gives ψ ≈ 0 at φ_μ = 0 and 16.2° at 30° (s = 0.51), hence β1 ≈ 32°; the soil report
+            // on the study-sized dense sample (φ_μ 30°, E_p 800 MPa, D_r 0.9) measured
+            // 15.5 ± 0.5° (SE, 3 packings). Softer grains (L up) and rolling resistance act as on
+            // friction, signs unknown to the prior: the spreads are friction's, weak. Its scatter
+            // between study packings: SD ≈ 0.9° (that report's SE × √3); the small sample has a
+            // quarter of the grains, twice the SD.
+            p.saturationDeg = 10.756 / 0.37;
+            p.noise = 0.9;
+            p.correction = 1.5;
+            p.mean << 0.0, 32.0, 0.0, 0.0, 0.0;
+            p.spread << 30.0, 60.0, 2.0, 20.0, 60.0;
+            p.offsetSpread = 3.0;
+            p.smallNoiseFactor = 2.0;
+            break;
         case TargetKind::StressExponent:
             // m = β0 + β1 s + β2 L + …: Hertz's 1/3 in the elastic range, more where sliding
             // contacts and a rebuilding network add to the stiffening (the study's E_i over its

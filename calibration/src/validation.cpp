@@ -46,10 +46,10 @@ void requireOrdered(const std::string& field, const double (&range)[2]) {
 
 void validateTargets(const CalibrationTargets& t) {
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio &&
-        !t.stressExponent)
+        !t.dilatancyDeg && !t.stressExponent)
         refuse("targets",
                "at least one target (friction_deg, residual_friction_deg, E_MPa, "
-               "poisson) is needed");
+               "poisson, psi_deg, m) is needed");
     if (t.peakFrictionDeg) requireFrictionAngle("targets.friction_deg", *t.peakFrictionDeg);
     if (t.residualFrictionDeg)
         requireFrictionAngle("targets.residual_friction_deg", *t.residualFrictionDeg);
@@ -60,6 +60,13 @@ void validateTargets(const CalibrationTargets& t) {
                "friction: give one of them");
     if (t.youngModulusPa) requirePositive("targets.E_MPa", *t.youngModulusPa, "Young's modulus");
     if (t.poissonRatio) requirePoisson("targets.poisson", *t.poissonRatio);
+    // ψ of a dilating sand: 0 (critical state; the stage reads a contracting sample as 0) up to
+    // below 45°, where sin ψ = 1/√2 would need the sample to grow laterally as fast as it
+    // shortens; dense sands reach about 20° (Bolton).
+    if (t.dilatancyDeg &&
+        (!std::isfinite(*t.dilatancyDeg) || *t.dilatancyDeg < 0.0 || *t.dilatancyDeg >= 45.0))
+        refuse("targets.psi_deg",
+               formatNumber(*t.dilatancyDeg) + "° is not a dilatancy angle in [0, 45)");
     requirePositive("targets.reference_confining_kPa", t.referenceConfiningPa, "confining stress");
     if (!t.stressExponent) return;
     // Hardening Soil's m: 0 < m ≤ 1 (0.5 for sands, 1 for soft clays; PLAXIS's range).
@@ -83,10 +90,12 @@ void validateTolerances(const CalibrationTolerances& t) {
     requirePositive("tolerances.friction_deg", t.frictionDeg, "tolerance");
     requirePositive("tolerances.E_relative", t.modulusRelative, "tolerance");
     requirePositive("tolerances.poisson", t.poisson, "tolerance");
+    requirePositive("tolerances.psi_deg", t.dilatancyDeg, "tolerance");
     requirePositive("tolerances.m", t.stressExponent, "tolerance");
     requireWeight("weights.friction", t.frictionWeight);
     requireWeight("weights.E", t.modulusWeight);
     requireWeight("weights.poisson", t.poissonWeight);
+    requireWeight("weights.psi", t.dilatancyWeight);
     requireWeight("weights.m", t.stressExponentWeight);
 }
 
@@ -96,6 +105,7 @@ void validateWeights(const CalibrationRequest& r) {
     const bool anyWeighted =
         ((t.peakFrictionDeg || t.residualFrictionDeg) && w.frictionWeight > 0) ||
         (t.youngModulusPa && w.modulusWeight > 0) || (t.poissonRatio && w.poissonWeight > 0) ||
+        (t.dilatancyDeg && w.dilatancyWeight > 0) ||
         (t.stressExponent && w.stressExponentWeight > 0);
     if (!anyWeighted) refuse("weights", "every target has weight 0: there is nothing to calibrate");
 }

@@ -69,7 +69,8 @@ SpecTable makeCalibrationRequestTable() {
         "bounds of the particle parameters searched and the budget. At least one target. Units: "
         "degrees, MPa, kPa. The server canonicalises it (defaults filled in) and stores that.");
     t.crossChecks = {
-        "targets: at least one of friction_deg, residual_friction_deg, E_MPa, poisson",
+        "targets: at least one of friction_deg, residual_friction_deg, E_MPa, poisson, psi_deg, "
+        "m",
         "targets.residual_friction_deg: not with friction_deg under friction_definition "
         "residual (that is already the residual friction)",
         "weights: at least one given target weighs more than 0",
@@ -115,6 +116,13 @@ SpecTable makeCalibrationRequestTable() {
                    "plane strain converted. The default is measured on the most packings with the "
                    "least scatter between them (graincal bench --scatter: nu_ur scatters as "
                    "little on dense samples, but is null on rough stiff grains)"),
+        target("/targets/psi_deg", "deg", fromBelow(0, 45),
+               "the dilatancy angle psi at the peak dilatancy rate of the volumetric curve "
+               "(sin psi = -dev/(2 de1 - dev), compression positive, in both modes; 0 when the "
+               "sample does not dilate), each run's own at reference_confining_kPa; null: not a "
+               "target. Dense sands reach about 20 (Bolton: (phi_peak - phi_cv)/0.8); smooth "
+               "discs at D_r 0.9 about 15 at phi_mu 30 (the soil report)",
+               15.0),
         {.pointer = "/targets/reference_confining_kPa",
          .unit = "kPa",
          .fallback = 100.0,
@@ -153,6 +161,14 @@ SpecTable makeCalibrationRequestTable() {
          .fallback = 0.05,
          .range = above(0, 1),
          .doc = "absolute, for poisson"},
+        {.pointer = "/tolerances/psi_deg",
+         .unit = "deg",
+         .fallback = 2.0,
+         .range = above(0, 45),
+         .doc = "absolute, for psi_deg: psi is read from the slope of a volumetric curve, and "
+                "two tests on one sand commonly differ by a degree or two; study-sized DEM "
+                "packings scatter by about 1 deg (SD), so a 3-packing mean (SE about 0.5) settles "
+                "2 deg"},
         {.pointer = "/tolerances/m",
          .fallback = 0.05,
          .range = above(0, 1),
@@ -165,6 +181,7 @@ SpecTable makeCalibrationRequestTable() {
         weight("/weights/friction", "weight of friction_deg and residual_friction_deg"),
         weight("/weights/E", "weight of E_MPa"),
         weight("/weights/poisson", "weight of poisson"),
+        weight("/weights/psi", "weight of psi_deg"),
         weight("/weights/m", "weight of m"),
 
         {.pointer = "/bounds",

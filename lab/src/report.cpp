@@ -272,7 +272,7 @@ json shearStage(const lab::ShearStage& stage, bool planeStrain, StageReading& re
     const auto& v = volumetric.features;
     out[kPoissonRatio] = initialOk ? finite(poisson) : json(nullptr);
     out["dilates"] = volumetric.quality.ok && v.dilates;
-    out["dilatancy_angle_deg"] =
+    out[kDilatancyAngleDeg] =
         volumetric.quality.ok ? json(v.dilates ? v.dilatancyAngleDeg : 0.0) : json(nullptr);
     // ν_50: the volumetric secant at the strain of half the (fitted) peak, where E50 is read.
     if (deviator.quality.ok && f.peakDeviatorPa > 0) {

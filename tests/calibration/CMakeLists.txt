@@ -1,6 +1,7 @@
 add_executable(calibration_tests
   calibration_candidates_test.cpp
   calibration_definitions_test.cpp
+  calibration_dilatancy_test.cpp
   calibration_fidelity_test.cpp
   calibration_hard_lab_test.cpp
   calibration_request_test.cpp

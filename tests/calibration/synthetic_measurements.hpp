@@ -279,8 +279,19 @@ struct HardModel {
 ///  - scatter between study-sized packings: 9 % of E50 and 0.5° of friction, of which a share
 ///    `packingShare` of the variance is the packing's (the seed's) own effect, the same under
 ///    any parameters and at every stress (a packing is built once and compressed to each
-///    stress), the rest the run's own.
+///    stress), the rest the run's own;
+///  - the dilatancy angle ψ at the peak dilatancy rate by a law outside the trend family (an
+///    exponential-power rise in φ_μ, slower than the peak's, times a tanh in E_p):
+///        ψ(φ_μ, E_p) = 22° (1 − exp(−(φ_μ/20°)^1.2)) (1 + 0.1 tanh(log10(E_p/1 GPa)))
+///    so ψ < 24° everywhere (17.5° at φ_μ 30°, E_p 800 MPa: DEM's dense study-sized sample
+///    measured 15.5 ± 0.5°), scattering between packings by 0.9° (SD) at the study's size (the
+///    soil report's SE of 0.54° over 3 packings) and 1.8° on the small sample (a quarter of the
+///    grains), a share kDilatancyWithFriction of it the run's friction draw (a packing that
+///    peaks high dilates more), the rest of its own; read as 0 where it would contract, as a
+///    stage does. ψ's draw comes after the others: the friction and E50 draws are unchanged.
 struct HardeningSoilModel {
+    /// The correlation of ψ's scatter with peak friction's, run by run.
+    static constexpr double kDilatancyWithFriction = 0.6;
     double packingShare = 0.85;
     std::uint64_t noiseStream = 0;
 
@@ -291,6 +302,13 @@ struct HardeningSoilModel {
     double peakFriction(const ParticleParameters& p) const {
         return 16.0 + 17.0 * std::tanh(p.frictionDeg / 13.0) +
                0.8 * std::log10(p.youngModulusPa / 1e9);
+    }
+    double dilatancy(const ParticleParameters& p) const {
+        return 22.0 * (1.0 - std::exp(-std::pow(std::max(p.frictionDeg, 0.0) / 20.0, 1.2))) *
+               (1.0 + 0.1 * std::tanh(std::log10(p.youngModulusPa / 1e9)));
+    }
+    static double dilatancyScatterDeg(Fidelity fidelity) {
+        return fidelity == Fidelity::Small ? 1.8 : 0.9;
     }
     double secantModulus(const ParticleParameters& p, double confiningPa) const {
         const double m = stressExponent(p);
@@ -303,13 +321,18 @@ struct HardeningSoilModel {
         PackingDraws draw(r, noiseStream, noiseStream + 4242, packingShare);
         MacroResponse out;
         out.ok = true;
-        out.peakFrictionDeg = peakFriction(p) + 0.5 * draw();
+        const double frictionDraw = draw();
+        out.peakFrictionDeg = peakFriction(p) + 0.5 * frictionDraw;
         out.residualFrictionDeg = out.peakFrictionDeg - 4.0;
         const double e50 = secantModulus(p, r.confiningPa) * std::exp(0.09 * draw());
         out.secantModulus50Pa = e50;
         out.initialModulusPa = 1.7 * e50;
         out.poissonRatio = 0.3;
         out.porosity = 0.18;
+        constexpr double c = kDilatancyWithFriction;
+        const double dilatancyDraw = c * frictionDraw + std::sqrt(1.0 - c * c) * draw();
+        out.dilatancyAngleDeg =
+            std::max(0.0, dilatancy(p) + dilatancyScatterDeg(r.fidelity) * dilatancyDraw);
         return out;
     }
 };

@@ -60,6 +60,7 @@ TEST(ResultFields, AReportReadsBackAsTheMeasurementsItWrote) {
             {r.secantModulus50Pa / 1e6, stage["definitions"]["E_MPa"]["E50"]},
             {r.measuredPeakFrictionDeg, stage["definitions"]["friction_deg"]["measured_peak"]},
             {r.poissonRatio, stage["poisson_ratio"]},
+            {r.dilatancyAngleDeg, stage["dilatancy_angle_deg"]},
             {r.porosity, stage["isotropic"]["porosity"]}};
         for (const auto& [read, written] : pairs) {
             ASSERT_TRUE(written.is_number()) << stage.dump();
@@ -80,6 +81,8 @@ TEST(ResultFields, AStageWhoseCurveCouldNotBeFittedGivesOnlyWhatItMeasured) {
     EXPECT_TRUE(r.ok) << r.reason;
     EXPECT_TRUE(std::isnan(r.peakFrictionDeg));
     EXPECT_TRUE(std::isnan(r.secantModulus50Pa));
+    // A curve too short to interpret has no dilatancy angle: ψ is not measured, not an error.
+    EXPECT_TRUE(std::isnan(r.dilatancyAngleDeg));
     EXPECT_DOUBLE_EQ(
         r.measuredPeakFrictionDeg,
         result["stages"][0]["definitions"]["friction_deg"]["measured_peak"].get<double>());

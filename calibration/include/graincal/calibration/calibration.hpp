@@ -75,6 +75,10 @@
 // stiffness, most of its scatter, cancels), a target with its own model, verdict, interval and
 // explanation like the others (the model at the reference stress; the E50 model sees both).
 //
+// The dilatancy angle ψ (targets.psi_deg) is each run's own reading at the reference stress
+// (the stage's dilatancy_angle_deg), a target with its own model like friction: it needs no
+// other runs, so a request without ψ runs what it ran before.
+//
 // Units: SI, angles in degrees where the name says Deg.
 
 #include <cstdint>
@@ -117,6 +121,7 @@ struct MacroResponse {
     double unloadReloadModulusPa = kNotMeasured;    ///< E_ur of the unload–reload loop
     double poissonSecant50 = kNotMeasured;          ///< ν from the strains at half the peak
     double poissonUnloadReload = kNotMeasured;      ///< ν_ur of the unload–reload loop
+    double dilatancyAngleDeg = kNotMeasured;        ///< ψ at the peak dilatancy rate (0: none)
     double porosity = 0.0;                          ///< after the isotropic stage
     /// m of E50 ∝ σ3^m between the reference stress and the second one, on the same packing:
     /// ln(E50(σ2)/E50(p_ref)) / ln(σ2/p_ref). Not a run's own field: the calibration sets it on
@@ -205,6 +210,9 @@ struct CalibrationTargets {
     FrictionDefinition frictionDefinition = FrictionDefinition::FittedPeak;
     std::optional<double> poissonRatio;
     PoissonDefinition poissonDefinition = PoissonDefinition::Secant50;
+    /// ψ, the shear test's dilatancy angle at its peak dilatancy rate (the stage's own reading,
+    /// by the flow rule of the test's mode), at referenceConfiningPa; in [0, 45)°.
+    std::optional<double> dilatancyDeg;
     double referenceConfiningPa = 100e3;
     /// Hardening Soil's m of E50 = E50^ref (σ3/p_ref)^m (cohesionless: c = 0), p_ref being
     /// referenceConfiningPa and E50^ref youngModulusPa (which it needs, under Secant50). Modelled
@@ -232,10 +240,12 @@ struct CalibrationTolerances {
     double frictionDeg = 1.0;
     double modulusRelative = 0.10;
     double poisson = 0.05;
+    double dilatancyDeg = 2.0;     ///< absolute, for ψ
     double stressExponent = 0.05;  ///< absolute, for m
     double frictionWeight = 1.0;
     double modulusWeight = 1.0;
     double poissonWeight = 1.0;
+    double dilatancyWeight = 1.0;
     double stressExponentWeight = 1.0;
 };
 
@@ -514,12 +524,12 @@ struct CalibrationResult {
 /// throws std::invalid_argument for inconsistent requests (no target, bounds reversed,
 /// tolerances ≤ 0, ν ≥ 0.5, friction ≥ 90°, E ≤ 0), naming the field by its JSON name
 /// ("targets", "targets.friction_deg", "targets.residual_friction_deg", "targets.E_MPa",
-/// "targets.poisson", "targets.reference_confining_kPa", "targets.m",
+/// "targets.poisson", "targets.psi_deg", "targets.reference_confining_kPa", "targets.m",
 /// "targets.second_confining_kPa", "tolerances.friction_deg", "tolerances.E_relative",
-/// "tolerances.poisson", "tolerances.m", "weights", "weights.friction", "weights.E",
-/// "weights.poisson", "weights.m", "bounds.friction_deg", "bounds.E_MPa", "bounds.poisson",
-/// "bounds.rolling_resistance", "budget.max_runs", "budget.max_seconds", "budget.replicates"),
-/// each message beginning "<field>: ".
+/// "tolerances.poisson", "tolerances.psi_deg", "tolerances.m", "weights", "weights.friction",
+/// "weights.E", "weights.poisson", "weights.psi", "weights.m", "bounds.friction_deg",
+/// "bounds.E_MPa", "bounds.poisson", "bounds.rolling_resistance", "budget.max_runs",
+/// "budget.max_seconds", "budget.replicates"), each message beginning "<field>: ".
 /// `progress` and `cancelled` are called on the calling thread between steps (not during a
 /// measure() call); a cancelled calibration returns its best verified answer so far with status
 /// Cancelled.

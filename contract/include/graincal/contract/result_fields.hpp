@@ -36,6 +36,7 @@ inline constexpr const char* kYoungModulus50MPa = "young_modulus_50_MPa";
 inline constexpr const char* kPoissonRatio = "poisson_ratio";
 inline constexpr const char* kInitialModulusMPa = "E_initial_MPa";
 inline constexpr const char* kSecantModulus50MPa = "E50_MPa";
+inline constexpr const char* kDilatancyAngleDeg = "dilatancy_angle_deg";
 inline constexpr const char* kKappa = "kappa";
 inline constexpr const char* kLambda = "lambda";
 inline constexpr const char* kPreconsolidationKPa = "preconsolidation_kPa";
@@ -71,6 +72,9 @@ inline const Field youngModulus50MPa{kElasticity, kYoungModulus50MPa};
 inline const Field poissonRatio{kPoissonRatio};
 inline const Field initialModulusMPa{kInitialModulusMPa};
 inline const Field secantModulus50MPa{kSecantModulus50MPa};
+/// Written where the stage was interpreted (not on a curve too short to fit): null when the
+/// volumetric fit is not usable.
+inline const Field dilatancyAngleDeg{kDilatancyAngleDeg};
 namespace definition {
 inline const Field measuredPeakFrictionDeg{kDefinitions, kFrictionDeg, kMeasuredPeak};
 inline const Field secantModulus50MPa{kDefinitions, kModulusMPa, kE50};
