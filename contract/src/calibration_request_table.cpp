@@ -121,8 +121,7 @@ SpecTable makeCalibrationRequestTable() {
                "(sin psi = -dev/(2 de1 - dev), compression positive, in both modes; 0 when the "
                "sample does not dilate), each run's own at reference_confining_kPa; null: not a "
                "target. Dense sands reach about 20 (Bolton: (phi_peak - phi_cv)/0.8); smooth "
-               "discs at D_r 0.9 about 15 at phi_mu 30 (the soil report)",
-               15.0),
+               "discs at D_r 0.9 about 15 at phi_mu 30 (the soil report)"),
         {.pointer = "/targets/reference_confining_kPa",
          .unit = "kPa",
          .fallback = 100.0,
