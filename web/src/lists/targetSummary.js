@@ -29,6 +29,8 @@ export function summariseTargets(request) {
   }
   if (Number.isFinite(t.poisson))
     parts.push(`ν ${formatCompact(t.poisson)} ± ${formatCompact(tol.poisson ?? 0.05)}`);
+  if (Number.isFinite(t.psi_deg))
+    parts.push(`ψ ${formatCompact(t.psi_deg)} ± ${formatCompact(tol.psi_deg ?? 2)}°`);
   if (Number.isFinite(t.m)) {
     const second = t.second_confining_kPa ?? 4 * (t.reference_confining_kPa ?? 100);
     parts.push(

@@ -10,6 +10,7 @@ const TARGETS = [
   { name: "residual_friction_deg", label: "Residual friction angle φ_res", unit: "°", decimals: 2 },
   { name: "E_MPa", label: "Young's modulus E", unit: "MPa", digits: 4 },
   { name: "poisson", label: "Poisson's ratio ν", unit: "–", decimals: 3 },
+  { name: "psi_deg", label: "Dilatancy angle ψ", unit: "°", decimals: 2 },
   { name: "m", label: "Stress exponent m of E50", unit: "–", decimals: 3 },
 ];
 
@@ -37,6 +38,7 @@ export function absoluteTolerance(target, asked, tolerances) {
   if (target === "friction_deg" || target === "residual_friction_deg")
     return tolerances?.friction_deg ?? 1;
   if (target === "E_MPa") return (tolerances?.E_relative ?? 0.1) * asked;
+  if (target === "psi_deg") return tolerances?.psi_deg ?? 2;
   if (target === "m") return tolerances?.m ?? 0.05;
   return tolerances?.poisson ?? 0.05;
 }

@@ -14,7 +14,14 @@ import { resolveFields } from "../../forms/fields.js";
 export const SMOOTH_SPHERE_FRICTION_LIMIT_DEG = 30;
 
 /** The targets a calibration may ask for: it needs at least one. */
-export const TARGETS = ["friction_deg", "residual_friction_deg", "E_MPa", "poisson", "m"];
+export const TARGETS = [
+  "friction_deg",
+  "residual_friction_deg",
+  "E_MPa",
+  "poisson",
+  "psi_deg",
+  "m",
+];
 
 const DEFINITION_LABELS = {
   measured_peak: "measured peak: the largest q recorded",
@@ -81,6 +88,12 @@ export const CALIBRATION_ENTRIES = [
     hint: "plane strain converted (below 0.5)",
   },
   definition("poisson_definition", "ν definition"),
+  {
+    pointer: "/targets/psi_deg",
+    group: "targets",
+    label: "Dilatancy angle ψ",
+    hint: "at the peak dilatancy rate of the volumetric curve, at the reference stress",
+  },
 
   { pointer: "/tolerances/friction_deg", group: "tolerances", label: "Friction tolerance ±" },
   {
@@ -91,6 +104,7 @@ export const CALIBRATION_ENTRIES = [
     hint: "0.1 is ±10 %",
   },
   { pointer: "/tolerances/poisson", group: "tolerances", label: "ν tolerance ±" },
+  { pointer: "/tolerances/psi_deg", group: "tolerances", label: "ψ tolerance ±" },
   { pointer: "/tolerances/m", group: "tolerances", label: "m tolerance ±" },
   { pointer: "/weights/friction", group: "weights", label: "Weight of friction" },
   { pointer: "/weights/E", group: "weights", label: "Weight of E" },
@@ -101,6 +115,7 @@ export const CALIBRATION_ENTRIES = [
     label: "Weight of ν",
     hint: "0 monitors a target without searching for it",
   },
+  { pointer: "/weights/psi", group: "weights", label: "Weight of ψ" },
 
   {
     pointer: "/bounds/friction_deg",

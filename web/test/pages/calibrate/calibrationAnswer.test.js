@@ -164,6 +164,52 @@ describe("an answer by E50^ref and m", () => {
   });
 });
 
+describe("an answer by the dilatancy angle ψ", () => {
+  const byPsi = {
+    ...request,
+    targets: { ...request.targets, psi_deg: 14 },
+    tolerances: { ...request.tolerances, psi_deg: 1.5 },
+  };
+  const withPsi = {
+    ...answer,
+    verification: [
+      { ...answer.verification[0], psi_deg: 13.2 },
+      { ...answer.verification[1], psi_deg: 14.9 },
+      { ...answer.verification[2], psi_deg: null },
+    ],
+    verified: { ...answer.verified, psi_deg: 14.05 },
+    within_tolerance: { ...answer.within_tolerance, psi_deg: true },
+  };
+
+  it("has a row for ψ in degrees with its absolute tolerance and each packing's ψ", () => {
+    const rows = targetRows(withPsi, byPsi);
+    expect(rows.map((r) => r.name)).toEqual(["friction_deg", "E_MPa", "psi_deg"]);
+    expect(rows[2]).toMatchObject({
+      label: "Dilatancy angle ψ",
+      unit: "°",
+      asked: 14,
+      tolerance: 1.5,
+      lower: 12.5,
+      upper: 15.5,
+      verified: 14.05,
+      within: true,
+      count: 2,
+    });
+    expect(rows[2].replicates).toEqual([13.2, 14.9]);
+  });
+
+  it("takes the contract's 2° when the request gives no ψ tolerance", () => {
+    const rows = targetRows(withPsi, { ...byPsi, tolerances: { friction_deg: 1.5 } });
+    expect(rows[2].tolerance).toBe(2);
+  });
+
+  it("names ψ in the summary", () => {
+    expect(summariseTargets(byPsi)).toBe(
+      "φ_peak 28 ± 1.5°, E50 25 MPa ± 15 %, ψ 14 ± 1.5° at σ_c = 100 kPa (biaxial)",
+    );
+  });
+});
+
 describe("the candidates map", () => {
   const candidates = [
     { friction_deg: 10, E_MPa: 500, error: 4.2, runs: 1, run_ids: [4], within_tolerance: false },

@@ -25,6 +25,7 @@ describe("the calibration request builder", () => {
       poisson: 0.3,
       // A target the form leaves blank is sent as the contract's null: not a target.
       residual_friction_deg: null,
+      psi_deg: null,
       m: null,
       // m's second stress left blank: the server's 4 x reference.
       second_confining_kPa: null,
@@ -36,6 +37,7 @@ describe("the calibration request builder", () => {
       friction_deg: 1,
       E_relative: 0.1,
       poisson: 0.05,
+      psi_deg: 2,
       m: 0.05,
     });
     expect(request.bounds).toEqual({
@@ -135,6 +137,7 @@ describe("the calibration request builder", () => {
       friction_deg: null,
       residual_friction_deg: null,
       poisson: null,
+      psi_deg: null,
       m: null,
       second_confining_kPa: null,
       friction_definition: "fitted_peak",
