@@ -32,7 +32,9 @@ Campaign::Campaign(const CalibrationRequest& request, MeasurementSource& laborat
     setRelaxed(std::vector<bool>(targets_.size(), false));
     lowFidelity_ = request_.budget.lowFidelity && laboratory_.offersSmallSample();
     for (Measurement& m : laboratory_.known()) {
-        if (m.request.fidelity == Fidelity::Study) {
+        if (m.request.test == MeasurementTest::Oedometer) {
+            if (pairsOedometer()) oedometerData_.push_back(std::move(m));
+        } else if (m.request.fidelity == Fidelity::Study) {
             ++studySpend_.known;
             data_.push_back(std::move(m));
         } else if (lowFidelity_) {
@@ -42,6 +44,8 @@ Campaign::Campaign(const CalibrationRequest& request, MeasurementSource& laborat
     }
     pairStresses(data_);
     pairStresses(smallData_);
+    pairOedometers(data_);
+    pairOedometers(smallData_);
 }
 
 // The laboratory's ratio of grains × steps, not the seconds measured: the runs chosen (and so the
@@ -148,7 +152,7 @@ std::size_t Campaign::answerPoint(const SurrogateAnswer& candidate) {
         for (std::size_t t = 0; t < targets_.size(); ++t) {
             if (!calibrated(judged_[t])) continue;
             const double change =
-                targets_[t].kind == TargetKind::Modulus
+                isModulus(targets_[t].kind)
                     ? std::abs(std::log(here[t] / there[t])) / std::log1p(targets_[t].tolerance)
                     : std::abs(here[t] - there[t]) / targets_[t].tolerance;
             close = close && change < kSettledFraction;

@@ -84,6 +84,11 @@ class Campaign {
     bool atReference(const MeasurementRequest& r) const;
     /// Sets MacroResponse::stressExponent on the reference runs of `data` whose twin it holds.
     void pairStresses(std::vector<Measurement>& data) const;
+    /// With an E_oed^ref target: every reference run has an oedometer twin (measure()).
+    bool pairsOedometer() const { return request_.targets.oedometerModulusPa.has_value(); }
+    /// Sets MacroResponse::oedometerModulusPa on the reference runs of `data` whose oedometer
+    /// twin oedometerData_ holds.
+    void pairOedometers(std::vector<Measurement>& data) const;
     double seconds() const {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     }
@@ -92,8 +97,8 @@ class Campaign {
     void report(const std::string& phase) const;
 
     /// Answers from the data held, then asks the laboratory for the rest in one call, at most
-    /// remainingRuns() of them (with the reference runs' twins, pairsStresses()); returns what it
-    /// got, in request order.
+    /// remainingRuns() of them (with the reference runs' twins, pairsStresses() and
+    /// pairsOedometer()); returns what it got, in request order.
     std::vector<Measurement> measure(const std::vector<MeasurementRequest>& requests);
     void adoptKnownVerifications();
     void consider(std::size_t verification);
@@ -195,6 +200,10 @@ class Campaign {
     /// The small sample's runs (Fidelity::Small): they feed the model only (the verdicts, the
     /// verifications and the noise behind the t-tests are the study size's).
     std::vector<Measurement> smallData_;
+    /// The oedometer twins (both sizes): read only through the reference runs they pair with,
+    /// never a shear test's data.
+    std::vector<Measurement> oedometerData_;
+    int oedometerRuns_ = 0;  ///< of runsUsed_
     /// Whether the calibration may spend runs on the small sample (asked for and offered).
     bool lowFidelity_ = false;
     CalibrationResult::FidelitySpend studySpend_;

@@ -122,8 +122,7 @@ bool Campaign::anyRelaxed() const {
 
 double Campaign::conflictMargin(std::size_t t, const ParticleParameters& at) const {
     const TargetSpec& spec = targets_[t];
-    const double scale =
-        spec.kind == TargetKind::Modulus ? std::log1p(spec.tolerance) : spec.tolerance;
+    const double scale = isModulus(spec.kind) ? std::log1p(spec.tolerance) : spec.tolerance;
     const PooledVariance pooled =
         NoiseModel(spec, data_).pooled(surrogateLocation(at, reference()));
     const double scatter = std::sqrt(
@@ -297,6 +296,7 @@ std::vector<std::pair<TargetSpec, std::string>> otherDefinitions(const TargetSpe
             each(kPoissonDefinitions, &TargetSpec::poisson, "poisson_definition");
             break;
         case TargetKind::StressExponent:
+        case TargetKind::OedometerModulus:
             break;
     }
     return out;
@@ -307,8 +307,11 @@ std::vector<std::pair<TargetSpec, std::string>> otherDefinitions(const TargetSpe
 std::optional<UnmeasuredDefinition> Campaign::unmeasuredDefinition() const {
     for (std::size_t t = 0; t < targets_.size(); ++t) {
         // m is measured wherever E50 is at both stresses (E50's own check): a reference run
-        // without its twin (an earlier calibration's) is not a hole in m's definition.
-        if (!calibrated(targets_[t]) || targets_[t].kind == TargetKind::StressExponent) continue;
+        // without its twin (an earlier calibration's) is not a hole in m's definition; nor is
+        // one without its oedometer twin in E_oed^ref's.
+        if (!calibrated(targets_[t]) || targets_[t].kind == TargetKind::StressExponent ||
+            targets_[t].kind == TargetKind::OedometerModulus)
+            continue;
         UnmeasuredDefinition found;
         found.target = t;
         const auto others = otherDefinitions(targets_[t]);

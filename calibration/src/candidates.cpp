@@ -21,7 +21,9 @@ std::vector<CandidatePoint> candidatePoints(const CalibrationRequest& request,
     std::vector<CandidatePoint> points;
     for (std::size_t k = 0; k < measurements.size(); ++k) {
         const Measurement& m = measurements[k];
-        if (std::abs(m.request.confiningPa - reference) > kSameStress * reference) continue;
+        if (m.request.test != MeasurementTest::Shear ||
+            std::abs(m.request.confiningPa - reference) > kSameStress * reference)
+            continue;
         CandidatePoint* point = nullptr;
         for (CandidatePoint& p : points) {
             if (detail::sameParameters(p.parameters, m.request.parameters)) point = &p;
@@ -36,6 +38,17 @@ std::vector<CandidatePoint> candidatePoints(const CalibrationRequest& request,
         std::vector<Measurement> runs;
         for (const std::size_t k : p.measurements)
             runs.push_back(measurements[k]);
+        // Each reference run with its oedometer twin's E_oed^ref (the packing's), as the
+        // calibration pairs them.
+        for (Measurement& run : runs) {
+            for (const Measurement& o : measurements) {
+                if (o.request.test == MeasurementTest::Oedometer && o.response.ok &&
+                    o.request.seed == run.request.seed &&
+                    o.request.fidelity == run.request.fidelity &&
+                    detail::sameParameters(o.request.parameters, run.request.parameters))
+                    run.response.oedometerModulusPa = o.response.oedometerModulusPa;
+            }
+        }
         for (const Measurement& m : runs) {
             for (const detail::TargetSpec& t : targets) {
                 if (detail::calibrated(t) && !detail::observedValue(t, m.response)) {

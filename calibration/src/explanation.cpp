@@ -106,7 +106,7 @@ std::string outcomeSentence(const TargetSpec& t, const TargetOutcome& o) {
     }
     text += ", verified " + describeValue(t, o.verified);
     if (o.verifiedRuns >= 2) {
-        const double scatter = t.kind == TargetKind::Modulus ? o.scatter / o.verified : o.scatter;
+        const double scatter = isModulus(t.kind) ? o.scatter / o.verified : o.scatter;
         text += " ± " + describeDifference(t, scatter) + " over " + std::to_string(o.verifiedRuns) +
                 " packings";
     } else {
@@ -259,6 +259,37 @@ std::string stressExponentRemedySentence(const std::optional<BoundsRemedy>& reme
            "sample.relative_density may raise m) would.";
 }
 
+// E_oed^ref scales with E_p as E50 does: what a request for both can miss is their ratio, which
+// the model states (at `at`, where it gives E_oed^ref `oedometer`) only where it differs from the
+// targets' by more than the tolerance.
+std::string oedometerRatioSentence(const ExplanationInput& in, std::size_t i,
+                                   const ParticleParameters& at, double oedometer) {
+    const TargetSpec& t = in.targets[i];
+    const auto e50 = std::find_if(in.targets.begin(), in.targets.end(), [](const TargetSpec& s) {
+        return s.kind == TargetKind::Modulus && s.modulus == ModulusDefinition::Secant50 &&
+               calibrated(s);
+    });
+    if (e50 == in.targets.end() || !in.surrogate) return "";
+    const double modelE50 = in.surrogate->target(static_cast<std::size_t>(e50 - in.targets.begin()))
+                                .predict(at, in.request->targets.referenceConfiningPa);
+    const double ratio = oedometer / modelE50;
+    const double asked = t.value / e50->value;
+    if (!(ratio > 0.0) || !(std::abs(std::log(ratio / asked)) > std::log1p(t.tolerance))) return "";
+    return " At " + describeParameters(at) + " the model's E_oed^ref/E50 is " +
+           format("%.2f", ratio) + ", the targets' " + format("%.2f", asked) +
+           ": E_p moves both alike (as E_p^(1−m)), so their ratio is the contact law's and the "
+           "fabric's; another sample.relative_density, or a contact law with another ratio of "
+           "tangential to normal stiffness, would move it.";
+}
+
+std::string oedometerRemedySentence(const ExplanationInput& in, std::size_t i, bool tooHigh,
+                                    const std::optional<BoundsRemedy>& remedy) {
+    const TargetRange& range = in.ranges[i];
+    return modulusRemedySentence(in, i, remedy) +
+           oedometerRatioSentence(in, i, tooHigh ? range.argMax : range.argMin,
+                                  tooHigh ? range.max : range.min);
+}
+
 std::string unreachableSentence(const ExplanationInput& in, std::size_t i) {
     const TargetSpec& t = in.targets[i];
     const TargetRange& range = in.ranges[i];
@@ -280,6 +311,8 @@ std::string unreachableSentence(const ExplanationInput& in, std::size_t i) {
             return text + poissonRemedySentence(remedy);
         case TargetKind::StressExponent:
             return text + stressExponentRemedySentence(remedy);
+        case TargetKind::OedometerModulus:
+            return text + oedometerRemedySentence(in, i, tooHigh, remedy);
     }
     return text;
 }
@@ -496,6 +529,8 @@ std::optional<BoundsRemedy> remedyFor(const ExplanationInput& in, std::size_t i)
             return poissonRemedy(in);
         case TargetKind::StressExponent:
             return stressExponentRemedy(in, i, tooHigh);
+        case TargetKind::OedometerModulus:
+            return modulusRemedy(in, i, tooHigh);
     }
     return std::nullopt;
 }
@@ -612,6 +647,15 @@ std::string explainCalibration(const ExplanationInput& in) {
     if (in.conflict && result.conflict) {
         text += ' ';
         text += conflictSentence(in);
+    }
+    // An E_oed^ref given up beside E50^ref: the ratio the answer's model gives.
+    for (std::size_t i = 0; i < in.targets.size(); ++i) {
+        if (in.targets[i].kind != TargetKind::OedometerModulus || !result.targets[i].relaxed ||
+            !in.surrogate)
+            continue;
+        const double there = in.surrogate->target(i).predict(
+            result.parameters, in.request->targets.referenceConfiningPa);
+        text += oedometerRatioSentence(in, i, result.parameters, there);
     }
     for (std::size_t i = 0; i < in.targets.size(); ++i) {
         if (in.targets[i].kind != TargetKind::Modulus) continue;

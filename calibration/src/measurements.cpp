@@ -19,7 +19,8 @@ MeasurementRequest Campaign::twinOf(const MeasurementRequest& r) const {
 }
 
 bool Campaign::atReference(const MeasurementRequest& r) const {
-    return std::abs(r.confiningPa / reference() - 1.0) <= kSameStress;
+    return r.test == MeasurementTest::Shear &&
+           std::abs(r.confiningPa / reference() - 1.0) <= kSameStress;
 }
 
 void Campaign::pairStresses(std::vector<Measurement>& data) const {
@@ -39,12 +40,31 @@ void Campaign::pairStresses(std::vector<Measurement>& data) const {
     }
 }
 
+void Campaign::pairOedometers(std::vector<Measurement>& data) const {
+    if (!pairsOedometer()) return;
+    for (Measurement& m : data) {
+        if (!atReference(m.request) || std::isfinite(m.response.oedometerModulusPa)) continue;
+        const auto twin =
+            std::find_if(oedometerData_.begin(), oedometerData_.end(), [&](const Measurement& t) {
+                return t.request.seed == m.request.seed &&
+                       t.request.fidelity == m.request.fidelity &&
+                       sameParameters(t.request.parameters, m.request.parameters) &&
+                       std::abs(t.request.confiningPa / reference() - 1.0) <= kSameStress;
+            });
+        if (twin == oedometerData_.end() || !m.response.ok || !twin->response.ok) continue;
+        m.response.oedometerModulusPa = twin->response.oedometerModulusPa;
+    }
+}
+
 std::vector<Measurement> Campaign::measure(const std::vector<MeasurementRequest>& requests) {
     // With an m target, every run at the reference stress goes with its twin at the second
     // stress on the same packing (both, or the reference run alone when the budget has room for
-    // one run only: E50^ref still learns from it).
+    // one run only: E50^ref still learns from it); with an E_oed^ref target, by its oedometer
+    // twin as well (the same rule: all of them, or the reference run alone).
     const auto held = [&](const MeasurementRequest& r) -> const Measurement* {
-        const std::vector<Measurement>& data = r.fidelity == Fidelity::Study ? data_ : smallData_;
+        const std::vector<Measurement>& data = r.test == MeasurementTest::Oedometer ? oedometerData_
+                                               : r.fidelity == Fidelity::Study      ? data_
+                                                                                    : smallData_;
         const auto found = std::find_if(data.begin(), data.end(), [&](const Measurement& m) {
             return sameRequest(m.request, r);
         });
@@ -61,6 +81,11 @@ std::vector<Measurement> Campaign::measure(const std::vector<MeasurementRequest>
         if (pairsStresses() && atReference(r)) {
             const MeasurementRequest twin = twinOf(r);
             if (!held(twin) && !planned(twin)) needed.push_back(twin);
+        }
+        if (pairsOedometer() && atReference(r)) {
+            MeasurementRequest oedometer = r;
+            oedometer.test = MeasurementTest::Oedometer;
+            if (!held(oedometer) && !planned(oedometer)) needed.push_back(oedometer);
         }
         const int room = remainingRuns() - static_cast<int>(missing.size());
         if (static_cast<int>(needed.size()) <= room) {
@@ -81,18 +106,22 @@ std::vector<Measurement> Campaign::measure(const std::vector<MeasurementRequest>
             }
             m.request = missing[i];  // our own copy: later look-ups compare exactly
             const bool study = m.request.fidelity == Fidelity::Study;
+            const bool oedometer = m.request.test == MeasurementTest::Oedometer;
             if (m.fromCache) {
                 ++runsFromCache_;
             } else {
                 ++runsUsed_;
+                if (oedometer) ++oedometerRuns_;
                 CalibrationResult::FidelitySpend& spend = study ? studySpend_ : smallSpend_;
                 ++spend.runs;
                 spend.seconds += m.seconds;
             }
-            (study ? data_ : smallData_).push_back(m);
+            (oedometer ? oedometerData_ : study ? data_ : smallData_).push_back(m);
         }
         pairStresses(data_);
         pairStresses(smallData_);
+        pairOedometers(data_);
+        pairOedometers(smallData_);
     }
     std::vector<Measurement> answers;
     for (const MeasurementRequest& r : requests) {
@@ -141,6 +170,8 @@ void Campaign::runInitialDesign() {
             if (!m.response.ok || !space_.contains(m.request.parameters, 1e-6)) continue;
             // With an m target, a point counts once it has a pair of stresses (m's data).
             if (pairsStresses() && !std::isfinite(m.response.stressExponent)) continue;
+            // With an E_oed^ref target, once it has its oedometer twin.
+            if (pairsOedometer() && !std::isfinite(m.response.oedometerModulusPa)) continue;
             if (std::none_of(held.begin(), held.end(), [&](const ParticleParameters& p) {
                     return sameParameters(p, m.request.parameters);
                 }))

@@ -72,6 +72,10 @@ std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request) {
         add(TargetKind::StressExponent, "m", *t.stressExponent, tol.stressExponent,
             tol.stressExponentWeight);
     }
+    if (t.oedometerModulusPa) {
+        add(TargetKind::OedometerModulus, "E_oed_MPa", *t.oedometerModulusPa,
+            tol.oedometerModulusRelative, tol.oedometerModulusWeight);
+    }
     if (t.poissonRatio) {
         add(TargetKind::Poisson, "poisson", *t.poissonRatio, tol.poisson, tol.poissonWeight);
     }
@@ -98,6 +102,10 @@ std::optional<double> observedValue(const TargetSpec& target, const MacroRespons
         case TargetKind::StressExponent:
             value = response.stressExponent;
             break;
+        case TargetKind::OedometerModulus:
+            value = response.oedometerModulusPa;
+            if (!(value > 0.0)) return std::nullopt;
+            break;
     }
     if (!std::isfinite(value)) return std::nullopt;
     return value;
@@ -112,18 +120,18 @@ double pairedStressExponent(double modulus1Pa, double confining1Pa, double modul
 }
 
 double modelVariable(const TargetSpec& target, double value, const ParticleParameters& p) {
-    return target.kind == TargetKind::Modulus ? std::log(value / p.youngModulusPa) : value;
+    return isModulus(target.kind) ? std::log(value / p.youngModulusPa) : value;
 }
 
 double normalisedError(const TargetSpec& target, double value) {
-    if (target.kind == TargetKind::Modulus) {
+    if (isModulus(target.kind)) {
         return std::log(value / target.value) / std::log1p(target.tolerance);
     }
     return (value - target.value) / target.tolerance;
 }
 
 double reportedError(const TargetSpec& target, double value) {
-    if (target.kind == TargetKind::Modulus) return value / target.value - 1.0;
+    if (isModulus(target.kind)) return value / target.value - 1.0;
     return value - target.value;
 }
 
@@ -152,6 +160,7 @@ std::string describeValue(const TargetSpec& target, double value) {
             std::snprintf(buffer, sizeof buffer, "%.1f°", value);
             break;
         case TargetKind::Modulus:
+        case TargetKind::OedometerModulus:
             return describeModulus(value);
         case TargetKind::Poisson:
         case TargetKind::StressExponent:
@@ -185,6 +194,7 @@ std::string describeDifference(const TargetSpec& target, double difference) {
             std::snprintf(buffer, sizeof buffer, "%.3g°", difference);
             break;
         case TargetKind::Modulus:
+        case TargetKind::OedometerModulus:
             std::snprintf(buffer, sizeof buffer, "%.3g %%", 100.0 * difference);
             break;
         case TargetKind::Poisson:
@@ -224,6 +234,8 @@ std::string describeTarget(const TargetSpec& target) {
             return "Poisson's ratio";
         case TargetKind::StressExponent:
             return "E50's stress exponent m";
+        case TargetKind::OedometerModulus:
+            return "E_oed^ref";
     }
     return "target";
 }

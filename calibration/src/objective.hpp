@@ -18,7 +18,21 @@ namespace graincal::calibration::detail {
 
 /// StressExponent: Hardening Soil's m of E50, per packing from a run and its twin at the second
 /// stress (MacroResponse::stressExponent); absolute tolerance, modelled as itself.
-enum class TargetKind { PeakFriction, ResidualFriction, Modulus, Poisson, StressExponent };
+/// OedometerModulus: E_oed^ref, per packing from a reference run's oedometer twin
+/// (MacroResponse::oedometerModulusPa); a modulus like E: relative tolerance, ln(E_oed/E_p).
+enum class TargetKind {
+    PeakFriction,
+    ResidualFriction,
+    Modulus,
+    Poisson,
+    StressExponent,
+    OedometerModulus
+};
+
+/// A modulus: a relative tolerance and error, modelled as ln(value/E_p) (E and E_oed^ref).
+inline bool isModulus(TargetKind kind) {
+    return kind == TargetKind::Modulus || kind == TargetKind::OedometerModulus;
+}
 
 struct TargetSpec {
     TargetKind kind = TargetKind::PeakFriction;
@@ -39,7 +53,7 @@ inline bool calibrated(const TargetSpec& target) {
     return target.weight > 0.0;
 }
 
-/// The request's targets in a fixed order: peak friction, residual friction, E, m, ν.
+/// The request's targets in a fixed order: peak friction, residual friction, E, m, E_oed, ν.
 std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request);
 
 /// The measured value of a target, or nothing when the run failed or the field is unusable.
@@ -69,7 +83,7 @@ std::string describeModulus(double pa);
 /// (relative for E), "0.001".
 std::string describeDifference(const TargetSpec& target, double difference);
 /// "peak friction", "measured peak friction", "residual friction", "E50", "E_initial", "E_ur",
-/// "Poisson's ratio", "ν50", "ν_ur", "E50's stress exponent m".
+/// "Poisson's ratio", "ν50", "ν_ur", "E50's stress exponent m", "E_oed^ref".
 std::string describeTarget(const TargetSpec& target);
 
 }  // namespace graincal::calibration::detail

@@ -1,8 +1,15 @@
 #include "graincal/calibration/report_measurements.hpp"
 
+#include "graincal/contract/field_table.hpp"
+#include "graincal/contract/lab_spec_table.hpp"
 #include "graincal/contract/result_fields.hpp"
+#include "graincal/contract/soil_report_request_table.hpp"
+#include "graincal/interpretation/hardening_soil.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace graincal::calibration {
 
@@ -106,6 +113,105 @@ std::vector<calibration::Measurement> measurementsOf(const json& result) {
         out.push_back(m);
     }
     return out;
+}
+
+json oedometerSpecOf(const json& shearSpec, const json& stagesKPa) {
+    const contract::detail::Variant variant{"oedometer", shearSpec.at("mode").get<std::string>()};
+    json spec = json::object();
+    for (const auto& [key, value] : shearSpec.items()) {
+        const std::string pointer = "/" + key;
+        const auto& rows = contract::detail::labSpecTable().rows;
+        const bool oedometerHasIt = std::ranges::any_of(rows, [&](const auto& row) {
+            return row.pointer == pointer && row.where.covers(variant);
+        });
+        if (oedometerHasIt) spec[key] = value;
+    }
+    spec["test"] = "oedometer";
+    spec["stages_kPa"] = stagesKPa;
+    spec["unload_reload"] = nullptr;
+    return spec;
+}
+
+std::string oedometerStagesProblem(const std::vector<double>& stages, double referenceKPa,
+                                   const std::string& referenceName) {
+    if (stages.size() < 5)
+        return "has " + std::to_string(stages.size()) +
+               " stages; at least five are needed to read E_oed about " + referenceName;
+    for (std::size_t i = 1; i < stages.size(); ++i)
+        if (!(stages[i] > stages[i - 1]))
+            return "must increase: stage " + std::to_string(i) + " is not above the one before it";
+    const double low = std::sqrt(stages[0] * stages[1]);
+    const double high = std::sqrt(stages[stages.size() - 2] * stages.back());
+    if (!(referenceKPa >= low && referenceKPa <= high)) {
+        char text[240];
+        std::snprintf(text, sizeof text,
+                      "%s %g is outside the stages' interval moduli (%.4g to %.4g kPa): add "
+                      "stages around it",
+                      referenceName.c_str(), referenceKPa, low, high);
+        return text;
+    }
+    return "";
+}
+
+OedometerReading readOedometer(const json& result, double referenceKPa) {
+    constexpr double kPa = 1e3;
+    constexpr double MPa = 1e6;
+    OedometerReading reading;
+    if (!result.is_object() || result.value("status", std::string()) != "ok") {
+        reading.problem = result.is_object() ? result.value("reason", std::string("failed"))
+                                             : std::string("no result");
+        return reading;
+    }
+    std::vector<double> stress, strain, k0;
+    for (const json& stage : result.at("stages")) {
+        if (stage.value("unloading", false)) break;  // primary loading only
+        stress.push_back(stage.at("stress_kPa").get<double>() * kPa);
+        strain.push_back(stage.at("strain").get<double>());
+        k0.push_back(stage.at("K0").get<double>());
+    }
+    try {
+        reading.tangentMPa =
+            interpretation::tangentOedometricModulusAt(stress, strain, referenceKPa * kPa) / MPa;
+        reading.k0 = interpretation::valueAtStressInLogStress(stress, k0, referenceKPa * kPa);
+    } catch (const std::invalid_argument& e) {
+        reading.problem = e.what();
+    }
+    if (!std::isfinite(reading.tangentMPa) && reading.problem.empty())
+        reading.problem = "the oedometer's loading curve does not bracket p_ref";
+    return reading;
+}
+
+std::optional<calibration::Measurement> oedometerMeasurementOf(const json& result,
+                                                               double referenceKPa) {
+    if (!result.is_object() || !result.contains(result::kSpec)) return std::nullopt;
+    const json& spec = result[result::kSpec];
+    calibration::Measurement m;
+    m.request.parameters = particleParametersOf(spec);
+    m.request.seed = spec["sample"]["seed"].get<std::uint64_t>();
+    m.request.confiningPa = referenceKPa * 1e3;
+    m.request.test = calibration::MeasurementTest::Oedometer;
+    const OedometerReading reading = readOedometer(result, referenceKPa);
+    m.response.oedometerModulusPa = reading.tangentMPa * 1e6;
+    m.response.ok = std::isfinite(reading.tangentMPa) && reading.tangentMPa > 0.0;
+    if (!m.response.ok)
+        m.response.reason = reading.problem.empty() ? "no E_oed at the reference stress"
+                                                    : "oedometer: " + reading.problem;
+    return m;
+}
+
+// Declared in calibration.hpp beside the other targets' defaults; defined here, where the soil
+// report's table is at hand: its default stages are the one declaration of an oedometer's.
+std::vector<double> oedometerStagesPaOf(const CalibrationTargets& targets) {
+    if (!targets.oedometerStagesPa.empty()) return targets.oedometerStagesPa;
+    const auto& table = contract::detail::soilReportRequestTable();
+    const auto fallback = [&](const char* pointer) { return *table.row(pointer).fallback.at({}); };
+    // Scaled about the soil report's p_ref: the same stages per decade of stress around it.
+    const double scale =
+        targets.referenceConfiningPa / (fallback("/p_ref_kPa").get<double>() * 1e3);
+    std::vector<double> stages;
+    for (const json& kPa : fallback("/oedometer_stages_kPa"))
+        stages.push_back(kPa.get<double>() * 1e3 * scale);
+    return stages;
 }
 
 }  // namespace graincal::calibration

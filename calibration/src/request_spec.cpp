@@ -60,16 +60,23 @@ calibration::CalibrationRequest bindRequest(const json& c) {
     t.referenceConfiningPa = targets["reference_confining_kPa"].get<double>() * 1e3;
     t.stressExponent = optionalNumber(targets["m"]);
     t.secondConfiningPa = optionalNumber(targets["second_confining_kPa"], 1e3);
+    t.oedometerModulusPa = optionalNumber(targets["E_oed_MPa"], 1e6);
+    if (!targets["oedometer_stages_kPa"].is_null()) {
+        for (const json& kPa : targets["oedometer_stages_kPa"])
+            t.oedometerStagesPa.push_back(kPa.get<double>() * 1e3);
+    }
 
     auto& tol = request.tolerances;
     tol.frictionDeg = c["tolerances"]["friction_deg"];
     tol.modulusRelative = c["tolerances"]["E_relative"];
     tol.poisson = c["tolerances"]["poisson"];
     tol.stressExponent = c["tolerances"]["m"];
+    tol.oedometerModulusRelative = c["tolerances"]["E_oed_relative"];
     tol.frictionWeight = c["weights"]["friction"];
     tol.modulusWeight = c["weights"]["E"];
     tol.poissonWeight = c["weights"]["poisson"];
     tol.stressExponentWeight = c["weights"]["m"];
+    tol.oedometerModulusWeight = c["weights"]["E_oed"];
 
     auto& b = request.bounds;
     readPair(c["bounds"]["friction_deg"], 1.0, b.frictionDeg);
@@ -93,7 +100,7 @@ void checkTargets(const calibration::CalibrationTargets& t) {
                                   "friction_deg under friction_definition residual is already the "
                                   "residual friction: give one of them");
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio &&
-        !t.stressExponent)
+        !t.stressExponent && !t.oedometerModulusPa)
         throw contract::SpecError("/targets",
                                   "names no target: give friction_deg, residual_friction_deg, "
                                   "E_MPa or poisson");
@@ -146,15 +153,19 @@ json finiteOrNull(double v) {
     return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
+/// The moduli: a relative tolerance, MPa in the API.
+bool isModulusTarget(const std::string& name) {
+    return name == "E_MPa" || name == "E_oed_MPa";
+}
 /// The API's unit per SI unit of a target (MPa for E) or of a parameter (MPa for E_p).
 double targetScale(const std::string& name) {
-    return name == "E_MPa" ? 1e-6 : 1.0;
+    return isModulusTarget(name) ? 1e-6 : 1.0;
 }
 double parameterScale(calibration::Parameter p) {
     return p == calibration::Parameter::Modulus ? 1e-6 : 1.0;
 }
 const char* targetUnit(const std::string& name) {
-    return name == "E_MPa" ? "MPa" : name == "poisson" || name == "m" ? "1" : "deg";
+    return isModulusTarget(name) ? "MPa" : name == "poisson" || name == "m" ? "1" : "deg";
 }
 const char* parameterUnit(calibration::Parameter p) {
     switch (p) {
@@ -176,7 +187,7 @@ json parametersJson(const calibration::ParticleParameters& p) {
 
 /// A target's verdict; the standard error in the target's unit (MPa for E).
 json verdictJson(const calibration::TargetVerdict& v, const std::string& name, double target) {
-    const double unit = name == "E_MPa" ? target * 1e-6 : 1.0;
+    const double unit = isModulusTarget(name) ? target * 1e-6 : 1.0;
     return {{"settled", std::string(calibration::toString(v.settled))},
             {"standard_error", finiteOrNull(v.standardError * unit)},
             {"degrees_of_freedom", v.degreesOfFreedom},
@@ -258,6 +269,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
                    {"verdict_level", result.verdictLevel},
                    {"runs_used", result.runsUsed},
                    {"runs_from_cache", result.runsFromCache},
+                   {"oedometer_runs", result.oedometerRuns},
                    {"fidelities", fidelitiesJson(result, plan)},
                    {"iterations", result.iterations},
                    {"wall_seconds", result.wallSeconds},
@@ -267,7 +279,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
          error = json::object(), within = json::object(), reachable = json::object(),
          verdicts = json::object(), relaxed = json::array();
     for (const auto& target : result.targets) {
-        const double scale = target.name == "E_MPa" ? 1e-6 : 1.0;
+        const double scale = targetScale(target.name);
         predicted[target.name] = finiteOrNull(target.predicted * scale);
         verified[target.name] = finiteOrNull(target.verified * scale);
         scatter[target.name] = finiteOrNull(target.scatter * scale);
@@ -339,8 +351,8 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
     // The targets given up because they conflict with the others (see the explanation).
     answer["relaxed"] = relaxed;
     // Each replicate's values under the request's definitions (friction_deg, E_MPa, poisson;
-    // m with its twin at the second stress, null without an m target), and under every
-    // definition beside them.
+    // m with its twin at the second stress, null without an m target; E_oed_MPa from its
+    // oedometer twin, null without an E_oed target), and under every definition beside them.
     const auto& targets = plan.request.targets;
     json verification = json::array();
     for (const auto& m : result.verification) {
@@ -360,6 +372,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
              {"E_ur_MPa", finiteOrNull(r.unloadReloadModulusPa / 1e6)},
              {"poisson", finiteOrNull(poisson)},
              {"m", finiteOrNull(r.stressExponent)},
+             {"E_oed_MPa", finiteOrNull(r.oedometerModulusPa / 1e6)},
              {"definitions",
               {{"friction_deg",
                 {{"measured_peak", finiteOrNull(r.measuredPeakFrictionDeg)},

@@ -1,5 +1,7 @@
 #include "graincal/calibration/soil_report.hpp"
 
+#include "graincal/calibration/report_measurements.hpp"
+
 #include "graincal/contract/field_table.hpp"
 #include "graincal/contract/lab_spec_table.hpp"
 #include "graincal/contract/soil_report_request_table.hpp"
@@ -40,25 +42,6 @@ json finiteOrNull(double value) {
     return std::isfinite(value) ? json(value) : json(nullptr);
 }
 
-/// The oedometer spec of the shear test's packing: every field the lab spec table gives an
-/// oedometer of that mode, taken from the shear spec, and the report's stages.
-json oedometerSpecOf(const json& shearSpec, const json& stagesKPa) {
-    const contract::detail::Variant variant{"oedometer", shearSpec.at("mode").get<std::string>()};
-    json spec = json::object();
-    for (const auto& [key, value] : shearSpec.items()) {
-        const std::string pointer = "/" + key;
-        const auto& rows = contract::detail::labSpecTable().rows;
-        const bool oedometerHasIt = std::ranges::any_of(rows, [&](const auto& row) {
-            return row.pointer == pointer && row.where.covers(variant);
-        });
-        if (oedometerHasIt) spec[key] = value;
-    }
-    spec["test"] = "oedometer";
-    spec["stages_kPa"] = stagesKPa;
-    spec["unload_reload"] = nullptr;
-    return spec;
-}
-
 json withSeedAndStress(json spec, std::uint64_t seed, const json& confining) {
     spec["sample"]["seed"] = seed;
     if (!confining.is_null()) spec["confining_kPa"] = confining;
@@ -66,27 +49,8 @@ json withSeedAndStress(json spec, std::uint64_t seed, const json& confining) {
 }
 
 void checkStages(const std::vector<double>& stages, double referenceKPa) {
-    if (stages.size() < 5)
-        throw contract::SpecError("/oedometer_stages_kPa",
-                                  "has " + std::to_string(stages.size()) +
-                                      " stages; at least five are needed to read E_oed about "
-                                      "p_ref_kPa");
-    for (std::size_t i = 1; i < stages.size(); ++i)
-        if (!(stages[i] > stages[i - 1]))
-            throw contract::SpecError("/oedometer_stages_kPa", "must increase: stage " +
-                                                                   std::to_string(i) +
-                                                                   " is not above "
-                                                                   "the one before it");
-    const double low = std::sqrt(stages[0] * stages[1]);
-    const double high = std::sqrt(stages[stages.size() - 2] * stages.back());
-    if (referenceKPa < low || referenceKPa > high) {
-        char text[200];
-        std::snprintf(text, sizeof text,
-                      "p_ref_kPa %g is outside the stages' interval moduli (%.4g to %.4g kPa): "
-                      "add stages around it",
-                      referenceKPa, low, high);
-        throw contract::SpecError("/oedometer_stages_kPa", text);
-    }
+    const std::string problem = oedometerStagesProblem(stages, referenceKPa, "p_ref_kPa");
+    if (!problem.empty()) throw contract::SpecError("/oedometer_stages_kPa", problem);
 }
 
 /// Mean, SD and SE over the packings where the value is measured.
@@ -162,38 +126,6 @@ StressReading readShear(const json& result, double confiningKPa) {
     for (double& v : q)
         v *= kPa;
     if (strain.size() >= 3) reading.failureRatio = interp::fitFailureRatio(strain, q);
-    return reading;
-}
-
-struct OedometerReading {
-    double tangentMPa = std::nan("");
-    double k0 = std::nan("");
-    std::string problem;
-};
-
-OedometerReading readOedometer(const json& result, double referenceKPa) {
-    OedometerReading reading;
-    if (!result.is_object() || result.value("status", std::string()) != "ok") {
-        reading.problem = result.is_object() ? result.value("reason", std::string("failed"))
-                                             : std::string("no result");
-        return reading;
-    }
-    std::vector<double> stress, strain, k0;
-    for (const json& stage : result.at("stages")) {
-        if (stage.value("unloading", false)) break;  // primary loading only
-        stress.push_back(stage.at("stress_kPa").get<double>() * kPa);
-        strain.push_back(stage.at("strain").get<double>());
-        k0.push_back(stage.at("K0").get<double>());
-    }
-    try {
-        reading.tangentMPa =
-            interp::tangentOedometricModulusAt(stress, strain, referenceKPa * kPa) / MPa;
-        reading.k0 = interp::valueAtStressInLogStress(stress, k0, referenceKPa * kPa);
-    } catch (const std::invalid_argument& e) {
-        reading.problem = e.what();
-    }
-    if (!std::isfinite(reading.tangentMPa) && reading.problem.empty())
-        reading.problem = "the oedometer's loading curve does not bracket p_ref";
     return reading;
 }
 

@@ -81,6 +81,20 @@ Prior priorFor(TargetKind kind) {
             p.offsetSpread = 0.1;
             p.smallNoiseFactor = 2.0;
             break;
+        case TargetKind::OedometerModulus:
+            // ln(E_oed/E_p) = β0 + β1 s + m L, E50's trend: on the DEM (the study-sized dense
+            // sand at φ_μ 30°, E_p 800 MPa, D_r 0.9) E_oed^ref was 15.87 ± 0.39 MPa beside E50^ref
+            // 17.85 ± 0.48 (SE over 3 packings), a ratio of 0.89 (ln: −0.12, well inside β0's
+            // spread) from contacts of the same Hertzian law, so the same slope m about 1/3. Its
+            // scatter: 4.3 % per packing there (E50's 4.7 %); 0.05 with room for looser samples.
+            p.saturationDeg = 10.0;
+            p.noise = 0.05;
+            p.correction = 0.15;
+            p.mean << 0.0, 0.0, 1.0 / 3.0, 0.0, 0.0;
+            p.spread << 10.0, 10.0, 0.15, 5.0, 5.0;
+            p.offsetSpread = 0.3;
+            p.smallNoiseFactor = 2.0;
+            break;
     }
     return p;
 }
@@ -386,7 +400,7 @@ double TargetSurrogate::predict(const ParticleParameters& parameters, double con
                          .predict(surrogateLocation(parameters, confiningPa),
                                   features(parameters, confiningPa, saturationDeg_), false)
                          .mean;
-    return kind_ == TargetKind::Modulus ? parameters.youngModulusPa * std::exp(y) : y;
+    return isModulus(kind_) ? parameters.youngModulusPa * std::exp(y) : y;
 }
 
 double TargetSurrogate::replicateVariance(const ParticleParameters& parameters,

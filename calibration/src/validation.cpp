@@ -4,8 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "graincal/calibration/calibration.hpp"
+#include "graincal/calibration/report_measurements.hpp"
 #include "graincal/interpretation/argument_checks.hpp"
 
 namespace graincal::calibration {
@@ -44,9 +46,21 @@ void requireOrdered(const std::string& field, const double (&range)[2]) {
                           formatNumber(range[1]));
 }
 
+// E_oed^ref is read on primary loading between the stages around the reference stress.
+void validateOedometerTarget(const CalibrationTargets& t) {
+    if (!t.oedometerModulusPa) return;
+    requirePositive("targets.E_oed_MPa", *t.oedometerModulusPa, "oedometric modulus");
+    std::vector<double> stagesKPa;
+    for (const double pa : oedometerStagesPaOf(t))
+        stagesKPa.push_back(pa / 1e3);
+    const std::string problem =
+        oedometerStagesProblem(stagesKPa, t.referenceConfiningPa / 1e3, "reference_confining_kPa");
+    if (!problem.empty()) refuse("targets.oedometer_stages_kPa", problem);
+}
+
 void validateTargets(const CalibrationTargets& t) {
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio &&
-        !t.stressExponent)
+        !t.stressExponent && !t.oedometerModulusPa)
         refuse("targets",
                "at least one target (friction_deg, residual_friction_deg, E_MPa, "
                "poisson) is needed");
@@ -61,6 +75,7 @@ void validateTargets(const CalibrationTargets& t) {
     if (t.youngModulusPa) requirePositive("targets.E_MPa", *t.youngModulusPa, "Young's modulus");
     if (t.poissonRatio) requirePoisson("targets.poisson", *t.poissonRatio);
     requirePositive("targets.reference_confining_kPa", t.referenceConfiningPa, "confining stress");
+    validateOedometerTarget(t);
     if (!t.stressExponent) return;
     // Hardening Soil's m: 0 < m ≤ 1 (0.5 for sands, 1 for soft clays; PLAXIS's range).
     if (!std::isfinite(*t.stressExponent) || *t.stressExponent <= 0.0 || *t.stressExponent > 1.0)
@@ -84,10 +99,12 @@ void validateTolerances(const CalibrationTolerances& t) {
     requirePositive("tolerances.E_relative", t.modulusRelative, "tolerance");
     requirePositive("tolerances.poisson", t.poisson, "tolerance");
     requirePositive("tolerances.m", t.stressExponent, "tolerance");
+    requirePositive("tolerances.E_oed_relative", t.oedometerModulusRelative, "tolerance");
     requireWeight("weights.friction", t.frictionWeight);
     requireWeight("weights.E", t.modulusWeight);
     requireWeight("weights.poisson", t.poissonWeight);
     requireWeight("weights.m", t.stressExponentWeight);
+    requireWeight("weights.E_oed", t.oedometerModulusWeight);
 }
 
 void validateWeights(const CalibrationRequest& r) {
@@ -96,7 +113,8 @@ void validateWeights(const CalibrationRequest& r) {
     const bool anyWeighted =
         ((t.peakFrictionDeg || t.residualFrictionDeg) && w.frictionWeight > 0) ||
         (t.youngModulusPa && w.modulusWeight > 0) || (t.poissonRatio && w.poissonWeight > 0) ||
-        (t.stressExponent && w.stressExponentWeight > 0);
+        (t.stressExponent && w.stressExponentWeight > 0) ||
+        (t.oedometerModulusPa && w.oedometerModulusWeight > 0);
     if (!anyWeighted) refuse("weights", "every target has weight 0: there is nothing to calibrate");
 }
 

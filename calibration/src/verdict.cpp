@@ -14,7 +14,7 @@ namespace graincal::calibration::detail {
 namespace {
 
 bool reachable(const TargetSpec& t, const TargetRange& range) {
-    if (t.kind == TargetKind::Modulus) {
+    if (isModulus(t.kind)) {
         return t.value * (1.0 - t.tolerance) <= range.max &&
                t.value * (1.0 + t.tolerance) >= range.min;
     }
@@ -73,6 +73,7 @@ CalibrationResult Campaign::verdict(StopReason stop, const std::optional<Surroga
     CalibrationResult result;
     result.runsUsed = runsUsed_;
     result.runsFromCache = runsFromCache_;
+    result.oedometerRuns = oedometerRuns_;
     result.study = studySpend_;
     result.small = smallSpend_;
     result.studyRunEquivalents = studySpend_.runs + smallSpend_.runs * smallCostRatio();

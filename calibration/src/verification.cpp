@@ -11,9 +11,10 @@ namespace graincal::calibration::detail {
 bool sameRequest(const MeasurementRequest& a, const MeasurementRequest& b) {
     const ParticleParameters& p = a.parameters;
     const ParticleParameters& q = b.parameters;
-    return a.seed == b.seed && a.fidelity == b.fidelity && a.confiningPa == b.confiningPa &&
-           p.frictionDeg == q.frictionDeg && p.youngModulusPa == q.youngModulusPa &&
-           p.poissonRatio == q.poissonRatio && p.rollingResistance == q.rollingResistance;
+    return a.seed == b.seed && a.fidelity == b.fidelity && a.test == b.test &&
+           a.confiningPa == b.confiningPa && p.frictionDeg == q.frictionDeg &&
+           p.youngModulusPa == q.youngModulusPa && p.poissonRatio == q.poissonRatio &&
+           p.rollingResistance == q.rollingResistance;
 }
 
 bool sameParameters(const ParticleParameters& p, const ParticleParameters& q) {
@@ -85,7 +86,7 @@ TargetVerdict judgeTarget(const TargetSpec& target, double mean, int count,
     const double variance = pooled ? scatter.variance : fallbackVariance;
     const double degrees = pooled ? scatter.degreesOfFreedom : 1.0;
     // The relative error of E has the log scatter as its relative standard error.
-    const double scale = target.kind == TargetKind::Modulus ? mean / target.value : 1.0;
+    const double scale = isModulus(target.kind) ? mean / target.value : 1.0;
     const double deviation = scale * std::sqrt(variance);
     verdict.standardError = deviation / std::sqrt(static_cast<double>(count));
     verdict.degreesOfFreedom = degrees;
@@ -128,7 +129,7 @@ TargetVerdict judgeTarget(const TargetSpec& target, double mean, int count,
 }
 
 std::pair<double, double> toleranceBand(const TargetSpec& t, const ParticleParameters& p) {
-    if (t.kind == TargetKind::Modulus) {
+    if (isModulus(t.kind)) {
         const double low = t.value * (1.0 - t.tolerance);
         return {
             low > 0.0 ? std::log(low / p.youngModulusPa) : -std::numeric_limits<double>::infinity(),

@@ -75,6 +75,9 @@ SpecTable makeCalibrationRequestTable() {
         "weights: at least one given target weighs more than 0",
         "targets.m: needs E_MPa under E_definition E50 (E50^ref at reference_confining_kPa)",
         "targets.second_confining_kPa: differs from reference_confining_kPa by at least 10 %",
+        "targets.oedometer_stages_kPa (with E_oed_MPa): at least five, increasing, with "
+        "reference_confining_kPa between the geometric means of the first two and of the last "
+        "two (E_oed^ref is read between stages)",
         "sample, numerics, walls: as a lab spec's (LabSpec) of the test's mode",
     };
     using Test = PerVariant<std::string>;
@@ -137,6 +140,24 @@ SpecTable makeCalibrationRequestTable() {
                 "stress is also sheared here); null: 4 x reference_confining_kPa (the paired m "
                 "scatters as 1/ln(sigma2/p_ref): half of what 2 x gives, for the same runs); "
                 "unused without m"},
+        target("/targets/E_oed_MPa", "MPa", above(0, 1e7),
+               "Hardening Soil's E_oed^ref: the oedometer's tangent modulus at sigma1 = "
+               "reference_confining_kPa (p_ref) on primary loading, as the soil report reads it; "
+               "every run at the reference stress gets an oedometer twin on the same packing (the "
+               "same seed and particle parameters, in the same batch, counted in max_runs), so "
+               "oedometer runs are cached per packing like the shear runs and shared with soil "
+               "reports; null: not a target. On the DEM's dense sand about 0.9 x E50^ref",
+               16.0),
+        {.pointer = "/targets/oedometer_stages_kPa",
+         .type = numberList,
+         .unit = "kPa",
+         .fallback = nullptr,
+         .range = above(0, 1e6),
+         .nullable = true,
+         .doc = "the oedometer's loading stages of an E_oed_MPa target; null: the soil report's "
+                "default stages (1, 2, 4, ..., 512 kPa) scaled by reference_confining_kPa / "
+                "100 kPa, so that at 100 kPa a soil report's oedometer runs are the "
+                "calibration's; unused without E_oed_MPa"},
         {.pointer = "/tolerances",
          .type = object,
          .doc = "how close a verified mean must come to its target"},
@@ -157,6 +178,13 @@ SpecTable makeCalibrationRequestTable() {
          .fallback = 0.05,
          .range = above(0, 1),
          .doc = "absolute, for m"},
+        {.pointer = "/tolerances/E_oed_relative",
+         .fallback = 0.10,
+         .range = above(0, 1),
+         .doc = "relative, for E_oed_MPa: as E_relative, since the DEM's dense sand scattered "
+                "alike in both (4.3 % per packing in E_oed^ref, 4.7 % in E50^ref at the study "
+                "size), so 10 % is about two packings' SD and a 3-packing mean settles within "
+                "it"},
 
         {.pointer = "/weights",
          .type = object,
@@ -166,6 +194,7 @@ SpecTable makeCalibrationRequestTable() {
         weight("/weights/E", "weight of E_MPa"),
         weight("/weights/poisson", "weight of poisson"),
         weight("/weights/m", "weight of m"),
+        weight("/weights/E_oed", "weight of E_oed_MPa"),
 
         {.pointer = "/bounds",
          .type = object,

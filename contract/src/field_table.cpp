@@ -139,9 +139,17 @@ void readField(const SpecTable& table, Fields& fields, const FieldRow& row,
         }
         case FieldType::numberList:
         case FieldType::numberPair: {
-            const auto values = fields.numbers(
-                key, fallback ? fallback->get<std::vector<double>>() : std::vector<double>{}, range,
-                row.unit);
+            // Null (or absent) where the default is null: derived from the other fields.
+            if (row.nullable && (!fallback || fallback->is_null()) && !fields.has(key)) {
+                fields.object(key);  // read, so that finish() takes it as known
+                fields.canonical()[key] = nullptr;
+                return;
+            }
+            const auto values = fields.numbers(key,
+                                               fallback && !fallback->is_null()
+                                                   ? fallback->get<std::vector<double>>()
+                                                   : std::vector<double>{},
+                                               range, row.unit);
             if (row.type == FieldType::numberPair) {
                 if (values.size() != 2)
                     throw SpecError(row.pointer, "must be a pair [lower, upper]");

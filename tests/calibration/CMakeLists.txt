@@ -3,6 +3,7 @@ add_executable(calibration_tests
   calibration_definitions_test.cpp
   calibration_fidelity_test.cpp
   calibration_hard_lab_test.cpp
+  calibration_oedometer_test.cpp
   calibration_request_test.cpp
   calibration_stress_exponent_test.cpp
   calibration_test.cpp

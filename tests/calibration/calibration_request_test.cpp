@@ -113,6 +113,54 @@ TEST(CalibrationRequest, RefusesABadStressExponentTargetNamingTheField) {
               "(accepted)");
 }
 
+TEST(CalibrationRequest, RefusesABadOedometerModulusNamingTheField) {
+    EXPECT_EQ(refusal([](CalibrationRequest& r) { r.targets.oedometerModulusPa = 16e6; }),
+              "(accepted)");
+    // E_oed^ref alone is a target: the oedometer twins need the reference runs, not E50.
+    EXPECT_EQ(refusal([](CalibrationRequest& r) {
+                  r.targets = {};
+                  r.targets.oedometerModulusPa = 16e6;
+              }),
+              "(accepted)");
+    EXPECT_REFUSED_NAMING("targets.E_oed_MPa",
+                          [](CalibrationRequest& r) { r.targets.oedometerModulusPa = 0.0; });
+    EXPECT_REFUSED_NAMING("targets.E_oed_MPa",
+                          [](CalibrationRequest& r) { r.targets.oedometerModulusPa = NAN; });
+    // Stages that do not bracket p_ref, too few, or not increasing.
+    const auto withStages = [](std::vector<double> stages) {
+        return [stages](CalibrationRequest& r) {
+            r.targets.oedometerModulusPa = 16e6;
+            r.targets.oedometerStagesPa = stages;
+        };
+    };
+    const std::vector<double> above = {200e3, 400e3, 800e3, 1600e3, 3200e3};
+    const std::vector<double> four = {25e3, 50e3, 100e3, 200e3};
+    const std::vector<double> unordered = {25e3, 50e3, 200e3, 100e3, 400e3};
+    EXPECT_REFUSED_NAMING("targets.oedometer_stages_kPa", withStages(above));
+    EXPECT_REFUSED_NAMING("targets.oedometer_stages_kPa", withStages(four));
+    EXPECT_REFUSED_NAMING("targets.oedometer_stages_kPa", withStages(unordered));
+    EXPECT_EQ(refusal([](CalibrationRequest& r) {
+                  r.targets.oedometerModulusPa = 16e6;
+                  r.targets.oedometerStagesPa = {25e3, 50e3, 100e3, 200e3, 400e3};
+              }),
+              "(accepted)");
+    // The default stages follow p_ref: 1 MPa is bracketed as 100 kPa is.
+    EXPECT_EQ(refusal([](CalibrationRequest& r) {
+                  r.targets.oedometerModulusPa = 16e6;
+                  r.targets.referenceConfiningPa = 1e6;
+              }),
+              "(accepted)");
+    EXPECT_REFUSED_NAMING("tolerances.E_oed_relative", [](CalibrationRequest& r) {
+        r.targets.oedometerModulusPa = 16e6;
+        r.tolerances.oedometerModulusRelative = 0.0;
+    });
+    EXPECT_REFUSED_NAMING("weights.E_oed",
+                          [](CalibrationRequest& r) { r.tolerances.oedometerModulusWeight = -1; });
+    // Without an E_oed target its stages are unused and not checked.
+    EXPECT_EQ(refusal([](CalibrationRequest& r) { r.targets.oedometerStagesPa = {1.0}; }),
+              "(accepted)");
+}
+
 /// The pointer of the SpecError that reading `spec` throws.
 std::string refusedPointer(const nlohmann::json& spec) {
     try {
@@ -149,6 +197,52 @@ TEST(CalibrationRequest, TheServiceRefusesABadStressExponentWithItsPointer) {
     EXPECT_EQ(read.targets.secondConfiningPa, 400e3);
     EXPECT_EQ(secondConfiningPaOf(read.targets), 400e3);
     EXPECT_EQ(read.tolerances.stressExponent, 0.04);
+}
+
+TEST(CalibrationRequest, TheServiceRefusesABadOedometerTargetWithItsPointer) {
+    using nlohmann::json;
+    EXPECT_EQ(refusedPointer({{"targets", {{"E_oed_MPa", 16}}}}), "(accepted)");
+    EXPECT_EQ(refusedPointer({{"targets", {{"E_oed_MPa", -3}}}}), "/targets/E_oed_MPa");
+    EXPECT_EQ(refusedPointer(
+                  {{"targets",
+                    {{"E_oed_MPa", 16}, {"oedometer_stages_kPa", {200, 400, 800, 1600, 3200}}}}}),
+              "/targets/oedometer_stages_kPa");
+    EXPECT_EQ(refusedPointer(
+                  {{"targets", {{"E_oed_MPa", 16}, {"oedometer_stages_kPa", {25, 50, 100, 200}}}}}),
+              "/targets/oedometer_stages_kPa");
+    EXPECT_EQ(
+        refusedPointer(
+            {{"targets", {{"E_oed_MPa", 16}, {"oedometer_stages_kPa", {25, 50, -100, 200, 400}}}}}),
+        "/targets/oedometer_stages_kPa/2");
+    EXPECT_EQ(
+        refusedPointer({{"targets", {{"E_oed_MPa", 16}}}, {"tolerances", {{"E_oed_relative", 0}}}}),
+        "/tolerances/E_oed_relative");
+    EXPECT_EQ(refusedPointer({{"targets", {{"E_oed_MPa", 16}}}, {"weights", {{"E_oed", -1}}}}),
+              "/weights/E_oed");
+    const auto read =
+        calibration::readCalibrationSpec({{"targets", {{"E_MPa", 18}, {"E_oed_MPa", 16}}},
+                                          {"tolerances", {{"E_oed_relative", 0.08}}},
+                                          {"weights", {{"E_oed", 2}}}})
+            .request;
+    EXPECT_EQ(read.targets.oedometerModulusPa, 16e6);
+    EXPECT_EQ(read.tolerances.oedometerModulusRelative, 0.08);
+    EXPECT_EQ(read.tolerances.oedometerModulusWeight, 2.0);
+    // Null stages: the soil report's default ones (1 ... 512 kPa at its p_ref 100 kPa) scaled.
+    EXPECT_TRUE(read.targets.oedometerStagesPa.empty());
+    const std::vector<double> stages = oedometerStagesPaOf(read.targets);
+    ASSERT_EQ(stages.size(), 10u);
+    EXPECT_DOUBLE_EQ(stages.front(), 1e3);
+    EXPECT_DOUBLE_EQ(stages.back(), 512e3);
+    const auto at200 = calibration::readCalibrationSpec(
+                           {{"targets", {{"E_oed_MPa", 16}, {"reference_confining_kPa", 200}}}})
+                           .request;
+    EXPECT_DOUBLE_EQ(oedometerStagesPaOf(at200.targets).back(), 1024e3);
+    const auto given =
+        calibration::readCalibrationSpec(
+            {{"targets", {{"E_oed_MPa", 16}, {"oedometer_stages_kPa", {25, 50, 100, 200, 400}}}}})
+            .request;
+    EXPECT_EQ(given.targets.oedometerStagesPa,
+              (std::vector<double>{25e3, 50e3, 100e3, 200e3, 400e3}));
 }
 
 TEST(CalibrationRequest, RefusesBoundsOutsideThePhysicalRangesOrReversed) {
@@ -239,6 +333,11 @@ TEST(CalibrationRequestDefaults, TheStructsDefaultsAreTheTables) {
     EXPECT_FALSE(served.targets.secondConfiningPa.has_value());
     EXPECT_EQ(secondConfiningPaOf(served.targets), 4.0 * served.targets.referenceConfiningPa);
     EXPECT_FALSE(served.targets.stressExponent.has_value());
+    EXPECT_EQ(structs.tolerances.oedometerModulusRelative, fallback("/tolerances/E_oed_relative"));
+    EXPECT_EQ(structs.tolerances.oedometerModulusWeight, fallback("/weights/E_oed"));
+    EXPECT_TRUE(fallback("/targets/oedometer_stages_kPa").is_null());
+    EXPECT_TRUE(served.targets.oedometerStagesPa.empty());
+    EXPECT_FALSE(served.targets.oedometerModulusPa.has_value());
     for (int end = 0; end < 2; ++end) {
         EXPECT_EQ(structs.bounds.frictionDeg[end], fallback("/bounds/friction_deg")[end]);
         EXPECT_EQ(structs.bounds.youngModulusPa[end],

@@ -279,7 +279,15 @@ struct HardModel {
 ///  - scatter between study-sized packings: 9 % of E50 and 0.5° of friction, of which a share
 ///    `packingShare` of the variance is the packing's (the seed's) own effect, the same under
 ///    any parameters and at every stress (a packing is built once and compressed to each
-///    stress), the rest the run's own.
+///    stress), the rest the run's own;
+///  - E_oed^ref of the oedometer twin (MeasurementTest::Oedometer, read at σ1 = its confiningPa)
+///    a ratio of E50 there that the model's trend family does not have (tanh in φ_μ, a power of
+///    E_p, its own stress exponent):
+///        E_oed = E50 (1.35 − 0.5 tanh(φ_μ/25°)) (E_p/1 GPa)^0.03 (σ1/100 kPa)^0.05
+///    (0.93 at φ_μ 30°, E_p 1 GPa, as the DEM's dense sand gave 0.89; 1.35 for frictionless
+///    grains, 0.86 at 60°), scattering 5 % between study-sized packings (the DEM's 4.3 %) and
+///    10 % on the small sample, with half its variance the packing's E50 effect (the same
+///    packing is stiff in both tests), the rest the oedometer run's own.
 struct HardeningSoilModel {
     double packingShare = 0.85;
     std::uint64_t noiseStream = 0;
@@ -298,8 +306,27 @@ struct HardeningSoilModel {
                std::pow(1.0 - 0.8 * std::exp(-p.frictionDeg / 9.0), 1.5);
     }
 
+    double oedometerModulus(const ParticleParameters& p, double stressPa) const {
+        return secantModulus(p, stressPa) * (1.35 - 0.5 * std::tanh(p.frictionDeg / 25.0)) *
+               std::pow(p.youngModulusPa / 1e9, 0.03) * std::pow(stressPa / 100e3, 0.05);
+    }
+    double oedometerScatter(Fidelity fidelity) const {
+        return fidelity == Fidelity::Small ? 0.10 : 0.05;
+    }
+
     MacroResponse respond(const MeasurementRequest& r) const {
         const ParticleParameters& p = r.parameters;
+        if (r.test == MeasurementTest::Oedometer) {
+            // The packing's draws in the shear run's order (friction's, then E50's): the second
+            // is its E50 effect, half of the oedometer's variance; its own stream is the rest.
+            PackingDraws draw(r, noiseStream + 9191, noiseStream + 4242, 0.5);
+            draw();
+            MacroResponse out;
+            out.ok = true;
+            out.oedometerModulusPa = oedometerModulus(p, r.confiningPa) *
+                                     std::exp(oedometerScatter(r.fidelity) * draw());
+            return out;
+        }
         PackingDraws draw(r, noiseStream, noiseStream + 4242, packingShare);
         MacroResponse out;
         out.ok = true;
@@ -355,7 +382,8 @@ class ModelMeasurements : public MeasurementSource {
     bool isCached(const MeasurementRequest& r) const {
         for (const Measurement& m : measured_) {
             const ParticleParameters& p = m.request.parameters;
-            if (m.request.seed == r.seed && m.request.confiningPa == r.confiningPa &&
+            if (m.request.seed == r.seed && m.request.test == r.test &&
+                m.request.confiningPa == r.confiningPa &&
                 p.frictionDeg == r.parameters.frictionDeg &&
                 p.youngModulusPa == r.parameters.youngModulusPa &&
                 p.poissonRatio == r.parameters.poissonRatio &&

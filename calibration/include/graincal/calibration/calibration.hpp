@@ -75,6 +75,13 @@
 // stiffness, most of its scatter, cancels), a target with its own model, verdict, interval and
 // explanation like the others (the model at the reference stress; the E50 model sees both).
 //
+// Hardening Soil's E_oed^ref (targets.oedometerModulusPa): every run at the reference stress has
+// an oedometer twin on the same packing (the same seed, sample size and particle parameters, in
+// the same batch), and the packing's tangent modulus at σ1 = p_ref on primary loading is set on
+// the reference run (MacroResponse::oedometerModulusPa), as m is: a target modelled like the
+// modulus (ln(E_oed/E_p), relative tolerance), with its own verdict, interval and explanation.
+// Oedometer runs count against the run budget like any other.
+//
 // Units: SI, angles in degrees where the name says Deg.
 
 #include <cstdint>
@@ -122,6 +129,10 @@ struct MacroResponse {
     /// ln(E50(σ2)/E50(p_ref)) / ln(σ2/p_ref). Not a run's own field: the calibration sets it on
     /// a reference-stress run whose twin at the second stress it holds (NaN otherwise).
     double stressExponent = kNotMeasured;
+    /// E_oed^ref: the oedometer's tangent modulus at σ1 = p_ref on primary loading. An
+    /// oedometer run's own reading; on a reference-stress shear run, its oedometer twin's (the
+    /// calibration sets it there; NaN otherwise).
+    double oedometerModulusPa = kNotMeasured;
 };
 
 /// The sample a run is made on: the request's (the study size, the high fidelity), or the small
@@ -130,11 +141,16 @@ struct MacroResponse {
 /// view of the same test.
 enum class Fidelity { Study, Small };
 
+/// The test a run is: the shear test (biaxial or triaxial, the request's) at a confining stress,
+/// or the oedometer on the same packing, read at σ1 = confiningPa (the reference stress).
+enum class MeasurementTest { Shear, Oedometer };
+
 struct MeasurementRequest {
     ParticleParameters parameters;
-    double confiningPa = 100e3;
-    std::uint64_t seed = 1;  ///< the packing replicate (a packing is a seed and a fidelity)
+    double confiningPa = 100e3;  ///< σ3 of a shear run; σ1 an oedometer is read at
+    std::uint64_t seed = 1;      ///< the packing replicate (a packing is a seed and a fidelity)
     Fidelity fidelity = Fidelity::Study;
+    MeasurementTest test = MeasurementTest::Shear;
 };
 
 struct Measurement {
@@ -151,8 +167,9 @@ struct Measurement {
 /// parallelism() runs), never more new runs in a call than its budget has left, and never a
 /// request it already holds (from known() or an earlier call). A response needs ok, and the
 /// fields of the targets asked for: peakFrictionDeg, residualFrictionDeg, initialModulusPa or
-/// secantModulus50Pa (by the target's definition), poissonRatio; non-finite values (and moduli
-/// ≤ 0) are ignored for that target.
+/// secantModulus50Pa (by the target's definition), poissonRatio; an oedometer request's
+/// (MeasurementTest::Oedometer, asked only with an E_oed^ref target) needs ok and
+/// oedometerModulusPa; non-finite values (and moduli ≤ 0) are ignored for that target.
 class MeasurementSource {
   public:
     virtual ~MeasurementSource() = default;
@@ -215,12 +232,25 @@ struct CalibrationTargets {
     /// σ2 (differs from referenceConfiningPa by ≥ 10 %); unset: 4 × referenceConfiningPa (the
     /// paired m's scatter falls as 1/ln(σ2/p_ref): half of what 2 p_ref gives, for the same runs).
     std::optional<double> secondConfiningPa;
+    /// Hardening Soil's E_oed^ref: the oedometer's tangent modulus at σ1 = referenceConfiningPa
+    /// on primary loading, from an oedometer twin of every reference-stress run.
+    std::optional<double> oedometerModulusPa;
+    /// The oedometer's loading stages (increasing, at least five, bracketing the reference
+    /// stress between the geometric means of the first two and of the last two); empty: the
+    /// soil report's default stages scaled by referenceConfiningPa / its p_ref
+    /// (oedometerStagesPaOf).
+    std::vector<double> oedometerStagesPa;
 };
 
 /// The second stress of an m target: the request's, or 4 × the reference stress.
 inline double secondConfiningPaOf(const CalibrationTargets& targets) {
     return targets.secondConfiningPa.value_or(4.0 * targets.referenceConfiningPa);
 }
+
+/// The oedometer stages of an E_oed^ref target: the request's, or the soil report request's
+/// default stages (its table's) scaled by referenceConfiningPa over the soil report's default
+/// p_ref, so that at p_ref 100 kPa a soil report's oedometer runs are a calibration's.
+std::vector<double> oedometerStagesPaOf(const CalibrationTargets& targets);
 
 // The defaults of these request structs are the calibration request table's
 // (contract/src/calibration_request_table.cpp), in SI; a test holds them equal.
@@ -232,11 +262,13 @@ struct CalibrationTolerances {
     double frictionDeg = 1.0;
     double modulusRelative = 0.10;
     double poisson = 0.05;
-    double stressExponent = 0.05;  ///< absolute, for m
+    double stressExponent = 0.05;            ///< absolute, for m
+    double oedometerModulusRelative = 0.10;  ///< relative, for E_oed^ref
     double frictionWeight = 1.0;
     double modulusWeight = 1.0;
     double poissonWeight = 1.0;
     double stressExponentWeight = 1.0;
+    double oedometerModulusWeight = 1.0;
 };
 
 /// [lower, upper] of each parameter; lower == upper fixes it.
@@ -335,7 +367,8 @@ std::string_view toString(BoundsRemedy::End end);
 /// Values are in SI like every struct here (Pa for E, even though `name` is the service's JSON
 /// key "E_MPa"); the service converts.
 struct TargetOutcome {
-    std::string name;  ///< "friction_deg", "E_MPa", "poisson", "residual_friction_deg", "m"
+    std::string name;  ///< "friction_deg", "E_MPa", "poisson", "residual_friction_deg", "m",
+                       ///< "E_oed_MPa"
     double target = 0.0;
     double tolerance = 0.0;  ///< absolute, relative for E
     /// The surrogate's prediction at the answer, made before DEM verified it.
@@ -473,6 +506,7 @@ struct CalibrationResult {
     std::vector<TargetOutcome> targets;
     int runsUsed = 0;       ///< new DEM runs
     int runsFromCache = 0;  ///< answered by the laboratory's cache
+    int oedometerRuns = 0;  ///< of runsUsed, the oedometer twins (an E_oed^ref target's)
     /// New DEM runs and their seconds (as the laboratory measured them) per fidelity
     /// (Fidelity::Study, Fidelity::Small); and the small runs of the store the model used.
     struct FidelitySpend {
@@ -515,9 +549,10 @@ struct CalibrationResult {
 /// tolerances ≤ 0, ν ≥ 0.5, friction ≥ 90°, E ≤ 0), naming the field by its JSON name
 /// ("targets", "targets.friction_deg", "targets.residual_friction_deg", "targets.E_MPa",
 /// "targets.poisson", "targets.reference_confining_kPa", "targets.m",
-/// "targets.second_confining_kPa", "tolerances.friction_deg", "tolerances.E_relative",
-/// "tolerances.poisson", "tolerances.m", "weights", "weights.friction", "weights.E",
-/// "weights.poisson", "weights.m", "bounds.friction_deg", "bounds.E_MPa", "bounds.poisson",
+/// "targets.second_confining_kPa", "targets.E_oed_MPa", "targets.oedometer_stages_kPa",
+/// "tolerances.friction_deg", "tolerances.E_relative", "tolerances.poisson", "tolerances.m",
+/// "tolerances.E_oed_relative", "weights", "weights.friction", "weights.E", "weights.poisson",
+/// "weights.m", "weights.E_oed", "bounds.friction_deg", "bounds.E_MPa", "bounds.poisson",
 /// "bounds.rolling_resistance", "budget.max_runs", "budget.max_seconds", "budget.replicates"),
 /// each message beginning "<field>: ".
 /// `progress` and `cancelled` are called on the calling thread between steps (not during a
