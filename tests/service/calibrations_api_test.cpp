@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "graincal/calibration/report_measurements.hpp"
 #include "graincal/calibration/request_spec.hpp"
 #include "graincal/contract/calibration_request_table.hpp"
 #include "graincal/lab/lab_spec.hpp"
@@ -128,6 +129,55 @@ TEST_F(CalibrationsApi, CalibrationConvergesOnTheParametersOfTheModel) {
 
     const Reply again = deleteRequest(port(), path(id));
     EXPECT_EQ(again.status, 409) << again.body;
+}
+
+// E_oed^ref beside φ' and E50^ref: every run at the reference stress has its oedometer twin on
+// the same packing, stored as an oedometer run; the answer counts them and gives each packing's
+// E_oed^ref.
+TEST_F(CalibrationsApi, ACalibrationByEoedRunsAnOedometerTwinOfEveryReferenceRun) {
+    const calibration::ParticleParameters truth = calibrationTruth();
+    json request = calibrationRequest();
+    request["targets"].erase("poisson");
+    request["targets"]["E_oed_MPa"] = syntheticOedometerModulusPa(truth, 100e3) / 1e6;
+    const Reply accepted = postJson(port(), "/api/calibrations", request.dump());
+    ASSERT_EQ(accepted.status, 202) << accepted.body;
+    const std::int64_t id = accepted.json()["id"];
+    const json calibration = waitForStatus(port(), path(id), kFinished, std::chrono::seconds(120));
+    ASSERT_EQ(calibration["status"], "ok") << calibration;
+    const json& answer = calibration["answer"];
+    EXPECT_EQ(answer["status"], "converged") << answer["explanation"];
+    EXPECT_EQ(answer["verdicts"]["E_oed_MPa"]["settled"], "within");
+    EXPECT_NEAR(answer["parameters"]["friction_deg"].get<double>(), truth.frictionDeg, 3.0);
+    EXPECT_NEAR(answer["parameters"]["E_MPa"].get<double>() / (truth.youngModulusPa / 1e6), 1.0,
+                0.25);
+    EXPECT_NEAR(answer["verified"]["E_oed_MPa"].get<double>() /
+                    request["targets"]["E_oed_MPa"].get<double>(),
+                1.0, 0.1);
+    const json& range = answer["reachable_range"]["E_oed_MPa"];
+    EXPECT_LE(range["min"].get<double>(), request["targets"]["E_oed_MPa"].get<double>());
+    EXPECT_GE(range["max"].get<double>(), request["targets"]["E_oed_MPa"].get<double>());
+    EXPECT_EQ(calibration["request"]["tolerances"]["E_oed_relative"], 0.1);
+    EXPECT_EQ(calibration["request"]["targets"]["oedometer_stages_kPa"], nullptr);
+
+    // Half the new runs are oedometers, stored as such, one per packing run at the reference.
+    const json oedometers = get(port(), "/api/runs?kind=oedometer&limit=200").json();
+    const json shears = get(port(), "/api/runs?kind=biaxial&limit=200").json();
+    EXPECT_EQ(answer["oedometer_runs"], oedometers["total"]);
+    EXPECT_EQ(oedometers["total"], shears["total"]);
+    EXPECT_EQ(answer["runs_used"].get<int>(),
+              oedometers["total"].get<int>() + shears["total"].get<int>());
+    ASSERT_FALSE(answer["verification"].empty());
+    for (const json& row : answer["verification"]) {
+        ASSERT_TRUE(row["E_oed_MPa"].is_number()) << row;
+        EXPECT_NEAR(row["E_oed_MPa"].get<double>() /
+                        (syntheticOedometerModulusPa(
+                             calibration::particleParametersFrom(answer["parameters"]), 100e3) /
+                         1e6),
+                    1.0, 0.02);
+    }
+    const json document = get(port(), "/api/openapi.json").json();
+    EXPECT_TRUE(document["components"]["schemas"]["CalibrationAnswer"]["properties"].contains(
+        "oedometer_runs"));
 }
 
 TEST_F(CalibrationsApi, CancellingARunningCalibrationCancelsItsRuns) {

@@ -43,6 +43,21 @@ json stage(const calibration::ParticleParameters& particles, double confiningKPa
            {{"initial", 1.8 * secant / 1e6}, {kE50, secant / 1e6}, {kEur, 3 * secant / 1e6}}}}}};
 }
 
+json oedometerResult(const calibration::ParticleParameters& particles, const json& stagesKPa) {
+    // ε = σ^(1−n) / (A (1 − n)) integrates E_oed = A σ^n (σ and E in kPa), n = 1/3.
+    constexpr double n = 1.0 / 3.0;
+    const double a = syntheticOedometerModulusPa(particles, 100e3) / 1e3 / std::pow(100.0, n);
+    json stages = json::array();
+    for (const json& stress : stagesKPa) {
+        const double s = stress.get<double>();
+        stages.push_back({{"stress_kPa", s},
+                          {"strain", std::pow(s, 1 - n) / (a * (1 - n))},
+                          {"K0", 0.45},
+                          {"unloading", false}});
+    }
+    return {{"status", "ok"}, {"stages", stages}};
+}
+
 // Lasts `milliseconds`, reporting progress; false when cancelled on the way.
 bool last(int milliseconds, const lab::LabHooks& hooks) {
     constexpr int kStepMs = 5;
@@ -64,6 +79,11 @@ json runSpec(const json& spec, const lab::LabHooks& hooks, int milliseconds) {
                 {"spec", spec},
                 {"packing", {{"porosity", spec["sample"].value("porosity", 0.16)}}}};
     const calibration::ParticleParameters particles = calibration::particleParametersOf(spec);
+    if (spec.value("test", "") == "oedometer") {
+        json result = oedometerResult(particles, spec.at("stages_kPa"));
+        result["spec"] = spec;
+        return result;
+    }
     json stages = json::array();
     for (const json& confining : spec.at("confining_kPa"))
         stages.push_back(stage(particles, confining.get<double>()));
@@ -84,6 +104,11 @@ double syntheticSecantModulusPa(const calibration::ParticleParameters& p, double
 
 double syntheticPoissonRatio(const calibration::ParticleParameters& p) {
     return 0.42 - 0.18 * p.frictionDeg / (20.0 + p.frictionDeg) + 0.1 * (p.poissonRatio - 0.25);
+}
+
+double syntheticOedometerModulusPa(const calibration::ParticleParameters& p, double stressPa) {
+    return 0.9 * syntheticSecantModulusPa(p, stressPa) *
+           (1.3 - 0.4 * p.frictionDeg / (20.0 + p.frictionDeg));
 }
 
 RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control) {

@@ -8,6 +8,9 @@
 //     φ_res  = 5.00 + 270.4 φ_μ/(91.5 + 21.41 φ_μ)                               (eq. 4.18)
 //     E50    = 0.68 E_p^(2/3) σ_c^(1/3) (0.2 + 0.8 φ_μ/(15 + φ_μ)),   E_i = 1.8 E50
 //     ν      = 0.42 − 0.18 φ_μ/(20 + φ_μ) + 0.1 (ν_p − 0.25)
+// and an oedometer answers its stages with E_oed(σ1) = A σ1^(1/3) (the loading curve that
+// integrates it), A such that
+//     E_oed  = 0.9 E50(σ1) (1.3 − 0.4 φ_μ/(20 + φ_μ))      (0.93 E50 at φ_μ 35°)
 // So a sweep or a calibration goes through the real request parsing, queue, cache,
 // correlations and optimizer in seconds, against parameters the test knows. A run can be made
 // to last, reporting progress and polling cancellation meanwhile, for the tests that cancel or
@@ -34,6 +37,9 @@ double syntheticPeakFrictionDeg(const calibration::ParticleParameters& particles
 double syntheticSecantModulusPa(const calibration::ParticleParameters& particles,
                                 double confiningPa);
 double syntheticPoissonRatio(const calibration::ParticleParameters& particles);
+/// E_oed at sigma1 = `stressPa` of the model's oedometer.
+double syntheticOedometerModulusPa(const calibration::ParticleParameters& particles,
+                                   double stressPa);
 
 RunBackend modelRunBackend(std::shared_ptr<SyntheticLabControl> control);
 

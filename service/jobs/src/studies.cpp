@@ -221,11 +221,21 @@ json runCalibration(RunBroker& broker, std::int64_t calibrationId,
         // The optimizer reports between its steps; within one, the laboratory tells how many of
         // the step's runs have ended, so that a reader sees the runs advance.
         json progress;
+        // An E_oed^ref target's oedometer twins: the request's stages, read at p_ref.
+        std::optional<DemMeasurements::Oedometer> oedometer;
+        if (const auto& targets = plan.request.targets; targets.oedometerModulusPa) {
+            oedometer.emplace();
+            for (const double pa : calibration::oedometerStagesPaOf(targets))
+                oedometer->stagesKPa.push_back(pa / 1e3);
+            oedometer->referenceKPa = targets.referenceConfiningPa / 1e3;
+        }
         DemMeasurements laboratory(
-            broker, plan.baseSpec, hooks.cancelled, [&](std::size_t finished, std::size_t total) {
+            broker, plan.baseSpec, hooks.cancelled,
+            [&](std::size_t finished, std::size_t total) {
                 progress["step_runs"] = {{"finished", finished}, {"total", total}};
                 store.updateCalibrationProgress(calibrationId, progress.dump());
-            });
+            },
+            oedometer);
         const auto result = calibration::calibrate(
             plan.request, laboratory,
             [&](const calibration::CalibrationProgress& p) {

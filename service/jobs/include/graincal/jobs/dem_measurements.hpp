@@ -10,10 +10,19 @@
 // and height, the rest as it is — offered only when the sample is set by a relative density
 // (D_r means the same at every size; a porosity does not, and may not pack at the other size)
 // or a generation friction, not read from a file. known() offers the small sample's runs too.
+//
+// The oedometer (calibration::MeasurementTest::Oedometer, offered for an E_oed^ref target): the
+// oedometer spec of the request's sample (calibration::oedometerSpecOf: the shear spec's sample,
+// packing seed and particle parameters, the calibration's stages), read at sigma1 = the reference
+// stress as the soil report reads it; through the broker like the shear runs, so cached per
+// packing. known() then offers the store's oedometer runs of the same sample and stages too (a
+// soil report's among them: at p_ref 100 kPa its default stages are a calibration's).
 
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <optional>
+#include <vector>
 
 #include "graincal/calibration/calibration.hpp"
 #include "graincal/jobs/run_broker.hpp"
@@ -23,10 +32,18 @@ namespace graincal::service {
 class DemMeasurements : public calibration::MeasurementSource {
   public:
     using RunsFinished = std::function<void(std::size_t finished, std::size_t total)>;
+    /// The oedometer of an E_oed^ref target: its loading stages and the stress sigma1 its
+    /// tangent is read at (the calibration's reference stress), kPa.
+    struct Oedometer {
+        std::vector<double> stagesKPa;
+        double referenceKPa = 100.0;
+    };
 
-    /// `baseSpec` is a canonical lab spec (biaxial or triaxial).
+    /// `baseSpec` is a canonical lab spec (biaxial or triaxial); without `oedometer`, an
+    /// oedometer request is answered as a failed run.
     DemMeasurements(RunBroker& broker, nlohmann::json baseSpec,
-                    std::function<bool()> cancelled = {}, RunsFinished runsFinished = {});
+                    std::function<bool()> cancelled = {}, RunsFinished runsFinished = {},
+                    std::optional<Oedometer> oedometer = std::nullopt);
 
     std::vector<calibration::Measurement> measure(
         const std::vector<calibration::MeasurementRequest>& requests) override;
@@ -47,12 +64,24 @@ class DemMeasurements : public calibration::MeasurementSource {
   private:
     /// The spec with what a calibration varies taken out: equal for runs on the same sample.
     static nlohmann::json sampleKey(nlohmann::json spec);
+    /// The canonical oedometer spec of a shear spec's sample and packing.
+    nlohmann::json oedometerSpec(const nlohmann::json& shearSpec) const;
+    /// The store's finished runs of `kind` whose sample key is one of these (the small one's
+    /// as Fidelity::Small), each read by `read`.
+    void collectKnown(
+        const std::string& kind, const nlohmann::json& studyKey, const nlohmann::json& smallKey,
+        const std::function<std::vector<calibration::Measurement>(const nlohmann::json& result)>&
+            read,
+        std::vector<calibration::Measurement>& out);
 
     RunBroker& broker_;
     nlohmann::json baseSpec_;
     nlohmann::json baseKey_;
     nlohmann::json smallSpec_;  ///< null when the small sample is not offered
     nlohmann::json smallKey_;
+    std::optional<Oedometer> oedometer_;
+    nlohmann::json oedometerKey_;       ///< null without oedometer_
+    nlohmann::json smallOedometerKey_;  ///< null without oedometer_ or the small sample
     std::function<bool()> cancelled_;
     RunsFinished runsFinished_;
     std::vector<std::int64_t> runIds_;
