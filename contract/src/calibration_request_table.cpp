@@ -146,8 +146,7 @@ SpecTable makeCalibrationRequestTable() {
                "every run at the reference stress gets an oedometer twin on the same packing (the "
                "same seed and particle parameters, in the same batch, counted in max_runs), so "
                "oedometer runs are cached per packing like the shear runs and shared with soil "
-               "reports; null: not a target. On the DEM's dense sand about 0.9 x E50^ref",
-               16.0),
+               "reports; null: not a target. On the DEM's dense sand about 0.9 x E50^ref"),
         {.pointer = "/targets/oedometer_stages_kPa",
          .type = numberList,
          .unit = "kPa",
