@@ -35,6 +35,10 @@ export function summariseTargets(request) {
       `m ${formatCompact(t.m)} ± ${formatCompact(tol.m ?? 0.05)} (σ₂ ${formatCompact(second)} kPa)`,
     );
   }
+  if (Number.isFinite(t.E_oed_MPa))
+    parts.push(
+      `E_oed ${formatCompact(t.E_oed_MPa)} MPa ± ${formatCompact(100 * (tol.E_oed_relative ?? 0.1))} %`,
+    );
   const stress = t.reference_confining_kPa ?? 100;
   return `${parts.join(", ")} at σ_c = ${formatCompact(stress)} kPa (${request?.test ?? "biaxial"})`;
 }

@@ -11,6 +11,7 @@ const TARGETS = [
   { name: "E_MPa", label: "Young's modulus E", unit: "MPa", digits: 4 },
   { name: "poisson", label: "Poisson's ratio ν", unit: "–", decimals: 3 },
   { name: "m", label: "Stress exponent m of E50", unit: "–", decimals: 3 },
+  { name: "E_oed_MPa", label: "Oedometer modulus E_oed^ref", unit: "MPa", digits: 4 },
 ];
 
 export const PARAMETERS = [
@@ -38,6 +39,7 @@ export function absoluteTolerance(target, asked, tolerances) {
     return tolerances?.friction_deg ?? 1;
   if (target === "E_MPa") return (tolerances?.E_relative ?? 0.1) * asked;
   if (target === "m") return tolerances?.m ?? 0.05;
+  if (target === "E_oed_MPa") return (tolerances?.E_oed_relative ?? 0.1) * asked;
   return tolerances?.poisson ?? 0.05;
 }
 

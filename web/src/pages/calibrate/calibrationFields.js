@@ -14,7 +14,14 @@ import { resolveFields } from "../../forms/fields.js";
 export const SMOOTH_SPHERE_FRICTION_LIMIT_DEG = 30;
 
 /** The targets a calibration may ask for: it needs at least one. */
-export const TARGETS = ["friction_deg", "residual_friction_deg", "E_MPa", "poisson", "m"];
+export const TARGETS = [
+  "friction_deg",
+  "residual_friction_deg",
+  "E_MPa",
+  "poisson",
+  "m",
+  "E_oed_MPa",
+];
 
 const DEFINITION_LABELS = {
   measured_peak: "measured peak: the largest q recorded",
@@ -75,6 +82,12 @@ export const CALIBRATION_ENTRIES = [
     hint: "blank: 4 × the reference stress",
   },
   {
+    pointer: "/targets/E_oed_MPa",
+    group: "targets",
+    label: "Oedometer modulus E_oed^ref",
+    hint: "Hardening Soil's tangent at σ₁ = the reference stress on primary loading; each run also gets an oedometer on its packing",
+  },
+  {
     pointer: "/targets/poisson",
     group: "targets",
     label: "Poisson's ratio ν",
@@ -92,9 +105,16 @@ export const CALIBRATION_ENTRIES = [
   },
   { pointer: "/tolerances/poisson", group: "tolerances", label: "ν tolerance ±" },
   { pointer: "/tolerances/m", group: "tolerances", label: "m tolerance ±" },
+  {
+    pointer: "/tolerances/E_oed_relative",
+    group: "tolerances",
+    label: "E_oed tolerance ±",
+    unitNote: "fraction of E_oed",
+  },
   { pointer: "/weights/friction", group: "weights", label: "Weight of friction" },
   { pointer: "/weights/E", group: "weights", label: "Weight of E" },
   { pointer: "/weights/m", group: "weights", label: "Weight of m" },
+  { pointer: "/weights/E_oed", group: "weights", label: "Weight of E_oed" },
   {
     pointer: "/weights/poisson",
     group: "weights",

@@ -164,6 +164,38 @@ describe("an answer by E50^ref and m", () => {
   });
 });
 
+describe("an answer by E_oed^ref", () => {
+  const byOedometer = {
+    ...request,
+    targets: { ...request.targets, E_oed_MPa: 16 },
+    tolerances: { ...request.tolerances, E_oed_relative: 0.08 },
+  };
+  const withOedometer = {
+    ...answer,
+    verification: [
+      { ...answer.verification[0], E_oed_MPa: 15.4 },
+      { ...answer.verification[1], E_oed_MPa: 16.6 },
+      answer.verification[2],
+    ],
+    verified: { ...answer.verified, E_oed_MPa: 16 },
+  };
+
+  it("has an E_oed row with its relative tolerance and each packing's E_oed^ref", () => {
+    const rows = targetRows(withOedometer, byOedometer);
+    expect(rows.map((r) => r.name)).toEqual(["friction_deg", "E_MPa", "E_oed_MPa"]);
+    expect(rows[2]).toMatchObject({ asked: 16, unit: "MPa", verified: 16, count: 2 });
+    expect(rows[2].tolerance).toBeCloseTo(1.28, 12);
+    expect(rows[2].lower).toBeCloseTo(14.72, 12);
+    expect(rows[2].replicates).toEqual([15.4, 16.6]);
+  });
+
+  it("names E_oed and its tolerance in the summary", () => {
+    expect(summariseTargets(byOedometer)).toBe(
+      "φ_peak 28 ± 1.5°, E50 25 MPa ± 15 %, E_oed 16 MPa ± 8 % at σ_c = 100 kPa (biaxial)",
+    );
+  });
+});
+
 describe("the candidates map", () => {
   const candidates = [
     { friction_deg: 10, E_MPa: 500, error: 4.2, runs: 1, run_ids: [4], within_tolerance: false },

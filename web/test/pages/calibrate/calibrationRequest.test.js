@@ -28,6 +28,7 @@ describe("the calibration request builder", () => {
       m: null,
       // m's second stress left blank: the server's 4 x reference.
       second_confining_kPa: null,
+      E_oed_MPa: null,
       // The definitions the server declares, with its defaults.
       friction_definition: "fitted_peak",
       poisson_definition: "secant50",
@@ -37,6 +38,7 @@ describe("the calibration request builder", () => {
       E_relative: 0.1,
       poisson: 0.05,
       m: 0.05,
+      E_oed_relative: 0.1,
     });
     expect(request.bounds).toEqual({
       friction_deg: [0, 89],
@@ -137,6 +139,7 @@ describe("the calibration request builder", () => {
       poisson: null,
       m: null,
       second_confining_kPa: null,
+      E_oed_MPa: null,
       friction_definition: "fitted_peak",
       poisson_definition: "secant50",
     });
