@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "graincal/calibration/calibration.hpp"
@@ -254,6 +255,43 @@ TEST(CalibrationOedometer, AnEoedAboveTheBoundsIsOutOfReachWithTheRangeAndTheRem
     EXPECT_NEAR(std::log(e.remedy->value / low), 0.0, std::log(1.5));
     EXPECT_NE(result.explanation.find("E_oed^ref"), std::string::npos);
     EXPECT_EQ(result.oedometerRuns, expectEveryReferenceRunHasItsOedometer(lab));
+}
+
+// With m as well, every reference run has both twins: the shear run at σ2 and the oedometer.
+TEST(CalibrationOedometer, WithMEveryReferenceRunHasBothTwins) {
+    HardeningSoilModel model;
+    model.noiseStream = 123;
+    const ParticleParameters truth{30.0, 3e9, 0.25, 0.0};
+    CalibrationRequest request = requestAt(model, truth);
+    request.targets.stressExponent = model.stressExponent(truth);
+    request.tolerances.stressExponent = 0.05;
+    // Three runs per packing: four targets at 90 % jointly need more of them than three do.
+    request.budget.maxRuns = 90;
+    HardeningSoilMeasurements lab(model);
+    const CalibrationResult result = calibrate(request, lab);
+    std::printf("with m: %s, %d runs (%d oedometer)\n",
+                std::string(toString(result.status)).c_str(), result.runsUsed,
+                result.oedometerRuns);
+    EXPECT_EQ(result.status, CalibrationStatus::Converged) << result.explanation;
+    EXPECT_TRUE(trulyWithin(model, request, result.parameters));
+    const std::vector<Measurement> runs = lab.everything();
+    int reference = 0;
+    for (const Measurement& m : runs) {
+        if (m.request.test != MeasurementTest::Shear || m.request.confiningPa != kReferencePa)
+            continue;
+        ++reference;
+        for (const auto& [test, stress] : {std::pair{MeasurementTest::Shear, 4.0 * kReferencePa},
+                                           std::pair{MeasurementTest::Oedometer, kReferencePa}}) {
+            EXPECT_TRUE(std::any_of(runs.begin(), runs.end(), [&](const Measurement& t) {
+                return t.request.test == test && t.request.confiningPa == stress &&
+                       t.request.seed == m.request.seed &&
+                       t.request.parameters.frictionDeg == m.request.parameters.frictionDeg &&
+                       t.request.parameters.youngModulusPa == m.request.parameters.youngModulusPa;
+            }));
+        }
+    }
+    EXPECT_EQ(3 * reference, lab.newRuns());
+    EXPECT_EQ(result.oedometerRuns, reference);
 }
 
 // Without an E_oed^ref target nothing asks for an oedometer.
