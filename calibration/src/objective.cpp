@@ -72,6 +72,10 @@ std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request) {
         add(TargetKind::StressExponent, "m", *t.stressExponent, tol.stressExponent,
             tol.stressExponentWeight);
     }
+    if (t.oedometerModulusPa) {
+        add(TargetKind::OedometerModulus, "E_oed_MPa", *t.oedometerModulusPa,
+            tol.oedometerModulusRelative, tol.oedometerModulusWeight);
+    }
     if (t.poissonRatio) {
         add(TargetKind::Poisson, "poisson", *t.poissonRatio, tol.poisson, tol.poissonWeight);
     }
@@ -105,6 +109,10 @@ std::optional<double> observedValue(const TargetSpec& target, const MacroRespons
         case TargetKind::StressExponent:
             value = response.stressExponent;
             break;
+        case TargetKind::OedometerModulus:
+            value = response.oedometerModulusPa;
+            if (!(value > 0.0)) return std::nullopt;
+            break;
     }
     if (!std::isfinite(value)) return std::nullopt;
     return value;
@@ -119,22 +127,22 @@ double pairedStressExponent(double modulus1Pa, double confining1Pa, double modul
 }
 
 double modelVariable(const TargetSpec& target, double value, const ParticleParameters& p) {
-    return target.kind == TargetKind::Modulus ? std::log(value / p.youngModulusPa) : value;
+    return isModulus(target.kind) ? std::log(value / p.youngModulusPa) : value;
 }
 
 double responseValue(const TargetSpec& target, double modelled, const ParticleParameters& p) {
-    return target.kind == TargetKind::Modulus ? p.youngModulusPa * std::exp(modelled) : modelled;
+    return isModulus(target.kind) ? p.youngModulusPa * std::exp(modelled) : modelled;
 }
 
 double normalisedError(const TargetSpec& target, double value) {
-    if (target.kind == TargetKind::Modulus) {
+    if (isModulus(target.kind)) {
         return std::log(value / target.value) / std::log1p(target.tolerance);
     }
     return (value - target.value) / target.tolerance;
 }
 
 double reportedError(const TargetSpec& target, double value) {
-    if (target.kind == TargetKind::Modulus) return value / target.value - 1.0;
+    if (isModulus(target.kind)) return value / target.value - 1.0;
     return value - target.value;
 }
 
@@ -164,6 +172,7 @@ std::string describeValue(const TargetSpec& target, double value) {
             std::snprintf(buffer, sizeof buffer, "%.1f°", value);
             break;
         case TargetKind::Modulus:
+        case TargetKind::OedometerModulus:
             return describeModulus(value);
         case TargetKind::Poisson:
         case TargetKind::StressExponent:
@@ -198,6 +207,7 @@ std::string describeDifference(const TargetSpec& target, double difference) {
             std::snprintf(buffer, sizeof buffer, "%.3g°", difference);
             break;
         case TargetKind::Modulus:
+        case TargetKind::OedometerModulus:
             std::snprintf(buffer, sizeof buffer, "%.3g %%", 100.0 * difference);
             break;
         case TargetKind::Poisson:
@@ -239,6 +249,8 @@ std::string describeTarget(const TargetSpec& target) {
             return "dilatancy angle ψ";
         case TargetKind::StressExponent:
             return "E50's stress exponent m";
+        case TargetKind::OedometerModulus:
+            return "E_oed^ref";
     }
     return "target";
 }

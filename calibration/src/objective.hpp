@@ -20,14 +20,22 @@ namespace graincal::calibration::detail {
 /// tolerance in degrees, modelled as itself. StressExponent: Hardening Soil's m of E50, per
 /// packing from a run and its twin at the second stress (MacroResponse::stressExponent);
 /// absolute tolerance, modelled as itself.
+/// OedometerModulus: E_oed^ref, per packing from a reference run's oedometer twin
+/// (MacroResponse::oedometerModulusPa); a modulus like E: relative tolerance, ln(E_oed/E_p).
 enum class TargetKind {
     PeakFriction,
     ResidualFriction,
     Modulus,
     Poisson,
     Dilatancy,
-    StressExponent
+    StressExponent,
+    OedometerModulus
 };
+
+/// A modulus: a relative tolerance and error, modelled as ln(value/E_p) (E and E_oed^ref).
+inline bool isModulus(TargetKind kind) {
+    return kind == TargetKind::Modulus || kind == TargetKind::OedometerModulus;
+}
 
 struct TargetSpec {
     TargetKind kind = TargetKind::PeakFriction;
@@ -48,7 +56,7 @@ inline bool calibrated(const TargetSpec& target) {
     return target.weight > 0.0;
 }
 
-/// The request's targets in a fixed order: peak friction, residual friction, E, m, ν, ψ.
+/// The request's targets in a fixed order: peak friction, residual friction, E, m, E_oed, ν, ψ.
 std::vector<TargetSpec> targetSpecs(const CalibrationRequest& request);
 
 /// The measured value of a target, or nothing when the run failed or the field is unusable.
@@ -81,7 +89,8 @@ std::string describeModulus(double pa);
 /// (relative for E), "0.001".
 std::string describeDifference(const TargetSpec& target, double difference);
 /// "peak friction", "measured peak friction", "residual friction", "E50", "E_initial", "E_ur",
-/// "Poisson's ratio", "ν50", "ν_ur", "dilatancy angle ψ", "E50's stress exponent m".
+/// "Poisson's ratio", "ν50", "ν_ur", "dilatancy angle ψ", "E50's stress exponent m",
+/// "E_oed^ref".
 std::string describeTarget(const TargetSpec& target);
 
 }  // namespace graincal::calibration::detail

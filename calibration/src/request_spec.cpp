@@ -61,6 +61,11 @@ calibration::CalibrationRequest bindRequest(const json& c) {
     t.referenceConfiningPa = targets["reference_confining_kPa"].get<double>() * 1e3;
     t.stressExponent = optionalNumber(targets["m"]);
     t.secondConfiningPa = optionalNumber(targets["second_confining_kPa"], 1e3);
+    t.oedometerModulusPa = optionalNumber(targets["E_oed_MPa"], 1e6);
+    if (!targets["oedometer_stages_kPa"].is_null()) {
+        for (const json& kPa : targets["oedometer_stages_kPa"])
+            t.oedometerStagesPa.push_back(kPa.get<double>() * 1e3);
+    }
 
     auto& tol = request.tolerances;
     tol.frictionDeg = c["tolerances"]["friction_deg"];
@@ -68,11 +73,13 @@ calibration::CalibrationRequest bindRequest(const json& c) {
     tol.poisson = c["tolerances"]["poisson"];
     tol.dilatancyDeg = c["tolerances"]["psi_deg"];
     tol.stressExponent = c["tolerances"]["m"];
+    tol.oedometerModulusRelative = c["tolerances"]["E_oed_relative"];
     tol.frictionWeight = c["weights"]["friction"];
     tol.modulusWeight = c["weights"]["E"];
     tol.poissonWeight = c["weights"]["poisson"];
     tol.dilatancyWeight = c["weights"]["psi"];
     tol.stressExponentWeight = c["weights"]["m"];
+    tol.oedometerModulusWeight = c["weights"]["E_oed"];
 
     auto& b = request.bounds;
     readPair(c["bounds"]["friction_deg"], 1.0, b.frictionDeg);
@@ -96,10 +103,10 @@ void checkTargets(const calibration::CalibrationTargets& t) {
                                   "friction_deg under friction_definition residual is already the "
                                   "residual friction: give one of them");
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio &&
-        !t.dilatancyDeg && !t.stressExponent)
+        !t.dilatancyDeg && !t.stressExponent && !t.oedometerModulusPa)
         throw contract::SpecError("/targets",
                                   "names no target: give friction_deg, residual_friction_deg, "
-                                  "E_MPa, poisson, psi_deg or m");
+                                  "E_MPa, E_oed_MPa, poisson, psi_deg or m");
 }
 
 }  // namespace
@@ -149,15 +156,19 @@ json finiteOrNull(double v) {
     return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
+/// The moduli: a relative tolerance, MPa in the API.
+bool isModulusTarget(const std::string& name) {
+    return name == "E_MPa" || name == "E_oed_MPa";
+}
 /// The API's unit per SI unit of a target (MPa for E) or of a parameter (MPa for E_p).
 double targetScale(const std::string& name) {
-    return name == "E_MPa" ? 1e-6 : 1.0;
+    return isModulusTarget(name) ? 1e-6 : 1.0;
 }
 double parameterScale(calibration::Parameter p) {
     return p == calibration::Parameter::Modulus ? 1e-6 : 1.0;
 }
 const char* targetUnit(const std::string& name) {
-    return name == "E_MPa" ? "MPa" : name == "poisson" || name == "m" ? "1" : "deg";
+    return isModulusTarget(name) ? "MPa" : name == "poisson" || name == "m" ? "1" : "deg";
 }
 const char* parameterUnit(calibration::Parameter p) {
     switch (p) {
@@ -180,7 +191,7 @@ json parametersJson(const calibration::ParticleParameters& p) {
 /// A target's verdict; the model's estimate and its standard error in the target's unit (MPa
 /// for E, the relative standard error times the target).
 json verdictJson(const calibration::TargetVerdict& v, const std::string& name, double target) {
-    const double unit = name == "E_MPa" ? target * 1e-6 : 1.0;
+    const double unit = isModulusTarget(name) ? target * 1e-6 : 1.0;
     return {{"settled", std::string(calibration::toString(v.settled))},
             {"expected", finiteOrNull(v.expected * targetScale(name))},
             {"standard_error", finiteOrNull(v.standardError * unit)},
@@ -263,6 +274,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
                    {"verdict_level", result.verdictLevel},
                    {"runs_used", result.runsUsed},
                    {"runs_from_cache", result.runsFromCache},
+                   {"oedometer_runs", result.oedometerRuns},
                    {"fidelities", fidelitiesJson(result, plan)},
                    {"iterations", result.iterations},
                    {"wall_seconds", result.wallSeconds},
@@ -272,7 +284,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
          error = json::object(), within = json::object(), reachable = json::object(),
          verdicts = json::object(), relaxed = json::array();
     for (const auto& target : result.targets) {
-        const double scale = target.name == "E_MPa" ? 1e-6 : 1.0;
+        const double scale = targetScale(target.name);
         predicted[target.name] = finiteOrNull(target.predicted * scale);
         verified[target.name] = finiteOrNull(target.verified * scale);
         scatter[target.name] = finiteOrNull(target.scatter * scale);
@@ -344,8 +356,8 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
     // The targets given up because they conflict with the others (see the explanation).
     answer["relaxed"] = relaxed;
     // Each replicate's values under the request's definitions (friction_deg, E_MPa, poisson;
-    // psi_deg; m with its twin at the second stress, null without an m target), and under every
-    // definition beside them.
+    // psi_deg; m with its twin at the second stress, null without an m target; E_oed_MPa from
+    // its oedometer twin, null without an E_oed target), and under every definition beside them.
     const auto& targets = plan.request.targets;
     json verification = json::array();
     for (const auto& m : result.verification) {
@@ -366,6 +378,7 @@ json calibrationAnswer(const calibration::CalibrationResult& result, const Calib
              {"poisson", finiteOrNull(poisson)},
              {"psi_deg", finiteOrNull(r.dilatancyAngleDeg)},
              {"m", finiteOrNull(r.stressExponent)},
+             {"E_oed_MPa", finiteOrNull(r.oedometerModulusPa / 1e6)},
              {"definitions",
               {{"friction_deg",
                 {{"measured_peak", finiteOrNull(r.measuredPeakFrictionDeg)},

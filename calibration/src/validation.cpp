@@ -4,8 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "graincal/calibration/calibration.hpp"
+#include "graincal/calibration/report_measurements.hpp"
 #include "graincal/interpretation/argument_checks.hpp"
 
 namespace graincal::calibration {
@@ -44,12 +46,24 @@ void requireOrdered(const std::string& field, const double (&range)[2]) {
                           formatNumber(range[1]));
 }
 
+// E_oed^ref is read on primary loading between the stages around the reference stress.
+void validateOedometerTarget(const CalibrationTargets& t) {
+    if (!t.oedometerModulusPa) return;
+    requirePositive("targets.E_oed_MPa", *t.oedometerModulusPa, "oedometric modulus");
+    std::vector<double> stagesKPa;
+    for (const double pa : oedometerStagesPaOf(t))
+        stagesKPa.push_back(pa / 1e3);
+    const std::string problem =
+        oedometerStagesProblem(stagesKPa, t.referenceConfiningPa / 1e3, "reference_confining_kPa");
+    if (!problem.empty()) refuse("targets.oedometer_stages_kPa", problem);
+}
+
 void validateTargets(const CalibrationTargets& t) {
     if (!t.peakFrictionDeg && !t.residualFrictionDeg && !t.youngModulusPa && !t.poissonRatio &&
-        !t.dilatancyDeg && !t.stressExponent)
+        !t.dilatancyDeg && !t.stressExponent && !t.oedometerModulusPa)
         refuse("targets",
                "at least one target (friction_deg, residual_friction_deg, E_MPa, "
-               "poisson, psi_deg, m) is needed");
+               "E_oed_MPa, poisson, psi_deg, m) is needed");
     if (t.peakFrictionDeg) requireFrictionAngle("targets.friction_deg", *t.peakFrictionDeg);
     if (t.residualFrictionDeg)
         requireFrictionAngle("targets.residual_friction_deg", *t.residualFrictionDeg);
@@ -68,6 +82,7 @@ void validateTargets(const CalibrationTargets& t) {
         refuse("targets.psi_deg",
                formatNumber(*t.dilatancyDeg) + "° is not a dilatancy angle in [0, 45)");
     requirePositive("targets.reference_confining_kPa", t.referenceConfiningPa, "confining stress");
+    validateOedometerTarget(t);
     if (!t.stressExponent) return;
     // Hardening Soil's m: 0 < m ≤ 1 (0.5 for sands, 1 for soft clays; PLAXIS's range).
     if (!std::isfinite(*t.stressExponent) || *t.stressExponent <= 0.0 || *t.stressExponent > 1.0)
@@ -92,11 +107,13 @@ void validateTolerances(const CalibrationTolerances& t) {
     requirePositive("tolerances.poisson", t.poisson, "tolerance");
     requirePositive("tolerances.psi_deg", t.dilatancyDeg, "tolerance");
     requirePositive("tolerances.m", t.stressExponent, "tolerance");
+    requirePositive("tolerances.E_oed_relative", t.oedometerModulusRelative, "tolerance");
     requireWeight("weights.friction", t.frictionWeight);
     requireWeight("weights.E", t.modulusWeight);
     requireWeight("weights.poisson", t.poissonWeight);
     requireWeight("weights.psi", t.dilatancyWeight);
     requireWeight("weights.m", t.stressExponentWeight);
+    requireWeight("weights.E_oed", t.oedometerModulusWeight);
 }
 
 void validateWeights(const CalibrationRequest& r) {
@@ -106,7 +123,8 @@ void validateWeights(const CalibrationRequest& r) {
         ((t.peakFrictionDeg || t.residualFrictionDeg) && w.frictionWeight > 0) ||
         (t.youngModulusPa && w.modulusWeight > 0) || (t.poissonRatio && w.poissonWeight > 0) ||
         (t.dilatancyDeg && w.dilatancyWeight > 0) ||
-        (t.stressExponent && w.stressExponentWeight > 0);
+        (t.stressExponent && w.stressExponentWeight > 0) ||
+        (t.oedometerModulusPa && w.oedometerModulusWeight > 0);
     if (!anyWeighted) refuse("weights", "every target has weight 0: there is nothing to calibrate");
 }
 

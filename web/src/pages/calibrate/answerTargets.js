@@ -12,6 +12,7 @@ const TARGETS = [
   { name: "poisson", label: "Poisson's ratio ν", unit: "–", decimals: 3 },
   { name: "psi_deg", label: "Dilatancy angle ψ", unit: "°", decimals: 2 },
   { name: "m", label: "Stress exponent m of E50", unit: "–", decimals: 3 },
+  { name: "E_oed_MPa", label: "Oedometer modulus E_oed^ref", unit: "MPa", digits: 4 },
 ];
 
 export const PARAMETERS = [
@@ -40,6 +41,7 @@ export function absoluteTolerance(target, asked, tolerances) {
   if (target === "E_MPa") return (tolerances?.E_relative ?? 0.1) * asked;
   if (target === "psi_deg") return tolerances?.psi_deg ?? 2;
   if (target === "m") return tolerances?.m ?? 0.05;
+  if (target === "E_oed_MPa") return (tolerances?.E_oed_relative ?? 0.1) * asked;
   return tolerances?.poisson ?? 0.05;
 }
 

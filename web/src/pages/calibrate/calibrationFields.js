@@ -21,6 +21,7 @@ export const TARGETS = [
   "poisson",
   "psi_deg",
   "m",
+  "E_oed_MPa",
 ];
 
 const DEFINITION_LABELS = {
@@ -82,6 +83,12 @@ export const CALIBRATION_ENTRIES = [
     hint: "blank: 4 × the reference stress",
   },
   {
+    pointer: "/targets/E_oed_MPa",
+    group: "targets",
+    label: "Oedometer modulus E_oed^ref",
+    hint: "Hardening Soil's tangent at σ₁ = the reference stress on primary loading; each run also gets an oedometer on its packing",
+  },
+  {
     pointer: "/targets/poisson",
     group: "targets",
     label: "Poisson's ratio ν",
@@ -106,9 +113,16 @@ export const CALIBRATION_ENTRIES = [
   { pointer: "/tolerances/poisson", group: "tolerances", label: "ν tolerance ±" },
   { pointer: "/tolerances/psi_deg", group: "tolerances", label: "ψ tolerance ±" },
   { pointer: "/tolerances/m", group: "tolerances", label: "m tolerance ±" },
+  {
+    pointer: "/tolerances/E_oed_relative",
+    group: "tolerances",
+    label: "E_oed tolerance ±",
+    unitNote: "fraction of E_oed",
+  },
   { pointer: "/weights/friction", group: "weights", label: "Weight of friction" },
   { pointer: "/weights/E", group: "weights", label: "Weight of E" },
   { pointer: "/weights/m", group: "weights", label: "Weight of m" },
+  { pointer: "/weights/E_oed", group: "weights", label: "Weight of E_oed" },
   {
     pointer: "/weights/poisson",
     group: "weights",

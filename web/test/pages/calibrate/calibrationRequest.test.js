@@ -29,6 +29,7 @@ describe("the calibration request builder", () => {
       m: null,
       // m's second stress left blank: the server's 4 x reference.
       second_confining_kPa: null,
+      E_oed_MPa: null,
       // The definitions the server declares, with its defaults.
       friction_definition: "fitted_peak",
       poisson_definition: "secant50",
@@ -39,6 +40,7 @@ describe("the calibration request builder", () => {
       poisson: 0.05,
       psi_deg: 2,
       m: 0.05,
+      E_oed_relative: 0.1,
     });
     expect(request.bounds).toEqual({
       friction_deg: [0, 89],
@@ -140,6 +142,7 @@ describe("the calibration request builder", () => {
       psi_deg: null,
       m: null,
       second_confining_kPa: null,
+      E_oed_MPa: null,
       friction_definition: "fitted_peak",
       poisson_definition: "secant50",
     });
