@@ -121,19 +121,24 @@ std::string outcomeSentence(const TargetSpec& t, const TargetOutcome& o) {
 
 constexpr double kNotEstimated = std::numeric_limits<double>::quiet_NaN();
 
+// For a friction or ψ below what the bounds give: the lower end of φ_μ, else of μ_r, that is
+// not at zero yet (both fall with the grains' grip).
+std::optional<BoundsRemedy> lowerGripRemedy(const SearchSpace& space) {
+    using End = BoundsRemedy::End;
+    if (space.lower(kFriction) > 0.0)
+        return BoundsRemedy{boundsName(kFriction), End::Lower, kNotEstimated, kNotEstimated};
+    if (space.lower(kRolling) > 0.0)
+        return BoundsRemedy{boundsName(kRolling), End::Lower, kNotEstimated, kNotEstimated};
+    return std::nullopt;
+}
+
 std::optional<BoundsRemedy> frictionRemedy(const ExplanationInput& in, std::size_t i,
                                            bool tooHigh) {
     const TargetSpec& t = in.targets[i];
     const TargetRange& range = in.ranges[i];
     const SearchSpace& space = *in.space;
     using End = BoundsRemedy::End;
-    if (!tooHigh) {
-        if (space.lower(kFriction) > 0.0)
-            return BoundsRemedy{boundsName(kFriction), End::Lower, kNotEstimated, kNotEstimated};
-        if (space.lower(kRolling) > 0.0)
-            return BoundsRemedy{boundsName(kRolling), End::Lower, kNotEstimated, kNotEstimated};
-        return std::nullopt;  // frictionless spheres already: outside the model
-    }
+    if (!tooHigh) return lowerGripRemedy(space);  // none: frictionless spheres, outside the model
     if (space.upper(kFriction) < maxFrictionDeg()) {
         ParticleParameters relaxed = range.argMax;
         relaxed.frictionDeg = maxFrictionDeg();
@@ -196,13 +201,7 @@ std::optional<BoundsRemedy> dilatancyRemedy(const ExplanationInput& in, std::siz
     const TargetRange& range = in.ranges[i];
     const SearchSpace& space = *in.space;
     using End = BoundsRemedy::End;
-    if (!tooHigh) {
-        if (space.lower(kFriction) > 0.0)
-            return BoundsRemedy{boundsName(kFriction), End::Lower, kNotEstimated, kNotEstimated};
-        if (space.lower(kRolling) > 0.0)
-            return BoundsRemedy{boundsName(kRolling), End::Lower, kNotEstimated, kNotEstimated};
-        return std::nullopt;
-    }
+    if (!tooHigh) return lowerGripRemedy(space);
     const TargetSurrogate& model = in.surrogate->target(i);
     const double confining = in.request->targets.referenceConfiningPa;
     const auto reaches = [&](double reach) { return reach + t.tolerance >= t.value; };

@@ -47,10 +47,16 @@ Prior priorFor(TargetKind kind) {
             // Eq. 4.18: 5.00 + 270.4 φ/(91.5 + 21.41 φ) = 5.00 + 12.6 φ/(4.27 + φ).
             return frictionPrior(5.0, 270.404 / 21.41, 91.5 / 21.41);
         case TargetKind::Modulus:
+        case TargetKind::OedometerModulus:
             // ln(E/E_p) = β0 + β1 s + m ln(σ_c/E_p): the study's E_i rises ~40-fold from
             // φ_μ = 0 to 30° and little after (its Table 4.5), hence a small h.
+            // E_oed^ref has E50's trend: on the DEM (the study-sized dense sand at φ_μ 30°,
+            // E_p 800 MPa, D_r 0.9) E_oed^ref was 15.87 ± 0.39 MPa beside E50^ref 17.85 ± 0.48
+            // (SE over 3 packings), a ratio of 0.89 (ln: −0.12, well inside β0's spread) from
+            // contacts of the same Hertzian law, so the same slope m about 1/3. Its scatter:
+            // 4.3 % per packing there (E50's 4.7 %); 0.05 with room for looser samples.
             p.saturationDeg = 10.0;
-            p.noise = 0.08;
+            p.noise = kind == TargetKind::OedometerModulus ? 0.05 : 0.08;
             p.correction = 0.15;
             p.mean << 0.0, 0.0, 1.0 / 3.0, 0.0, 0.0;
             p.spread << 10.0, 10.0, 0.15, 5.0, 5.0;
@@ -96,20 +102,6 @@ Prior priorFor(TargetKind kind) {
             p.mean << 1.0 / 3.0, 0.05, 0.0, 0.0, 0.0;
             p.spread << 0.5, 0.3, 0.05, 0.3, 0.3;
             p.offsetSpread = 0.1;
-            p.smallNoiseFactor = 2.0;
-            break;
-        case TargetKind::OedometerModulus:
-            // ln(E_oed/E_p) = β0 + β1 s + m L, E50's trend: on the DEM (the study-sized dense
-            // sand at φ_μ 30°, E_p 800 MPa, D_r 0.9) E_oed^ref was 15.87 ± 0.39 MPa beside E50^ref
-            // 17.85 ± 0.48 (SE over 3 packings), a ratio of 0.89 (ln: −0.12, well inside β0's
-            // spread) from contacts of the same Hertzian law, so the same slope m about 1/3. Its
-            // scatter: 4.3 % per packing there (E50's 4.7 %); 0.05 with room for looser samples.
-            p.saturationDeg = 10.0;
-            p.noise = 0.05;
-            p.correction = 0.15;
-            p.mean << 0.0, 0.0, 1.0 / 3.0, 0.0, 0.0;
-            p.spread << 10.0, 10.0, 0.15, 5.0, 5.0;
-            p.offsetSpread = 0.3;
             p.smallNoiseFactor = 2.0;
             break;
     }
