@@ -108,8 +108,8 @@ auto readRequest(const std::string& path, Read read, const char* command)
     try {
         return read(readJsonFile(path));
     } catch (const contract::SpecError& e) {
-        std::cerr << "graincal " << command << ": bad request at " << e.field() << ": " << e.what()
-                  << "\n";
+        std::cerr << "graincal " << command << ": bad request at " << e.field() << ": "
+                  << e.message() << "\n";
     } catch (const std::exception& e) {
         std::cerr << "graincal " << command << ": " << e.what() << "\n";
     }

@@ -144,8 +144,12 @@ CalibrationPlan readCalibrationSpec(const json& spec) {
         const auto colon = message.find(':');
         const auto space = message.find(' ');
         const std::string field = message.substr(0, std::min(colon, space));
-        throw contract::SpecError(field.find('.') != std::string::npos ? pointerOf(field) : "/",
-                                  message);
+        // The pointer names the field: the struct's "field: " would say it twice.
+        const bool dotted = field.find('.') != std::string::npos;
+        const bool named = dotted && colon != std::string::npos && colon < space;
+        throw contract::SpecError(
+            dotted ? pointerOf(field) : "/",
+            named ? message.substr(message.find_first_not_of(' ', colon + 1)) : message);
     }
     return plan;
 }
