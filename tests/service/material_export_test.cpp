@@ -148,6 +148,21 @@ TEST(MaterialExport, ReadsTheRequestAsTheStoreKeepsIt) {
     }
 }
 
+// The Hardening Soil targets are named with the others (m's second stress is in the request).
+TEST(MaterialExport, NamesTheHardeningSoilTargets) {
+    json hardeningSoil = request();
+    hardeningSoil["targets"]["E_MPa"] = 18;
+    hardeningSoil["targets"]["m"] = 0.4;
+    hardeningSoil["targets"]["psi_deg"] = 16;
+    hardeningSoil["targets"]["E_oed_MPa"] = 15;
+    const MaterialExport out = exportMaterial(7, hardeningSoil, answer(), MaterialFormat::yade);
+    EXPECT_NE(out.text.find("# Targets: peak friction 28 deg, E50 18 MPa, dilatancy angle 16 deg, "
+                            "E50's stress exponent m 0.4, E_oed^ref 15 MPa at a confining stress "
+                            "of 200 kPa."),
+              std::string::npos)
+        << out.text;
+}
+
 TEST(MaterialExport, AnUnsettledAnswerIsExportedWithAWarning) {
     const MaterialExport out =
         exportMaterial(7, request(), answer("infeasible"), MaterialFormat::graincal);

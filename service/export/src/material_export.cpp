@@ -96,6 +96,9 @@ std::string describeTargets(const json& request) {
     add("residual_friction_deg", "residual friction", " deg");
     add("E_MPa", targets.value("E_definition", std::string("E50")), " MPa");
     add("poisson", "Poisson's ratio", "");
+    add("psi_deg", "dilatancy angle", " deg");
+    add("m", "E50's stress exponent m", "");
+    add("E_oed_MPa", "E_oed^ref", " MPa");
     return words + " at a confining stress of " +
            detail::number(targets.value("reference_confining_kPa", 100.0)) + " kPa";
 }
