@@ -21,6 +21,7 @@
 #include "graincal/calibration/request_spec.hpp"
 #include "graincal/contract/calibration_request_table.hpp"
 #include "graincal/contract/spec_error.hpp"
+#include "request_refusals.hpp"
 #include "result_lookups.hpp"
 #include "synthetic_measurements.hpp"
 
@@ -303,18 +304,8 @@ CalibrationRequest validRequest() {
 }
 
 std::string refusal(const std::function<void(CalibrationRequest&)>& change) {
-    CalibrationRequest r = validRequest();
-    change(r);
-    try {
-        validateCalibrationRequest(r);
-    } catch (const std::invalid_argument& e) {
-        return e.what();
-    }
-    return "(accepted)";
+    return testing::refusalOf(validRequest(), change);
 }
-
-#define EXPECT_REFUSED_NAMING(field, change) \
-    EXPECT_EQ(refusal(change).rfind(field ":", 0), 0u) << refusal(change)
 
 TEST(CalibrationDilatancy, RefusesABadPsiTargetNamingTheField) {
     EXPECT_EQ(refusal([](CalibrationRequest&) {}), "(accepted)");

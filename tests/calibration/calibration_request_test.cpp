@@ -9,6 +9,7 @@
 #include "graincal/calibration/request_spec.hpp"
 #include "graincal/contract/calibration_request_table.hpp"
 #include "graincal/contract/spec_error.hpp"
+#include "request_refusals.hpp"
 #include "synthetic_measurements.hpp"
 
 namespace graincal::calibration {
@@ -22,20 +23,9 @@ CalibrationRequest validRequest() {
     return r;
 }
 
-/// The message of the std::invalid_argument that `change` makes validation throw.
 std::string refusal(const std::function<void(CalibrationRequest&)>& change) {
-    CalibrationRequest r = validRequest();
-    change(r);
-    try {
-        validateCalibrationRequest(r);
-    } catch (const std::invalid_argument& e) {
-        return e.what();
-    }
-    return "(accepted)";
+    return testing::refusalOf(validRequest(), change);
 }
-
-#define EXPECT_REFUSED_NAMING(field, change) \
-    EXPECT_EQ(refusal(change).rfind(field ":", 0), 0u) << refusal(change)
 
 TEST(CalibrationRequest, AcceptsTheDefaultsWithATarget) {
     EXPECT_NO_THROW(validateCalibrationRequest(validRequest()));
